@@ -1,0 +1,378 @@
+// CPFA / MPFA robot controller: travel, uninformed and informed correlated walks, giving up,
+// density sensing, site fidelity, pheromone laying and following, collision avoidance.
+#include "agent/cpfa_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace swarm::agent {
+namespace {
+
+constexpr double kWallTurn = 37.5 * kPi / 180.0;  // the research code's turn at the forage edge
+// Obstacles inside this cone ahead trigger avoidance; the turn puts them outside it (the
+// research code's proximity rule, CPFA-ARGoS CollisionDetection).
+constexpr double kAvoidCone = 37.5 * kPi / 180.0;
+
+Activity activity_of(Phase p) {
+  switch (p) {
+    case Phase::kStart:
+    case Phase::kDeparting: return Activity::kDeparting;
+    case Phase::kSearching: return Activity::kSearching;
+    case Phase::kSurveying: return Activity::kSurveying;
+    case Phase::kReturning: return Activity::kReturning;
+    case Phase::kAtDepot: return Activity::kAtDepot;
+  }
+  return Activity::kIdle;
+}
+
+}  // namespace
+
+double poisson_cdf(double k, double lambda) {
+  if (k < 0) return 0.0;
+  const auto n = static_cast<long>(std::floor(k));
+  double term = 1.0, sum = 1.0;
+  for (long i = 1; i <= n; ++i) {
+    term *= lambda / static_cast<double>(i);
+    sum += term;
+  }
+  return std::exp(-lambda) * sum;
+}
+
+const char* phase_name(Phase p) {
+  switch (p) {
+    case Phase::kStart: return "start";
+    case Phase::kDeparting: return "departing";
+    case Phase::kSearching: return "searching";
+    case Phase::kSurveying: return "surveying";
+    case Phase::kReturning: return "returning";
+    case Phase::kAtDepot: return "at_depot";
+  }
+  return "?";
+}
+
+RobotConfig robot_config(const Scenario& s) {
+  RobotConfig c;
+  const auto& r = s.robots();
+  c.tick_rate_hz = s.timing().tick_rate_hz();
+  c.forward_speed = r.forward_speed_mps();
+  c.rotation_speed = r.rotation_speed_radps();
+  c.search_step = r.search_step_m();
+  c.pickup_radius = r.pickup_radius_m();
+  c.avoidance_step = r.avoidance_step_m();
+  c.target_tolerance = r.target_tolerance_m();
+  c.angle_tolerance = r.angle_tolerance_rad();
+  c.survey = r.survey();
+  c.probability_check_ticks = std::max<std::uint32_t>(
+      1, static_cast<std::uint32_t>(std::lround(s.timing().probability_check_period_s() * c.tick_rate_hz)));
+  c.informed_clock_in_steps = s.timing().informed_decay_clock() == scenario::STEPS;
+  c.reply_timeout_ticks = std::max<std::uint32_t>(
+      1, static_cast<std::uint32_t>(std::lround(r.depot_reply_timeout_s() * c.tick_rate_hz)));
+  c.forage_area = Rect::centred(s.arena().width_m(), s.arena().height_m())
+                      .inset(s.arena().forage_inset_m());
+  return c;
+}
+
+CpfaController::CpfaController(std::uint32_t index, const ForagingParams& params,
+                               const RobotConfig& config, Rng rng, std::uint32_t home_depot)
+    : index_(index), p_(params), config_(config), rng_(rng), home_depot_(home_depot) {
+  return_depot_ = home_depot;
+}
+
+CpfaController::Motion CpfaController::drive_to(const Vec2& target) const {
+  const Vec2 d = target - pos_;
+  const double dist = d.norm();
+  if (dist < 1e-9) return {};
+  const double err = wrap_angle(std::atan2(d.y(), d.x()) - heading_);
+  const double hz = config_.tick_rate_hz;
+  const double w = std::clamp(err * hz, -config_.rotation_speed, config_.rotation_speed);
+  if (std::abs(err) > config_.angle_tolerance) return {0.0, w};  // turn on the spot first
+  return {std::min(config_.forward_speed, dist * hz), w};
+}
+
+CpfaController::Motion CpfaController::rotate(double& remaining) const {
+  const double hz = config_.tick_rate_hz;
+  const double w = std::clamp(remaining * hz, -config_.rotation_speed, config_.rotation_speed);
+  remaining -= w / hz;
+  if (std::abs(remaining) < 1e-12) remaining = 0;
+  return {0.0, w};
+}
+
+double CpfaController::turning_sd() const {
+  if (!informed_search_) return p_.sigma;
+  const double t = config_.informed_clock_in_steps
+                       ? static_cast<double>(search_steps_)
+                       : (tick_ - search_start_tick_) / config_.tick_rate_hz;
+  return p_.sigma + (kTwoPi - p_.sigma) * std::exp(-p_.lambda_id * t);  // eq. 5.2
+}
+
+void CpfaController::depart_uninformed() {
+  // Algorithm 1 line 1 / 18: a uniformly random direction, travelled until p_s says search.
+  phase_ = Phase::kDeparting;
+  informed_trip_ = false;
+  const double theta = rng_.uniform(0.0, kTwoPi);
+  target_ = config_.forage_area.ray_exit(config_.forage_area.clamp(pos_), theta);
+  ++goal_seq_;
+  goal_remembered_ = false;
+}
+
+void CpfaController::depart_informed(const Vec2& goal) {
+  phase_ = Phase::kDeparting;
+  informed_trip_ = true;
+  target_ = config_.forage_area.clamp(goal);
+  ++goal_seq_;
+  goal_remembered_ = true;  // the world applies the odometry error of ch. 5.6.1 to this trip
+  has_fidelity_ = false;    // a remembered place is used once; a new find sets a new one
+}
+
+void CpfaController::begin_search(bool informed) {
+  phase_ = Phase::kSearching;
+  informed_search_ = informed;
+  search_start_tick_ = tick_;
+  search_steps_ = 0;
+  step_active_ = false;
+}
+
+void CpfaController::next_search_step() {
+  double theta = heading_ + rng_.normal(0.0, turning_sd());
+  Vec2 next = pos_ + config_.search_step * unit(theta);
+  for (int k = 0; k < 10 && !config_.forage_area.contains(next); ++k) {
+    theta -= kWallTurn;  // at the forage edge the research code turns right and tries again
+    next = pos_ + config_.search_step * unit(theta);
+  }
+  step_target_ = config_.forage_area.clamp(next);
+  step_active_ = true;
+  ++search_steps_;
+}
+
+void CpfaController::begin_return(const Sense& s) {
+  // The closest depot (the world lists beacons nearest first); the CPFA has only one.
+  phase_ = Phase::kReturning;
+  if (!s.beacons.empty()) {
+    return_depot_ = s.beacons[0].depot;
+    return_beacon_ = s.beacons[0];
+  }
+  ++goal_seq_;
+  goal_remembered_ = false;
+}
+
+bool CpfaController::departing(Motion& m) {
+  if (informed_trip_) {
+    if (std::sqrt(distance_sq(pos_, target_)) <= config_.target_tolerance) {
+      begin_search(true);
+      return false;
+    }
+  } else {
+    if (decision_tick() && rng_.uniform() < p_.p_switch_to_search) {
+      begin_search(false);
+      return false;
+    }
+    if (std::sqrt(distance_sq(pos_, target_)) <= config_.target_tolerance) {
+      depart_uninformed();  // reached the forage edge without switching: a new direction
+    }
+  }
+  m = drive_to(target_);
+  return true;
+}
+
+bool CpfaController::searching(const Sense& s, Command& cmd, Motion& m) {
+  if (decision_tick() && rng_.uniform() < p_.p_give_up) {
+    has_fidelity_ = false;  // giving up forgets the site: no pheromone, no site fidelity
+    begin_return(s);
+    return false;
+  }
+  if (!s.resources.empty()) {
+    const SensedResource& r = s.resources[0];
+    if (within_range(r.position, pos_, config_.pickup_radius)) {
+      cmd.pickup = true;
+      cmd.resource = r.id;
+      pickup_pending_ = true;
+      m = {};
+      return true;
+    }
+    m = drive_to(r.position);
+    return true;
+  }
+  if (!step_active_ || std::sqrt(distance_sq(pos_, step_target_)) <= config_.target_tolerance)
+    next_search_step();
+  m = drive_to(step_target_);
+  return true;
+}
+
+bool CpfaController::surveying(const Sense& s, Motion& m) {
+  if (!config_.survey || survey_remaining_ <= 0) {
+    begin_return(s);
+    return false;
+  }
+  m = rotate(survey_remaining_);
+  return true;
+}
+
+void CpfaController::arrive(Command& cmd, Outbox& out) {
+  Pheromone visit;
+  visit.kind = PheromoneKind::kVisit;
+  visit.to = depot_key(return_depot_);
+  bool use_site_fidelity = false;
+  if (carrying_) {
+    cmd.drop = true;
+    if (has_fidelity_) {
+      // Algorithm 1 lines 8-12, decided at the depot from the c sensed at pickup.
+      if (rng_.uniform() < poisson_cdf(density_, p_.lambda_lp))
+        visit.waypoints.push_back({fidelity_, 1.0, density_});
+      use_site_fidelity = rng_.uniform() < poisson_cdf(density_, p_.lambda_sf);
+    }
+  }
+  if (has_fidelity_) {
+    visit.has_sighting = true;
+    visit.sighting = {fidelity_, 1.0, density_};
+  }
+  visit.request = !use_site_fidelity;
+  out.pheromones.push_back(std::move(visit));
+  if (use_site_fidelity) {
+    depart_informed(fidelity_);
+  } else {
+    phase_ = Phase::kAtDepot;
+    wait_since_ = tick_;
+  }
+}
+
+bool CpfaController::returning(const Sense& s, Command& cmd, Outbox& out, Motion& m) {
+  for (const auto& b : s.beacons)
+    if (b.depot == return_depot_) return_beacon_ = b;
+  // Inside the zone (the research code's test); a hair inside so that the world, which checks
+  // the same distance in true coordinates, agrees despite rounding.
+  if (within_range(pos_, return_beacon_.position, return_beacon_.radius * (1 - 1e-9))) {
+    arrive(cmd, out);
+    m = {};
+    return true;
+  }
+  // Head for the near half of the zone rather than its centre: robots arriving from different
+  // sides do not all converge on one point.
+  const Vec2 from_centre = pos_ - return_beacon_.position;
+  const double d = from_centre.norm();
+  const Vec2 aim = d > 1e-9 ? Vec2(return_beacon_.position + (0.5 * return_beacon_.radius / d) * from_centre)
+                            : return_beacon_.position;
+  m = drive_to(aim);
+  return true;
+}
+
+bool CpfaController::at_depot(const Inbox& in, Motion& m) {
+  const BodyKey depot = depot_key(return_depot_);
+  for (const auto& p : in.pheromones) {
+    if (p.kind != PheromoneKind::kReply || p.sender != depot || p.to != robot_key(index_)) continue;
+    // Roulette wheel on strength (Algorithm 1 line 14): stronger trails recruit more robots.
+    double total = 0;
+    for (const auto& w : p.waypoints) total += w.strength;
+    if (total > 0) {
+      const double u = rng_.uniform() * total;
+      double acc = 0;
+      for (const auto& w : p.waypoints) {
+        acc += w.strength;
+        if (u < acc) {
+          depart_informed(w.position);
+          return false;
+        }
+      }
+      depart_informed(p.waypoints.back().position);
+      return false;
+    }
+    depart_uninformed();
+    return false;
+  }
+  if (tick_ - wait_since_ >= config_.reply_timeout_ticks) {
+    depart_uninformed();  // the depot did not answer: search on without its waypoints
+    return false;
+  }
+  m = {};
+  return true;
+}
+
+CpfaController::Motion CpfaController::avoid(const Sense& s, Motion m) {
+  // Committed manoeuvre: finish the turn, then the short drive (physics resolves any bump),
+  // so that a robot in a crowd still makes progress instead of spinning on the spot.
+  if (avoid_turn_ != 0) return rotate(avoid_turn_);
+  if (avoid_drive_ > 0) {
+    const double v = std::min(config_.forward_speed, avoid_drive_ * config_.tick_rate_hz);
+    avoid_drive_ -= v / config_.tick_rate_hz;
+    if (avoid_drive_ < 1e-12) avoid_drive_ = 0;
+    return {v, 0.0};
+  }
+  // Another robot closer than the sensing distance and ahead: turn left or right away from it,
+  // then drive a short step (ch. 4.8.2: "turns left or right ... moving approximately 8 cm").
+  Vec2 ahead_sum(0, 0), repulsion(0, 0);
+  bool ahead = false;
+  for (const auto& n : s.neighbors) {
+    const double d2 = std::max(n.offset.squaredNorm(), 1e-6);
+    repulsion -= n.offset / d2;
+    const double bearing = wrap_angle(std::atan2(n.offset.y(), n.offset.x()) - heading_);
+    if (std::abs(bearing) < kAvoidCone) {
+      ahead_sum += n.offset;
+      ahead = true;
+    }
+  }
+  if (!ahead) {
+    avoiding_ = false;
+    return m;
+  }
+  const double b = wrap_angle(std::atan2(ahead_sum.y(), ahead_sum.x()) - heading_);
+  // Turn towards the freer side: where the neighbours' repulsion points, else away from the
+  // obstacle ahead.
+  const Vec2 left = unit(heading_ + kPi / 2);
+  const double lateral = repulsion.dot(left);
+  const bool turn_left = lateral != 0 ? lateral > 0 : b < 0;
+  avoid_turn_ = (turn_left ? 1 : -1) * (kAvoidCone + std::abs(b));
+  avoid_drive_ = config_.avoidance_step;
+  avoiding_ = true;
+  return rotate(avoid_turn_);
+}
+
+Command CpfaController::step(const Sense& s, const Inbox& in, Outbox& out) {
+  tick_ = s.tick;
+  pos_ = s.position;
+  heading_ = s.heading;
+  Command cmd;
+  if (pickup_pending_) {
+    pickup_pending_ = false;
+    if (s.carrying && phase_ == Phase::kSearching) {
+      fidelity_ = pos_;  // l_f (Algorithm 1 line 6)
+      has_fidelity_ = true;
+      density_ = s.carried_density;
+      phase_ = Phase::kSurveying;
+      survey_remaining_ = kTwoPi;
+    }
+  }
+  carrying_ = s.carrying;
+
+  Motion m;
+  for (int dispatch = 0; dispatch < 4; ++dispatch) {
+    bool done = true;
+    switch (phase_) {
+      case Phase::kStart:
+        depart_uninformed();
+        done = false;
+        break;
+      case Phase::kDeparting: done = departing(m); break;
+      case Phase::kSearching: done = searching(s, cmd, m); break;
+      case Phase::kSurveying: done = surveying(s, m); break;
+      case Phase::kReturning: done = returning(s, cmd, out, m); break;
+      case Phase::kAtDepot: done = at_depot(in, m); break;
+    }
+    if (done) break;
+    m = {};
+  }
+  if (moving_phase() && !cmd.pickup && !cmd.drop) {
+    m = avoid(s, m);
+  } else {
+    avoiding_ = false;
+    avoid_turn_ = avoid_drive_ = 0;
+  }
+
+  cmd.linear_speed = m.v;
+  cmd.angular_speed = m.w;
+  cmd.activity = avoiding_ ? Activity::kAvoiding : activity_of(phase_);
+  cmd.goal_seq = goal_seq_;
+  cmd.goal_remembered = goal_remembered_;
+  cmd.goal = target_;
+  return cmd;
+}
+
+}  // namespace swarm::agent

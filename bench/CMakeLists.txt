@@ -1,0 +1,4 @@
+# bench/: robot-ticks per second of the engine (Google Benchmark).
+add_executable(swarm_bench engine_bench.cpp)
+target_link_libraries(swarm_bench PRIVATE swarm_engine benchmark::benchmark)
+target_compile_definitions(swarm_bench PRIVATE SWARM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,0 +1,160 @@
+// Plain structs of the tick protocol; they mirror idl/swarm.idl field for field, so that logic
+// never sees a vendor type.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/geometry.hpp"
+#include "core/small_vec.hpp"
+
+namespace swarm {
+
+// Small integer keys: robots 0..R-1, depots from kDepotKeyBase; "id order" is key order.
+using BodyKey = std::uint32_t;
+inline constexpr BodyKey kDepotKeyBase = 1u << 20;
+inline constexpr BodyKey kBroadcast = 0xFFFFFFFFu;
+inline constexpr BodyKey robot_key(std::uint32_t index) { return index; }
+inline constexpr BodyKey depot_key(std::uint32_t index) { return kDepotKeyBase + index; }
+inline constexpr bool is_depot(BodyKey k) { return k >= kDepotKeyBase && k != kBroadcast; }
+inline constexpr std::uint32_t body_index(BodyKey k) { return is_depot(k) ? k - kDepotKeyBase : k; }
+std::string body_name(BodyKey k);  // "robot-3", "depot-1"
+
+// Radio topics whose delivery is complete by construction (the world's manifests count them).
+// Pose is telemetry: no logic reads it, so it is outside the completeness rule.
+enum class Topic : std::uint8_t { kPheromone = 0, kDepotStatus = 1 };
+inline constexpr int kCountedTopics = 2;
+
+// What a robot is doing this tick: the world sums these into search, travel and collision time.
+enum class Activity : std::uint8_t {
+  kIdle = 0,
+  kDeparting = 1,
+  kSearching = 2,
+  kSurveying = 3,
+  kReturning = 4,
+  kAtDepot = 5,
+  kAvoiding = 6,
+};
+inline constexpr int kActivityCount = 7;
+const char* activity_name(Activity a);
+
+struct SensedResource {
+  std::uint32_t id = 0;
+  Vec2 position{0, 0};  // in the robot's believed frame
+};
+
+struct Neighbor {
+  Vec2 offset{0, 0};  // the other robot's position minus mine
+};
+
+// A collection zone's beacon, as the robot perceives it (believed frame).
+struct Beacon {
+  std::uint32_t depot = 0;  // depot index
+  Vec2 position{0, 0};
+  double radius = 0;
+};
+
+// Distributed mode: how many counted messages a sender within range published at tick-1.
+struct RadioCount {
+  BodyKey sender = 0;
+  std::uint16_t counts[kCountedTopics] = {0, 0};
+};
+
+// World -> one body, at the start of a tick.
+struct Sense {
+  std::uint32_t tick = 0;
+  BodyKey body = 0;
+  Vec2 position{0, 0};  // believed (odometry) position
+  double heading = 0;
+  Vec2 radio_position{0, 0};  // true position: stamped on radio messages by the node, not logic
+  bool carrying = false;
+  std::uint32_t carried_density = 0;  // resources near the carried one when it was picked up (c)
+  std::uint32_t load = 0;             // depots: resources delivered here
+  SmallVec<SensedResource, 8> resources;
+  SmallVec<Neighbor, 8> neighbors;
+  SmallVec<Beacon, 4> beacons;  // the nearest zones, nearest first
+  std::vector<RadioCount> manifest;
+};
+
+// Body -> world: what it does during this tick.
+struct Command {
+  std::uint32_t tick = 0;
+  BodyKey body = 0;
+  double linear_speed = 0;   // m/s along the heading
+  double angular_speed = 0;  // rad/s
+  bool pickup = false;
+  std::uint32_t resource = 0;
+  bool drop = false;
+  Activity activity = Activity::kIdle;
+  // A new goal_seq with goal_remembered starts a return to a remembered place: the world draws
+  // the odometry error of ch. 5.6.1 once for it.
+  std::uint32_t goal_seq = 0;
+  bool goal_remembered = false;
+  Vec2 goal{0, 0};
+  std::uint16_t published[kCountedTopics] = {0, 0};
+};
+
+struct Waypoint {
+  Vec2 position{0, 0};
+  double strength = 0;
+  std::uint32_t density = 0;  // c at the place it marks
+};
+
+enum class PheromoneKind : std::uint8_t { kVisit = 0, kReply = 1 };
+
+// Robot <-> depot exchange, only while the robot is at that depot.
+struct Pheromone {
+  std::uint32_t tick = 0;
+  BodyKey sender = 0;
+  BodyKey to = kBroadcast;
+  std::uint32_t seq = 0;
+  Vec2 sender_position{0, 0};  // true position at `tick`: what range filters test
+  PheromoneKind kind = PheromoneKind::kVisit;
+  bool request = false;       // visit: send me your waypoint list
+  bool has_sighting = false;  // visit: where I last found resources (for dynamic depots)
+  Waypoint sighting;
+  std::vector<Waypoint> waypoints;  // visit: laid pheromone (0 or 1); reply: the live list
+};
+
+struct DepotStatus {
+  std::uint32_t tick = 0;
+  BodyKey depot = 0;
+  std::uint32_t seq = 0;
+  Vec2 sender_position{0, 0};
+  Vec2 position{0, 0};
+  double radius = 0;
+  std::uint32_t load = 0;
+  std::uint32_t waypoints = 0;
+};
+
+struct Pose {
+  std::uint32_t tick = 0;
+  BodyKey body = 0;
+  Vec2 position{0, 0};
+  double heading = 0;
+  Activity activity = Activity::kIdle;
+  bool carrying = false;
+};
+
+// Radio messages a body holds for the coming tick, each list in (sender, seq) order.
+struct Inbox {
+  std::vector<Pheromone> pheromones;
+  std::vector<DepotStatus> depot_status;
+  void clear() {
+    pheromones.clear();
+    depot_status.clear();
+  }
+};
+
+// What a body's logic emits in one tick besides its Command.
+struct Outbox {
+  std::vector<Pheromone> pheromones;
+  std::vector<DepotStatus> depot_status;
+  void clear() {
+    pheromones.clear();
+    depot_status.clear();
+  }
+};
+
+}  // namespace swarm

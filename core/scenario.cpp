@@ -1,0 +1,609 @@
+// YAML onto the Protobuf scenario schema by reflection, then defaults, overrides and validation.
+#include "core/scenario.hpp"
+
+#include <google/protobuf/descriptor.h>
+#include <google/protobuf/reflection.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cctype>
+#include <charconv>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace swarm {
+namespace {
+
+namespace pb = google::protobuf;
+using scenario::Algorithm;
+using scenario::Distribution;
+
+std::string lower(std::string s) {
+  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string join(const std::vector<std::string>& v, const char* sep) {
+  std::string out;
+  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? sep : "") + v[i];
+  return out;
+}
+
+// Walks a YAML tree onto a message, collecting every problem instead of stopping at the first.
+class YamlToProto {
+ public:
+  explicit YamlToProto(std::string origin) : origin_(std::move(origin)) {}
+
+  void message(const YAML::Node& node, pb::Message* msg, const std::string& path) {
+    if (!node.IsMap()) {
+      fail(node, path.empty() ? "the scenario must be a mapping of fields" : path,
+           "expected a mapping of fields");
+      return;
+    }
+    const pb::Descriptor* desc = msg->GetDescriptor();
+    const pb::Reflection* refl = msg->GetReflection();
+    for (const auto& kv : node) {
+      const std::string name = kv.first.as<std::string>();
+      const std::string field_path = path.empty() ? name : path + "." + name;
+      const pb::FieldDescriptor* f = desc->FindFieldByName(name);
+      if (f == nullptr) {
+        std::vector<std::string> known;
+        for (int i = 0; i < desc->field_count(); ++i) known.push_back(desc->field(i)->name());
+        fail(kv.first, field_path, "unknown field (known here: " + join(known, ", ") + ")");
+        continue;
+      }
+      const YAML::Node& value = kv.second;
+      if (value.IsNull()) {
+        fail(value, field_path, "has no value");
+        continue;
+      }
+      if (f->is_repeated()) {
+        if (!value.IsSequence()) {
+          fail(value, field_path, "expected a list");
+          continue;
+        }
+        refl->ClearField(msg, f);  // a list in the file replaces the default list
+        int i = 0;
+        for (const auto& item : value) {
+          const std::string item_path = field_path + "[" + std::to_string(i++) + "]";
+          if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_MESSAGE) {
+            message(item, refl->AddMessage(msg, f), item_path);
+          } else {
+            fail(item, item_path, "lists of scalars are not part of the schema");
+          }
+        }
+        continue;
+      }
+      if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_MESSAGE) {
+        message(value, refl->MutableMessage(msg, f), field_path);
+      } else {
+        scalar(value, msg, f, field_path);
+      }
+    }
+  }
+
+  std::vector<std::string> problems;
+
+ private:
+  void fail(const YAML::Node& node, const std::string& path, const std::string& what) {
+    std::string where = origin_;
+    if (node.Mark().line >= 0) where += ":" + std::to_string(node.Mark().line + 1);
+    problems.push_back(where + ": " + path + ": " + what);
+  }
+
+  void scalar(const YAML::Node& v, pb::Message* msg, const pb::FieldDescriptor* f,
+              const std::string& path) {
+    const pb::Reflection* refl = msg->GetReflection();
+    if (!v.IsScalar()) {
+      fail(v, path, "expected a single value, got a " +
+                        std::string(v.IsMap() ? "mapping" : "list"));
+      return;
+    }
+    const std::string text = v.Scalar();
+    switch (f->cpp_type()) {
+      case pb::FieldDescriptor::CPPTYPE_DOUBLE:
+      case pb::FieldDescriptor::CPPTYPE_FLOAT: {
+        char* end = nullptr;
+        errno = 0;
+        const double d = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(d)) {
+          fail(v, path, "expected a finite number, got '" + text + "'");
+          return;
+        }
+        if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_DOUBLE) {
+          refl->SetDouble(msg, f, d);
+        } else {
+          refl->SetFloat(msg, f, static_cast<float>(d));
+        }
+        return;
+      }
+      case pb::FieldDescriptor::CPPTYPE_UINT32:
+      case pb::FieldDescriptor::CPPTYPE_UINT64: {
+        if (text.empty() || text[0] == '-') {
+          fail(v, path, "expected a non-negative integer, got '" + text + "'");
+          return;
+        }
+        char* end = nullptr;
+        errno = 0;
+        const unsigned long long u = std::strtoull(text.c_str(), &end, 10);
+        const bool is32 = f->cpp_type() == pb::FieldDescriptor::CPPTYPE_UINT32;
+        if (*end != '\0' || errno == ERANGE || (is32 && u > 0xFFFFFFFFull)) {
+          fail(v, path, "expected a non-negative integer, got '" + text + "'");
+          return;
+        }
+        if (is32) {
+          refl->SetUInt32(msg, f, static_cast<std::uint32_t>(u));
+        } else {
+          refl->SetUInt64(msg, f, u);
+        }
+        return;
+      }
+      case pb::FieldDescriptor::CPPTYPE_INT32:
+      case pb::FieldDescriptor::CPPTYPE_INT64: {
+        char* end = nullptr;
+        errno = 0;
+        const long long i = std::strtoll(text.c_str(), &end, 10);
+        if (text.empty() || *end != '\0' || errno == ERANGE) {
+          fail(v, path, "expected an integer, got '" + text + "'");
+          return;
+        }
+        if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_INT32) {
+          refl->SetInt32(msg, f, static_cast<std::int32_t>(i));
+        } else {
+          refl->SetInt64(msg, f, i);
+        }
+        return;
+      }
+      case pb::FieldDescriptor::CPPTYPE_BOOL: {
+        const std::string t = lower(text);
+        if (t == "true" || t == "yes" || t == "on") {
+          refl->SetBool(msg, f, true);
+        } else if (t == "false" || t == "no" || t == "off") {
+          refl->SetBool(msg, f, false);
+        } else {
+          fail(v, path, "expected true or false, got '" + text + "'");
+        }
+        return;
+      }
+      case pb::FieldDescriptor::CPPTYPE_STRING:
+        refl->SetString(msg, f, text);
+        return;
+      case pb::FieldDescriptor::CPPTYPE_ENUM: {
+        const pb::EnumDescriptor* e = f->enum_type();
+        std::vector<std::string> names;
+        for (int i = 1; i < e->value_count(); ++i) {  // value 0 is "unspecified"
+          const std::string n = lower(e->value(i)->name());
+          if (n == lower(text)) {
+            refl->SetEnum(msg, f, e->value(i));
+            return;
+          }
+          names.push_back(n);
+        }
+        fail(v, path, "unknown value '" + text + "' (one of: " + join(names, ", ") + ")");
+        return;
+      }
+      case pb::FieldDescriptor::CPPTYPE_MESSAGE:
+        break;
+    }
+    fail(v, path, "unsupported field type");
+  }
+
+  std::string origin_;
+};
+
+// Area a resource needs so that random placement (discs that do not overlap) still succeeds
+// quickly: random sequential packing jams near 55% cover; allow at most 25%.
+double area_per_resource(double radius) { return kPi * radius * radius / 0.25; }
+
+// The shortest text that reads back as the same double.
+std::string shortest(double d) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, d);
+  return std::string(buf, r.ptr);
+}
+
+void emit(YAML::Emitter& out, const pb::Message& msg) {
+  const pb::Descriptor* desc = msg.GetDescriptor();
+  const pb::Reflection* refl = msg.GetReflection();
+  out << YAML::BeginMap;
+  for (int i = 0; i < desc->field_count(); ++i) {
+    const pb::FieldDescriptor* f = desc->field(i);
+    if (f->is_repeated()) {
+      const int n = refl->FieldSize(msg, f);
+      if (n == 0) continue;
+      out << YAML::Key << f->name() << YAML::Value << YAML::BeginSeq;
+      for (int j = 0; j < n; ++j) emit(out, refl->GetRepeatedMessage(msg, f, j));
+      out << YAML::EndSeq;
+      continue;
+    }
+    if (f->has_presence() && !refl->HasField(msg, f)) continue;
+    out << YAML::Key << f->name() << YAML::Value;
+    switch (f->cpp_type()) {
+      case pb::FieldDescriptor::CPPTYPE_DOUBLE: out << shortest(refl->GetDouble(msg, f)); break;
+      case pb::FieldDescriptor::CPPTYPE_FLOAT: out << refl->GetFloat(msg, f); break;
+      case pb::FieldDescriptor::CPPTYPE_UINT32: out << refl->GetUInt32(msg, f); break;
+      case pb::FieldDescriptor::CPPTYPE_UINT64: out << refl->GetUInt64(msg, f); break;
+      case pb::FieldDescriptor::CPPTYPE_INT32: out << refl->GetInt32(msg, f); break;
+      case pb::FieldDescriptor::CPPTYPE_INT64: out << refl->GetInt64(msg, f); break;
+      case pb::FieldDescriptor::CPPTYPE_BOOL: out << refl->GetBool(msg, f); break;
+      case pb::FieldDescriptor::CPPTYPE_STRING: out << refl->GetString(msg, f); break;
+      case pb::FieldDescriptor::CPPTYPE_ENUM: out << lower(refl->GetEnum(msg, f)->name()); break;
+      case pb::FieldDescriptor::CPPTYPE_MESSAGE: emit(out, refl->GetMessage(msg, f)); break;
+    }
+  }
+  out << YAML::EndMap;
+}
+
+}  // namespace
+
+ScenarioError::ScenarioError(std::vector<std::string> problems)
+    : std::runtime_error("invalid scenario:\n  " + join(problems, "\n  ")),
+      problems_(std::move(problems)) {}
+
+Scenario default_scenario() {
+  Scenario s;
+  s.set_name("unnamed");
+  s.set_algorithm(scenario::CPFA);
+  s.set_seed(1);
+  s.set_replicates(1);
+  auto* a = s.mutable_arena();
+  a->set_width_m(10);
+  a->set_height_m(10);
+  a->set_forage_inset_m(0.085);
+  auto* r = s.mutable_robots();
+  r->set_count(24);
+  r->set_radius_m(0.085);
+  r->set_forward_speed_mps(0.16);
+  r->set_rotation_speed_radps(1.33);  // the research code's timed turns: 8 cm/s over 0.105 m
+  r->set_search_step_m(0.08);
+  r->set_resource_sensing_radius_m(2.0 * std::sqrt(2.0) * 0.05);  // ch. 5.6.1
+  r->set_pickup_radius_m(0.13);
+  r->set_collision_sensing_radius_m(0.25);
+  r->set_avoidance_step_m(0.08);
+  r->set_density_radius_m(4.0 * std::sqrt(2.0) * 0.05);
+  r->set_target_tolerance_m(0.05);
+  r->set_angle_tolerance_rad(0.1);
+  r->set_survey(true);
+  r->set_depot_reply_timeout_s(1.0);
+  auto* d = s.mutable_depots();
+  d->set_count(4);
+  d->set_radius_m(0.25);
+  d->set_placement(scenario::UNIFORM);
+  auto* res = s.mutable_resources();
+  res->set_distribution(scenario::PARTIALLY_CLUSTERED);
+  res->set_count(256);
+  res->set_radius_m(0.05);
+  res->set_grid_spacing_m(0.15);
+  res->set_replenish(false);
+  res->set_corner_inset_m(1.75);
+  res->set_edge_inset_m(2.0);
+  s.mutable_stop()->set_duration_s(720);
+  s.mutable_stop()->set_collected_fraction(0);
+  s.mutable_metrics()->set_fraction(0.88);
+  s.mutable_noise()->set_odometry_error(0);
+  s.mutable_radio()->set_communication_radius_m(2.0);
+  s.mutable_radio()->set_depot_status_period_s(1.0);
+  auto* t = s.mutable_timing();
+  t->set_tick_rate_hz(32);
+  t->set_probability_check_period_s(5.0);
+  t->set_informed_decay_clock(scenario::SECONDS);
+  return s;
+}
+
+Scenario parse_scenario_yaml(const std::string& text, const std::string& origin) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError({origin + ":" + std::to_string(e.mark.line + 1) +
+                         ": malformed YAML: " + e.msg});
+  }
+  Scenario s = default_scenario();
+  if (root.IsNull()) return s;
+  YamlToProto walker(origin);
+  walker.message(root, &s, "");
+  if (!walker.problems.empty()) throw ScenarioError(walker.problems);
+  return s;
+}
+
+Scenario load_scenario_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ScenarioError({path + ": cannot open the scenario file"});
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_scenario_yaml(ss.str(), path);
+}
+
+std::string algorithm_name(Algorithm a) {
+  return lower(scenario::Algorithm_Name(a));
+}
+std::string distribution_name(Distribution d) {
+  return lower(scenario::Distribution_Name(d));
+}
+
+std::optional<Algorithm> parse_algorithm(const std::string& name) {
+  for (int i = 1; i < scenario::Algorithm_descriptor()->value_count(); ++i) {
+    const auto* v = scenario::Algorithm_descriptor()->value(i);
+    if (lower(v->name()) == lower(name)) return static_cast<Algorithm>(v->number());
+  }
+  return std::nullopt;
+}
+
+std::optional<Distribution> parse_distribution(const std::string& name) {
+  for (int i = 1; i < scenario::Distribution_descriptor()->value_count(); ++i) {
+    const auto* v = scenario::Distribution_descriptor()->value(i);
+    if (lower(v->name()) == lower(name)) return static_cast<Distribution>(v->number());
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> algorithm_names() {
+  std::vector<std::string> out;
+  for (int i = 1; i < scenario::Algorithm_descriptor()->value_count(); ++i)
+    out.push_back(lower(scenario::Algorithm_descriptor()->value(i)->name()));
+  return out;
+}
+
+std::vector<std::string> distribution_names() {
+  std::vector<std::string> out;
+  for (int i = 1; i < scenario::Distribution_descriptor()->value_count(); ++i)
+    out.push_back(lower(scenario::Distribution_descriptor()->value(i)->name()));
+  return out;
+}
+
+void apply_overrides(Scenario& s, const Overrides& o) {
+  std::vector<std::string> problems;
+  if (o.algorithm) {
+    if (auto a = parse_algorithm(*o.algorithm)) {
+      s.set_algorithm(*a);
+    } else {
+      problems.push_back("--algorithm: unknown algorithm '" + *o.algorithm + "' (one of: " +
+                         join(algorithm_names(), ", ") + ")");
+    }
+  }
+  if (o.distribution) {
+    if (auto d = parse_distribution(*o.distribution)) {
+      // Another distribution's tiers would not fit this one: take its preset.
+      if (*d != s.resources().distribution()) s.mutable_resources()->clear_clusters();
+      s.mutable_resources()->set_distribution(*d);
+    } else {
+      problems.push_back("--distribution: unknown distribution '" + *o.distribution +
+                         "' (one of: " + join(distribution_names(), ", ") + ")");
+    }
+  }
+  if (o.robots) s.mutable_robots()->set_count(*o.robots);
+  if (o.depots) {
+    s.mutable_depots()->set_count(*o.depots);
+    if (s.depots().placement() == scenario::EXPLICIT &&
+        s.depots().positions_size() != static_cast<int>(*o.depots)) {
+      s.mutable_depots()->set_placement(scenario::UNIFORM);  // a new count needs a new layout
+      s.mutable_depots()->clear_positions();
+    }
+  }
+  if (o.duration_s) s.mutable_stop()->set_duration_s(*o.duration_s);
+  if (o.seed) s.set_seed(*o.seed);
+  if (o.replicates) s.set_replicates(*o.replicates);
+  if (!problems.empty()) throw ScenarioError(problems);
+}
+
+ForagingParams foraging_params(const Scenario& s) {
+  ForagingParams p = kCpfaStaticSet;
+  const auto& f = s.parameters();
+  if (f.has_probability_of_switching_to_search())
+    p.p_switch_to_search = f.probability_of_switching_to_search();
+  if (f.has_probability_of_giving_up_search()) p.p_give_up = f.probability_of_giving_up_search();
+  if (f.has_uninformed_search_variation_rad()) p.sigma = f.uninformed_search_variation_rad();
+  if (f.has_rate_of_informed_search_decay()) p.lambda_id = f.rate_of_informed_search_decay();
+  if (f.has_rate_of_site_fidelity()) p.lambda_sf = f.rate_of_site_fidelity();
+  if (f.has_rate_of_laying_pheromone()) p.lambda_lp = f.rate_of_laying_pheromone();
+  if (f.has_rate_of_pheromone_decay()) p.lambda_pd = f.rate_of_pheromone_decay();
+  return p;
+}
+
+std::vector<ClusterTier> effective_clusters(const Scenario& s) {
+  const auto& r = s.resources();
+  std::vector<ClusterTier> tiers;
+  auto columns = [](std::uint32_t size) {
+    return static_cast<std::uint32_t>(std::ceil(std::sqrt(static_cast<double>(size))));
+  };
+  if (r.clusters_size() > 0) {
+    for (const auto& c : r.clusters())
+      tiers.push_back({c.count(), c.size(), c.columns() ? c.columns() : columns(c.size())});
+    return tiers;
+  }
+  const std::uint32_t n = r.count();
+  switch (r.distribution()) {
+    case scenario::PARTIALLY_CLUSTERED: {
+      if (n == 384) return {{8, 16, 4}, {32, 4, 2}, {128, 1, 1}};   // ch. 5.6
+      if (n == 128) return {{1, 32, 8}, {2, 16, 4}, {8, 4, 2}, {32, 1, 1}};  // ch. 7.8
+      // Otherwise T tiers of sizes 4^(T-1) .. 1, each holding n / T (ch. 3: 64, 16, 4, 1).
+      for (std::uint32_t t = 4; t >= 1; --t) {
+        const std::uint32_t largest = 1u << (2 * (t - 1));
+        if (n % (t * largest) != 0) continue;
+        const std::uint32_t share = n / t;
+        for (std::uint32_t k = 0; k < t; ++k) {
+          const std::uint32_t size = largest >> (2 * k);
+          tiers.push_back({share / size, size, columns(size)});
+        }
+        return tiers;
+      }
+      return {};
+    }
+    case scenario::CLUSTERED:
+      if (n % 64 == 0 && n > 0) return {{n / 64, 64, 8}};  // ch. 3: 4 x 64, ch. 5: 6 x 64
+      return {};
+    case scenario::CORNERS:
+      if (n % 4 == 0 && n > 0) {
+        const std::uint32_t size = n / 4;
+        return {{4, size, size % 8 == 0 ? 8 : columns(size)}};  // ch. 7: four 4 x 8 piles
+      }
+      return {};
+    default:
+      return {};
+  }
+}
+
+std::vector<std::string> validate(const Scenario& s) {
+  std::vector<std::string> p;
+  auto need = [&p](bool ok, const std::string& field, const std::string& what) {
+    if (!ok) p.push_back(field + ": " + what);
+  };
+  auto positive = [&](double v, const std::string& field) {
+    need(std::isfinite(v) && v > 0, field, "must be greater than 0, got " + std::to_string(v));
+  };
+  auto non_negative = [&](double v, const std::string& field) {
+    need(std::isfinite(v) && v >= 0, field, "must not be negative, got " + std::to_string(v));
+  };
+  auto probability = [&](double v, const std::string& field) {
+    need(std::isfinite(v) && v >= 0 && v <= 1, field,
+         "is a probability and must lie in [0, 1], got " + std::to_string(v));
+  };
+
+  need(s.algorithm() != scenario::ALGORITHM_UNSPECIFIED, "algorithm", "must be set");
+  need(s.replicates() >= 1, "replicates", "must be at least 1");
+
+  const auto& a = s.arena();
+  positive(a.width_m(), "arena.width_m");
+  positive(a.height_m(), "arena.height_m");
+  non_negative(a.forage_inset_m(), "arena.forage_inset_m");
+  const double half_w = a.width_m() / 2, half_h = a.height_m() / 2;
+  need(a.forage_inset_m() < std::min(half_w, half_h), "arena.forage_inset_m",
+       "leaves no forage area inside the walls");
+
+  const auto& r = s.robots();
+  need(r.count() >= 1, "robots.count", "must be at least 1");
+  need(r.count() <= 100000, "robots.count", "must be at most 100000");
+  positive(r.radius_m(), "robots.radius_m");
+  positive(r.forward_speed_mps(), "robots.forward_speed_mps");
+  positive(r.rotation_speed_radps(), "robots.rotation_speed_radps");
+  positive(r.search_step_m(), "robots.search_step_m");
+  positive(r.resource_sensing_radius_m(), "robots.resource_sensing_radius_m");
+  positive(r.pickup_radius_m(), "robots.pickup_radius_m");
+  non_negative(r.collision_sensing_radius_m(), "robots.collision_sensing_radius_m");
+  non_negative(r.avoidance_step_m(), "robots.avoidance_step_m");
+  non_negative(r.density_radius_m(), "robots.density_radius_m");
+  positive(r.target_tolerance_m(), "robots.target_tolerance_m");
+  positive(r.angle_tolerance_rad(), "robots.angle_tolerance_rad");
+  positive(r.depot_reply_timeout_s(), "robots.depot_reply_timeout_s");
+
+  const auto& d = s.depots();
+  need(d.count() >= 1, "depots.count", "must be at least 1");
+  need(d.count() <= 10000, "depots.count", "must be at most 10000");
+  positive(d.radius_m(), "depots.radius_m");
+  need(d.placement() != scenario::DEPOT_PLACEMENT_UNSPECIFIED, "depots.placement", "must be set");
+  if (d.placement() == scenario::EXPLICIT) {
+    need(d.positions_size() == static_cast<int>(d.count()), "depots.positions",
+         "lists " + std::to_string(d.positions_size()) + " positions for depots.count " +
+             std::to_string(d.count()));
+    for (int i = 0; i < d.positions_size(); ++i) {
+      const auto& q = d.positions(i);
+      need(std::abs(q.x()) + d.radius_m() <= half_w && std::abs(q.y()) + d.radius_m() <= half_h,
+           "depots.positions[" + std::to_string(i) + "]",
+           "zone (" + std::to_string(q.x()) + ", " + std::to_string(q.y()) +
+               ") lies outside the arena");
+    }
+  } else if (d.count() >= 1) {
+    // Uniform cells must be wider than a zone.
+    const double cell = std::min(a.width_m(), a.height_m()) / std::ceil(std::sqrt(d.count()));
+    need(2 * d.radius_m() < cell, "depots.radius_m",
+         "zones of radius " + std::to_string(d.radius_m()) + " do not fit " +
+             std::to_string(d.count()) + " uniform cells of the arena");
+  }
+
+  const auto& res = s.resources();
+  need(res.distribution() != scenario::DISTRIBUTION_UNSPECIFIED, "resources.distribution",
+       "must be set");
+  positive(res.radius_m(), "resources.radius_m");
+  positive(res.grid_spacing_m(), "resources.grid_spacing_m");
+  need(res.grid_spacing_m() >= 2 * res.radius_m(), "resources.grid_spacing_m",
+       "must be at least 2 x resources.radius_m so that resources do not overlap");
+  const double usable_w = a.width_m() - 2 * (a.forage_inset_m() + 2 * res.radius_m());
+  const double usable_h = a.height_m() - 2 * (a.forage_inset_m() + 2 * res.radius_m());
+  const double usable = std::max(0.0, usable_w) * std::max(0.0, usable_h);
+  const double zones = d.count() * kPi * std::pow(d.radius_m() + res.radius_m(), 2);
+  const double fits = std::floor(std::max(0.0, usable - zones) / area_per_resource(res.radius_m()));
+  need(res.count() <= fits, "resources.count",
+       std::to_string(res.count()) + " resources do not fit the forage area (at most about " +
+           std::to_string(static_cast<long long>(fits)) + ")");
+  const bool clustered = res.distribution() == scenario::PARTIALLY_CLUSTERED ||
+                         res.distribution() == scenario::CLUSTERED ||
+                         res.distribution() == scenario::CORNERS;
+  if (clustered) {
+    const auto tiers = effective_clusters(s);
+    if (tiers.empty()) {
+      need(false, "resources.clusters",
+           "no preset for " + std::to_string(res.count()) + " " +
+               distribution_name(res.distribution()) + " resources: list the tiers");
+    } else {
+      std::uint64_t total = 0;
+      for (std::size_t i = 0; i < tiers.size(); ++i) {
+        const auto& t = tiers[i];
+        const std::string f = "resources.clusters[" + std::to_string(i) + "]";
+        need(t.count >= 1 && t.size >= 1, f, "count and size must be at least 1");
+        total += std::uint64_t(t.count) * t.size;
+        if (t.columns == 0) continue;
+        const double side_x = (t.columns - 1) * res.grid_spacing_m();
+        const double side_y = ((t.size + t.columns - 1) / t.columns - 1) * res.grid_spacing_m();
+        need(side_x < usable_w && side_y < usable_h, f,
+             "a cluster of " + std::to_string(t.size) + " does not fit the forage area");
+      }
+      need(total == res.count(), "resources.clusters",
+           "hold " + std::to_string(total) + " resources but resources.count is " +
+               std::to_string(res.count()));
+    }
+  }
+  if (res.distribution() == scenario::EDGES) {
+    positive(res.edge_inset_m(), "resources.edge_inset_m");
+    need(2 * res.edge_inset_m() < std::min(a.width_m(), a.height_m()), "resources.edge_inset_m",
+         "puts the lines outside the arena");
+  }
+  if (res.distribution() == scenario::CORNERS) {
+    positive(res.corner_inset_m(), "resources.corner_inset_m");
+  }
+
+  const ForagingParams fp = foraging_params(s);
+  probability(fp.p_switch_to_search, "parameters.probability_of_switching_to_search");
+  probability(fp.p_give_up, "parameters.probability_of_giving_up_search");
+  need(std::isfinite(fp.sigma) && fp.sigma >= 0 && fp.sigma <= kTwoPi,
+       "parameters.uninformed_search_variation_rad", "must lie in [0, 2 pi] radians");
+  non_negative(fp.lambda_id, "parameters.rate_of_informed_search_decay");
+  non_negative(fp.lambda_sf, "parameters.rate_of_site_fidelity");
+  non_negative(fp.lambda_lp, "parameters.rate_of_laying_pheromone");
+  non_negative(fp.lambda_pd, "parameters.rate_of_pheromone_decay");
+
+  positive(s.stop().duration_s(), "stop.duration_s");
+  probability(s.stop().collected_fraction(), "stop.collected_fraction");
+  need(s.metrics().fraction() > 0 && s.metrics().fraction() <= 1, "metrics.fraction",
+       "must lie in (0, 1]");
+  non_negative(s.noise().odometry_error(), "noise.odometry_error");
+  positive(s.radio().communication_radius_m(), "radio.communication_radius_m");
+  need(s.radio().communication_radius_m() >= d.radius_m() + r.radius_m(),
+       "radio.communication_radius_m",
+       "must reach at least a zone's edge (depots.radius_m + robots.radius_m) so that robots at "
+       "a depot can talk to it");
+  positive(s.radio().depot_status_period_s(), "radio.depot_status_period_s");
+  const double hz = s.timing().tick_rate_hz();
+  need(std::isfinite(hz) && hz > 0 && hz <= 1000, "timing.tick_rate_hz", "must lie in (0, 1000]");
+  need(hz > 0 && s.timing().probability_check_period_s() * hz >= 1 - 1e-9,
+       "timing.probability_check_period_s", "must be at least one tick");
+  need(s.timing().informed_decay_clock() != scenario::INFORMED_DECAY_CLOCK_UNSPECIFIED,
+       "timing.informed_decay_clock", "must be set");
+  need(hz > 0 && s.stop().duration_s() * hz < 4.0e9, "stop.duration_s",
+       "is more ticks than a run can count");
+  return p;
+}
+
+void check(const Scenario& s) {
+  auto problems = validate(s);
+  if (!problems.empty()) throw ScenarioError(problems);
+}
+
+std::string to_yaml(const Scenario& s) {
+  YAML::Emitter out;
+  emit(out, s);
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace swarm

@@ -1,0 +1,80 @@
+// The scenario model: YAML parsed onto the Protobuf schema (proto/scenario.proto), defaults,
+// command-line overrides and validation that names every bad field.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/params.hpp"
+#include "proto/scenario.pb.h"
+
+namespace swarm {
+
+using Scenario = scenario::Scenario;
+
+// A scenario that cannot run; what() lists every problem, one per line, each naming its field.
+class ScenarioError : public std::runtime_error {
+ public:
+  explicit ScenarioError(std::vector<std::string> problems);
+  const std::vector<std::string>& problems() const { return problems_; }
+
+ private:
+  std::vector<std::string> problems_;
+};
+
+// The values every field takes when a file does not set it (documented in docs/scenario.md).
+Scenario default_scenario();
+
+// Parses YAML onto the defaults. Unknown fields, wrong types and malformed YAML throw
+// ScenarioError with the field path and line. `origin` names the source in messages.
+Scenario parse_scenario_yaml(const std::string& text, const std::string& origin);
+Scenario load_scenario_file(const std::string& path);
+
+// Flags of `swarm run` that override the file.
+struct Overrides {
+  std::optional<std::string> algorithm;
+  std::optional<std::string> distribution;
+  std::optional<std::uint32_t> robots;
+  std::optional<std::uint32_t> depots;
+  std::optional<double> duration_s;
+  std::optional<std::uint64_t> seed;
+  std::optional<std::uint32_t> replicates;
+};
+// Throws ScenarioError for an unknown algorithm or distribution name.
+void apply_overrides(Scenario& s, const Overrides& o);
+
+// Every impossible value, each naming its field; empty when the scenario can run.
+std::vector<std::string> validate(const Scenario& s);
+// validate() and throw ScenarioError when anything is wrong.
+void check(const Scenario& s);
+
+// The 7 parameters in effect: the file's values over the algorithm's shipped set.
+ForagingParams foraging_params(const Scenario& s);
+
+std::string algorithm_name(scenario::Algorithm a);
+std::string distribution_name(scenario::Distribution d);
+std::optional<scenario::Algorithm> parse_algorithm(const std::string& name);
+std::optional<scenario::Distribution> parse_distribution(const std::string& name);
+std::vector<std::string> algorithm_names();
+std::vector<std::string> distribution_names();
+
+// The scenario as YAML, every field written (what a run actually used).
+std::string to_yaml(const Scenario& s);
+
+}  // namespace swarm
+
+namespace swarm {
+
+// One tier of a clustered layout: `count` square-ish grids of `size` resources, `columns` wide.
+struct ClusterTier {
+  std::uint32_t count = 0;
+  std::uint32_t size = 0;
+  std::uint32_t columns = 0;
+};
+// The tiers in effect: the file's list, or the dissertation's preset for the resource count.
+// Empty for random distributions and when no preset fits (validate() reports that).
+std::vector<ClusterTier> effective_clusters(const Scenario& s);
+
+}  // namespace swarm

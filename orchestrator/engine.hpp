@@ -1,0 +1,50 @@
+// The in-process engine: world, robots and depots in one process over the inproc Bus, with the
+// same tick protocol the distributed launch uses. Experiments and the GA run on this.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/messages.hpp"
+#include "core/scenario.hpp"
+#include "transport/inproc_bus.hpp"
+#include "world/layout.hpp"
+#include "world/world.hpp"
+
+namespace swarm::orchestrator {
+
+struct RunOptions {
+  bool keep_event_lines = false;
+  bool record_trails = false;
+  // Written with the fraction of the run done (simulated time), for progress bars.
+  std::atomic<double>* progress = nullptr;
+};
+
+struct DepotView {
+  Vec2 position{0, 0};
+  double radius = 0;
+  std::uint32_t load = 0;
+  std::vector<Waypoint> waypoints;  // live at the end of the run
+};
+
+struct RunResult {
+  Scenario scenario;  // as run (seed of this replicate)
+  world::WorldMetrics metrics;
+  double wall_s = 0;             // whole run, set-up included
+  double loop_wall_s = 0;        // the tick loop alone
+  double robot_ticks_per_s = 0;  // robots x ticks / loop_wall_s
+  transport::InprocBus::Stats bus;
+  std::vector<std::string> event_lines;
+  std::vector<world::RobotView> robots;
+  std::vector<DepotView> depots;
+  std::vector<Vec2> resources_on_ground;
+  world::Layout layout;
+};
+
+// Runs one scenario (its seed) to its stop rule. Throws ScenarioError, PlacementError or
+// InvariantViolation.
+RunResult run_in_process(const Scenario& s, const RunOptions& options = {});
+
+}  // namespace swarm::orchestrator

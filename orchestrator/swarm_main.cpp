@@ -1,0 +1,189 @@
+// `swarm`: the command line. Parses flags, builds the scenario, hands it to the engine.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include "core/scenario.hpp"
+#include "orchestrator/batch.hpp"
+#include "orchestrator/report.hpp"
+#include "world/placement.hpp"
+#include "world/world.hpp"
+
+namespace fs = std::filesystem;
+using namespace swarm;
+
+namespace {
+
+constexpr int kExitInvalid = 2;  // bad flags or scenario: nothing ran
+
+struct RunFlags {
+  std::string scenario_path;
+  Overrides overrides;
+  unsigned threads = 1;
+  bool json = false;
+  std::string out_dir;
+  bool quiet = false;
+};
+
+void add_override_flags(CLI::App* cmd, RunFlags& f) {
+  cmd->add_option("SCENARIO", f.scenario_path, "scenario file (YAML)")->required();
+  cmd->add_option("--seed", f.overrides.seed, "seed of the first replicate");
+  cmd->add_option("--replicates", f.overrides.replicates,
+                  "number of runs, seeds SEED, SEED+1, ...")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--algorithm", f.overrides.algorithm,
+                  "cpfa | mpfa_static (cpfa on a multi-nest scenario: one central nest of the "
+                  "nests' total area)");
+  cmd->add_option("--distribution", f.overrides.distribution,
+                  "random | partially_clustered | clustered | edges | corners");
+  cmd->add_option("--robots", f.overrides.robots, "number of searching robots");
+  cmd->add_option("--depots", f.overrides.depots, "number of depots (collection zones)");
+  cmd->add_option("--duration", f.overrides.duration_s, "simulated seconds (upper bound)");
+}
+
+Scenario load(const RunFlags& f) {
+  Scenario s = load_scenario_file(f.scenario_path);
+  apply_overrides(s, f.overrides);
+  if (s.name() == "unnamed") s.set_name(fs::path(f.scenario_path).stem().string());
+  check(s);
+  return s;
+}
+
+std::string run_dir_name(const Scenario& s) {
+  return s.name() + "-" + algorithm_name(s.algorithm()) + "-" +
+         distribution_name(s.resources().distribution()) + "-s" + std::to_string(s.seed());
+}
+
+void write_file(const fs::path& p, const std::string& text) {
+  std::ofstream out(p);
+  if (!out) throw std::runtime_error("cannot write " + p.string());
+  out << text;
+}
+
+int cmd_run(const RunFlags& f) {
+  const Scenario s = load(f);
+  const auto runs = orchestrator::replicate(s);
+  orchestrator::BatchOptions bo;
+  bo.threads = std::max(1u, f.threads);
+  bo.progress_bar = !f.quiet;
+  const bool write_out = !f.out_dir.empty();
+  bo.run.keep_event_lines = write_out;
+  bo.run.record_trails = write_out;
+  std::ofstream runs_csv, runs_jsonl;
+  if (write_out) {
+    fs::create_directories(f.out_dir);
+    write_file(fs::path(f.out_dir) / "scenario.yaml", to_yaml(s));
+    runs_csv.open(fs::path(f.out_dir) / "runs.csv");
+    runs_jsonl.open(fs::path(f.out_dir) / "runs.jsonl");
+    runs_csv << orchestrator::csv_header();
+  }
+  std::vector<double> times;
+  std::vector<double> collected;
+  if (!f.json) {
+    std::printf("%-6s %-12s %9s %10s %9s %9s %9s %9s\n", "seed", "algorithm", "collected",
+                "t_frac_s", "search_s", "travel_s", "collide_s", "wall_s");
+  }
+  orchestrator::run_batch(runs, bo, [&](std::size_t, orchestrator::RunResult& r) {
+    const auto j = orchestrator::summary_json(r);
+    if (f.json) {
+      std::cout << j.dump() << "\n" << std::flush;
+    } else {
+      const auto& m = r.metrics;
+      std::printf("%-6llu %-12s %9u %10s %9.0f %9.0f %9.0f %9.2f\n",
+                  static_cast<unsigned long long>(r.scenario.seed()),
+                  algorithm_name(r.scenario.algorithm()).c_str(), m.resources_collected,
+                  m.time_to_fraction_s ? std::to_string(*m.time_to_fraction_s).c_str() : "-",
+                  m.search_s(), m.travel_s(), m.collision_s(), r.wall_s);
+      std::fflush(stdout);
+    }
+    if (r.metrics.time_to_fraction_s) times.push_back(*r.metrics.time_to_fraction_s);
+    collected.push_back(r.metrics.resources_collected);
+    if (write_out) {
+      const fs::path dir = fs::path(f.out_dir) / run_dir_name(r.scenario);
+      fs::create_directories(dir);
+      std::string log;
+      for (const auto& line : r.event_lines) log += line + "\n";
+      write_file(dir / "events.log", log);
+      write_file(dir / "per_minute.csv", orchestrator::per_minute_csv(r));
+      write_file(dir / "arena.svg", orchestrator::arena_svg(r));
+      write_file(dir / "summary.json", j.dump(2) + "\n");
+      runs_csv << orchestrator::csv_row(r);
+      runs_jsonl << j.dump() << "\n";
+    }
+  });
+  if (!f.json && runs.size() > 1) {
+    auto median = [](std::vector<double> v) {
+      if (v.empty()) return std::nan("");
+      std::sort(v.begin(), v.end());
+      const std::size_t k = v.size() / 2;
+      return v.size() % 2 ? v[k] : (v[k - 1] + v[k]) / 2;
+    };
+    std::printf("median collected %.1f; median time to %.0f%% %.1f s (%zu of %zu runs reached it)\n",
+                median(collected), 100 * s.metrics().fraction(), median(times), times.size(),
+                runs.size());
+  }
+  return 0;
+}
+
+int cmd_check(const std::string& path) {
+  Scenario s = load_scenario_file(path);
+  check(s);
+  std::cout << to_yaml(s);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "swarm: the swarm foraging emulator (CPFA, MPFA) of Qi Lu's dissertation.\n"
+      "Runs a scenario in one process at full speed; see README.md."};
+  app.require_subcommand(1);
+  RunFlags run_flags;
+  auto* run = app.add_subcommand("run", "run a scenario in one process, reproducibly");
+  add_override_flags(run, run_flags);
+  run->add_option("--threads", run_flags.threads, "replicates run in parallel (results do not depend on it)")
+      ->check(CLI::PositiveNumber);
+  run->add_flag("--json", run_flags.json, "one JSON object per run, one per line, on stdout");
+  run->add_option("--out", run_flags.out_dir,
+                  "write runs.csv, runs.jsonl and, per run, events.log, per_minute.csv, "
+                  "arena.svg, summary.json");
+  run->add_flag("--quiet", run_flags.quiet, "no progress bar");
+
+  std::string check_path;
+  auto* chk = app.add_subcommand("check", "validate a scenario and print it with every default");
+  chk->add_option("SCENARIO", check_path, "scenario file (YAML)")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitInvalid;
+  }
+  try {
+    if (*run) return cmd_run(run_flags);
+    if (*chk) return cmd_check(check_path);
+  } catch (const ScenarioError& e) {
+    std::cerr << "swarm: " << e.what() << "\n";
+    return kExitInvalid;
+  } catch (const world::PlacementError& e) {
+    std::cerr << "swarm: invalid scenario: " << e.what() << "\n";
+    return kExitInvalid;
+  } catch (const world::InvariantViolation& e) {
+    std::cerr << "swarm: run stopped: invariant violated: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "swarm: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

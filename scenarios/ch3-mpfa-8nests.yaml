@@ -1,0 +1,18 @@
+# Chapter 3, Table 3.1 with 8 nests of radius 0.18 m (the nests' total area equals the CPFA's
+# 0.5 m nest): 24 robots, 10 x 10 m, 256 resources partially clustered, 12 minutes.
+name: ch3-mpfa-8nests
+algorithm: mpfa_static
+arena: {width_m: 10, height_m: 10}
+robots: {count: 24}
+depots: {count: 8, radius_m: 0.18, placement: uniform}
+resources: {distribution: partially_clustered, count: 256, radius_m: 0.05}
+stop: {duration_s: 720}
+parameters:
+  probability_of_switching_to_search: 0.7231
+  probability_of_giving_up_search: 0.01476
+  uninformed_search_variation_rad: 0.049200   # 2.819 degrees
+  rate_of_informed_search_decay: 0.2058
+  rate_of_site_fidelity: 14.15
+  rate_of_laying_pheromone: 14.70
+  rate_of_pheromone_decay: 0.02451
+timing: {tick_rate_hz: 32, probability_check_period_s: 5.0}

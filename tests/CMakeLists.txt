@@ -1,0 +1,24 @@
+# tests/: unit tests of the pure logic and whole-run tests of the real engine.
+add_executable(swarm_tests
+  core_test.cpp
+  scenario_test.cpp
+  controller_test.cpp
+  depot_test.cpp
+  world_test.cpp
+  engine_test.cpp)
+target_link_libraries(swarm_tests PRIVATE swarm_engine GTest::gtest GTest::gtest_main)
+target_compile_definitions(swarm_tests PRIVATE SWARM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+include(GoogleTest)
+gtest_discover_tests(swarm_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The dissertation's directions over 30 replicates (about a minute on 2 cores).
+add_executable(directions_test directions_test.cpp)
+target_link_libraries(directions_test PRIVATE swarm_engine GTest::gtest GTest::gtest_main)
+target_compile_definitions(directions_test PRIVATE SWARM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_test(NAME directions COMMAND directions_test)
+set_tests_properties(directions PROPERTIES TIMEOUT 900 LABELS directions RUN_SERIAL TRUE)
+
+# The command line itself: exit codes and messages for bad input.
+add_test(NAME cli_invalid_scenarios
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_invalid_scenarios PROPERTIES TIMEOUT 300)

@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# The `swarm` command: help, JSON output, --out files, and bad input that names what is wrong
+# and exits 2 without running anything.
+set -u
+SWARM="$1"
+SRC="$2"
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+fail=0
+check() {  # check NAME EXPECTED_EXIT NEEDLE -- command...
+  local name="$1" want="$2" needle="$3"
+  shift 4
+  local out
+  out=$("$@" 2>&1)
+  local got=$?
+  if [ "$got" -ne "$want" ]; then
+    echo "FAIL $name: exit $got, wanted $want"; echo "$out" | head -5; fail=1; return
+  fi
+  if [ -n "$needle" ] && ! grep -qF -- "$needle" <<<"$out"; then
+    echo "FAIL $name: output lacks '$needle'"; echo "$out" | head -5; fail=1; return
+  fi
+  echo "ok   $name"
+}
+
+check help 0 "run" -- "$SWARM" --help
+check run-help 0 "--replicates" -- "$SWARM" run --help
+check no-subcommand 2 "" -- "$SWARM"
+check missing-file 2 "cannot open the scenario file" -- "$SWARM" run "$TMP/nope.yaml"
+
+printf 'robots:\n  cuont: 3\n' > "$TMP/unknown.yaml"
+check unknown-field 2 "robots.cuont: unknown field" -- "$SWARM" run "$TMP/unknown.yaml"
+printf 'robots: {count: -4}\n' > "$TMP/negative.yaml"
+check negative-count 2 "robots.count: expected a non-negative integer" -- "$SWARM" run "$TMP/negative.yaml"
+printf 'parameters: {probability_of_giving_up_search: 1.2}\n' > "$TMP/prob.yaml"
+check probability 2 "parameters.probability_of_giving_up_search" -- "$SWARM" run "$TMP/prob.yaml"
+printf 'depots: {count: 2, placement: explicit, positions: [{x: 0, y: 0}, {x: 9, y: 0}]}\n' > "$TMP/outside.yaml"
+check nest-outside 2 "depots.positions[1]" -- "$SWARM" run "$TMP/outside.yaml"
+printf 'resources: {distribution: random, count: 5000}\n' > "$TMP/crowded.yaml"
+check too-many 2 "resources.count" -- "$SWARM" run "$TMP/crowded.yaml"
+printf 'robots: {count: [1, 2]}\n' > "$TMP/type.yaml"
+check wrong-type 2 "robots.count: expected a single value" -- "$SWARM" run "$TMP/type.yaml"
+printf 'robots: {count: 3\n' > "$TMP/broken.yaml"
+check malformed 2 "malformed YAML" -- "$SWARM" run "$TMP/broken.yaml"
+check bad-algorithm 2 "unknown algorithm 'antz'" -- "$SWARM" run "$SRC/scenarios/ch5-set1.yaml" --algorithm antz
+check bad-flag-value 2 "" -- "$SWARM" run "$SRC/scenarios/ch5-set1.yaml" --robots many
+check check-ok 0 "probability_of_switching_to_search" -- "$SWARM" check "$SRC/scenarios/ch5-set1.yaml"
+
+# --json: one object per run, in seed order, with the documented keys.
+"$SWARM" run "$SRC/scenarios/ch5-set1.yaml" --duration 20 --replicates 3 --threads 2 --json --quiet > "$TMP/runs.jsonl"
+if python3 - "$TMP/runs.jsonl" <<'PY'
+import json, sys
+rows = [json.loads(l) for l in open(sys.argv[1])]
+assert len(rows) == 3, rows
+assert [r["seed"] for r in rows] == [1, 2, 3]
+need = ["scenario", "algorithm", "seed", "robots", "depots", "resources_placed",
+        "resources_collected", "sim_seconds", "ticks", "time_to_fraction_s", "collision_s",
+        "search_s", "travel_s", "resources_lost", "resources_duplicated", "event_log_sha256",
+        "wall_s", "robot_ticks_per_s"]
+for r in rows:
+    missing = [k for k in need if k not in r]
+    assert not missing, missing
+    assert r["ticks"] == 640 and r["robots"] == 24 and r["resources_lost"] == 0
+PY
+then echo "ok   json"; else echo "FAIL json"; fail=1; fi
+
+# --out: per-run event log, per-minute CSV, SVG picture, summary; all-runs CSV.
+"$SWARM" run "$SRC/scenarios/ch5-set1.yaml" --duration 70 --out "$TMP/out" --quiet > /dev/null
+run_dir=$(ls -d "$TMP"/out/ch5-set1-mpfa_static-*-s1 2>/dev/null | head -1)
+for f in events.log per_minute.csv arena.svg summary.json; do
+  if [ ! -s "$run_dir/$f" ]; then echo "FAIL out: no $f"; fail=1; fi
+done
+if [ "$(wc -l < "$TMP/out/runs.csv")" -ne 2 ]; then echo "FAIL out: runs.csv"; fail=1; fi
+if [ "$(wc -l < "$run_dir/per_minute.csv")" -ne 3 ]; then echo "FAIL out: per_minute.csv rows"; fail=1; fi
+# The event log's fingerprint is the one in the summary.
+sha=$(sha256sum "$run_dir/events.log" | cut -d' ' -f1)
+if ! grep -q "$sha" "$run_dir/summary.json"; then echo "FAIL out: sha256 of events.log"; fail=1; else echo "ok   out"; fi
+exit $fail

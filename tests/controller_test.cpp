@@ -1,0 +1,295 @@
+// agent/: the CPFA / MPFA controller driven by hand-made Senses and inboxes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "agent/cpfa_controller.hpp"
+
+namespace swarm::agent {
+namespace {
+
+RobotConfig config() {
+  RobotConfig c;
+  c.forage_area = Rect::centred(10, 10).inset(0.085);
+  c.probability_check_ticks = 1;  // sample p_s and p_r every tick in these tests
+  return c;
+}
+
+ForagingParams params(double p_s, double p_r) {
+  ForagingParams p = kCpfaStaticSet;
+  p.p_switch_to_search = p_s;
+  p.p_give_up = p_r;
+  return p;
+}
+
+// A robot at `pos` with one collection zone of radius 0.25 at the origin.
+Sense sense_at(std::uint32_t tick, Vec2 pos, double heading = 0) {
+  Sense s;
+  s.tick = tick;
+  s.body = robot_key(0);
+  s.position = s.radio_position = pos;
+  s.heading = heading;
+  s.beacons.push_back({0, Vec2(0, 0), 0.25});
+  return s;
+}
+
+struct Driver {
+  CpfaController c;
+  Inbox in;
+  Outbox out;
+  Command step(const Sense& s) {
+    out.clear();
+    Command cmd = c.step(s, in, out);
+    in.clear();
+    return cmd;
+  }
+};
+
+Driver make(double p_s, double p_r, std::uint64_t seed = 1, RobotConfig cfg = config(),
+            ForagingParams p = {}) {
+  if (p.lambda_pd == 0) p = params(p_s, p_r);
+  return Driver{CpfaController(0, p, cfg, Rng(seed, Stream::kRobot, 0), 0), {}, {}};
+}
+
+TEST(Poisson, CdfMatchesClosedForm) {
+  EXPECT_DOUBLE_EQ(poisson_cdf(0, 2.0), std::exp(-2.0));
+  EXPECT_NEAR(poisson_cdf(2, 1.0), std::exp(-1.0) * 2.5, 1e-15);
+  EXPECT_NEAR(poisson_cdf(2.9, 1.0), poisson_cdf(2, 1.0), 1e-15);  // floor(k)
+  EXPECT_NEAR(poisson_cdf(60, 3.0), 1.0, 1e-12);
+  EXPECT_EQ(poisson_cdf(-1, 3.0), 0.0);
+  EXPECT_DOUBLE_EQ(poisson_cdf(5, 0.0), 1.0);  // lambda 0: always
+}
+
+TEST(Controller, DepartsThenSwitchesToSearchWithProbabilityOne) {
+  Driver d = make(/*p_s=*/1.0, /*p_r=*/0.0);
+  Command c = d.step(sense_at(0, {1, 0}));
+  EXPECT_EQ(d.c.phase(), Phase::kSearching);
+  EXPECT_FALSE(d.c.informed_search());
+  EXPECT_EQ(c.activity, Activity::kSearching);
+}
+
+TEST(Controller, NeverSearchesWhenProbabilityIsZero) {
+  Driver d = make(0.0, 0.0);
+  for (std::uint32_t t = 0; t < 100; ++t) d.step(sense_at(t, {1, 0}));
+  EXPECT_EQ(d.c.phase(), Phase::kDeparting);
+}
+
+TEST(Controller, PicksUpTheNearestSensedResourceInReach) {
+  Driver d = make(1.0, 0.0);
+  d.step(sense_at(0, {2, 2}));
+  Sense s = sense_at(1, {2, 2});
+  s.resources.push_back({17, Vec2(2.05, 2.0)});
+  s.resources.push_back({18, Vec2(2.12, 2.0)});
+  const Command c = d.step(s);
+  EXPECT_TRUE(c.pickup);
+  EXPECT_EQ(c.resource, 17u);
+  EXPECT_EQ(c.linear_speed, 0.0);
+}
+
+TEST(Controller, ApproachesAResourceBeyondReach) {
+  Driver d = make(1.0, 0.0);
+  d.step(sense_at(0, {2, 2}));
+  Sense s = sense_at(1, {2, 2}, kPi);  // facing away: it turns towards the resource first
+  s.resources.push_back({5, Vec2(2.2, 2.0)});
+  const Command c = d.step(s);
+  EXPECT_FALSE(c.pickup);
+  EXPECT_GT(std::abs(c.angular_speed), 0.0);
+}
+
+// Drives a robot through pickup and survey; returns it in the returning phase.
+Driver found_resource(std::uint32_t density, ForagingParams p) {
+  Driver d = make(1.0, 0.0, 1, config(), p);
+  d.step(sense_at(0, {2, 2}));
+  Sense s = sense_at(1, {2, 2});
+  s.resources.push_back({3, Vec2(2.05, 2.0)});
+  d.step(s);
+  std::uint32_t t = 2;
+  for (; t < 400 && d.c.phase() != Phase::kReturning; ++t) {
+    Sense c = sense_at(t, {2, 2});
+    c.carrying = true;
+    c.carried_density = density;
+    d.step(c);
+  }
+  EXPECT_EQ(d.c.phase(), Phase::kReturning);
+  EXPECT_TRUE(d.c.has_site_fidelity());
+  EXPECT_NEAR(d.c.site_fidelity().x(), 2.0, 1e-12);
+  // The survey is one full turn at the rotation speed: about 2 pi / 1.33 s.
+  EXPECT_NEAR((t - 2) / 32.0, kTwoPi / 1.33, 0.1);
+  return d;
+}
+
+TEST(Controller, SurveysThenReturnsToTheNearestZone) {
+  Driver d = found_resource(3, params(1, 0));
+  Sense s = sense_at(500, {2, 2}, 0);
+  s.carrying = true;
+  const Command c = d.step(s);
+  EXPECT_EQ(c.activity, Activity::kReturning);
+  EXPECT_GT(std::abs(c.angular_speed), 0.0);  // turning towards the zone at the origin
+  EXPECT_EQ(d.c.return_depot(), 0u);
+}
+
+TEST(Controller, AtTheZoneDropsLaysPheromoneAndUsesSiteFidelity) {
+  ForagingParams p = params(1, 0);
+  p.lambda_lp = 0;  // POIS(c, 0) = 1: always lay
+  p.lambda_sf = 0;  // always return to the site
+  Driver d = found_resource(4, p);
+  Sense s = sense_at(600, {0.1, 0}, 0);
+  s.carrying = true;
+  const Command c = d.step(s);
+  EXPECT_TRUE(c.drop);
+  ASSERT_EQ(d.out.pheromones.size(), 1u);
+  const Pheromone& visit = d.out.pheromones[0];
+  EXPECT_EQ(visit.to, depot_key(0));
+  ASSERT_EQ(visit.waypoints.size(), 1u);
+  EXPECT_NEAR(visit.waypoints[0].position.x(), 2.0, 1e-12);
+  EXPECT_EQ(visit.waypoints[0].density, 4u);
+  EXPECT_FALSE(visit.request);  // site fidelity: no need for the depot's list
+  EXPECT_EQ(d.c.phase(), Phase::kDeparting);
+  EXPECT_TRUE(d.c.informed_trip());
+  EXPECT_TRUE(c.goal_remembered);
+}
+
+TEST(Controller, WithoutInformationItAsksTheDepotAndFollowsItsWaypoint) {
+  ForagingParams p = params(1, 0);
+  p.lambda_lp = 1e6;  // POIS(c, huge) ~ 0: never lay, never site fidelity
+  p.lambda_sf = 1e6;
+  Driver d = found_resource(2, p);
+  Sense s = sense_at(600, {0.1, 0});
+  s.carrying = true;
+  d.step(s);
+  ASSERT_EQ(d.out.pheromones.size(), 1u);
+  EXPECT_TRUE(d.out.pheromones[0].request);
+  EXPECT_TRUE(d.out.pheromones[0].waypoints.empty());
+  EXPECT_EQ(d.c.phase(), Phase::kAtDepot);
+  // A reply from another depot, or addressed to another robot, is ignored.
+  Pheromone other;
+  other.kind = PheromoneKind::kReply;
+  other.sender = depot_key(1);
+  other.to = robot_key(0);
+  other.waypoints.push_back({Vec2(-3, -3), 1.0, 5});
+  d.in.pheromones.push_back(other);
+  d.step(sense_at(601, {0.1, 0}));
+  EXPECT_EQ(d.c.phase(), Phase::kAtDepot);
+  Pheromone reply = other;
+  reply.sender = depot_key(0);
+  reply.waypoints[0].position = Vec2(3, -1);
+  d.in.pheromones.push_back(reply);
+  const Command c = d.step(sense_at(602, {0.1, 0}));
+  EXPECT_EQ(d.c.phase(), Phase::kDeparting);
+  EXPECT_TRUE(d.c.informed_trip());
+  EXPECT_NEAR(d.c.target().x(), 3.0, 1e-12);
+  EXPECT_TRUE(c.goal_remembered);
+}
+
+TEST(Controller, RouletteFollowsStrongerWaypointsMoreOften) {
+  int strong = 0;
+  for (std::uint64_t seed = 0; seed < 300; ++seed) {
+    // p_s = p_r = 1 inside the zone: search, give up and arrive in the first tick.
+    ForagingParams q = params(1, 1);
+    q.lambda_lp = q.lambda_sf = 1e6;
+    Driver e = make(1, 1, seed, config(), q);
+    e.step(sense_at(0, {0.1, 0}));
+    ASSERT_EQ(e.c.phase(), Phase::kAtDepot);
+    ASSERT_TRUE(e.out.pheromones.at(0).request);
+    Pheromone reply;
+    reply.kind = PheromoneKind::kReply;
+    reply.sender = depot_key(0);
+    reply.to = robot_key(0);
+    reply.waypoints.push_back({Vec2(3, 3), 0.9, 1});
+    reply.waypoints.push_back({Vec2(-3, -3), 0.1, 1});
+    e.in.pheromones.push_back(reply);
+    e.step(sense_at(3, {0.1, 0}));
+    ASSERT_TRUE(e.c.informed_trip());
+    strong += e.c.target().x() > 0;
+  }
+  EXPECT_GT(strong, 240);  // 0.9 of 300 = 270
+  EXPECT_LT(strong, 295);
+}
+
+TEST(Controller, GivingUpForgetsTheSiteAndReturns) {
+  Driver d = make(1.0, 1.0);
+  d.step(sense_at(0, {2, 2}));
+  d.step(sense_at(1, {2, 2}));
+  EXPECT_EQ(d.c.phase(), Phase::kReturning);
+  EXPECT_FALSE(d.c.has_site_fidelity());
+}
+
+TEST(Controller, ADepotThatDoesNotAnswerIsLeftAfterTheTimeout) {
+  RobotConfig cfg = config();
+  cfg.reply_timeout_ticks = 10;
+  Driver d = make(1.0, 1.0, 1, cfg);
+  d.step(sense_at(0, {0.1, 0}));  // searches, gives up and arrives inside the zone at once
+  ASSERT_EQ(d.c.phase(), Phase::kAtDepot);
+  ASSERT_EQ(d.out.pheromones.size(), 1u);
+  for (std::uint32_t t = 1; t < 10; ++t) {
+    d.step(sense_at(t, {0.1, 0}));
+    EXPECT_EQ(d.c.phase(), Phase::kAtDepot);
+    EXPECT_TRUE(d.out.pheromones.empty());  // still waiting: no new visit
+  }
+  // Timed out: it leaves on an uninformed trip (and, with p_s = p_r = 1 inside the zone,
+  // is straight back with a new visit in the same tick).
+  d.step(sense_at(10, {0.1, 0}));
+  EXPECT_EQ(d.out.pheromones.size(), 1u);
+}
+
+TEST(Controller, InformedSearchTurningDecaysFromTwoPiToSigma) {
+  ForagingParams p = params(1, 0);
+  p.lambda_sf = 0;
+  p.lambda_lp = 1e6;
+  Driver d = found_resource(1, p);
+  Sense s = sense_at(600, {0.1, 0});
+  s.carrying = true;
+  d.step(s);  // site fidelity: back to (2, 2)
+  ASSERT_TRUE(d.c.informed_trip());
+  d.step(sense_at(601, {2, 2}));  // arrived: informed search starts
+  ASSERT_EQ(d.c.phase(), Phase::kSearching);
+  ASSERT_TRUE(d.c.informed_search());
+  EXPECT_NEAR(d.c.turning_sd(), kTwoPi, 1e-9);  // eq. 5.2 at t = 0
+  // 10 s later: sigma + (2 pi - sigma) exp(-lambda_id 10)
+  d.step(sense_at(601 + 320, {2, 2}));
+  EXPECT_NEAR(d.c.turning_sd(), p.sigma + (kTwoPi - p.sigma) * std::exp(-p.lambda_id * 10), 1e-9);
+}
+
+TEST(Controller, AvoidsARobotAheadButNotOneBehind) {
+  Driver d = make(1.0, 0.0);
+  d.step(sense_at(0, {2, 2}, 0));
+  Sense ahead = sense_at(1, {2, 2}, 0);
+  ahead.neighbors.push_back({Vec2(0.2, 0.02)});
+  const Command c = d.step(ahead);
+  EXPECT_EQ(c.activity, Activity::kAvoiding);
+  EXPECT_LT(c.angular_speed, 0.0);  // obstacle slightly to the left: turn right
+  EXPECT_EQ(c.linear_speed, 0.0);
+
+  Driver e = make(1.0, 0.0);
+  e.step(sense_at(0, {2, 2}, 0));
+  Sense behind = sense_at(1, {2, 2}, 0);
+  behind.neighbors.push_back({Vec2(-0.2, 0.0)});
+  EXPECT_NE(e.step(behind).activity, Activity::kAvoiding);
+}
+
+TEST(Controller, SearchStepsStayInsideTheForageArea) {
+  Driver d = make(1.0, 0.0);
+  const Rect area = config().forage_area;
+  Vec2 pos(area.max_x - 0.01, 0);
+  double heading = 0;  // facing the wall
+  for (std::uint32_t t = 0; t < 400; ++t) {
+    const Command c = d.step(sense_at(t, pos, heading));
+    heading = wrap_angle(heading + c.angular_speed / 32);
+    pos += (c.linear_speed / 32) * unit(heading);
+    ASSERT_TRUE(area.contains(pos)) << "tick " << t;
+  }
+}
+
+TEST(Controller, SameInputsSameOutputs) {
+  Driver a = make(0.5, 0.05, 7), b = make(0.5, 0.05, 7);
+  for (std::uint32_t t = 0; t < 500; ++t) {
+    const Sense s = sense_at(t, {1.0 + 0.001 * t, -2.0}, 0.01 * t);
+    const Command ca = a.step(s), cb = b.step(s);
+    ASSERT_EQ(ca.linear_speed, cb.linear_speed);
+    ASSERT_EQ(ca.angular_speed, cb.angular_speed);
+    ASSERT_EQ(ca.activity, cb.activity);
+  }
+}
+
+}  // namespace
+}  // namespace swarm::agent

@@ -1,0 +1,145 @@
+// core/scenario: parsing, presets, overrides and errors that name the field.
+#include <gtest/gtest.h>
+#include <google/protobuf/util/message_differencer.h>
+
+#include <filesystem>
+#include <string>
+
+#include "core/scenario.hpp"
+
+namespace swarm {
+namespace {
+
+std::string errors_of(const std::string& yaml) {
+  try {
+    Scenario s = parse_scenario_yaml(yaml, "test.yaml");
+    check(s);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scenario, ShippedScenariosAreValid) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(SWARM_SOURCE_DIR "/scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    const Scenario s = load_scenario_file(e.path().string());
+    EXPECT_TRUE(validate(s).empty()) << e.path();
+    EXPECT_EQ(s.name(), e.path().stem().string());
+    ++n;
+  }
+  EXPECT_GE(n, 15);
+}
+
+TEST(Scenario, Chapter5Set1IsTable52Set1) {
+  const Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
+  EXPECT_EQ(s.robots().count(), 24u);
+  EXPECT_EQ(s.arena().width_m(), 10);
+  EXPECT_EQ(s.resources().count(), 384u);
+  EXPECT_EQ(s.depots().count(), 4u);
+  EXPECT_EQ(s.stop().collected_fraction(), 0.88);
+  const auto tiers = effective_clusters(s);
+  ASSERT_EQ(tiers.size(), 3u);  // 8 x 16, 32 x 4, 128 x 1 (ch. 5.6)
+  EXPECT_EQ(tiers[0].count * tiers[0].size, 128u);
+  EXPECT_EQ(tiers[1].count, 32u);
+  EXPECT_EQ(tiers[2].count, 128u);
+  const ForagingParams p = foraging_params(s);
+  EXPECT_DOUBLE_EQ(p.p_switch_to_search, 0.7231);
+  EXPECT_DOUBLE_EQ(p.lambda_pd, 0.02451);
+}
+
+TEST(Scenario, PowerLawPresetForChapter3) {
+  Scenario s = default_scenario();
+  s.mutable_resources()->set_count(256);
+  const auto tiers = effective_clusters(s);  // 1 x 64, 4 x 16, 16 x 4, 64 x 1
+  ASSERT_EQ(tiers.size(), 4u);
+  for (const auto& t : tiers) EXPECT_EQ(t.count * t.size, 64u);
+  EXPECT_EQ(tiers[0].size, 64u);
+  EXPECT_EQ(tiers[0].columns, 8u);
+  s.mutable_resources()->set_distribution(scenario::CLUSTERED);
+  s.mutable_resources()->set_count(384);
+  const auto piles = effective_clusters(s);  // ch. 5: 6 x 64
+  ASSERT_EQ(piles.size(), 1u);
+  EXPECT_EQ(piles[0].count, 6u);
+}
+
+TEST(Scenario, UnknownFieldIsNamedWithItsLine) {
+  const std::string e = errors_of("robots:\n  cuont: 3\n");
+  EXPECT_NE(e.find("robots.cuont"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown field"), std::string::npos) << e;
+  EXPECT_NE(e.find("test.yaml:2"), std::string::npos) << e;
+}
+
+TEST(Scenario, WrongTypesAreNamed) {
+  EXPECT_NE(errors_of("robots: {count: many}").find("robots.count: expected a non-negative integer"),
+            std::string::npos);
+  EXPECT_NE(errors_of("arena: {width_m: wide}").find("arena.width_m: expected a finite number"),
+            std::string::npos);
+  EXPECT_NE(errors_of("resources: {replenish: perhaps}").find("resources.replenish"),
+            std::string::npos);
+  EXPECT_NE(errors_of("algorithm: ant_colony").find("algorithm: unknown value 'ant_colony'"),
+            std::string::npos);
+  EXPECT_NE(errors_of("robots: 12").find("robots: expected a mapping"), std::string::npos);
+}
+
+TEST(Scenario, ImpossibleValuesAreNamed) {
+  EXPECT_NE(errors_of("robots: {count: -3}").find("robots.count"), std::string::npos);
+  EXPECT_NE(errors_of("robots: {count: 0}").find("robots.count: must be at least 1"),
+            std::string::npos);
+  EXPECT_NE(errors_of("parameters: {probability_of_switching_to_search: 1.5}")
+                .find("parameters.probability_of_switching_to_search"),
+            std::string::npos);
+  EXPECT_NE(errors_of("depots: {count: 1, placement: explicit, positions: [{x: 20, y: 0}]}")
+                .find("depots.positions[0]"),
+            std::string::npos);
+  EXPECT_NE(errors_of("resources: {distribution: random, count: 100000}").find("resources.count"),
+            std::string::npos);
+  EXPECT_NE(errors_of("resources: {count: 100, clusters: [{count: 2, size: 16}]}")
+                .find("resources.clusters: hold 32 resources but resources.count is 100"),
+            std::string::npos);
+  EXPECT_NE(errors_of("arena: {width_m: -10}").find("arena.width_m"), std::string::npos);
+  EXPECT_NE(errors_of("timing: {tick_rate_hz: 0}").find("timing.tick_rate_hz"), std::string::npos);
+}
+
+TEST(Scenario, EveryProblemIsReportedAtOnce) {
+  const std::string e = errors_of("robots: {count: 0}\nstop: {duration_s: -1}\n");
+  EXPECT_NE(e.find("robots.count"), std::string::npos);
+  EXPECT_NE(e.find("stop.duration_s"), std::string::npos);
+}
+
+TEST(Scenario, MalformedYamlIsAnError) {
+  EXPECT_NE(errors_of("robots: {count: 3\n").find("malformed YAML"), std::string::npos);
+}
+
+TEST(Scenario, OverridesReplaceTheFile) {
+  Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
+  Overrides o;
+  o.algorithm = "cpfa";
+  o.distribution = "clustered";
+  o.robots = 12;
+  o.depots = 8;
+  o.duration_s = 60;
+  o.seed = 9;
+  apply_overrides(s, o);
+  EXPECT_EQ(s.algorithm(), scenario::CPFA);
+  EXPECT_EQ(s.resources().distribution(), scenario::CLUSTERED);
+  EXPECT_EQ(s.resources().clusters_size(), 0);  // the new distribution takes its preset
+  EXPECT_EQ(s.robots().count(), 12u);
+  EXPECT_EQ(s.depots().count(), 8u);
+  EXPECT_EQ(s.stop().duration_s(), 60);
+  EXPECT_EQ(s.seed(), 9u);
+  EXPECT_TRUE(validate(s).empty());
+  Overrides bad;
+  bad.algorithm = "bogus";
+  EXPECT_THROW(apply_overrides(s, bad), ScenarioError);
+}
+
+TEST(Scenario, YamlRoundTrip) {
+  const Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
+  const Scenario back = parse_scenario_yaml(to_yaml(s), "round-trip");
+  EXPECT_TRUE(google::protobuf::util::MessageDifferencer::Equals(s, back)) << to_yaml(s);
+}
+
+}  // namespace
+}  // namespace swarm

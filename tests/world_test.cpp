@@ -1,0 +1,315 @@
+// world/: layout, placement, Bullet contacts, arbitration, deliveries, odometry error, sensing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "world/layout.hpp"
+#include "world/physics.hpp"
+#include "world/placement.hpp"
+#include "world/world.hpp"
+
+namespace swarm::world {
+namespace {
+
+Scenario small_scenario() {
+  Scenario s = default_scenario();
+  s.set_algorithm(scenario::MPFA_STATIC);
+  s.mutable_robots()->set_count(2);
+  s.mutable_resources()->set_distribution(scenario::RANDOM);
+  s.mutable_resources()->set_count(50);
+  s.mutable_stop()->set_duration_s(100);
+  return s;
+}
+
+TEST(Layout, FourUniformZonesAreQuadrantCentres) {
+  const auto p = uniform_positions(4, Rect::centred(10, 10));
+  ASSERT_EQ(p.size(), 4u);
+  for (const auto& q : p) {
+    EXPECT_NEAR(std::abs(q.x()), 2.5, 1e-12);
+    EXPECT_NEAR(std::abs(q.y()), 2.5, 1e-12);
+  }
+  EXPECT_EQ(uniform_positions(8, Rect::centred(10, 10)).size(), 8u);
+  EXPECT_EQ(uniform_positions(5, Rect::centred(10, 10)).size(), 5u);
+}
+
+TEST(Layout, CpfaHasOneCentralNestOfTheNestsTotalArea) {
+  Scenario s = default_scenario();  // 4 nests of 0.25 m
+  s.set_algorithm(scenario::CPFA);
+  const Layout l = make_layout(s);
+  ASSERT_EQ(l.depots.size(), 1u);
+  EXPECT_NEAR(l.depots[0].radius, 0.5, 1e-12);  // ch. 3.5.2: 0.5 m for 4 x 0.25 m
+  EXPECT_EQ(l.depots[0].position, Vec2(0, 0));
+  s.set_algorithm(scenario::MPFA_STATIC);
+  EXPECT_EQ(make_layout(s).depots.size(), 4u);
+}
+
+TEST(Layout, RobotsStartApartAndShareTheDepots) {
+  Scenario s = default_scenario();
+  s.set_algorithm(scenario::MPFA_STATIC);
+  const Layout l = make_layout(s);
+  ASSERT_EQ(l.robots.size(), 24u);
+  for (std::size_t i = 0; i < l.robots.size(); ++i) {
+    EXPECT_EQ(l.robots[i].home_depot, i % 4);
+    for (std::size_t j = i + 1; j < l.robots.size(); ++j)
+      EXPECT_GT(std::sqrt(distance_sq(l.robots[i].position, l.robots[j].position)), 0.25);
+  }
+}
+
+void expect_valid_placement(const Scenario& s) {
+  const Layout l = make_layout(s);
+  Rng rng(s.seed(), Stream::kPlacement, 0);
+  const auto p = place_resources(s, l, rng);
+  ASSERT_EQ(p.size(), s.resources().count()) << distribution_name(s.resources().distribution());
+  const double r = s.resources().radius_m();
+  const Rect area = resource_area(s, l);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_TRUE(area.contains(p[i]));
+    for (const auto& d : l.depots) EXPECT_GE(std::sqrt(distance_sq(p[i], d.position)), d.radius + r);
+    for (std::size_t j = i + 1; j < p.size(); ++j)
+      ASSERT_GE(std::sqrt(distance_sq(p[i], p[j])), 2 * r - 1e-12);
+  }
+}
+
+TEST(Placement, EveryDistributionRespectsSpacingZonesAndWalls) {
+  Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
+  for (auto d : {scenario::RANDOM, scenario::PARTIALLY_CLUSTERED, scenario::CLUSTERED}) {
+    s.mutable_resources()->set_distribution(d);
+    s.mutable_resources()->clear_clusters();
+    expect_valid_placement(s);
+  }
+  Scenario ch7 = default_scenario();  // ch. 7: 14 x 14 m, 128 resources
+  ch7.mutable_arena()->set_width_m(14);
+  ch7.mutable_arena()->set_height_m(14);
+  ch7.mutable_resources()->set_count(128);
+  for (auto d : {scenario::PARTIALLY_CLUSTERED, scenario::EDGES, scenario::CORNERS}) {
+    ch7.mutable_resources()->set_distribution(d);
+    expect_valid_placement(ch7);
+  }
+}
+
+TEST(Placement, ClustersAreGridsAndCornersAreFar) {
+  Scenario s = default_scenario();
+  s.mutable_arena()->set_width_m(14);
+  s.mutable_arena()->set_height_m(14);
+  s.mutable_resources()->set_count(128);
+  s.mutable_resources()->set_distribution(scenario::CORNERS);
+  const Layout l = make_layout(s);
+  Rng rng(1, Stream::kPlacement, 0);
+  const auto p = place_resources(s, l, rng);
+  double mean_distance = 0;
+  for (const auto& q : p) mean_distance += q.norm() / p.size();
+  EXPECT_NEAR(mean_distance, 7.43, 0.3);  // ch. 7.8: 7.43 m from the collection zone
+
+  s.mutable_resources()->set_distribution(scenario::CLUSTERED);
+  s.mutable_resources()->set_count(256);
+  Rng rng2(1, Stream::kPlacement, 0);
+  const auto c = place_resources(s, make_layout(s), rng2);
+  // In an 8 x 8 grid of 0.15 m spacing most resources have 4 neighbours at 0.15 m.
+  int with_four = 0;
+  for (const auto& a : c) {
+    int n = 0;
+    for (const auto& b : c) n += std::abs(std::sqrt(distance_sq(a, b)) - 0.15) < 1e-9;
+    with_four += n == 4;
+  }
+  EXPECT_EQ(with_four, 4 * 36);
+}
+
+TEST(Placement, SameSeedSamePlacement) {
+  const Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
+  const Layout l = make_layout(s);
+  Rng a(5, Stream::kPlacement, 0), b(5, Stream::kPlacement, 0), c(6, Stream::kPlacement, 0);
+  EXPECT_EQ(place_resources(s, l, a), place_resources(s, l, b));
+  Rng a2(5, Stream::kPlacement, 0);
+  EXPECT_NE(place_resources(s, l, a2), place_resources(s, l, c));
+}
+
+TEST(Placement, TooCrowdedIsAClearError) {
+  Scenario s = default_scenario();
+  s.mutable_arena()->set_width_m(2);
+  s.mutable_arena()->set_height_m(2);
+  s.mutable_depots()->set_count(1);
+  s.mutable_resources()->set_distribution(scenario::CLUSTERED);
+  s.mutable_resources()->set_count(64 * 4);
+  const Layout l = make_layout(s);
+  Rng rng(1, Stream::kPlacement, 0);
+  EXPECT_THROW(place_resources(s, l, rng), PlacementError);
+}
+
+TEST(Physics, OverlappingRobotsArePushedApartAndWallsHold) {
+  Physics ph(Rect::centred(4, 4));
+  std::vector<Vec2> p = {{0, 0}, {0.1, 0}, {1.99, 0}};
+  for (const auto& q : p) ph.add_disc(q, 0.085, true);
+  ph.add_disc({0.05, 0}, 0.25, false);  // a zone: never pushes
+  p.push_back({0.05, 0});
+  for (int i = 0; i < 10; ++i) ph.resolve(p);
+  EXPECT_GE(std::sqrt(distance_sq(p[0], p[1])), 0.17 - 1e-3);
+  EXPECT_NEAR(p[0].x() + p[1].x(), 0.1, 1e-9);  // pushed symmetrically
+  EXPECT_LE(p[2].x(), 2 - 0.085 + 1e-3);         // out of the wall
+  EXPECT_EQ(p[3], Vec2(0.05, 0));
+}
+
+struct TwoRobots {
+  Scenario s = small_scenario();
+  Layout l = make_layout(s);
+  std::unique_ptr<World> w;
+  explicit TwoRobots(Vec2 a = {1, 1}, Vec2 b = {1, 1.2}) {
+    l.robots[0].position = a;
+    l.robots[1].position = b;
+    w = std::make_unique<World>(s, l);
+  }
+  void step(const Command* c0, const Command* c1) {
+    std::vector<const Command*> cmds(w->bodies().size(), nullptr);
+    cmds[0] = c0;
+    cmds[1] = c1;
+    w->step(cmds);
+  }
+};
+
+TEST(World, OnlyTheFirstRobotInKeyOrderGetsAContestedResource) {
+  TwoRobots t;
+  // Put both robots right next to resource 0.
+  const Vec2 r0 = t.w->resources()[0].position;
+  TwoRobots u(r0 + Vec2(0.05, 0), r0 + Vec2(-0.05, 0));
+  Command c;
+  c.pickup = true;
+  c.resource = 0;
+  c.activity = Activity::kSearching;
+  u.step(&c, &c);
+  EXPECT_EQ(u.w->resources()[0].state, ResourceState::kCarried);
+  EXPECT_EQ(u.w->resources()[0].holder, 0u);
+  EXPECT_EQ(u.w->metrics().pickups_refused, 1u);
+  Sense s0, s1;
+  u.w->sense(0, s0);
+  u.w->sense(1, s1);
+  EXPECT_TRUE(s0.carrying);
+  EXPECT_FALSE(s1.carrying);
+}
+
+TEST(World, ADropInsideAZoneIsADeliveryOutsideItGoesBackOnTheGround) {
+  const Scenario s = small_scenario();
+  Layout l = make_layout(s);
+  World probe(s, l);
+  const Vec2 r0 = probe.resources()[0].position, r1 = probe.resources()[1].position;
+  l.robots[0].position = r0 + Vec2(0.05, 0);
+  l.robots[1].position = r1 + Vec2(0.05, 0);
+  World w(s, l);
+  Command pick0, pick1;
+  pick0.pickup = pick1.pickup = true;
+  pick0.resource = 0;
+  pick1.resource = 1;
+  std::vector<const Command*> cmds(w.bodies().size(), nullptr);
+  cmds[0] = &pick0;
+  cmds[1] = &pick1;
+  w.step(cmds);
+  ASSERT_EQ(w.resources()[0].state, ResourceState::kCarried);
+  ASSERT_EQ(w.resources()[1].state, ResourceState::kCarried);
+  // Robot 0 teleported into a zone is impossible; instead drive it there.
+  const Vec2 zone = l.depots[0].position;
+  for (int k = 0; k < 20000; ++k) {
+    Sense se;
+    w.sense(0, se);
+    const Vec2 d = zone - se.radio_position;
+    if (d.norm() < 0.1) break;
+    Command go;
+    const double err = wrap_angle(std::atan2(d.y(), d.x()) - se.heading);
+    go.angular_speed = std::clamp(err * 32, -1.33, 1.33);
+    go.linear_speed = std::abs(err) < 0.1 ? 0.16 : 0.0;
+    cmds[0] = &go;
+    cmds[1] = nullptr;
+    w.step(cmds);
+  }
+  Command drop;
+  drop.drop = true;
+  cmds[0] = &drop;
+  cmds[1] = &drop;
+  w.step(cmds);
+  EXPECT_EQ(w.resources()[0].state, ResourceState::kDelivered);
+  EXPECT_EQ(w.resources()[1].state, ResourceState::kOnGround);
+  EXPECT_EQ(w.metrics().resources_collected, 1u);
+  EXPECT_EQ(w.metrics().collected_per_zone[0], 1u);
+  ASSERT_EQ(w.metrics().collected_per_minute.size() >= 1, true);
+}
+
+TEST(World, BadCommandsAreRejectedAndCounted) {
+  TwoRobots t;
+  Command nan;
+  nan.linear_speed = std::nan("");
+  Command fast;
+  fast.linear_speed = 50;  // clamped to the robot's top speed
+  fast.activity = Activity::kDeparting;
+  Command bogus;
+  bogus.pickup = true;
+  bogus.resource = 999999;
+  t.step(&nan, &fast);
+  t.step(&bogus, nullptr);
+  const auto& m = t.w->metrics();
+  EXPECT_EQ(m.commands_rejected, 2u);
+  EXPECT_EQ(m.pickups_refused, 1u);
+  EXPECT_GE(m.commands_missing, 1u);
+  Sense s;
+  t.w->sense(1, s);
+  EXPECT_NEAR(s.radio_position.x() - 1.0, 0.16 / 32 * std::cos(make_layout(small_scenario()).robots[1].heading), 1e-9);
+}
+
+TEST(World, SensesNeighboursWithinTheCollisionDistanceOnly) {
+  TwoRobots near({1, 1}, {1, 1.2});
+  Sense s;
+  near.w->sense(0, s);
+  ASSERT_EQ(s.neighbors.size(), 1u);
+  EXPECT_NEAR(s.neighbors[0].offset.y(), 0.2, 1e-12);
+  TwoRobots far({1, 1}, {1, 1.3});
+  far.w->sense(0, s);
+  EXPECT_TRUE(s.neighbors.empty());
+  EXPECT_EQ(s.beacons.size(), 4u);
+  EXPECT_LE(distance_sq(s.beacons[0].position, {1, 1}), distance_sq(s.beacons[1].position, {1, 1}));
+}
+
+TEST(World, OdometryErrorGrowsWithDistanceAndResetsAtAZone) {
+  Scenario s = small_scenario();
+  s.mutable_noise()->set_odometry_error(0.4);
+  Layout l = make_layout(s);
+  l.robots[0].position = {3, 3};
+  World w(s, l);
+  Command c;
+  c.goal_seq = 1;
+  c.goal_remembered = true;
+  c.goal = Vec2(-3, -3);
+  std::vector<const Command*> cmds(w.bodies().size(), nullptr);
+  cmds[0] = &c;
+  w.step(cmds);
+  Sense se;
+  w.sense(0, se);
+  const double err = std::sqrt(distance_sq(se.position, se.radio_position));
+  EXPECT_GT(err, 0.0);  // sd 0.4 x 8.5 m: zero has probability 0
+  // The same goal again draws nothing new.
+  w.step(cmds);
+  Sense again;
+  w.sense(0, again);
+  EXPECT_EQ(again.position - again.radio_position, se.position - se.radio_position);
+  // Beacons are seen in the same (believed) frame, so homing on them still works.
+  EXPECT_NEAR(std::sqrt(distance_sq(again.beacons[0].position - again.position,
+                                    Vec2(l.depots[again.beacons[0].depot].position -
+                                         again.radio_position))),
+              0.0, 1e-9);
+}
+
+TEST(World, RunsConserveResourcesAndStopOnTime) {
+  Scenario s = small_scenario();
+  s.mutable_stop()->set_duration_s(2);
+  Layout l = make_layout(s);
+  World w(s, l);
+  std::vector<const Command*> cmds(w.bodies().size(), nullptr);
+  int ticks = 0;
+  while (!w.finished()) {
+    w.step(cmds);
+    ++ticks;
+  }
+  EXPECT_EQ(ticks, 64);
+  w.finish();
+  EXPECT_EQ(w.metrics().resources_lost, 0u);
+  EXPECT_EQ(w.metrics().resources_duplicated, 0u);
+  EXPECT_EQ(w.metrics().event_log_sha256.size(), 64u);
+}
+
+}  // namespace
+}  // namespace swarm::world

@@ -1,0 +1,156 @@
+// In-process Bus: mailboxes per body, radio delivery at the end of each tick.
+#include "transport/inproc_bus.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace swarm::transport {
+
+struct InprocBus::Slot {
+  BodyKey key = 0;
+  std::size_t index = 0;
+  Sense sense;
+  bool has_sense = false;
+  Command command;
+  bool has_command = false;
+  Inbox delivered;  // stamped sense.tick - 1
+  std::uint32_t seq = 0;
+};
+
+class InprocBus::Body final : public BodyLink {
+ public:
+  Body(InprocBus& bus, Slot& slot) : bus_(bus), slot_(slot) {}
+  BodyKey key() const override { return slot_.key; }
+  const Sense* sense(std::uint32_t tick) override {
+    return slot_.has_sense && slot_.sense.tick == tick ? &slot_.sense : nullptr;
+  }
+  bool inbox(const Sense&, Inbox& inbox) override {
+    std::swap(inbox, slot_.delivered);
+    slot_.delivered.clear();
+    return true;
+  }
+  void send(const Sense& sense, Outbox& out, Command& cmd) override {
+    for (auto& p : out.pheromones) {
+      p.tick = sense.tick;
+      p.sender = slot_.key;
+      p.seq = slot_.seq++;
+      p.sender_position = sense.radio_position;
+      bus_.pending_pheromones_.push_back(std::move(p));
+    }
+    for (auto& d : out.depot_status) {
+      d.tick = sense.tick;
+      d.depot = slot_.key;
+      d.seq = slot_.seq++;
+      d.sender_position = sense.radio_position;
+      bus_.pending_status_.push_back(d);
+    }
+    cmd.published[static_cast<int>(Topic::kPheromone)] =
+        static_cast<std::uint16_t>(out.pheromones.size());
+    cmd.published[static_cast<int>(Topic::kDepotStatus)] =
+        static_cast<std::uint16_t>(out.depot_status.size());
+    bus_.stats_.pheromones += out.pheromones.size();
+    bus_.stats_.depot_status += out.depot_status.size();
+    ++bus_.stats_.commands;
+    slot_.command = cmd;
+    slot_.has_command = true;
+  }
+
+ private:
+  InprocBus& bus_;
+  Slot& slot_;
+};
+
+class InprocBus::World final : public WorldLink {
+ public:
+  explicit World(InprocBus& bus) : bus_(bus) {}
+  void publish(const Sense& sense) override {
+    Slot& s = bus_.slot(sense.body);
+    s.sense = sense;
+    s.has_sense = true;
+    ++bus_.stats_.senses;
+  }
+  const Command* command(BodyKey body, std::uint32_t tick) override {
+    Slot& s = bus_.slot(body);
+    return s.has_command && s.command.tick == tick ? &s.command : nullptr;
+  }
+
+ private:
+  InprocBus& bus_;
+};
+
+InprocBus::InprocBus(std::vector<BodyKey> bodies, double communication_radius, const Rect& area)
+    : radius_(communication_radius), receivers_(area, communication_radius) {
+  if (!std::is_sorted(bodies.begin(), bodies.end()))
+    throw std::invalid_argument("InprocBus: bodies must be in key order");
+  for (BodyKey k : bodies) {
+    if (!is_depot(k)) ++robots_;
+    slots_.push_back(std::make_unique<Slot>());
+    slots_.back()->key = k;
+    slots_.back()->index = slots_.size() - 1;
+    body_links_.push_back(std::make_unique<Body>(*this, *slots_.back()));
+  }
+  world_link_ = std::make_unique<World>(*this);
+}
+
+InprocBus::~InprocBus() = default;
+
+InprocBus::Slot& InprocBus::slot(BodyKey key) {
+  // Keys are dense per kind (robots 0.., depots kDepotKeyBase..): index them directly.
+  const std::size_t i = is_depot(key) ? robots_ + (key - kDepotKeyBase) : key;
+  if (i >= slots_.size() || slots_[i]->key != key)
+    throw std::out_of_range("InprocBus: unknown body " + body_name(key));
+  return *slots_[i];
+}
+
+BodyLink& InprocBus::body(BodyKey key) { return *body_links_[slot(key).index]; }
+
+WorldLink& InprocBus::world() { return *world_link_; }
+
+void InprocBus::end_tick(std::uint32_t tick) {
+  // Addressed messages reach one receiver; broadcasts every body in range. Senders ran in key
+  // order, so each receiver's list is already in (sender, seq) order.
+  auto in_range = [this](const Slot& receiver, const Vec2& from) {
+    return receiver.has_sense && within_range(receiver.sense.radio_position, from, radius_);
+  };
+  for (auto& p : pending_pheromones_) {
+    if (p.tick != tick) continue;
+    if (p.to != kBroadcast) {
+      Slot& r = slot(p.to);
+      if (in_range(r, p.sender_position)) {
+        r.delivered.pheromones.push_back(std::move(p));
+        ++stats_.radio_deliveries;
+      } else {
+        ++stats_.radio_out_of_range;
+      }
+      continue;
+    }
+    for (auto& r : slots_) {
+      if (r->key == p.sender) continue;
+      if (in_range(*r, p.sender_position)) {
+        r->delivered.pheromones.push_back(p);
+        ++stats_.radio_deliveries;
+      }
+    }
+  }
+  if (!pending_status_.empty()) {
+    // Robots listen to depots: index them by position once, then visit only those near each
+    // sender (the exact test below decides).
+    receiver_positions_.resize(robots_);
+    for (std::size_t i = 0; i < robots_; ++i) receiver_positions_[i] = slots_[i]->sense.radio_position;
+    receivers_.rebuild(receiver_positions_);
+    for (const auto& d : pending_status_) {
+      if (d.tick != tick) continue;
+      receivers_.for_each_near(d.sender_position, radius_, [&](std::uint32_t i) {
+        Slot& r = *slots_[i];
+        if (in_range(r, d.sender_position)) {
+          r.delivered.depot_status.push_back(d);
+          ++stats_.radio_deliveries;
+        }
+      });
+    }
+  }
+  pending_pheromones_.clear();
+  pending_status_.clear();
+}
+
+}  // namespace swarm::transport

@@ -1,0 +1,131 @@
+// Bullet collision world for planar discs and walls, with a positional contact response.
+#include "world/physics.hpp"
+
+#include <btBulletCollisionCommon.h>
+#include <LinearMath/btQuickprof.h>
+
+#include <mutex>
+
+namespace swarm::world {
+namespace {
+
+constexpr int kSolidGroup = 1 << 6;
+constexpr int kWallGroup = 1 << 7;
+constexpr int kInertGroup = 1 << 8;
+constexpr int kWallHandle = -1;
+
+void no_profile_enter(const char*) {}
+void no_profile_leave() {}
+
+// Bullet's built-in profiler costs more than the collision tests here; switch it off once.
+void disable_bullet_profiler() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    btSetCustomEnterProfileZoneFunc(no_profile_enter);
+    btSetCustomLeaveProfileZoneFunc(no_profile_leave);
+  });
+}
+
+}  // namespace
+
+struct Physics::Impl {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btCollisionWorld world{&dispatcher, &broadphase, &config};
+  std::vector<std::unique_ptr<btCollisionObject>> walls;
+  std::vector<std::unique_ptr<btSphereShape>> shapes;
+  std::vector<std::unique_ptr<btCollisionObject>> bodies;
+  std::vector<bool> solid;
+  std::vector<Vec2> correction;
+  std::unique_ptr<btBoxShape> shape_x, shape_y;  // walls along x (top, bottom) and along y
+};
+
+Physics::Physics(const Rect& arena) : impl_(std::make_unique<Impl>()) {
+  disable_bullet_profiler();
+  const double t = 0.05;  // wall half-thickness
+  const double w = arena.width(), h = arena.height();
+  impl_->shape_x = std::make_unique<btBoxShape>(btVector3(w / 2 + 2 * t, t, 0.5));
+  impl_->shape_y = std::make_unique<btBoxShape>(btVector3(t, h / 2 + 2 * t, 0.5));
+  const double cx = (arena.min_x + arena.max_x) / 2, cy = (arena.min_y + arena.max_y) / 2;
+  const btVector3 origins[4] = {{cx, arena.max_y + t, 0}, {cx, arena.min_y - t, 0},
+                                {arena.min_x - t, cy, 0}, {arena.max_x + t, cy, 0}};
+  for (int i = 0; i < 4; ++i) {
+    auto o = std::make_unique<btCollisionObject>();
+    o->setCollisionShape(i < 2 ? impl_->shape_x.get() : impl_->shape_y.get());
+    btTransform tr;
+    tr.setIdentity();
+    tr.setOrigin(origins[i]);
+    o->setWorldTransform(tr);
+    o->setUserIndex(kWallHandle);
+    o->setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT);
+    impl_->world.addCollisionObject(o.get(), kWallGroup, kSolidGroup);
+    impl_->walls.push_back(std::move(o));
+  }
+}
+
+Physics::~Physics() {
+  for (auto& b : impl_->bodies) impl_->world.removeCollisionObject(b.get());
+  for (auto& w : impl_->walls) impl_->world.removeCollisionObject(w.get());
+}
+
+std::size_t Physics::size() const { return impl_->bodies.size(); }
+
+std::size_t Physics::add_disc(const Vec2& p, double radius, bool solid) {
+  auto shape = std::make_unique<btSphereShape>(radius);
+  auto o = std::make_unique<btCollisionObject>();
+  o->setCollisionShape(shape.get());
+  btTransform tr;
+  tr.setIdentity();
+  tr.setOrigin(btVector3(p.x(), p.y(), 0));
+  o->setWorldTransform(tr);
+  const std::size_t handle = impl_->bodies.size();
+  o->setUserIndex(static_cast<int>(handle));
+  if (solid) {
+    impl_->world.addCollisionObject(o.get(), kSolidGroup, kSolidGroup | kWallGroup);
+  } else {
+    o->setCollisionFlags(btCollisionObject::CF_NO_CONTACT_RESPONSE);
+    impl_->world.addCollisionObject(o.get(), kInertGroup, 0);
+  }
+  impl_->shapes.push_back(std::move(shape));
+  impl_->bodies.push_back(std::move(o));
+  impl_->solid.push_back(solid);
+  impl_->correction.emplace_back(0, 0);
+  return handle;
+}
+
+int Physics::resolve(std::vector<Vec2>& positions) {
+  auto& I = *impl_;
+  for (std::size_t i = 0; i < I.bodies.size(); ++i) {
+    btTransform tr;
+    tr.setIdentity();
+    tr.setOrigin(btVector3(positions[i].x(), positions[i].y(), 0));
+    I.bodies[i]->setWorldTransform(tr);
+    I.correction[i] = Vec2(0, 0);
+  }
+  I.world.performDiscreteCollisionDetection();
+  int contacts = 0;
+  const int manifolds = I.dispatcher.getNumManifolds();
+  for (int m = 0; m < manifolds; ++m) {
+    btPersistentManifold* mf = I.dispatcher.getManifoldByIndexInternal(m);
+    const int a = mf->getBody0()->getUserIndex();
+    const int b = mf->getBody1()->getUserIndex();
+    for (int c = 0; c < mf->getNumContacts(); ++c) {
+      const btManifoldPoint& pt = mf->getContactPoint(c);
+      const double depth = -pt.getDistance();
+      if (depth <= 0) continue;
+      ++contacts;
+      // The normal points from body 1 towards body 0.
+      const Vec2 n(pt.m_normalWorldOnB.x(), pt.m_normalWorldOnB.y());
+      const double share_a = (a == kWallHandle) ? 0.0 : (b == kWallHandle ? 1.0 : 0.5);
+      const double share_b = 1.0 - share_a;
+      if (a != kWallHandle) I.correction[a] += share_a * depth * n;
+      if (b != kWallHandle) I.correction[b] -= share_b * depth * n;
+    }
+  }
+  for (std::size_t i = 0; i < I.bodies.size(); ++i)
+    if (I.solid[i]) positions[i] += I.correction[i];
+  return contacts;
+}
+
+}  // namespace swarm::world

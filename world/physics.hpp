@@ -1,0 +1,37 @@
+// Bodies in the plane (Bullet): robots and depots as discs, walls as boxes; the only file that
+// sees Bullet types is physics.cpp.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "core/geometry.hpp"
+
+namespace swarm::world {
+
+// Contact geometry from Bullet's collision pipeline; the response is positional: overlapping
+// solid bodies are pushed apart along the contact normal (robots are slow and light, so a
+// velocity-level solver would add cost without changing outcomes). In the plane z = 0 a sphere
+// is a cylinder, and Bullet's sphere-sphere and sphere-box tests are exact and cheap.
+class Physics {
+ public:
+  explicit Physics(const Rect& arena);
+  ~Physics();
+  Physics(const Physics&) = delete;
+  Physics& operator=(const Physics&) = delete;
+
+  // Handles are dense and in insertion order; solid bodies collide with walls and each other,
+  // others are present (queries, pictures) but never touch anything.
+  std::size_t add_disc(const Vec2& p, double radius, bool solid);
+  // Moves every body to `positions[handle]`, then corrects overlaps in place.
+  // Returns the number of penetrating contacts found.
+  int resolve(std::vector<Vec2>& positions);
+  std::size_t size() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace swarm::world

@@ -1,0 +1,391 @@
+// The world's tick: arbitration, motion, contacts, relocalisation, conservation and metrics.
+#include "world/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "world/placement.hpp"
+
+namespace swarm::world {
+namespace {
+
+struct Near {
+  double d2;
+  std::uint32_t id;
+  bool operator<(const Near& o) const { return d2 < o.d2 || (d2 == o.d2 && id < o.id); }
+};
+
+// The K smallest entries offered, kept sorted by insertion (K is small).
+template <std::size_t K>
+struct NearestK {
+  Near v[K];
+  std::size_t n = 0;
+  void offer(const Near& x) {
+    if (n == K && !(x < v[K - 1])) return;
+    std::size_t i = n < K ? n++ : K - 1;
+    while (i > 0 && x < v[i - 1]) {
+      v[i] = v[i - 1];
+      --i;
+    }
+    v[i] = x;
+  }
+  const Near* begin() const { return v; }
+  const Near* end() const { return v + n; }
+};
+
+// A robot's nearest zones are found among candidates gathered within this distance of where
+// they were last gathered (depots are static, so the candidates stay a superset).
+constexpr double kBeaconSlack = 1.0;
+}  // namespace
+
+struct World::Robot {
+  Vec2 position{0, 0};
+  // Candidates for the nearest beacons: every depot within (k-th nearest + 2 slack) of the
+  // anchor, so that within `slack` of it the k nearest are always among them.
+  mutable std::vector<std::uint32_t> beacon_candidates;
+  mutable Vec2 beacons_anchor{0, 0};
+  mutable bool beacons_valid = false;
+  double heading = 0;
+  Vec2 odometry_error{0, 0};  // believed position minus true position
+  bool carrying = false;
+  std::uint32_t resource = 0;
+  std::uint32_t density = 0;
+  std::uint32_t goal_seq = 0;
+  Activity activity = Activity::kIdle;
+  Rng noise;
+  std::vector<Vec2> trail;
+  explicit Robot(Rng r) : noise(r) {}
+};
+
+struct World::Depot {
+  Vec2 position{0, 0};
+  double radius = 0;
+  std::uint32_t load = 0;
+};
+
+World::World(const Scenario& s, const Layout& layout, WorldOptions options)
+    : scenario_(s),
+      layout_(layout),
+      options_(options),
+      hz_(s.timing().tick_rate_hz()),
+      max_ticks_(static_cast<std::uint32_t>(std::llround(s.stop().duration_s() * hz_))),
+      field_(layout.arena, std::max({s.robots().density_radius_m(),
+                                     s.robots().resource_sensing_radius_m(),
+                                     2 * s.resources().radius_m()})),
+      physics_(layout.arena),
+      robot_grid_(layout.arena, std::max(s.robots().collision_sensing_radius_m(), 0.05)),
+      replenish_rng_(s.seed(), Stream::kReplenish, 0),
+      resource_area_(resource_area(s, layout)),
+      events_(options.keep_event_lines) {
+  for (std::uint32_t i = 0; i < layout.robots.size(); ++i) {
+    Robot r(Rng(s.seed(), Stream::kWorldNoise, i));
+    r.position = layout.robots[i].position;
+    r.heading = layout.robots[i].heading;
+    robots_.push_back(std::move(r));
+    keys_.push_back(robot_key(i));
+    positions_.push_back(robots_.back().position);
+    physics_.add_disc(robots_.back().position, s.robots().radius_m(), true);
+  }
+  depot_cell_ = std::max(1.0, std::sqrt(layout.arena.width() * layout.arena.height() /
+                                        std::max<std::size_t>(1, layout.depots.size())));
+  depot_grid_ = std::make_unique<CellGrid>(layout.arena, depot_cell_);
+  for (std::uint32_t j = 0; j < layout.depots.size(); ++j) {
+    depot_grid_->insert(j, layout.depots[j].position);
+    depots_.push_back({layout.depots[j].position, layout.depots[j].radius, 0});
+    keys_.push_back(depot_key(j));
+    positions_.push_back(layout.depots[j].position);
+    // Static collection zones are floor areas: robots drive over them.
+    physics_.add_disc(layout.depots[j].position, layout.depots[j].radius, false);
+  }
+  Rng placement(s.seed(), Stream::kPlacement, 0);
+  for (const Vec2& p : place_resources(s, layout, placement)) field_.add(p);
+  metrics_.resources_initial = metrics_.resources_placed = field_.size();
+  metrics_.collected_per_zone.assign(depots_.size(), 0);
+  target_collected_ = static_cast<std::uint32_t>(
+      std::ceil(s.metrics().fraction() * metrics_.resources_initial - 1e-9));
+  if (s.stop().collected_fraction() > 0)
+    stop_collected_ = static_cast<std::uint32_t>(
+        std::ceil(s.stop().collected_fraction() * metrics_.resources_initial - 1e-9));
+
+  events_.add(0, "start", "algorithm=%s robots=%zu depots=%zu resources=%u seed=%llu",
+              algorithm_name(s.algorithm()).c_str(), robots_.size(), depots_.size(),
+              field_.size(), static_cast<unsigned long long>(s.seed()));
+  for (std::uint32_t id = 0; id < field_.size(); ++id)
+    events_.add(0, "place", "r%u %.6f %.6f", id, field_[id].position.x(), field_[id].position.y());
+  robot_grid_.rebuild(std::vector<Vec2>(positions_.begin(), positions_.begin() + robots_.size()));
+  if (max_ticks_ == 0) finished_ = true;
+}
+
+World::~World() = default;
+
+void World::sense(std::size_t index, Sense& out) const {
+  out.tick = tick_;
+  out.body = keys_[index];
+  out.resources.clear();
+  out.neighbors.clear();
+  out.beacons.clear();
+  out.manifest.clear();
+  if (index >= robots_.size()) {
+    const Depot& d = depots_[index - robots_.size()];
+    out.position = out.radio_position = d.position;
+    out.heading = 0;
+    out.carrying = false;
+    out.carried_density = 0;
+    out.load = d.load;
+    return;
+  }
+  const Robot& r = robots_[index];
+  const auto& cfg = scenario_.robots();
+  out.position = r.position + r.odometry_error;
+  out.heading = r.heading;
+  out.radio_position = r.position;
+  out.carrying = r.carrying;
+  out.carried_density = r.carrying ? r.density : 0;
+  out.load = 0;
+
+  // Each list keeps its nearest entries, ties broken by index, whatever the grid's cell order.
+  if (r.activity == Activity::kSearching) {  // the resource sensor is on while searching
+    NearestK<decltype(out.resources)::capacity()> near;
+    field_.for_each_within(r.position, cfg.resource_sensing_radius_m(),
+                           [&](std::uint32_t id, double d2) { near.offer({d2, id}); });
+    for (const auto& n : near) out.resources.push_back({n.id, field_[n.id].position + r.odometry_error});
+  }
+  {
+    NearestK<decltype(out.neighbors)::capacity()> near;
+    const double rc = cfg.collision_sensing_radius_m();
+    robot_grid_.for_each_near(r.position, rc, [&](std::uint32_t j) {
+      if (j == index) return;
+      const double d2 = distance_sq(robots_[j].position, r.position);
+      if (d2 <= rc * rc) near.offer({d2, j});
+    });
+    for (const auto& n : near) out.neighbors.push_back({robots_[n.id].position - r.position});
+  }
+  {
+    NearestK<decltype(out.beacons)::capacity()> near;
+    if (depots_.size() <= out.beacons.capacity()) {
+      for (std::uint32_t j = 0; j < depots_.size(); ++j)
+        near.offer({distance_sq(depots_[j].position, r.position), j});
+    } else {
+      if (!r.beacons_valid || distance_sq(r.position, r.beacons_anchor) > kBeaconSlack * kBeaconSlack)
+        refresh_beacon_candidates(r);
+      for (std::uint32_t j : r.beacon_candidates)
+        near.offer({distance_sq(depots_[j].position, r.position), j});
+    }
+    for (const auto& n : near) {
+      const Depot& d = depots_[n.id];
+      out.beacons.push_back({n.id, d.position + r.odometry_error, d.radius});
+    }
+  }
+}
+
+void World::refresh_beacon_candidates(const Robot& r) const {
+  const std::size_t k = Sense{}.beacons.capacity();
+  const double span = std::max(layout_.arena.width(), layout_.arena.height());
+  // Distance to the k-th nearest depot, by widening a grid search until it holds k.
+  double kth = 0;
+  for (double reach = depot_cell_;; reach *= 2) {
+    std::vector<double> d2s;
+    depot_grid_->for_each_near(r.position, reach, [&](std::uint32_t j) {
+      const double d2 = distance_sq(depots_[j].position, r.position);
+      if (d2 <= reach * reach) d2s.push_back(d2);
+    });
+    if (d2s.size() >= k || reach > 2 * span) {
+      std::nth_element(d2s.begin(), d2s.begin() + std::min(k, d2s.size()) - 1, d2s.end());
+      kth = std::sqrt(d2s[std::min(k, d2s.size()) - 1]);
+      break;
+    }
+  }
+  const double reach = kth + 2 * kBeaconSlack;
+  r.beacon_candidates.clear();
+  depot_grid_->for_each_near(r.position, reach, [&](std::uint32_t j) {
+    if (distance_sq(depots_[j].position, r.position) <= reach * reach) r.beacon_candidates.push_back(j);
+  });
+  r.beacons_anchor = r.position;
+  r.beacons_valid = true;
+}
+
+void World::apply_robot(std::uint32_t i, const Command* cmd) {
+  Robot& r = robots_[i];
+  const auto& cfg = scenario_.robots();
+  if (cmd == nullptr) {
+    ++metrics_.commands_missing;
+    r.activity = Activity::kIdle;
+    return;
+  }
+  const bool finite = std::isfinite(cmd->linear_speed) && std::isfinite(cmd->angular_speed) &&
+                      std::isfinite(cmd->goal.x()) && std::isfinite(cmd->goal.y());
+  const int activity = static_cast<int>(cmd->activity);
+  if (!finite || activity < 0 || activity >= kActivityCount) {
+    ++metrics_.commands_rejected;
+    r.activity = Activity::kIdle;
+    return;
+  }
+  r.activity = cmd->activity;
+  metrics_.seconds_by_activity[activity] += 1.0 / hz_;
+
+  if (cmd->goal_seq != r.goal_seq) {
+    r.goal_seq = cmd->goal_seq;
+    const double e = scenario_.noise().odometry_error();
+    if (cmd->goal_remembered && e > 0) {
+      // ch. 5.6.1: the error grows with the distance to the remembered place.
+      const double sd = e * std::sqrt(distance_sq(cmd->goal, r.position + r.odometry_error));
+      r.odometry_error += Vec2(r.noise.normal(0, sd), r.noise.normal(0, sd));
+    }
+  }
+
+  if (cmd->pickup && !r.carrying) {
+    const std::uint32_t id = cmd->resource;
+    const bool ok = id < field_.size() && field_[id].state == ResourceState::kOnGround &&
+                    within_range(field_[id].position, r.position, cfg.pickup_radius_m());
+    if (ok) {
+      const Vec2 where = field_[id].position;
+      r.density = field_.count_within(where, cfg.density_radius_m(), id);
+      field_.pick_up(id, i);
+      r.carrying = true;
+      r.resource = id;
+      events_.add(tick_, "pickup", "robot-%u r%u %.6f %.6f c=%u", i, id, where.x(), where.y(),
+                  r.density);
+      if (scenario_.resources().replenish()) replenish();
+    } else {
+      ++metrics_.pickups_refused;
+    }
+  }
+  if (cmd->drop && r.carrying) {
+    std::optional<std::uint32_t> zone;
+    for (std::uint32_t j = 0; j < depots_.size() && !zone; ++j)
+      if (within_range(r.position, depots_[j].position, depots_[j].radius)) zone = j;
+    if (zone) {
+      field_.deliver(r.resource, *zone);
+      events_.add(tick_, "delivery", "robot-%u r%u depot-%u", i, r.resource, *zone);
+      record_delivery(*zone);
+    } else {
+      field_.put_down(r.resource, r.position);
+      events_.add(tick_, "drop", "robot-%u r%u %.6f %.6f", i, r.resource, r.position.x(),
+                  r.position.y());
+    }
+    r.carrying = false;
+    r.density = 0;
+  }
+
+  const double v = std::clamp(cmd->linear_speed, 0.0, cfg.forward_speed_mps());
+  const double w = std::clamp(cmd->angular_speed, -cfg.rotation_speed_radps(),
+                              cfg.rotation_speed_radps());
+  if (v != cmd->linear_speed || w != cmd->angular_speed) ++metrics_.commands_rejected;
+  r.position += (v / hz_) * unit(r.heading);
+  r.heading = wrap_angle(r.heading + w / hz_);
+}
+
+void World::record_delivery(std::uint32_t depot) {
+  ++depots_[depot].load;
+  ++metrics_.resources_collected;
+  ++metrics_.collected_per_zone[depot];
+  const std::size_t minute = static_cast<std::size_t>(tick_ / (60.0 * hz_));
+  if (metrics_.collected_per_minute.size() <= minute) metrics_.collected_per_minute.resize(minute + 1, 0);
+  ++metrics_.collected_per_minute[minute];
+  if (!metrics_.time_to_fraction_s && metrics_.resources_collected >= target_collected_)
+    metrics_.time_to_fraction_s = (tick_ + 1) / hz_;
+}
+
+void World::replenish() {
+  // ch. 6: keep the density constant by placing a new resource at a random free spot.
+  const double r = scenario_.resources().radius_m();
+  for (int attempt = 0; attempt < 1000; ++attempt) {
+    const Vec2 p(replenish_rng_.uniform(resource_area_.min_x, resource_area_.max_x),
+                 replenish_rng_.uniform(resource_area_.min_y, resource_area_.max_y));
+    bool clear = !field_.any_within(p, 2 * r);
+    for (const auto& d : depots_)
+      if (clear && distance_sq(p, d.position) < std::pow(d.radius + r, 2)) clear = false;
+    if (!clear) continue;
+    const std::uint32_t id = field_.add(p);
+    ++metrics_.resources_placed;
+    events_.add(tick_, "spawn", "r%u %.6f %.6f", id, p.x(), p.y());
+    return;
+  }
+  events_.add(tick_, "spawn_failed");
+}
+
+void World::step(const std::vector<const Command*>& commands) {
+  if (finished_) return;
+  for (std::uint32_t i = 0; i < robots_.size(); ++i)
+    apply_robot(i, i < commands.size() ? commands[i] : nullptr);
+  for (std::size_t j = 0; j < depots_.size(); ++j) {
+    const std::size_t k = robots_.size() + j;
+    if (k >= commands.size() || commands[k] == nullptr) ++metrics_.commands_missing;
+  }
+
+  for (std::size_t i = 0; i < robots_.size(); ++i) positions_[i] = robots_[i].position;
+  metrics_.contacts += physics_.resolve(positions_);
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    Robot& r = robots_[i];
+    r.position = positions_[i];
+    // Robots relocalise at a collection zone's beacon (ch. 7.7).
+    if (r.odometry_error.x() != 0 || r.odometry_error.y() != 0) {
+      for (const auto& d : depots_)
+        if (within_range(r.position, d.position, d.radius)) r.odometry_error = Vec2(0, 0);
+    }
+  }
+  robot_grid_.rebuild(std::vector<Vec2>(positions_.begin(), positions_.begin() + robots_.size()));
+
+  const auto trail_every = std::max<std::uint32_t>(1, std::lround(options_.trail_period_s * hz_));
+  if (options_.record_trails && tick_ % trail_every == 0)
+    for (auto& r : robots_) r.trail.push_back(r.position);
+
+  check_conservation();
+  ++tick_;
+  metrics_.ticks = tick_;
+  metrics_.sim_seconds = tick_ / hz_;
+  if (tick_ >= max_ticks_ || (stop_collected_ > 0 && metrics_.resources_collected >= stop_collected_))
+    finished_ = true;
+}
+
+void World::check_conservation() {
+  // placed = on ground + carried + held + delivered, from the resources and from the robots.
+  const ResourceCounts c = field_.recount();
+  std::uint64_t carried_by_robots = 0;
+  for (std::uint32_t i = 0; i < robots_.size(); ++i) {
+    const Robot& r = robots_[i];
+    if (!r.carrying) continue;
+    ++carried_by_robots;
+    const Resource& res = field_[r.resource];
+    if (res.state != ResourceState::kCarried || res.holder != i)
+      throw InvariantViolation("tick " + std::to_string(tick_) + ": robot-" + std::to_string(i) +
+                               " carries r" + std::to_string(r.resource) +
+                               " but the resource is not carried by it");
+  }
+  std::uint64_t delivered = 0;
+  for (const auto& d : depots_) delivered += d.load;
+  if (c.total() != metrics_.resources_placed || c.carried != carried_by_robots ||
+      c.delivered != delivered || c.delivered != metrics_.resources_collected)
+    throw InvariantViolation(
+        "tick " + std::to_string(tick_) + ": conservation failed: placed " +
+        std::to_string(metrics_.resources_placed) + ", on ground " + std::to_string(c.on_ground) +
+        ", carried " + std::to_string(c.carried) + " (robots say " +
+        std::to_string(carried_by_robots) + "), held " + std::to_string(c.held) +
+        ", delivered " + std::to_string(c.delivered) + " (depots say " +
+        std::to_string(delivered) + ")");
+}
+
+void World::finish() {
+  const ResourceCounts c = field_.recount();
+  metrics_.resources_lost = c.total() < metrics_.resources_placed
+                                ? metrics_.resources_placed - c.total()
+                                : 0;
+  metrics_.resources_duplicated =
+      c.total() > metrics_.resources_placed ? c.total() - metrics_.resources_placed : 0;
+  events_.add(tick_, "end", "collected=%u placed=%u on_ground=%llu carried=%llu",
+              metrics_.resources_collected, metrics_.resources_placed,
+              static_cast<unsigned long long>(c.on_ground),
+              static_cast<unsigned long long>(c.carried));
+  metrics_.event_log_sha256 = events_.sha256();
+  finished_ = true;
+}
+
+std::size_t World::robot_count() const { return robots_.size(); }
+
+std::vector<RobotView> World::robots() const {
+  std::vector<RobotView> out;
+  for (const auto& r : robots_) out.push_back({r.position, r.heading, r.carrying, r.trail});
+  return out;
+}
+
+}  // namespace swarm::world

@@ -1,0 +1,128 @@
+// The world: physical truth of a run. It senses for every body, applies their commands in key
+// order, steps physics, arbitrates pickups and drops, checks conservation and keeps metrics.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/messages.hpp"
+#include "core/rng.hpp"
+#include "core/scenario.hpp"
+#include "world/event_log.hpp"
+#include "world/layout.hpp"
+#include "world/physics.hpp"
+#include "world/resources.hpp"
+
+namespace swarm::world {
+
+// The conservation invariant failed: the run stops with this error.
+class InvariantViolation : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct WorldOptions {
+  bool keep_event_lines = false;  // keep the text of the event log (for --out)
+  bool record_trails = false;     // sample robot positions for the arena picture
+  double trail_period_s = 1.0;
+};
+
+struct WorldMetrics {
+  std::uint32_t ticks = 0;
+  double sim_seconds = 0;
+  std::uint32_t resources_initial = 0;
+  std::uint32_t resources_placed = 0;  // initial + replenished
+  std::uint32_t resources_collected = 0;
+  std::optional<double> time_to_fraction_s;
+  double seconds_by_activity[kActivityCount] = {};  // summed over robots
+  std::vector<std::uint32_t> collected_per_minute;
+  std::vector<std::uint32_t> collected_per_zone;
+  std::uint64_t resources_lost = 0;
+  std::uint64_t resources_duplicated = 0;
+  std::uint64_t contacts = 0;            // penetrating contacts Bullet reported
+  std::uint64_t commands_rejected = 0;   // not finite, or out of bounds
+  std::uint64_t commands_missing = 0;    // a live body sent none for a tick
+  std::uint64_t pickups_refused = 0;     // lost the arbitration or out of reach
+  std::string event_log_sha256;
+
+  double collision_s() const { return seconds_by_activity[int(Activity::kAvoiding)]; }
+  double search_s() const { return seconds_by_activity[int(Activity::kSearching)]; }
+  double travel_s() const {
+    return seconds_by_activity[int(Activity::kDeparting)] +
+           seconds_by_activity[int(Activity::kReturning)];
+  }
+};
+
+struct RobotView {
+  Vec2 position{0, 0};
+  double heading = 0;
+  bool carrying = false;
+  std::vector<Vec2> trail;
+};
+
+class World {
+ public:
+  World(const Scenario& s, const Layout& layout, WorldOptions options = {});
+  ~World();
+
+  // Every body, robots then depots: key order, which is also the order commands are applied in.
+  const std::vector<BodyKey>& bodies() const { return keys_; }
+  std::uint32_t tick() const { return tick_; }
+  double sim_time() const { return tick_ / hz_; }
+  bool finished() const { return finished_; }
+
+  // The Sense of the current tick for body `index` (position in bodies()).
+  void sense(std::size_t index, Sense& out) const;
+  // Applies the current tick's commands (indexed like bodies(); nullptr: none arrived), steps
+  // and advances to the next tick. Throws InvariantViolation if a resource went missing.
+  void step(const std::vector<const Command*>& commands);
+  // Closes the event log and audits conservation one last time.
+  void finish();
+
+  const WorldMetrics& metrics() const { return metrics_; }
+  const EventLog& events() const { return events_; }
+  const ResourceField& resources() const { return field_; }
+  const Layout& layout() const { return layout_; }
+  std::vector<RobotView> robots() const;
+  std::size_t robot_count() const;
+
+ private:
+  struct Robot;
+  struct Depot;
+
+  void apply_robot(std::uint32_t i, const Command* cmd);
+  void refresh_beacon_candidates(const Robot& r) const;
+  void replenish();
+  void check_conservation();
+  void record_delivery(std::uint32_t depot);
+
+  Scenario scenario_;
+  Layout layout_;
+  WorldOptions options_;
+  double hz_;
+  std::uint32_t tick_ = 0;
+  std::uint32_t max_ticks_;
+  std::uint32_t target_collected_ = 0;  // for time_to_fraction
+  std::uint32_t stop_collected_ = 0;    // 0: no fraction stop
+  bool finished_ = false;
+
+  std::vector<BodyKey> keys_;
+  std::vector<Robot> robots_;
+  std::vector<Depot> depots_;
+  ResourceField field_;
+  Physics physics_;
+  MovingGrid robot_grid_;
+  std::unique_ptr<CellGrid> depot_grid_;  // depots are static: nearest beacons by grid search
+  double depot_cell_ = 1;
+  std::vector<Vec2> positions_;  // physics handles: robots, then depots
+  Rng replenish_rng_;
+  Rect resource_area_;
+  EventLog events_;
+  WorldMetrics metrics_;
+};
+
+}  // namespace swarm::world
