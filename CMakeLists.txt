@@ -1,6 +1,6 @@
 # The swarm emulator: pure foraging logic over a tick protocol, run in one process or as many.
 cmake_minimum_required(VERSION 3.25)
-project(swarm_emulator VERSION 0.1.0 LANGUAGES CXX)
+project(swarm_emulator VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

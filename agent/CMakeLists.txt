@@ -1,3 +1,7 @@
 # agent/: the searching robot's pure logic (and, later, its process main).
 add_library(swarm_agent STATIC cpfa_controller.cpp)
 target_link_libraries(swarm_agent PUBLIC swarm_core)
+
+# swarm-agent: one robot per process.
+add_executable(swarm-agent main.cpp)
+target_link_libraries(swarm-agent PRIVATE swarm_agent swarm_world swarm_dds CLI11::CLI11)

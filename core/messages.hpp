@@ -17,7 +17,7 @@ inline constexpr BodyKey kDepotKeyBase = 1u << 20;
 inline constexpr BodyKey kBroadcast = 0xFFFFFFFFu;
 inline constexpr BodyKey robot_key(std::uint32_t index) { return index; }
 inline constexpr BodyKey depot_key(std::uint32_t index) { return kDepotKeyBase + index; }
-inline constexpr bool is_depot(BodyKey k) { return k >= kDepotKeyBase && k != kBroadcast; }
+inline constexpr bool is_depot(BodyKey k) { return k >= kDepotKeyBase && k < 0xFFFF0000u; }
 inline constexpr std::uint32_t body_index(BodyKey k) { return is_depot(k) ? k - kDepotKeyBase : k; }
 std::string body_name(BodyKey k);  // "robot-3", "depot-1"
 
@@ -25,6 +25,16 @@ std::string body_name(BodyKey k);  // "robot-3", "depot-1"
 // Pose is telemetry: no logic reads it, so it is outside the completeness rule.
 enum class Topic : std::uint8_t { kPheromone = 0, kDepotStatus = 1 };
 inline constexpr int kCountedTopics = 2;
+// Who listens to what: robots hear depots' Pheromone replies and DepotStatus; depots hear
+// robots' Pheromone visits. The Bus and the world's manifests both follow this rule.
+inline constexpr bool receives(BodyKey receiver, Topic t) {
+  return is_depot(receiver) ? t == Topic::kPheromone : true;
+}
+// The tick stamped on discovery probes, which carry no protocol content, and the group
+// addresses probes use.
+inline constexpr std::uint32_t kHelloTick = 0xFFFFFFFFu;
+inline constexpr BodyKey kAllRobots = 0xFFFFFFFEu;
+inline constexpr BodyKey kAllDepots = 0xFFFFFFFDu;
 
 // What a robot is doing this tick: the world sums these into search, travel and collision time.
 enum class Activity : std::uint8_t {
@@ -55,9 +65,16 @@ struct Beacon {
   double radius = 0;
 };
 
-// Distributed mode: how many counted messages a sender within range published at tick-1.
+// Distributed mode: how many counted messages a sender within range published at tick-1 for
+// this receiver (addressed to it, or to all).
 struct RadioCount {
   BodyKey sender = 0;
+  std::uint16_t counts[kCountedTopics] = {0, 0};
+};
+
+// How many counted messages a body published this tick for one recipient (kBroadcast: all).
+struct RadioSend {
+  BodyKey to = kBroadcast;
   std::uint16_t counts[kCountedTopics] = {0, 0};
 };
 
@@ -92,7 +109,7 @@ struct Command {
   std::uint32_t goal_seq = 0;
   bool goal_remembered = false;
   Vec2 goal{0, 0};
-  std::uint16_t published[kCountedTopics] = {0, 0};
+  std::vector<RadioSend> sends;  // filled by the Bus from the tick's radio messages
 };
 
 struct Waypoint {
@@ -128,6 +145,15 @@ struct DepotStatus {
   std::uint32_t waypoints = 0;
 };
 
+enum class RunPhase : std::uint8_t { kHello = 0, kRunning = 1, kFinished = 2 };
+
+// World -> all: the clock and the phase of the run.
+struct Clock {
+  std::uint32_t tick = 0;
+  double sim_time_s = 0;
+  RunPhase phase = RunPhase::kHello;
+};
+
 struct Pose {
   std::uint32_t tick = 0;
   BodyKey body = 0;
@@ -146,6 +172,10 @@ struct Inbox {
     depot_status.clear();
   }
 };
+
+// The per-recipient counts of a tick's radio messages, in recipient order.
+std::vector<RadioSend> count_sends(const std::vector<Pheromone>& pheromones,
+                                   const std::vector<DepotStatus>& status);
 
 // What a body's logic emits in one tick besides its Command.
 struct Outbox {

@@ -3,5 +3,10 @@ add_library(swarm_engine STATIC engine.cpp batch.cpp report.cpp)
 target_link_libraries(swarm_engine PUBLIC swarm_world swarm_agent swarm_depot swarm_transport
                       nlohmann_json::nlohmann_json Threads::Threads)
 
+add_library(swarm_launch STATIC launch.cpp)
+target_link_libraries(swarm_launch PUBLIC swarm_world swarm_dds nlohmann_json::nlohmann_json)
+
 add_executable(swarm swarm_main.cpp)
-target_link_libraries(swarm PRIVATE swarm_engine CLI11::CLI11)
+target_link_libraries(swarm PRIVATE swarm_engine swarm_launch CLI11::CLI11)
+# swarm launch starts these from its own folder.
+add_dependencies(swarm swarm-world swarm-agent swarm-depot)

@@ -1,5 +1,6 @@
 // `swarm`: the command line. Parses flags, builds the scenario, hands it to the engine.
 #include <CLI/CLI.hpp>
+#include <signal.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -10,6 +11,7 @@
 
 #include "core/scenario.hpp"
 #include "orchestrator/batch.hpp"
+#include "orchestrator/launch.hpp"
 #include "orchestrator/report.hpp"
 #include "world/placement.hpp"
 #include "world/world.hpp"
@@ -130,6 +132,46 @@ int cmd_run(const RunFlags& f) {
   return 0;
 }
 
+struct LaunchFlags {
+  RunFlags run;
+  orchestrator::LaunchOptions options;
+};
+
+int cmd_launch(const LaunchFlags& f) {
+  const Scenario s = load(f.run);
+  signal(SIGINT, [](int) { orchestrator::request_launch_stop(); });
+  signal(SIGTERM, [](int) { orchestrator::request_launch_stop(); });
+  const auto runs = orchestrator::replicate(s);
+  int failures = 0;
+  for (const auto& r : runs) {
+    nlohmann::json j;
+    try {
+      j = orchestrator::launch(r, f.options);
+    } catch (const std::exception& e) {
+      std::cerr << "swarm launch: seed " << r.seed() << ": " << e.what() << "\n";
+      ++failures;
+      if (!f.run.out_dir.empty() || runs.size() == 1) return 1;
+      continue;
+    }
+    if (f.run.json) {
+      std::cout << j.dump() << "\n" << std::flush;
+    } else {
+      std::printf("seed %llu  %s %s  %zu processes  collected %d  %.0f ticks/s  discovery %.2f s  "
+                  "overruns %llu  late %llu  sha256 %s\n",
+                  static_cast<unsigned long long>(r.seed()), f.options.vendor.c_str(),
+                  f.options.mode.c_str(), j.value("processes", std::size_t{0}),
+                  j.value("resources_collected", 0), j.value("ticks_per_s", 0.0),
+                  j.value("discovery_s", 0.0), j.value("world_overruns", 0ull),
+                  j.value("late_commands", 0ull), j.value("event_log_sha256", std::string()).c_str());
+    }
+    if (!f.run.out_dir.empty()) {
+      fs::create_directories(f.run.out_dir);
+      std::ofstream(fs::path(f.run.out_dir) / "launches.jsonl", std::ios::app) << j.dump() << "\n";
+    }
+  }
+  return failures ? 1 : 0;
+}
+
 int cmd_check(const std::string& path) {
   Scenario s = load_scenario_file(path);
   check(s);
@@ -155,6 +197,21 @@ int main(int argc, char** argv) {
                   "arena.svg, summary.json");
   run->add_flag("--quiet", run_flags.quiet, "no progress bar");
 
+  LaunchFlags launch_flags;
+  auto* lch = app.add_subcommand(
+      "launch", "run a scenario as one OS process per robot, per depot and for the world, over DDS");
+  add_override_flags(lch, launch_flags.run);
+  lch->add_option("--vendor", launch_flags.options.vendor,
+                  "fast | cyclone | mixed (mixed: alternate processes use the other vendor)");
+  lch->add_option("--mode", launch_flags.options.mode,
+                  "lockstep (deterministic: equals swarm run) | realtime (32 Hz wall clock)");
+  lch->add_option("--domain", launch_flags.options.domain, "DDS domain id (default: from the pid)");
+  lch->add_option("--timeout", launch_flags.options.timeout_s, "wall-clock limit of a run, seconds");
+  lch->add_option("--ready-timeout", launch_flags.options.ready_timeout_s, "discovery limit, seconds");
+  lch->add_flag("--keep", launch_flags.options.keep, "keep the run folder (logs, DDS configs, result)");
+  lch->add_flag("--json", launch_flags.run.json, "one JSON object per run on stdout");
+  lch->add_option("--out", launch_flags.run.out_dir, "append each run's JSON to DIR/launches.jsonl");
+
   std::string check_path;
   auto* chk = app.add_subcommand("check", "validate a scenario and print it with every default");
   chk->add_option("SCENARIO", check_path, "scenario file (YAML)")->required();
@@ -171,6 +228,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run) return cmd_run(run_flags);
+    if (*lch) return cmd_launch(launch_flags);
     if (*chk) return cmd_check(check_path);
   } catch (const ScenarioError& e) {
     std::cerr << "swarm: " << e.what() << "\n";

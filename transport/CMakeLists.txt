@@ -1,3 +1,34 @@
-# transport/: the Bus interface and its backends (vendor code lives only here).
+# transport/: the Bus interface and its backends. Vendor code and generated IDL types live only
+# here: inproc (no vendor), dds/ over Fast DDS 2.9 and Cyclone DDS 0.10.
 add_library(swarm_transport STATIC inproc_bus.cpp)
 target_link_libraries(swarm_transport PUBLIC swarm_core)
+
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(CycloneDDS REQUIRED)
+set(SWARM_IDL ${CMAKE_SOURCE_DIR}/idl/swarm.idl)
+
+# Fast DDS types (fastddsgen; its own temp dir, or parallel builds collide on /tmp).
+set(FAST_GEN ${CMAKE_CURRENT_BINARY_DIR}/fastdds)
+file(MAKE_DIRECTORY ${FAST_GEN} ${FAST_GEN}/tmp)
+add_custom_command(
+  OUTPUT ${FAST_GEN}/swarm.cxx ${FAST_GEN}/swarm.h ${FAST_GEN}/swarmPubSubTypes.cxx
+         ${FAST_GEN}/swarmPubSubTypes.h
+  COMMAND fastddsgen -replace -d ${FAST_GEN} -t ${FAST_GEN}/tmp ${SWARM_IDL} > /dev/null
+  DEPENDS ${SWARM_IDL}
+  COMMENT "fastddsgen swarm.idl")
+add_library(swarm_fastdds_types STATIC ${FAST_GEN}/swarm.cxx ${FAST_GEN}/swarmPubSubTypes.cxx)
+target_include_directories(swarm_fastdds_types PUBLIC ${FAST_GEN})
+target_link_libraries(swarm_fastdds_types PUBLIC fastrtps fastcdr)
+target_compile_options(swarm_fastdds_types PRIVATE -w)
+
+add_subdirectory(dds/cyclone_types)
+
+# One library per vendor, so that each backend sees only its own generated swarm.h.
+add_library(swarm_dds_fast STATIC dds/fast_port.cpp)
+target_link_libraries(swarm_dds_fast PRIVATE swarm_core swarm_fastdds_types)
+add_library(swarm_dds_cyclone STATIC dds/cyclone_port.cpp)
+target_link_libraries(swarm_dds_cyclone PRIVATE swarm_core swarm_cyclone_types CycloneDDS::ddsc)
+
+add_library(swarm_dds STATIC dds/port.cpp dds/links.cpp dds/config.cpp)
+target_link_libraries(swarm_dds PUBLIC swarm_transport PRIVATE swarm_dds_fast swarm_dds_cyclone)

@@ -30,6 +30,7 @@ class InprocBus::Body final : public BodyLink {
     return true;
   }
   void send(const Sense& sense, Outbox& out, Command& cmd) override {
+    cmd.sends = count_sends(out.pheromones, out.depot_status);
     for (auto& p : out.pheromones) {
       p.tick = sense.tick;
       p.sender = slot_.key;
@@ -44,10 +45,6 @@ class InprocBus::Body final : public BodyLink {
       d.sender_position = sense.radio_position;
       bus_.pending_status_.push_back(d);
     }
-    cmd.published[static_cast<int>(Topic::kPheromone)] =
-        static_cast<std::uint16_t>(out.pheromones.size());
-    cmd.published[static_cast<int>(Topic::kDepotStatus)] =
-        static_cast<std::uint16_t>(out.depot_status.size());
     bus_.stats_.pheromones += out.pheromones.size();
     bus_.stats_.depot_status += out.depot_status.size();
     ++bus_.stats_.commands;
@@ -116,7 +113,7 @@ void InprocBus::end_tick(std::uint32_t tick) {
     if (p.tick != tick) continue;
     if (p.to != kBroadcast) {
       Slot& r = slot(p.to);
-      if (in_range(r, p.sender_position)) {
+      if (receives(r.key, Topic::kPheromone) && in_range(r, p.sender_position)) {
         r.delivered.pheromones.push_back(std::move(p));
         ++stats_.radio_deliveries;
       } else {
@@ -125,7 +122,7 @@ void InprocBus::end_tick(std::uint32_t tick) {
       continue;
     }
     for (auto& r : slots_) {
-      if (r->key == p.sender) continue;
+      if (r->key == p.sender || !receives(r->key, Topic::kPheromone)) continue;
       if (in_range(*r, p.sender_position)) {
         r->delivered.pheromones.push_back(p);
         ++stats_.radio_deliveries;
@@ -133,8 +130,8 @@ void InprocBus::end_tick(std::uint32_t tick) {
     }
   }
   if (!pending_status_.empty()) {
-    // Robots listen to depots: index them by position once, then visit only those near each
-    // sender (the exact test below decides).
+    // Only robots receive DepotStatus: index them by position once, then visit only those near
+    // each sender (the exact test below decides).
     receiver_positions_.resize(robots_);
     for (std::size_t i = 0; i < robots_; ++i) receiver_positions_[i] = slots_[i]->sense.radio_position;
     receivers_.rebuild(receiver_positions_);

@@ -1,4 +1,8 @@
 # world/: ground truth (Bullet bodies, resources, sensing, arbitration, metrics, invariants).
 add_library(swarm_world STATIC world.cpp physics.cpp resources.cpp placement.cpp layout.cpp
-            event_log.cpp)
-target_link_libraries(swarm_world PUBLIC swarm_core PRIVATE bullet_float64)
+            event_log.cpp summary.cpp)
+target_link_libraries(swarm_world PUBLIC swarm_core nlohmann_json::nlohmann_json PRIVATE bullet_float64)
+
+# swarm-world: the world server process.
+add_executable(swarm-world main.cpp)
+target_link_libraries(swarm-world PRIVATE swarm_world swarm_dds CLI11::CLI11)

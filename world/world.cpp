@@ -118,6 +118,24 @@ World::World(const Scenario& s, const Layout& layout, WorldOptions options)
 
 World::~World() = default;
 
+void World::add_manifest(std::size_t index, Sense& out) const {
+  // Senders within range of this body at the last tick, as both sides stood then: the same
+  // positions and the same test as every Bus filter, so the counts are exactly what arrives.
+  const BodyKey me = keys_[index];
+  const double radius = scenario_.radio().communication_radius_m();
+  for (const auto& s : last_sent_) {
+    if (s.sender == me) continue;
+    RadioCount c{s.sender, {0, 0}};
+    for (const auto& send : s.sends) {
+      if (send.to != me && send.to != kBroadcast) continue;
+      for (int t = 0; t < kCountedTopics; ++t)
+        if (receives(me, static_cast<Topic>(t))) c.counts[t] += send.counts[t];
+    }
+    if ((c.counts[0] || c.counts[1]) && within_range(s.from, last_radio_positions_[index], radius))
+      out.manifest.push_back(c);
+  }
+}
+
 void World::sense(std::size_t index, Sense& out) const {
   out.tick = tick_;
   out.body = keys_[index];
@@ -125,6 +143,7 @@ void World::sense(std::size_t index, Sense& out) const {
   out.neighbors.clear();
   out.beacons.clear();
   out.manifest.clear();
+  if (options_.radio_manifests) add_manifest(index, out);
   if (index >= robots_.size()) {
     const Depot& d = depots_[index - robots_.size()];
     out.position = out.radio_position = d.position;
@@ -306,6 +325,16 @@ void World::replenish() {
 
 void World::step(const std::vector<const Command*>& commands) {
   if (finished_) return;
+  if (options_.radio_manifests) {
+    last_sent_.clear();
+    last_radio_positions_.resize(keys_.size());
+    for (std::size_t i = 0; i < keys_.size(); ++i) {
+      const Vec2 at = i < robots_.size() ? robots_[i].position : depots_[i - robots_.size()].position;
+      last_radio_positions_[i] = at;
+      const Command* c = i < commands.size() ? commands[i] : nullptr;
+      if (c != nullptr && !c->sends.empty()) last_sent_.push_back({keys_[i], at, c->sends});
+    }
+  }
   for (std::uint32_t i = 0; i < robots_.size(); ++i)
     apply_robot(i, i < commands.size() ? commands[i] : nullptr);
   for (std::size_t j = 0; j < depots_.size(); ++j) {

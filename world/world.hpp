@@ -29,6 +29,10 @@ struct WorldOptions {
   bool keep_event_lines = false;  // keep the text of the event log (for --out)
   bool record_trails = false;     // sample robot positions for the arena picture
   double trail_period_s = 1.0;
+  // Distributed runs: each Sense carries the manifest of the radio messages its body must hold
+  // before it acts (who in range sent how many, one tick earlier). The in-process Bus delivers
+  // synchronously and needs none.
+  bool radio_manifests = false;
 };
 
 struct WorldMetrics {
@@ -95,6 +99,7 @@ class World {
   struct Depot;
 
   void apply_robot(std::uint32_t i, const Command* cmd);
+  void add_manifest(std::size_t index, Sense& out) const;
   void refresh_beacon_candidates(const Robot& r) const;
   void replenish();
   void check_conservation();
@@ -121,6 +126,14 @@ class World {
   std::vector<Vec2> positions_;  // physics handles: robots, then depots
   Rng replenish_rng_;
   Rect resource_area_;
+  // Radio manifests: what each body sent at the last tick, from where, and where every body was.
+  struct Sent {
+    BodyKey sender;
+    Vec2 from;
+    std::vector<RadioSend> sends;
+  };
+  std::vector<Sent> last_sent_;
+  std::vector<Vec2> last_radio_positions_;
   EventLog events_;
   WorldMetrics metrics_;
 };

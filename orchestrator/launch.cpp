@@ -1,0 +1,295 @@
+// Process lifecycle of a distributed run: one process group, parent-death signals, reaping,
+// memory sampling, and a teardown that leaves no process and no /dev/shm file behind.
+#include "orchestrator/launch.hpp"
+
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "core/messages.hpp"
+#include "transport/dds/config.hpp"
+#include "world/layout.hpp"
+
+namespace swarm::orchestrator {
+namespace fs = std::filesystem;
+namespace {
+
+using SteadyClock = std::chrono::steady_clock;
+
+std::atomic<bool> g_stop{false};
+
+struct Child {
+  std::string name;    // world, robot-3, depot-1
+  std::string vendor;
+  pid_t pid = -1;
+  bool running = false;
+  int status = 0;      // from waitpid
+  double max_rss_mib = 0;
+};
+
+std::string self_dir() {
+  char buf[4096];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) throw std::runtime_error("cannot find this executable's folder");
+  buf[n] = '\0';
+  return fs::path(buf).parent_path().string();
+}
+
+double rss_mib(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  std::string key;
+  while (in >> key) {
+    if (key == "VmRSS:") {
+      double kib = 0;
+      in >> kib;
+      return kib / 1024.0;
+    }
+    std::string rest;
+    std::getline(in, rest);
+  }
+  return 0;
+}
+
+std::set<std::string> shm_files() {
+  std::set<std::string> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator("/dev/shm", ec)) out.insert(e.path().filename().string());
+  return out;
+}
+
+std::string describe(int status) {
+  if (WIFEXITED(status)) return "exit " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return std::string("signal ") + strsignal(WTERMSIG(status));
+  return "status " + std::to_string(status);
+}
+
+// fork + exec into the launch's process group, dying with the launcher (no orphans even if the
+// launcher is killed), output to a log file in the run folder.
+pid_t spawn(const std::vector<std::string>& argv, pid_t group, const std::string& log) {
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
+  if (pid == 0) {
+    setpgid(0, group);
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent) _exit(127);  // the launcher died before we could arm the signal
+    signal(SIGINT, SIG_IGN);  // Ctrl-C is the launcher's to handle: it tears down in order
+    FILE* f = std::freopen(log.c_str(), "w", stdout);
+    if (f != nullptr) dup2(fileno(stdout), fileno(stderr));
+    execv(args[0], args.data());
+    _exit(127);
+  }
+  setpgid(pid, group == 0 ? pid : group);  // both sides, so there is no race
+  return pid;
+}
+
+}  // namespace
+
+void request_launch_stop() { g_stop.store(true); }
+
+std::string vendor_of(const std::string& mix, std::size_t k) {
+  if (mix == "mixed") return k % 2 == 0 ? "fast" : "cyclone";
+  return mix;
+}
+
+nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
+  check(scenario);
+  if (o.vendor != "fast" && o.vendor != "cyclone" && o.vendor != "mixed")
+    throw ScenarioError({"--vendor: '" + o.vendor + "' is not fast, cyclone or mixed"});
+  if (o.mode != "lockstep" && o.mode != "realtime")
+    throw ScenarioError({"--mode: '" + o.mode + "' is not lockstep or realtime"});
+  const world::Layout layout = world::make_layout(scenario);
+  const std::string bin = self_dir();
+  const int domain = o.domain >= 0 ? o.domain : 1 + static_cast<int>(getpid() % 200);
+
+  std::string tmpl = o.run_root + "/swarm-launch-XXXXXX";
+  if (mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("cannot create a run folder in " + o.run_root);
+  const std::string dir = tmpl;
+  {
+    std::ofstream out(dir + "/scenario.yaml");
+    out << to_yaml(scenario);
+  }
+  transport::dds::NetworkConfig net;
+  net.participants_per_host = static_cast<int>(layout.robots.size() + layout.depots.size() + 8);
+  transport::dds::export_config(transport::dds::write_config_files(dir, net));
+  const auto shm_before = shm_files();
+
+  std::vector<Child> children;
+  auto common = [&](const std::string& vendor) {
+    return std::vector<std::string>{"--scenario", dir + "/scenario.yaml", "--vendor", vendor,
+                                    "--domain", std::to_string(domain), "--mode", o.mode};
+  };
+  auto start = [&](const std::string& exe, const std::string& name, std::vector<std::string> extra,
+                   const std::string& vendor, pid_t group) {
+    std::vector<std::string> argv{bin + "/" + exe};
+    for (auto& a : common(vendor)) argv.push_back(a);
+    for (auto& a : extra) argv.push_back(a);
+    Child c{name, vendor, -1, true, 0, 0};
+    c.pid = spawn(argv, group, dir + "/" + name + ".log");
+    children.push_back(c);
+    return c.pid;
+  };
+
+  const auto t0 = SteadyClock::now();
+  std::string failure;
+  nlohmann::json result;
+  pid_t group = 0;
+  try {
+    std::size_t k = 0;
+    group = start("swarm-world", "world",
+                  {"--result", dir + "/result.json", "--ready-timeout", std::to_string(o.ready_timeout_s)},
+                  vendor_of(o.vendor, k++), 0);
+    for (std::uint32_t i = 0; i < layout.robots.size(); ++i)
+      start("swarm-agent", body_name(robot_key(i)),
+            {"--index", std::to_string(i), "--ready-timeout", std::to_string(o.ready_timeout_s + 30)},
+            vendor_of(o.vendor, k++), group);
+    for (std::uint32_t j = 0; j < layout.depots.size(); ++j)
+      start("swarm-depot", body_name(depot_key(j)),
+            {"--index", std::to_string(j), "--ready-timeout", std::to_string(o.ready_timeout_s + 30)},
+            vendor_of(o.vendor, k++), group);
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+
+  // Watch: reap, sample memory; the run ends when the world exits.
+  std::optional<SteadyClock::time_point> world_done;
+  auto last_sample = SteadyClock::now() - std::chrono::seconds(1);
+  while (failure.empty()) {
+    int status = 0;
+    pid_t pid;
+    while ((pid = waitpid(-group, &status, WNOHANG)) > 0) {
+      for (auto& c : children) {
+        if (c.pid != pid) continue;
+        c.running = false;
+        c.status = status;
+        const bool clean = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+        if (c.name == "world") {
+          world_done = SteadyClock::now();
+          if (!clean) failure = "the world stopped: " + describe(status) + " (see its log)";
+        } else if (!clean && !world_done) {
+          failure = c.name + " crashed: " + describe(status);
+        }
+      }
+    }
+    if (!failure.empty()) break;
+    const bool any_body = std::any_of(children.begin(), children.end(),
+                                      [](const Child& c) { return c.running && c.name != "world"; });
+    if (world_done && (!any_body || SteadyClock::now() - *world_done > std::chrono::seconds(10))) break;
+    if (g_stop.load()) {
+      failure = "stopped by a signal";
+      break;
+    }
+    if (SteadyClock::now() - t0 > std::chrono::duration<double>(o.timeout_s)) {
+      failure = "timed out after " + std::to_string(o.timeout_s) + " s";
+      break;
+    }
+    if (SteadyClock::now() - last_sample > std::chrono::milliseconds(500)) {
+      last_sample = SteadyClock::now();
+      for (auto& c : children)
+        if (c.running) c.max_rss_mib = std::max(c.max_rss_mib, rss_mib(c.pid));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+
+  // Teardown: TERM (each process deletes its participant), then KILL whatever is left.
+  if (group > 0) {
+    kill(-group, SIGTERM);
+    const auto term_deadline = SteadyClock::now() + std::chrono::seconds(5);
+    while (SteadyClock::now() < term_deadline) {
+      int status;
+      const pid_t pid = waitpid(-group, &status, WNOHANG);
+      if (pid > 0) {
+        for (auto& c : children)
+          if (c.pid == pid) {
+            c.running = false;
+            c.status = status;
+          }
+        continue;
+      }
+      if (pid < 0 && errno == ECHILD) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    kill(-group, SIGKILL);
+    while (waitpid(-group, nullptr, 0) > 0) {
+    }
+  }
+  const bool orphans = group > 0 && kill(-group, 0) == 0;
+  std::vector<std::string> shm_left;
+  for (const auto& f : shm_files())
+    if (!shm_before.count(f)) shm_left.push_back(f);
+  for (const auto& f : shm_left) fs::remove(fs::path("/dev/shm") / f);  // and say so below
+
+  if (failure.empty()) {
+    std::ifstream in(dir + "/result.json");
+    if (!in) {
+      failure = "the world wrote no result";
+    } else {
+      try {
+        in >> result;
+      } catch (const std::exception& e) {
+        failure = std::string("the world's result is not JSON: ") + e.what();
+      }
+    }
+  }
+  const double wall_s = std::chrono::duration<double>(SteadyClock::now() - t0).count();
+  if (!failure.empty()) {
+    std::string logs;
+    for (const auto& c : children) {
+      std::ifstream log(dir + "/" + c.name + ".log");
+      std::string line;
+      for (int n = 0; n < 3 && std::getline(log, line); ++n)
+        if (!line.empty()) logs += "\n  " + c.name + ": " + line;
+    }
+    if (!o.keep) fs::remove_all(dir);
+    throw std::runtime_error("launch failed: " + failure + (o.keep ? " (run folder " + dir + ")" : "") + logs);
+  }
+
+  std::map<std::string, int> per_vendor;
+  double world_mib = 0, body_max = 0, body_sum = 0;
+  std::vector<double> bodies_mib;
+  for (const auto& c : children) {
+    ++per_vendor[c.vendor];
+    if (c.name == "world") {
+      world_mib = c.max_rss_mib;
+    } else {
+      bodies_mib.push_back(c.max_rss_mib);
+      body_max = std::max(body_max, c.max_rss_mib);
+      body_sum += c.max_rss_mib;
+    }
+  }
+  std::sort(bodies_mib.begin(), bodies_mib.end());
+  result["processes"] = children.size();
+  result["vendor_mix"] = o.vendor;
+  result["processes_per_vendor"] = per_vendor;
+  result["launch_wall_s"] = wall_s;
+  result["wall_s"] = wall_s;
+  result["domain"] = domain;
+  result["memory_mib"] = {{"world", world_mib},
+                          {"body_median", bodies_mib.empty() ? 0 : bodies_mib[bodies_mib.size() / 2]},
+                          {"body_max", body_max},
+                          {"total", world_mib + body_sum}};
+  result["orphans"] = orphans;
+  result["shm_leftovers"] = shm_left;
+  if (o.keep) result["run_folder"] = dir;
+  else fs::remove_all(dir);
+  return result;
+}
+
+}  // namespace swarm::orchestrator

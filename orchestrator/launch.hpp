@@ -1,0 +1,33 @@
+// `swarm launch`: the world, every robot and every depot as their own OS processes over DDS,
+// on this machine; discovery proven by data; everything torn down at the end, on Ctrl-C, or
+// when a child crashes.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/scenario.hpp"
+
+namespace swarm::orchestrator {
+
+struct LaunchOptions {
+  std::string vendor = "cyclone";  // fast | cyclone | mixed
+  std::string mode = "lockstep";   // lockstep | realtime
+  int domain = -1;                 // -1: chosen from the process id
+  double timeout_s = 1800;         // wall-clock limit for the whole run
+  int ready_timeout_s = 120;       // discovery limit
+  bool keep = false;               // keep the run folder (logs, configs, result)
+  std::string run_root = "/tmp";
+};
+
+// Runs one scenario (its seed) as processes; returns the world's summary with launch fields
+// added (processes, vendor_mix, discovery_s, memory, ...). Throws on failure, after teardown.
+nlohmann::json launch(const Scenario& s, const LaunchOptions& options);
+
+// The vendor of process k (0: the world, then robots, then depots) for a vendor mix.
+std::string vendor_of(const std::string& mix, std::size_t k);
+
+// Set from a SIGINT/SIGTERM handler: launches stop and tear down.
+void request_launch_stop();
+
+}  // namespace swarm::orchestrator

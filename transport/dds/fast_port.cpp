@@ -1,0 +1,620 @@
+// Fast DDS 2.9 backend of Port: fastddsgen types, per-topic QoS, a custom content filter for
+// the radio topics (no TypeObject, so Cyclone peers accept our type announcements).
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
+#include <fastdds/dds/topic/IContentFilter.hpp>
+#include <fastdds/dds/topic/IContentFilterFactory.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastrtps/utils/IPLocator.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+
+#include "swarmPubSubTypes.h"
+#include "transport/dds/port.hpp"
+
+namespace swarm::transport::dds {
+namespace {
+
+namespace fd = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+// --- conversions between core structs and the generated types ---------------------------------
+
+::swarmdds::Vec2 to_fast(const swarm::Vec2& v) {
+  ::swarmdds::Vec2 o;
+  o.x(v.x());
+  o.y(v.y());
+  return o;
+}
+swarm::Vec2 from_fast(const ::swarmdds::Vec2& v) { return {v.x(), v.y()}; }
+
+::swarmdds::Waypoint to_fast(const Waypoint& w) {
+  ::swarmdds::Waypoint o;
+  o.position(to_fast(w.position));
+  o.strength(w.strength);
+  o.density(w.density);
+  return o;
+}
+Waypoint from_fast(const ::swarmdds::Waypoint& w) {
+  return {from_fast(w.position()), w.strength(), w.density()};
+}
+
+::swarmdds::Sense to_fast(const Sense& s) {
+  ::swarmdds::Sense o;
+  o.body(s.body);
+  o.tick(s.tick);
+  o.position(to_fast(s.position));
+  o.heading(s.heading);
+  o.radio_position(to_fast(s.radio_position));
+  o.carrying(s.carrying);
+  o.carried_density(s.carried_density);
+  o.load(s.load);
+  for (const auto& r : s.resources) {
+    ::swarmdds::SensedResource x;
+    x.id(r.id);
+    x.position(to_fast(r.position));
+    o.resources().push_back(x);
+  }
+  for (const auto& n : s.neighbors) {
+    ::swarmdds::Neighbor x;
+    x.offset(to_fast(n.offset));
+    o.neighbors().push_back(x);
+  }
+  for (const auto& b : s.beacons) {
+    ::swarmdds::Beacon x;
+    x.depot(b.depot);
+    x.position(to_fast(b.position));
+    x.radius(b.radius);
+    o.beacons().push_back(x);
+  }
+  for (const auto& m : s.manifest) {
+    ::swarmdds::RadioCount x;
+    x.sender(m.sender);
+    x.pheromones(m.counts[0]);
+    x.depot_status(m.counts[1]);
+    o.manifest().push_back(x);
+  }
+  return o;
+}
+Sense from_fast(const ::swarmdds::Sense& s) {
+  Sense o;
+  o.body = s.body();
+  o.tick = s.tick();
+  o.position = from_fast(s.position());
+  o.heading = s.heading();
+  o.radio_position = from_fast(s.radio_position());
+  o.carrying = s.carrying();
+  o.carried_density = s.carried_density();
+  o.load = s.load();
+  for (const auto& r : s.resources()) o.resources.push_back({r.id(), from_fast(r.position())});
+  for (const auto& n : s.neighbors()) o.neighbors.push_back({from_fast(n.offset())});
+  for (const auto& b : s.beacons()) o.beacons.push_back({b.depot(), from_fast(b.position()), b.radius()});
+  for (const auto& m : s.manifest()) o.manifest.push_back({m.sender(), {m.pheromones(), m.depot_status()}});
+  return o;
+}
+
+::swarmdds::Command to_fast(const Command& c) {
+  ::swarmdds::Command o;
+  o.body(c.body);
+  o.tick(c.tick);
+  o.linear_speed(c.linear_speed);
+  o.angular_speed(c.angular_speed);
+  o.pickup(c.pickup);
+  o.resource(c.resource);
+  o.drop(c.drop);
+  o.activity(static_cast<::swarmdds::Activity>(c.activity));
+  o.goal_seq(c.goal_seq);
+  o.goal_remembered(c.goal_remembered);
+  o.goal(to_fast(c.goal));
+  for (const auto& s : c.sends) {
+    ::swarmdds::RadioSend x;
+    x.to(s.to);
+    x.pheromones(s.counts[0]);
+    x.depot_status(s.counts[1]);
+    o.sends().push_back(x);
+  }
+  return o;
+}
+Command from_fast(const ::swarmdds::Command& c) {
+  Command o;
+  o.body = c.body();
+  o.tick = c.tick();
+  o.linear_speed = c.linear_speed();
+  o.angular_speed = c.angular_speed();
+  o.pickup = c.pickup();
+  o.resource = c.resource();
+  o.drop = c.drop();
+  o.activity = static_cast<Activity>(c.activity());
+  o.goal_seq = c.goal_seq();
+  o.goal_remembered = c.goal_remembered();
+  o.goal = from_fast(c.goal());
+  for (const auto& s : c.sends()) o.sends.push_back({s.to(), {s.pheromones(), s.depot_status()}});
+  return o;
+}
+
+::swarmdds::Pheromone to_fast(const Pheromone& p) {
+  ::swarmdds::Pheromone o;
+  o.sender(p.sender);
+  o.tick(p.tick);
+  o.to(p.to);
+  o.seq(p.seq);
+  o.sender_position(to_fast(p.sender_position));
+  o.kind(static_cast<::swarmdds::PheromoneKind>(p.kind));
+  o.request(p.request);
+  o.has_sighting(p.has_sighting);
+  o.sighting(to_fast(p.sighting));
+  for (const auto& w : p.waypoints) o.waypoints().push_back(to_fast(w));
+  return o;
+}
+Pheromone from_fast(const ::swarmdds::Pheromone& p) {
+  Pheromone o;
+  o.sender = p.sender();
+  o.tick = p.tick();
+  o.to = p.to();
+  o.seq = p.seq();
+  o.sender_position = from_fast(p.sender_position());
+  o.kind = static_cast<PheromoneKind>(p.kind());
+  o.request = p.request();
+  o.has_sighting = p.has_sighting();
+  o.sighting = from_fast(p.sighting());
+  for (const auto& w : p.waypoints()) o.waypoints.push_back(from_fast(w));
+  return o;
+}
+
+::swarmdds::DepotStatus to_fast(const DepotStatus& d) {
+  ::swarmdds::DepotStatus o;
+  o.depot(d.depot);
+  o.tick(d.tick);
+  o.seq(d.seq);
+  o.sender_position(to_fast(d.sender_position));
+  o.position(to_fast(d.position));
+  o.radius(d.radius);
+  o.load(d.load);
+  o.waypoints(d.waypoints);
+  return o;
+}
+DepotStatus from_fast(const ::swarmdds::DepotStatus& d) {
+  return {d.tick(), d.depot(), d.seq(), from_fast(d.sender_position()), from_fast(d.position()),
+          d.radius(), d.load(), d.waypoints()};
+}
+
+::swarmdds::Pose to_fast(const Pose& p) {
+  ::swarmdds::Pose o;
+  o.body(p.body);
+  o.tick(p.tick);
+  o.position(to_fast(p.position));
+  o.heading(p.heading);
+  o.activity(static_cast<::swarmdds::Activity>(p.activity));
+  o.carrying(p.carrying);
+  return o;
+}
+Pose from_fast(const ::swarmdds::Pose& p) {
+  return {p.tick(), p.body(), from_fast(p.position()), p.heading(),
+          static_cast<Activity>(p.activity()), p.carrying()};
+}
+
+::swarmdds::Clock to_fast(const Clock& c) {
+  ::swarmdds::Clock o;
+  o.tick(c.tick);
+  o.sim_time_s(c.sim_time_s);
+  o.phase(static_cast<::swarmdds::RunPhase>(c.phase));
+  return o;
+}
+Clock from_fast(const ::swarmdds::Clock& c) {
+  return {c.tick(), c.sim_time_s(), static_cast<RunPhase>(c.phase())};
+}
+
+// --- the radio content filter ----------------------------------------------------------------
+
+constexpr const char* kFilterClass = "SWARM_RADIO_RANGE";
+
+// Evaluates RadioFilter on the serialized sample. Parameters: self key, centre x, centre y,
+// half extent. Runs on the writer side when the writer's participant has this factory (every
+// Fast DDS participant here does), else on the reader side.
+template <class FastType, class PubSub, class Core>
+class RadioContentFilter final : public fd::IContentFilter {
+ public:
+  void set(const RadioFilter& f) {
+    std::lock_guard<std::mutex> lock(mu_);
+    filter_ = f;
+  }
+  bool evaluate(const SerializedPayload& payload, const FilterSampleInfo&,
+                const GUID_t&) const override {
+    FastType sample;
+    PubSub type;
+    if (!type.deserialize(const_cast<SerializedPayload*>(&payload), &sample)) return false;
+    const Core c = from_fast(sample);
+    std::lock_guard<std::mutex> lock(mu_);
+    return filter_.pass(c.tick, to_of(c), c.sender_position);
+  }
+
+ private:
+  static BodyKey to_of(const Pheromone& p) { return p.to; }
+  static BodyKey to_of(const DepotStatus&) { return kBroadcast; }
+  mutable std::mutex mu_;
+  RadioFilter filter_;
+};
+
+using PheromoneFilter = RadioContentFilter<::swarmdds::Pheromone, ::swarmdds::PheromonePubSubType, Pheromone>;
+using DepotStatusFilter =
+    RadioContentFilter<::swarmdds::DepotStatus, ::swarmdds::DepotStatusPubSubType, DepotStatus>;
+
+bool parse_filter(const fd::IContentFilterFactory::ParameterSeq& p, RadioFilter& f) {
+  if (p.length() != 4) return false;
+  try {
+    f.self = static_cast<BodyKey>(std::stoul(p[0]));
+    f.cx = std::stod(p[1]);
+    f.cy = std::stod(p[2]);
+    f.half = std::stod(p[3]);
+  } catch (...) {
+    return false;
+  }
+  return true;
+}
+
+class RadioFilterFactory final : public fd::IContentFilterFactory {
+ public:
+  ReturnCode_t create_content_filter(const char*, const char* type_name, const fd::TopicDataType*,
+                                     const char*, const ParameterSeq& params,
+                                     fd::IContentFilter*& instance) override {
+    RadioFilter f;
+    if (!parse_filter(params, f)) return ReturnCode_t::RETCODE_BAD_PARAMETER;
+    const std::string type(type_name);
+    if (type == "swarmdds::Pheromone") {
+      if (instance == nullptr) instance = new PheromoneFilter();
+      static_cast<PheromoneFilter*>(instance)->set(f);
+    } else if (type == "swarmdds::DepotStatus") {
+      if (instance == nullptr) instance = new DepotStatusFilter();
+      static_cast<DepotStatusFilter*>(instance)->set(f);
+    } else {
+      return ReturnCode_t::RETCODE_UNSUPPORTED;
+    }
+    return ReturnCode_t::RETCODE_OK;
+  }
+  ReturnCode_t delete_content_filter(const char*, fd::IContentFilter* instance) override {
+    // IContentFilter has no virtual destructor: delete through the concrete type.
+    if (auto* p = dynamic_cast<PheromoneFilter*>(instance)) {
+      delete p;
+    } else if (auto* d = dynamic_cast<DepotStatusFilter*>(instance)) {
+      delete d;
+    }
+    return ReturnCode_t::RETCODE_OK;
+  }
+};
+
+RadioFilterFactory& filter_factory() {
+  static RadioFilterFactory factory;
+  return factory;
+}
+
+std::vector<std::string> filter_params(const RadioFilter& f) {
+  char x[40], y[40], h[40];
+  std::snprintf(x, sizeof x, "%.17g", f.cx);
+  std::snprintf(y, sizeof y, "%.17g", f.cy);
+  std::snprintf(h, sizeof h, "%.17g", f.half);
+  return {std::to_string(f.self), x, y, h};
+}
+
+// --- the port --------------------------------------------------------------------------------
+
+class FastPort final : public Port, public fd::DataReaderListener, public fd::DataWriterListener {
+ public:
+  explicit FastPort(const PortSpec& spec) : spec_(spec) {
+    auto* factory = fd::DomainParticipantFactory::get_instance();
+    factory->load_profiles();  // FASTRTPS_DEFAULT_PROFILES_FILE, written by the launcher
+    fd::DomainParticipantQos pqos = factory->get_default_participant_qos();
+    pqos.name(spec.name);
+    participant_ = factory->create_participant(spec.domain, pqos);
+    if (participant_ == nullptr) throw std::runtime_error("Fast DDS: cannot create a participant");
+    participant_->register_content_filter_factory(kFilterClass, &filter_factory());
+    publisher_ = participant_->create_publisher(fd::PUBLISHER_QOS_DEFAULT);
+    subscriber_ = participant_->create_subscriber(fd::SUBSCRIBER_QOS_DEFAULT);
+    register_type<::swarmdds::SensePubSubType>();
+    register_type<::swarmdds::CommandPubSubType>();
+    register_type<::swarmdds::PheromonePubSubType>();
+    register_type<::swarmdds::DepotStatusPubSubType>();
+    register_type<::swarmdds::PosePubSubType>();
+    register_type<::swarmdds::ClockPubSubType>();
+    filter_.self = spec.radio_self;
+
+    for (BodyKey b : spec.sense_writers)
+      sense_writers_[b] = make_writer(topic(sense_topic(b), "swarmdds::Sense"), qos_sense());
+    for (BodyKey b : spec.sense_readers)
+      sense_readers_.push_back(make_reader(topic(sense_topic(b), "swarmdds::Sense"), rqos_sense()));
+    if (spec.write_commands) command_writer_ = make_writer(topic(kCommandTopic, "swarmdds::Command"), qos_command());
+    if (spec.read_commands) command_reader_ = make_reader(topic(kCommandTopic, "swarmdds::Command"), rqos_command());
+    if (spec.write_pheromones) pheromone_writer_ = make_writer(topic(kPheromoneTopic, "swarmdds::Pheromone"), qos_radio());
+    if (spec.read_pheromones) pheromone_reader_ = make_reader(filtered(kPheromoneTopic, "swarmdds::Pheromone"), rqos_radio());
+    if (spec.write_depot_status) status_writer_ = make_writer(topic(kDepotStatusTopic, "swarmdds::DepotStatus"), qos_radio());
+    if (spec.read_depot_status) status_reader_ = make_reader(filtered(kDepotStatusTopic, "swarmdds::DepotStatus"), rqos_radio());
+    if (spec.write_pose) pose_writer_ = make_writer(topic(kPoseTopic, "swarmdds::Pose"), qos_pose());
+    if (spec.read_pose) pose_reader_ = make_reader(topic(kPoseTopic, "swarmdds::Pose"), rqos_pose());
+    if (spec.write_clock) clock_writer_ = make_writer(topic(kClockTopic, "swarmdds::Clock"), qos_clock());
+    if (spec.read_clock) clock_reader_ = make_reader(topic(kClockTopic, "swarmdds::Clock"), rqos_clock());
+  }
+
+  ~FastPort() override {
+    participant_->delete_contained_entities();
+    fd::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+
+  void write(const Sense& s) override {
+    auto it = sense_writers_.find(s.body);
+    if (it == sense_writers_.end()) throw std::logic_error("no Sense writer for " + body_name(s.body));
+    auto x = to_fast(s);
+    it->second->write(&x);
+  }
+  void write(const Command& c) override { auto x = to_fast(c); command_writer_->write(&x); }
+  void write(const Pheromone& p) override { auto x = to_fast(p); pheromone_writer_->write(&x); }
+  void write(const DepotStatus& d) override { auto x = to_fast(d); status_writer_->write(&x); }
+  void write(const Pose& p) override { auto x = to_fast(p); pose_writer_->write(&x); }
+  void write(const Clock& c) override { auto x = to_fast(c); clock_writer_->write(&x); }
+
+  void drain(Arrivals& out) override {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      pending_ = false;
+      for (auto h : lost_handles_) {
+        auto it = commander_of_.find(h);
+        if (it != commander_of_.end()) out.commanders_lost.push_back(it->second);
+      }
+      lost_handles_.clear();
+    }
+    for (auto* r : sense_readers_) take<::swarmdds::Sense>(r, out.senses);
+    if (command_reader_) {
+      ::swarmdds::Command c;
+      fd::SampleInfo info;
+      while (command_reader_->take_next_sample(&c, &info) == ReturnCode_t::RETCODE_OK) {
+        if (!info.valid_data) continue;
+        out.commands.push_back(from_fast(c));
+        std::lock_guard<std::mutex> lock(mu_);
+        commander_of_[info.publication_handle] = c.body();
+      }
+    }
+    if (pheromone_reader_) take<::swarmdds::Pheromone>(pheromone_reader_, out.pheromones);
+    if (status_reader_) take<::swarmdds::DepotStatus>(status_reader_, out.depot_status);
+    if (pose_reader_) take<::swarmdds::Pose>(pose_reader_, out.poses);
+    if (clock_reader_) take<::swarmdds::Clock>(clock_reader_, out.clocks);
+  }
+
+  void set_data_callback(std::function<void()> callback) override {
+    std::lock_guard<std::mutex> lock(mu_);
+    callback_ = std::move(callback);
+  }
+
+  void wait(std::chrono::microseconds timeout) override {
+    std::unique_lock<std::mutex> lock(mu_);
+    cv_.wait_for(lock, timeout, [this] { return pending_; });
+  }
+
+  void set_filter(const Vec2& c, double half) override {
+    filter_.cx = c.x();
+    filter_.cy = c.y();
+    filter_.half = half;
+    for (auto* t : filtered_topics_) t->set_expression_parameters(filter_params(filter_));
+  }
+
+  PortStatus status() override {
+    PortStatus s;
+    s.incompatible_qos = incompatible_.load();
+    std::vector<eprosima::fastrtps::rtps::InstanceHandle_t> h;
+    for (auto* w : writers_) {
+      h.clear();
+      w->get_matched_subscriptions(h);
+      s.matched_readers += static_cast<int>(h.size());
+    }
+    for (auto* r : readers_) {
+      h.clear();
+      r->get_matched_publications(h);
+      s.matched_writers += static_cast<int>(h.size());
+    }
+    return s;
+  }
+
+  // Listener callbacks, on Fast DDS's threads.
+  void on_data_available(fd::DataReader*) override { notify(); }
+  void on_liveliness_changed(fd::DataReader* reader, const fd::LivelinessChangedStatus& st) override {
+    if (reader == command_reader_ && st.not_alive_count_change > 0) {
+      std::lock_guard<std::mutex> lock(mu_);
+      lost_handles_.push_back(st.last_publication_handle);
+    }
+    notify();
+  }
+  void on_requested_incompatible_qos(fd::DataReader*, const fd::RequestedIncompatibleQosStatus&) override {
+    ++incompatible_;
+  }
+  void on_offered_incompatible_qos(fd::DataWriter*, const fd::OfferedIncompatibleQosStatus&) override {
+    ++incompatible_;
+  }
+
+ private:
+  template <class T>
+  void register_type() {
+    fd::TypeSupport t(new T());
+    t->auto_fill_type_information(false);  // Cyclone rejects Fast DDS's type information
+    t->auto_fill_type_object(false);
+    t.register_type(participant_);
+  }
+
+  fd::Topic* topic(const std::string& name, const char* type) {
+    auto it = topics_.find(name);
+    if (it != topics_.end()) return it->second;
+    fd::Topic* t = participant_->create_topic(name, type, fd::TOPIC_QOS_DEFAULT);
+    if (t == nullptr) throw std::runtime_error("Fast DDS: cannot create topic " + name);
+    topics_[name] = t;
+    return t;
+  }
+
+  fd::TopicDescription* filtered(const std::string& name, const char* type) {
+    fd::Topic* base = topic(name, type);
+    auto* cft = participant_->create_contentfilteredtopic(name + "_in_range_" + spec_.name, base, "range",
+                                                          filter_params(filter_), kFilterClass);
+    if (cft == nullptr) throw std::runtime_error("Fast DDS: cannot create the range filter on " + name);
+    filtered_topics_.push_back(cft);
+    return cft;
+  }
+
+  static void common(fd::DataWriterQos& q) {
+    q.data_sharing().off();  // no shared memory: it leaves /dev/shm files and never crosses vendors
+    q.representation().m_value.clear();
+    q.representation().m_value.push_back(fd::XCDR_DATA_REPRESENTATION);
+    q.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
+  }
+  static void common(fd::DataReaderQos& q) {
+    q.data_sharing().off();
+    q.type_consistency().representation.m_value.clear();
+    q.type_consistency().representation.m_value.push_back(fd::XCDR_DATA_REPRESENTATION);
+    q.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
+    // Many keyed peers: the default limit of 10 instances silently drops the rest.
+    q.resource_limits().max_instances = 0;
+    q.resource_limits().max_samples = 0;
+  }
+  void reliability(fd::DataWriterQos& q) const {
+    q.reliability().kind = spec_.best_effort_writers ? fd::BEST_EFFORT_RELIABILITY_QOS
+                                                     : fd::RELIABLE_RELIABILITY_QOS;
+  }
+  fd::DataWriterQos qos_sense() const {
+    fd::DataWriterQos q = fd::DATAWRITER_QOS_DEFAULT;
+    common(q);
+    reliability(q);
+    q.history().kind = fd::KEEP_LAST_HISTORY_QOS;
+    q.history().depth = 8;
+    return q;
+  }
+  fd::DataReaderQos rqos_sense() const {
+    fd::DataReaderQos q = fd::DATAREADER_QOS_DEFAULT;
+    common(q);
+    q.reliability().kind = fd::RELIABLE_RELIABILITY_QOS;
+    q.history().kind = fd::KEEP_LAST_HISTORY_QOS;
+    q.history().depth = 8;
+    return q;
+  }
+  fd::DataWriterQos qos_command() const {
+    fd::DataWriterQos q = qos_sense();
+    q.liveliness().kind = fd::AUTOMATIC_LIVELINESS_QOS;
+    q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 1000.0);
+    q.liveliness().announcement_period =
+        eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 4000.0);
+    return q;
+  }
+  fd::DataReaderQos rqos_command() const {
+    fd::DataReaderQos q = rqos_sense();
+    q.liveliness().kind = fd::AUTOMATIC_LIVELINESS_QOS;
+    q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 1000.0);
+    return q;
+  }
+  fd::DataWriterQos qos_radio() const {
+    fd::DataWriterQos q = qos_sense();
+    q.history().depth = 64;
+    return q;
+  }
+  fd::DataReaderQos rqos_radio() const {
+    fd::DataReaderQos q = rqos_sense();
+    q.history().depth = 64;
+    return q;
+  }
+  fd::DataWriterQos qos_pose() const {
+    fd::DataWriterQos q = qos_sense();
+    q.reliability().kind = fd::BEST_EFFORT_RELIABILITY_QOS;  // telemetry: the latest is enough
+    q.history().depth = 1;
+    return q;
+  }
+  fd::DataReaderQos rqos_pose() const {
+    fd::DataReaderQos q = rqos_sense();
+    q.reliability().kind = fd::BEST_EFFORT_RELIABILITY_QOS;
+    q.history().depth = 1;
+    return q;
+  }
+  fd::DataWriterQos qos_clock() const {
+    fd::DataWriterQos q = qos_sense();
+    q.durability().kind = fd::TRANSIENT_LOCAL_DURABILITY_QOS;  // late joiners learn the phase
+    q.history().depth = 1;
+    return q;
+  }
+  fd::DataReaderQos rqos_clock() const {
+    fd::DataReaderQos q = rqos_sense();
+    q.durability().kind = fd::TRANSIENT_LOCAL_DURABILITY_QOS;
+    q.history().depth = 1;
+    return q;
+  }
+
+  fd::DataWriter* make_writer(fd::Topic* t, const fd::DataWriterQos& q) {
+    fd::DataWriter* w = publisher_->create_datawriter(t, q, this, fd::StatusMask::offered_incompatible_qos());
+    if (w == nullptr) throw std::runtime_error("Fast DDS: cannot create a writer on " + t->get_name());
+    writers_.push_back(w);
+    return w;
+  }
+  fd::DataReader* make_reader(fd::TopicDescription* t, const fd::DataReaderQos& q) {
+    fd::StatusMask mask = fd::StatusMask::data_available() << fd::StatusMask::liveliness_changed()
+                                                          << fd::StatusMask::requested_incompatible_qos();
+    fd::DataReader* r = subscriber_->create_datareader(t, q, this, mask);
+    if (r == nullptr) throw std::runtime_error("Fast DDS: cannot create a reader on " + t->get_name());
+    readers_.push_back(r);
+    return r;
+  }
+
+  template <class FastType, class Core>
+  void take(fd::DataReader* r, std::vector<Core>& out) {
+    FastType x;
+    fd::SampleInfo info;
+    while (r->take_next_sample(&x, &info) == ReturnCode_t::RETCODE_OK)
+      if (info.valid_data) out.push_back(from_fast(x));
+  }
+
+  void notify() {
+    std::function<void()> cb;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      pending_ = true;
+      cb = callback_;
+    }
+    if (cb) {
+      cb();
+    } else {
+      cv_.notify_one();
+    }
+  }
+
+  PortSpec spec_;
+  fd::DomainParticipant* participant_ = nullptr;
+  fd::Publisher* publisher_ = nullptr;
+  fd::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, fd::Topic*> topics_;
+  std::vector<fd::ContentFilteredTopic*> filtered_topics_;
+  std::map<BodyKey, fd::DataWriter*> sense_writers_;
+  std::vector<fd::DataReader*> sense_readers_;
+  fd::DataWriter *command_writer_ = nullptr, *pheromone_writer_ = nullptr, *status_writer_ = nullptr,
+                 *pose_writer_ = nullptr, *clock_writer_ = nullptr;
+  fd::DataReader *command_reader_ = nullptr, *pheromone_reader_ = nullptr, *status_reader_ = nullptr,
+                 *pose_reader_ = nullptr, *clock_reader_ = nullptr;
+  std::vector<fd::DataWriter*> writers_;
+  std::vector<fd::DataReader*> readers_;
+  RadioFilter filter_;
+
+  std::mutex mu_;
+  std::condition_variable cv_;
+  bool pending_ = false;
+  std::function<void()> callback_;
+  std::vector<eprosima::fastrtps::rtps::InstanceHandle_t> lost_handles_;
+  std::map<eprosima::fastrtps::rtps::InstanceHandle_t, BodyKey> commander_of_;
+  std::atomic<int> incompatible_{0};
+};
+
+}  // namespace
+
+std::unique_ptr<Port> make_fast_port(const PortSpec& spec) { return std::make_unique<FastPort>(spec); }
+
+}  // namespace swarm::transport::dds

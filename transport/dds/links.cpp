@@ -1,0 +1,304 @@
+// DDS links: discovery probes, per-tick completeness from the world's manifests, stamping.
+#include "transport/dds/links.hpp"
+
+#include <algorithm>
+#include <thread>
+
+namespace swarm::transport::dds {
+namespace {
+
+using Clock_ = std::chrono::steady_clock;
+
+BodyKey sender_of(const Pheromone& p) { return p.sender; }
+BodyKey sender_of(const DepotStatus& d) { return d.depot; }
+
+template <class T>
+void sort_by_sender(std::vector<T>& v) {
+  std::sort(v.begin(), v.end(), [](const T& a, const T& b) {
+    const BodyKey sa = sender_of(a), sb = sender_of(b);
+    return sa < sb || (sa == sb && a.seq < b.seq);
+  });
+}
+
+}  // namespace
+
+const char* mode_name(Mode m) { return m == Mode::kLockstep ? "lockstep" : "realtime"; }
+
+bool parse_mode(const std::string& s, Mode& out) {
+  if (s == "lockstep") {
+    out = Mode::kLockstep;
+    return true;
+  }
+  if (s == "realtime") {
+    out = Mode::kRealtime;
+    return true;
+  }
+  return false;
+}
+
+// --- bodies ----------------------------------------------------------------------------------
+
+DdsBodyLink::DdsBodyLink(BodyKey self, const LinkConfig& config, std::vector<BodyKey> radio_peers,
+                         std::vector<BodyKey> status_peers)
+    : self_(self),
+      config_(config),
+      radio_peers_(radio_peers.begin(), radio_peers.end()),
+      status_peers_(status_peers.begin(), status_peers.end()) {
+  PortSpec spec;
+  spec.vendor = config.vendor;
+  spec.domain = config.domain;
+  spec.name = body_name(self);
+  spec.sense_readers = {self};
+  spec.write_commands = true;
+  spec.write_pheromones = spec.read_pheromones = true;
+  spec.write_depot_status = is_depot(self);
+  spec.read_depot_status = !is_depot(self);
+  spec.write_pose = config.pose_period_ticks > 0;
+  spec.read_clock = true;
+  spec.radio_self = self;
+  spec.liveliness_lease = config.liveliness_lease;
+  port_ = make_port(spec);
+}
+
+DdsBodyLink::~DdsBodyLink() = default;
+
+bool DdsBodyLink::heard_all_peers() const {
+  return heard_radio_.size() >= radio_peers_.size() && heard_status_.size() >= status_peers_.size();
+}
+
+void DdsBodyLink::absorb(Arrivals& a) {
+  for (const auto& c : a.clocks) phase_ = c.phase;
+  for (auto& s : a.senses) {
+    if (s.tick == kHelloTick) {
+      world_probed_ = true;
+      continue;
+    }
+    ++stats_.senses;
+    radio_positions_[s.tick] = s.radio_position;
+    senses_[s.tick] = std::move(s);
+  }
+  for (auto& p : a.pheromones) {
+    if (p.tick == kHelloTick) {
+      if (radio_peers_.count(p.sender)) heard_radio_.insert(p.sender);
+      continue;
+    }
+    if (p.to != self_ && p.to != kBroadcast) continue;  // the DDS filter should have dropped it
+    ++stats_.pheromones;
+    pheromones_[p.tick].push_back(std::move(p));
+  }
+  for (auto& d : a.depot_status) {
+    if (d.tick == kHelloTick) {
+      if (status_peers_.count(d.depot)) heard_status_.insert(d.depot);
+      continue;
+    }
+    ++stats_.depot_status;
+    status_[d.tick].push_back(d);
+  }
+  a.clear();
+}
+
+void DdsBodyLink::probe() {
+  if (phase_ != RunPhase::kHello) return;
+  const auto now = Clock_::now();
+  if (now - last_probe_ < config_.probe_period) return;
+  last_probe_ = now;
+  Pheromone hello;
+  hello.tick = kHelloTick;
+  hello.sender = self_;
+  hello.to = is_depot(self_) ? kAllRobots : kAllDepots;
+  port_->write(hello);
+  if (is_depot(self_)) {
+    DepotStatus st;
+    st.tick = kHelloTick;
+    st.depot = self_;
+    port_->write(st);
+  }
+  ++stats_.probes;
+  // Both directions with the world carry data, and every peer was heard: ready.
+  if (world_probed_ && heard_all_peers()) {
+    Command ready;
+    ready.tick = kHelloTick;
+    ready.body = self_;
+    port_->write(ready);
+  }
+}
+
+void DdsBodyLink::poll() {
+  port_->drain(scratch_);
+  absorb(scratch_);
+  probe();
+}
+
+void DdsBodyLink::wait(std::chrono::microseconds timeout) { port_->wait(timeout); }
+
+std::optional<std::uint32_t> DdsBodyLink::newest_sense() const {
+  if (senses_.empty()) return std::nullopt;
+  return senses_.rbegin()->first;
+}
+
+const Sense* DdsBodyLink::sense(std::uint32_t tick) {
+  poll();
+  auto it = senses_.find(tick);
+  return it == senses_.end() ? nullptr : &it->second;
+}
+
+bool DdsBodyLink::inbox(const Sense& sense, Inbox& inbox) {
+  poll();
+  const double r = config_.communication_radius;
+  if (config_.mode == Mode::kRealtime) {
+    // No completeness in real time: whatever arrived stamped before this tick, tested against
+    // where I am now.
+    for (auto it = pheromones_.begin(); it != pheromones_.end() && it->first < sense.tick;) {
+      for (auto& p : it->second)
+        if (within_range(p.sender_position, sense.radio_position, r)) inbox.pheromones.push_back(std::move(p));
+      it = pheromones_.erase(it);
+    }
+    for (auto it = status_.begin(); it != status_.end() && it->first < sense.tick;) {
+      for (auto& d : it->second)
+        if (within_range(d.sender_position, sense.radio_position, r)) inbox.depot_status.push_back(d);
+      it = status_.erase(it);
+    }
+  } else if (sense.tick > 0) {
+    // Lock-step: the manifest lists every sender within range at tick-1 and how many messages
+    // it sent me; all of them must be here before I act.
+    const std::uint32_t prev = sense.tick - 1;
+    auto pos_it = radio_positions_.find(prev);
+    if (pos_it == radio_positions_.end()) return false;  // cannot happen in lock-step
+    const Vec2 me = pos_it->second;
+    auto& ph = pheromones_[prev];
+    auto& st = status_[prev];
+    for (const auto& m : sense.manifest) {
+      std::uint32_t have_p = 0, have_s = 0;
+      for (const auto& p : ph) have_p += p.sender == m.sender && within_range(p.sender_position, me, r);
+      for (const auto& d : st) have_s += d.depot == m.sender && within_range(d.sender_position, me, r);
+      if (have_p < m.counts[0] || have_s < m.counts[1]) return false;
+    }
+    for (auto& p : ph)
+      if (within_range(p.sender_position, me, r)) inbox.pheromones.push_back(std::move(p));
+    for (auto& d : st)
+      if (within_range(d.sender_position, me, r)) inbox.depot_status.push_back(d);
+    pheromones_.erase(pheromones_.begin(), pheromones_.upper_bound(prev));
+    status_.erase(status_.begin(), status_.upper_bound(prev));
+  }
+  sort_by_sender(inbox.pheromones);
+  sort_by_sender(inbox.depot_status);
+  senses_.erase(senses_.begin(), senses_.lower_bound(sense.tick));
+  radio_positions_.erase(radio_positions_.begin(),
+                         radio_positions_.lower_bound(sense.tick > 0 ? sense.tick - 1 : 0));
+  return true;
+}
+
+void DdsBodyLink::send(const Sense& sense, Outbox& out, Command& cmd) {
+  // Keep the DDS filter box around me: moved when I have gone half the slack from its centre.
+  const Vec2 at = sense.radio_position;
+  const double slack = config_.filter_slack;
+  if (!filter_set_ || std::abs(at.x() - filter_centre_.x()) > slack / 2 ||
+      std::abs(at.y() - filter_centre_.y()) > slack / 2) {
+    filter_centre_ = at;
+    filter_set_ = true;
+    port_->set_filter(at, config_.communication_radius + slack);
+  }
+  cmd.sends = count_sends(out.pheromones, out.depot_status);
+  for (auto& p : out.pheromones) {
+    p.tick = sense.tick;
+    p.sender = self_;
+    p.seq = seq_++;
+    p.sender_position = at;
+    port_->write(p);
+  }
+  for (auto& d : out.depot_status) {
+    d.tick = sense.tick;
+    d.depot = self_;
+    d.seq = seq_++;
+    d.sender_position = at;
+    port_->write(d);
+  }
+  if (config_.pose_period_ticks > 0 && sense.tick % config_.pose_period_ticks == 0) {
+    Pose pose{sense.tick, self_, at, sense.heading, cmd.activity, sense.carrying};
+    port_->write(pose);
+  }
+  port_->write(cmd);
+  ++stats_.commands;
+}
+
+// --- the world -------------------------------------------------------------------------------
+
+DdsWorldLink::DdsWorldLink(const LinkConfig& config, std::vector<BodyKey> bodies)
+    : config_(config), bodies_(std::move(bodies)) {
+  PortSpec spec;
+  spec.vendor = config.vendor;
+  spec.domain = config.domain;
+  spec.name = "world";
+  spec.sense_writers = bodies_;
+  spec.read_commands = true;
+  spec.write_clock = true;
+  spec.read_pose = config.pose_period_ticks > 0;
+  spec.liveliness_lease = config.liveliness_lease;
+  port_ = make_port(spec);
+}
+
+DdsWorldLink::~DdsWorldLink() = default;
+
+void DdsWorldLink::publish(const Sense& sense) {
+  port_->write(sense);
+  ++stats_.senses;
+}
+
+const Command* DdsWorldLink::command(BodyKey body, std::uint32_t tick) {
+  auto it = latest_.find(body);
+  return it != latest_.end() && it->second.tick == tick ? &it->second : nullptr;
+}
+
+const Command* DdsWorldLink::latest(BodyKey body) const {
+  auto it = latest_.find(body);
+  return it == latest_.end() ? nullptr : &it->second;
+}
+
+std::vector<BodyKey> DdsWorldLink::poll() {
+  port_->drain(scratch_);
+  for (auto& c : scratch_.commands) {
+    if (c.tick == kHelloTick) {
+      ready_.insert(c.body);
+      continue;
+    }
+    ++stats_.commands;
+    for (const auto& s : c.sends) {
+      stats_.pheromones += s.counts[0];
+      stats_.depot_status += s.counts[1];
+    }
+    auto it = latest_.find(c.body);
+    if (it == latest_.end() || it->second.tick <= c.tick) latest_[c.body] = std::move(c);
+  }
+  stats_.poses += scratch_.poses.size();
+  std::vector<BodyKey> lost = scratch_.commanders_lost;
+  scratch_.clear();
+  return lost;
+}
+
+void DdsWorldLink::wait(std::chrono::microseconds timeout) { port_->wait(timeout); }
+
+void DdsWorldLink::announce(const Clock& c) { port_->write(c); }
+
+bool DdsWorldLink::handshake(std::chrono::steady_clock::time_point deadline) {
+  auto last = Clock_::now() - config_.probe_period;
+  while (ready_.size() < bodies_.size()) {
+    if (Clock_::now() > deadline) return false;
+    if (Clock_::now() - last >= config_.probe_period) {
+      last = Clock_::now();
+      announce({0, 0.0, RunPhase::kHello});
+      for (BodyKey b : bodies_) {
+        if (ready_.count(b)) continue;
+        Sense probe;
+        probe.tick = kHelloTick;
+        probe.body = b;
+        port_->write(probe);
+        ++stats_.probes;
+      }
+    }
+    poll();
+    port_->wait(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+}  // namespace swarm::transport::dds

@@ -1,0 +1,124 @@
+// The Bus over DDS: BodyLink and WorldLink built on a vendor Port, with discovery proven by
+// data and each tick's radio messages proven complete against the world's manifest.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <vector>
+
+#include "transport/bus.hpp"
+#include "transport/dds/port.hpp"
+
+namespace swarm::transport::dds {
+
+enum class Mode { kLockstep, kRealtime };
+const char* mode_name(Mode m);
+bool parse_mode(const std::string& s, Mode& out);
+
+struct LinkConfig {
+  Vendor vendor = Vendor::kCyclone;
+  int domain = 0;
+  Mode mode = Mode::kLockstep;
+  double communication_radius = 2.0;
+  // The DDS filter box is the radius plus this slack; it moves when its owner has moved half
+  // the slack, so the box always contains the exact disc of any tick in flight.
+  double filter_slack = 1.0;
+  std::uint32_t pose_period_ticks = 32;  // Pose telemetry, 0: never
+  std::chrono::milliseconds liveliness_lease{2000};
+  std::chrono::milliseconds probe_period{200};  // discovery probes while not all peers are heard
+};
+
+struct LinkStats {
+  std::uint64_t senses = 0, commands = 0, pheromones = 0, depot_status = 0, poses = 0;
+  std::uint64_t probes = 0;
+};
+
+// A robot's or depot's link. Discovery: it probes the radio topics and answers the world's
+// Sense probe once it has heard a probe from every peer it must exchange radio messages with.
+class DdsBodyLink final : public BodyLink {
+ public:
+  // `radio_peers`: bodies whose radio messages this body must be able to receive (robots:
+  // every depot; depots: every robot). `status_peers`: depots whose DepotStatus it receives.
+  DdsBodyLink(BodyKey self, const LinkConfig& config, std::vector<BodyKey> radio_peers,
+              std::vector<BodyKey> status_peers);
+  ~DdsBodyLink() override;
+
+  BodyKey key() const override { return self_; }
+  const Sense* sense(std::uint32_t tick) override;
+  bool inbox(const Sense& sense, Inbox& inbox) override;
+  void send(const Sense& sense, Outbox& out, Command& cmd) override;
+
+  // Pumps discovery (probes, answers) and stores whatever arrived; call while waiting.
+  void poll();
+  // Blocks up to `timeout` for data.
+  void wait(std::chrono::microseconds timeout);
+  // React on the DDS thread instead (see Port::set_data_callback).
+  void on_data(std::function<void()> callback) { port_->set_data_callback(std::move(callback)); }
+  // The world's phase as last heard, and the newest Sense tick held (real-time mode).
+  RunPhase phase() const { return phase_; }
+  std::optional<std::uint32_t> newest_sense() const;
+  bool heard_all_peers() const;
+  const LinkStats& stats() const { return stats_; }
+
+ private:
+  void absorb(Arrivals& a);
+  void probe();
+
+  BodyKey self_;
+  LinkConfig config_;
+  std::unique_ptr<Port> port_;
+  std::set<BodyKey> radio_peers_, status_peers_;
+  std::set<BodyKey> heard_radio_, heard_status_;
+  bool world_probed_ = false;
+  RunPhase phase_ = RunPhase::kHello;
+  std::chrono::steady_clock::time_point last_probe_{};
+
+  std::map<std::uint32_t, Sense> senses_;                   // by tick
+  std::map<std::uint32_t, Vec2> radio_positions_;            // mine, by tick
+  std::map<std::uint32_t, std::vector<Pheromone>> pheromones_;   // by stamped tick
+  std::map<std::uint32_t, std::vector<DepotStatus>> status_;     // by stamped tick
+  Vec2 filter_centre_{0, 0};
+  bool filter_set_ = false;
+  std::uint32_t seq_ = 0;
+  Arrivals scratch_;
+  LinkStats stats_;
+};
+
+// The world's link. Discovery: it probes every body's Sense topic until that body answers
+// with a probe Command, which proves both directions carry data.
+class DdsWorldLink final : public WorldLink {
+ public:
+  DdsWorldLink(const LinkConfig& config, std::vector<BodyKey> bodies);
+  ~DdsWorldLink() override;
+
+  void publish(const Sense& sense) override;
+  const Command* command(BodyKey body, std::uint32_t tick) override;
+
+  // Discovery by data; false if `deadline` passes first (ready() says who answered).
+  bool handshake(std::chrono::steady_clock::time_point deadline);
+  const std::set<BodyKey>& ready() const { return ready_; }
+  void announce(const Clock& c);
+  // Stores what arrived; returns bodies whose liveliness lapsed since the last call.
+  std::vector<BodyKey> poll();
+  void wait(std::chrono::microseconds timeout);
+  void on_data(std::function<void()> callback) { port_->set_data_callback(std::move(callback)); }
+  // The newest command of `body`, whatever its tick (real-time mode).
+  const Command* latest(BodyKey body) const;
+  const LinkStats& stats() const { return stats_; }
+  PortStatus port_status() { return port_->status(); }
+
+ private:
+  LinkConfig config_;
+  std::vector<BodyKey> bodies_;
+  std::unique_ptr<Port> port_;
+  std::set<BodyKey> ready_;
+  std::map<BodyKey, Command> latest_;
+  Arrivals scratch_;
+  LinkStats stats_;
+};
+
+}  // namespace swarm::transport::dds

@@ -1,0 +1,149 @@
+// What every body process does around its logic: discovery, then one step per tick (lock-step:
+// every tick, in order; real time: the newest Sense), until the world says the run is over.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <csignal>
+#include <functional>
+#include <memory>
+#include <cstdint>
+
+#include "core/scenario.hpp"
+#include "transport/dds/links.hpp"
+
+namespace swarm::transport::dds {
+
+// Set by SIGINT / SIGTERM: processes leave their loops and delete their participants, so a
+// stopped run leaves no DDS state behind.
+inline std::atomic<bool>& stop_requested() {
+  static std::atomic<bool> flag{false};
+  return flag;
+}
+inline void install_stop_handler() {
+  auto handler = +[](int) { stop_requested().store(true); };
+  std::signal(SIGINT, handler);
+  std::signal(SIGTERM, handler);
+}
+
+inline LinkConfig link_config(const Scenario& s, Vendor vendor, int domain, Mode mode) {
+  LinkConfig c;
+  c.vendor = vendor;
+  c.domain = domain;
+  c.mode = mode;
+  c.communication_radius = s.radio().communication_radius_m();
+  const double hz = s.timing().tick_rate_hz();
+  c.pose_period_ticks = static_cast<std::uint32_t>(std::max(1.0, std::round(hz)));  // 1 Hz telemetry
+  // Discovery probes: a few a second, fewer when there are many participants.
+  const auto bodies = s.robots().count() + s.depots().count();
+  c.probe_period = std::chrono::milliseconds(std::max<std::uint32_t>(200, 3 * bodies));
+  return c;
+}
+
+enum class NodeExit { kDone = 0, kStopped = 3, kNoWorld = 4 };
+
+// Lets a process react on the DDS receive thread without ever blocking it: the thread does the
+// work if nobody else is doing it, else it leaves a note for whoever is. (Blocking there would
+// invert the lock order with the DDS reader's own mutex, which the owner needs to take data.)
+class Reactor {
+ public:
+  // `work` runs with work_mutex() held, on the DDS thread from on_data() or on the owner's; it
+  // returns true when the owner should wake up.
+  explicit Reactor(std::function<bool()> work) : work_(std::move(work)) {}
+
+  void on_data() {
+    if (closed_.load()) return;
+    bool wake = true;  // busy elsewhere: the owner must look again
+    if (work_mu_.try_lock()) {
+      wake = !closed_.load() && work_();
+      work_mu_.unlock();
+    }
+    if (wake) note();
+  }
+  // The owner: do the work now (blocking for the mutex is fine on this thread).
+  void work() {
+    std::lock_guard<std::mutex> lock(work_mu_);
+    work_();
+  }
+  // The owner: sleep until a note or `max`, whichever first.
+  void wait(std::chrono::microseconds max) {
+    std::unique_lock<std::mutex> lock(note_mu_);
+    note_cv_.wait_for(lock, max, [this] { return noted_; });
+    noted_ = false;
+  }
+  void note() {
+    {
+      std::lock_guard<std::mutex> lock(note_mu_);
+      noted_ = true;
+    }
+    note_cv_.notify_one();
+  }
+  // After close() returns, on_data() touches nothing (callbacks may still be in flight).
+  void close() {
+    std::lock_guard<std::mutex> lock(work_mu_);
+    closed_.store(true);
+  }
+  std::mutex& work_mutex() { return work_mu_; }
+
+ private:
+  std::function<bool()> work_;
+  std::mutex work_mu_;
+  std::mutex note_mu_;
+  std::condition_variable note_cv_;
+  bool noted_ = false;
+  std::atomic<bool> closed_{false};
+};
+
+// Steps run on the DDS receive thread as soon as a tick's inputs are complete (no thread
+// switch per tick); the main thread pumps discovery probes and watches for the end.
+template <class Logic>
+NodeExit run_body(DdsBodyLink& link, Logic& logic, Mode mode, std::chrono::seconds ready_timeout) {
+  struct State {
+    Inbox inbox;
+    Outbox outbox;
+    std::uint32_t tick = 0;
+    bool acted = false;
+    std::atomic<bool> done{false};
+  };
+  auto st = std::make_shared<State>();
+  auto reactor = std::make_shared<Reactor>([&link, &logic, mode, s = st.get()] {
+    link.poll();
+    if (link.phase() == RunPhase::kHello) return false;
+    while (true) {
+      if (mode == Mode::kLockstep) {
+        if (!step_body(link, logic, s->tick, s->inbox, s->outbox)) break;
+        ++s->tick;
+      } else {
+        auto newest = link.newest_sense();
+        if (!newest || (s->acted && *newest <= s->tick)) break;
+        if (!step_body(link, logic, *newest, s->inbox, s->outbox)) break;
+        s->tick = *newest;
+        s->acted = true;
+      }
+    }
+    if (link.phase() == RunPhase::kFinished) s->done = true;
+    return s->done.load();
+  });
+  link.on_data([reactor, st] { reactor->on_data(); });  // keeps both alive while in flight
+  const auto deadline = std::chrono::steady_clock::now() + ready_timeout;
+  NodeExit result = NodeExit::kDone;
+  while (!st->done) {
+    if (stop_requested()) {
+      result = NodeExit::kStopped;
+      break;
+    }
+    if (link.phase() == RunPhase::kHello && std::chrono::steady_clock::now() > deadline) {
+      result = NodeExit::kNoWorld;
+      break;
+    }
+    reactor->work();
+    reactor->wait(std::chrono::milliseconds(50));
+  }
+  reactor->close();
+  link.on_data(nullptr);
+  return result;
+}
+
+}  // namespace swarm::transport::dds

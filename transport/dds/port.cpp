@@ -1,0 +1,45 @@
+// Vendor-neutral parts of the Port seam: names, the arrivals buffer, the factory.
+#include "transport/dds/port.hpp"
+
+namespace swarm::transport::dds {
+
+const char* vendor_name(Vendor v) { return v == Vendor::kFast ? "fast" : "cyclone"; }
+
+bool parse_vendor(const std::string& name, Vendor& out) {
+  if (name == "fast" || name == "fastdds") {
+    out = Vendor::kFast;
+    return true;
+  }
+  if (name == "cyclone" || name == "cyclonedds") {
+    out = Vendor::kCyclone;
+    return true;
+  }
+  return false;
+}
+
+std::string sense_topic(BodyKey body) {
+  // Topic names allow letters, digits and underscores only.
+  return std::string(is_depot(body) ? "swarm_sense_depot_" : "swarm_sense_robot_") +
+         std::to_string(body_index(body));
+}
+
+void Arrivals::clear() {
+  senses.clear();
+  commands.clear();
+  pheromones.clear();
+  depot_status.clear();
+  poses.clear();
+  clocks.clear();
+  commanders_lost.clear();
+}
+
+bool Arrivals::empty() const {
+  return senses.empty() && commands.empty() && pheromones.empty() && depot_status.empty() &&
+         poses.empty() && clocks.empty() && commanders_lost.empty();
+}
+
+std::unique_ptr<Port> make_port(const PortSpec& spec) {
+  return spec.vendor == Vendor::kFast ? make_fast_port(spec) : make_cyclone_port(spec);
+}
+
+}  // namespace swarm::transport::dds

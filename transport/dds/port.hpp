@@ -1,0 +1,111 @@
+// One DDS participant seen through plain structs: the seam between the vendor backends
+// (fast_port.cpp, cyclone_port.cpp) and the vendor-neutral links built on top (dds_links).
+#pragma once
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/messages.hpp"
+
+namespace swarm::transport::dds {
+
+enum class Vendor { kFast, kCyclone };
+const char* vendor_name(Vendor v);
+bool parse_vendor(const std::string& name, Vendor& out);
+
+// Topic names: one Sense topic per body (directed, so no reader sees another body's Sense),
+// one topic per other message type. Type names are "swarmdds::<Struct>" for both vendors.
+std::string sense_topic(BodyKey body);
+inline constexpr const char* kCommandTopic = "swarm_command";
+inline constexpr const char* kPheromoneTopic = "swarm_pheromone";
+inline constexpr const char* kDepotStatusTopic = "swarm_depot_status";
+inline constexpr const char* kPoseTopic = "swarm_pose";
+inline constexpr const char* kClockTopic = "swarm_clock";
+
+// Which endpoints a participant has. The world writes every body's Sense and reads Commands;
+// a body reads its own Sense and writes its Command, and takes part in the radio topics.
+struct PortSpec {
+  Vendor vendor = Vendor::kCyclone;
+  int domain = 0;
+  std::string name;                      // participant name, e.g. "robot-3"
+  std::vector<BodyKey> sense_writers;    // world
+  std::vector<BodyKey> sense_readers;    // a body: its own key
+  bool write_commands = false, read_commands = false;
+  bool write_pheromones = false, read_pheromones = false;
+  bool write_depot_status = false, read_depot_status = false;
+  bool write_pose = false, read_pose = false;
+  bool write_clock = false, read_clock = false;
+  // Radio readers filter in DDS (a coarse box; the exact disc test is the link's) to this key's
+  // address and a box set by set_filter (initially everything).
+  BodyKey radio_self = kBroadcast;
+  std::chrono::milliseconds liveliness_lease{2000};
+  // Deliberately incompatible QoS, for the interop suite's negative case: best-effort writers
+  // against reliable readers.
+  bool best_effort_writers = false;
+};
+
+// Everything that arrived since the last drain, in arrival order.
+struct Arrivals {
+  std::vector<Sense> senses;
+  std::vector<Command> commands;
+  std::vector<Pheromone> pheromones;
+  std::vector<DepotStatus> depot_status;
+  std::vector<Pose> poses;
+  std::vector<Clock> clocks;
+  std::vector<BodyKey> commanders_lost;  // Command writers whose liveliness lapsed
+  void clear();
+  bool empty() const;
+};
+
+struct PortStatus {
+  int incompatible_qos = 0;  // offered or requested, any endpoint
+  int matched_writers = 0;   // readers' view, summed
+  int matched_readers = 0;   // writers' view, summed
+};
+
+class Port {
+ public:
+  virtual ~Port() = default;
+  virtual void write(const Sense& s) = 0;
+  virtual void write(const Command& c) = 0;
+  virtual void write(const Pheromone& p) = 0;
+  virtual void write(const DepotStatus& d) = 0;
+  virtual void write(const Pose& p) = 0;
+  virtual void write(const Clock& c) = 0;
+  // Moves every sample that arrived into `out` (appending).
+  virtual void drain(Arrivals& out) = 0;
+  // Blocks until a sample may be available or `timeout` passes.
+  virtual void wait(std::chrono::microseconds timeout) = 0;
+  // Called on the DDS receive thread whenever data (or a liveliness change) arrives, instead of
+  // waking wait(): a process can then react without a thread switch per sample.
+  virtual void set_data_callback(std::function<void()> callback) = 0;
+  // Moves the radio readers' DDS filter box (Fast DDS: content filter parameters, evaluated on
+  // the writer side when the writer knows the filter; Cyclone: a reader-side filter function).
+  virtual void set_filter(const Vec2& centre, double half_extent) = 0;
+  virtual PortStatus status() = 0;
+};
+
+std::unique_ptr<Port> make_fast_port(const PortSpec& spec);
+std::unique_ptr<Port> make_cyclone_port(const PortSpec& spec);
+std::unique_ptr<Port> make_port(const PortSpec& spec);
+
+// The coarse DDS-level filter both backends apply to radio samples: discovery probes pass,
+// samples addressed to someone else do not, and the sender must be inside the box.
+struct RadioFilter {
+  BodyKey self = kBroadcast;
+  double cx = 0, cy = 0, half = 1e9;
+  bool pass(std::uint32_t tick, BodyKey to, const Vec2& from) const {
+    const bool for_me = to == kBroadcast || self == kBroadcast || to == self ||
+                        (to == kAllDepots && is_depot(self)) || (to == kAllRobots && !is_depot(self));
+    if (!for_me) return false;
+    if (tick == kHelloTick) return true;
+    return std::abs(from.x() - cx) <= half && std::abs(from.y() - cy) <= half;
+  }
+};
+
+}  // namespace swarm::transport::dds

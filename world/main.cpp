@@ -1,0 +1,192 @@
+// swarm-world: the world server. Owns the physical truth and the clock; in lock-step it waits
+// for every live body's Command each tick, in real time it steps on the wall clock.
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include "transport/dds/node.hpp"
+#include "world/summary.hpp"
+#include "world/world.hpp"
+
+using namespace swarm;
+namespace dds = swarm::transport::dds;
+using SteadyClock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds_since(SteadyClock::time_point t) {
+  return std::chrono::duration<double>(SteadyClock::now() - t).count();
+}
+
+struct Loop {
+  std::uint64_t overruns = 0, late = 0, commands = 0;
+  std::vector<std::string> dead;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"swarm-world: the world server of a distributed swarm run"};
+  std::string scenario_path, vendor_name = "cyclone", mode_name = "lockstep", result_path;
+  int domain = 0, ready_timeout = 120;
+  double stall_timeout = 20;
+  app.add_option("--scenario", scenario_path, "scenario file as run (written by swarm launch)")->required();
+  app.add_option("--vendor", vendor_name, "fast | cyclone");
+  app.add_option("--domain", domain, "DDS domain id");
+  app.add_option("--mode", mode_name, "lockstep | realtime");
+  app.add_option("--result", result_path, "write the run's summary (JSON) here")->required();
+  app.add_option("--ready-timeout", ready_timeout, "seconds to wait for every body to be discovered");
+  app.add_option("--stall-timeout", stall_timeout,
+                 "lock-step: seconds without a live body's Command before it is declared dead");
+  CLI11_PARSE(app, argc, argv);
+  dds::Vendor vendor;
+  dds::Mode mode;
+  if (!dds::parse_vendor(vendor_name, vendor) || !dds::parse_mode(mode_name, mode)) {
+    std::cerr << "swarm-world: --vendor is fast or cyclone, --mode lockstep or realtime\n";
+    return 2;
+  }
+  try {
+    const Scenario s = load_scenario_file(scenario_path);
+    check(s);
+    dds::install_stop_handler();
+    const world::Layout layout = world::make_layout(s);
+    world::WorldOptions wopt;
+    wopt.radio_manifests = mode == dds::Mode::kLockstep;
+    world::World w(s, layout, wopt);
+    const auto& keys = w.bodies();
+    dds::DdsWorldLink link(dds::link_config(s, vendor, domain, mode), keys);
+
+    const auto discovery_start = SteadyClock::now();
+    if (!link.handshake(discovery_start + std::chrono::seconds(ready_timeout))) {
+      std::cerr << "swarm-world: discovery timed out: " << link.ready().size() << " of " << keys.size()
+                << " bodies answered\n";
+      return 4;
+    }
+    const double discovery_s = seconds_since(discovery_start);
+    link.announce({0, 0.0, RunPhase::kRunning});
+
+    std::vector<bool> alive(keys.size(), true);
+    std::vector<const Command*> commands(keys.size(), nullptr);
+    Sense sense;
+    Loop loop;
+    auto mark_dead = [&](std::size_t i, const char* why) {
+      if (!alive[i]) return;
+      alive[i] = false;
+      loop.dead.push_back(body_name(keys[i]) + ": " + why);
+      std::cerr << "swarm-world: " << body_name(keys[i]) << " " << why << " at tick " << w.tick() << "\n";
+    };
+    auto index_of = [&](BodyKey k) {
+      return static_cast<std::size_t>(std::find(keys.begin(), keys.end(), k) - keys.begin());
+    };
+    // Commands are gathered on the DDS receive thread; the main thread is woken once a tick's
+    // set is complete rather than once per command.
+    std::vector<BodyKey> lost;
+    std::uint32_t awaited = 0;
+    auto complete = [&](std::uint32_t t) {
+      for (std::size_t i = 0; i < keys.size(); ++i)
+        if (alive[i] && link.command(keys[i], t) == nullptr) return false;
+      return true;
+    };
+    dds::Reactor reactor([&] {  // wakes the main thread when the awaited tick is complete
+      for (BodyKey k : link.poll()) lost.push_back(k);
+      return !lost.empty() || (mode == dds::Mode::kLockstep && complete(awaited));
+    });
+    link.on_data([&reactor] { reactor.on_data(); });
+    const double hz = s.timing().tick_rate_hz();
+    const auto period = std::chrono::duration_cast<SteadyClock::duration>(std::chrono::duration<double>(1.0 / hz));
+    const auto run_start = SteadyClock::now();
+    auto scheduled = run_start;
+
+    while (!w.finished() && !dds::stop_requested()) {
+      const std::uint32_t t = w.tick();
+      if (mode == dds::Mode::kRealtime && SteadyClock::now() - scheduled > period)
+        ++loop.overruns;  // this tick started more than one period late
+      {
+        std::lock_guard<std::mutex> lock(reactor.work_mutex());
+        awaited = t;
+        for (std::size_t i = 0; i < keys.size(); ++i) {
+          if (!alive[i]) continue;
+          w.sense(i, sense);
+          link.publish(sense);
+        }
+      }
+      if (mode == dds::Mode::kLockstep) {
+        const auto tick_start = SteadyClock::now();
+        while (true) {
+          {
+            std::lock_guard<std::mutex> lock(reactor.work_mutex());
+            for (BodyKey k : link.poll()) lost.push_back(k);
+            for (BodyKey k : lost) mark_dead(index_of(k), "lost liveliness");
+            lost.clear();
+            if (complete(t) || dds::stop_requested()) break;
+            if (seconds_since(tick_start) > stall_timeout) {
+              for (std::size_t i = 0; i < keys.size(); ++i)
+                if (alive[i] && link.command(keys[i], t) == nullptr) mark_dead(i, "sent no command");
+              break;
+            }
+          }
+          reactor.wait(std::chrono::milliseconds(5));
+        }
+      } else {
+        scheduled += period;
+        while (SteadyClock::now() < scheduled)
+          reactor.wait(std::chrono::duration_cast<std::chrono::microseconds>(scheduled - SteadyClock::now()));
+      }
+      std::lock_guard<std::mutex> lock(reactor.work_mutex());
+      for (BodyKey k : link.poll()) lost.push_back(k);
+      for (BodyKey k : lost) mark_dead(index_of(k), "lost liveliness");
+      lost.clear();
+      for (std::size_t i = 0; i < keys.size(); ++i) {
+        if (mode == dds::Mode::kLockstep) {
+          commands[i] = alive[i] ? link.command(keys[i], t) : nullptr;
+        } else {
+          // The newest command of each body; one older than this tick is late, and the body
+          // keeps doing what it said last.
+          commands[i] = alive[i] ? link.latest(keys[i]) : nullptr;
+          if (alive[i] && (commands[i] == nullptr || commands[i]->tick != t)) ++loop.late;
+        }
+        loop.commands += commands[i] != nullptr;
+      }
+      w.step(commands);
+    }
+    reactor.close();
+    link.on_data(nullptr);
+    const double loop_s = seconds_since(run_start);
+    w.finish();
+    for (int k = 0; k < 5; ++k) {  // the bodies leave when they hear it; say it a few times
+      link.announce({w.tick(), w.sim_time(), RunPhase::kFinished});
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+
+    nlohmann::json j = world::run_summary(s, layout, w.metrics());
+    const auto& st = link.stats();
+    j["mode"] = dds::mode_name(mode);
+    j["world_vendor"] = dds::vendor_name(vendor);
+    j["discovery_s"] = discovery_s;
+    j["loop_wall_s"] = loop_s;
+    j["ticks_per_s"] = loop_s > 0 ? w.metrics().ticks / loop_s : 0.0;
+    j["robot_ticks_per_s"] = loop_s > 0 ? layout.robots.size() * double(w.metrics().ticks) / loop_s : 0.0;
+    j["world_overruns"] = loop.overruns;
+    j["late_commands"] = loop.late;
+    j["commands"] = loop.commands;
+    j["messages"] = {{"sense", st.senses},
+                     {"command", st.commands},
+                     {"pheromone", st.pheromones},
+                     {"depot_status", st.depot_status},
+                     {"pose", st.poses},
+                     {"discovery_probes", st.probes}};
+    j["dead"] = loop.dead;
+    j["stopped"] = dds::stop_requested().load();
+    std::ofstream out(result_path);
+    out << j.dump(2) << "\n";
+    return dds::stop_requested() ? 3 : 0;
+  } catch (const std::exception& e) {
+    std::cerr << "swarm-world: " << e.what() << "\n";
+    return 1;
+  }
+}
