@@ -3,7 +3,7 @@ add_library(swarm_engine STATIC engine.cpp batch.cpp report.cpp)
 target_link_libraries(swarm_engine PUBLIC swarm_world swarm_agent swarm_depot swarm_transport
                       nlohmann_json::nlohmann_json Threads::Threads)
 
-add_library(swarm_launch STATIC launch.cpp)
+add_library(swarm_launch STATIC launch.cpp interop.cpp)
 target_link_libraries(swarm_launch PUBLIC swarm_world swarm_dds nlohmann_json::nlohmann_json)
 
 add_executable(swarm swarm_main.cpp)

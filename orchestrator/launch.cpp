@@ -117,7 +117,17 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     throw ScenarioError({"--mode: '" + o.mode + "' is not lockstep or realtime"});
   const world::Layout layout = world::make_layout(scenario);
   const std::string bin = self_dir();
-  const int domain = o.domain >= 0 ? o.domain : 1 + static_cast<int>(getpid() % 200);
+  transport::dds::NetworkConfig net;
+  net.participants_per_host = static_cast<int>(layout.robots.size() + layout.depots.size() + 8);
+  net.multicast_data = o.vendor == "cyclone" && o.multicast_data;
+  const int processes = static_cast<int>(layout.robots.size() + layout.depots.size() + 1);
+  if (processes > transport::dds::max_participants(net))
+    throw ScenarioError({"robots.count: " + std::to_string(processes) + " processes exceed the " +
+                         std::to_string(transport::dds::max_participants(net)) +
+                         " DDS participants one domain can host on one address"});
+  const int domain = o.domain >= 0 ? o.domain : 1 + static_cast<int>(getpid() % 50);
+  if (domain > transport::dds::max_domain(net))
+    throw ScenarioError({"--domain: at most " + std::to_string(transport::dds::max_domain(net))});
 
   std::string tmpl = o.run_root + "/swarm-launch-XXXXXX";
   if (mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("cannot create a run folder in " + o.run_root);
@@ -126,8 +136,6 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     std::ofstream out(dir + "/scenario.yaml");
     out << to_yaml(scenario);
   }
-  transport::dds::NetworkConfig net;
-  net.participants_per_host = static_cast<int>(layout.robots.size() + layout.depots.size() + 8);
   transport::dds::export_config(transport::dds::write_config_files(dir, net));
   const auto shm_before = shm_files();
 
@@ -156,11 +164,16 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     group = start("swarm-world", "world",
                   {"--result", dir + "/result.json", "--ready-timeout", std::to_string(o.ready_timeout_s)},
                   vendor_of(o.vendor, k++), 0);
-    for (std::uint32_t i = 0; i < layout.robots.size(); ++i)
+    const auto gap = std::chrono::duration<double>(1.0 / std::max(1.0, o.start_rate));
+    auto pace = [&, next = SteadyClock::now()]() mutable {
+      next += std::chrono::duration_cast<SteadyClock::duration>(gap);
+      std::this_thread::sleep_until(next);
+    };
+    for (std::uint32_t i = 0; i < layout.robots.size(); ++i, pace())
       start("swarm-agent", body_name(robot_key(i)),
             {"--index", std::to_string(i), "--ready-timeout", std::to_string(o.ready_timeout_s + 30)},
             vendor_of(o.vendor, k++), group);
-    for (std::uint32_t j = 0; j < layout.depots.size(); ++j)
+    for (std::uint32_t j = 0; j < layout.depots.size(); ++j, pace())
       start("swarm-depot", body_name(depot_key(j)),
             {"--index", std::to_string(j), "--ready-timeout", std::to_string(o.ready_timeout_s + 30)},
             vendor_of(o.vendor, k++), group);

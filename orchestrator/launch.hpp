@@ -17,6 +17,10 @@ struct LaunchOptions {
   double timeout_s = 1800;         // wall-clock limit for the whole run
   int ready_timeout_s = 120;       // discovery limit
   bool keep = false;               // keep the run folder (logs, configs, result)
+  // Processes started per second after the world: hundreds of participants discovering each
+  // other at once starve the CPU (every endpoint is announced to every participant).
+  double start_rate = 25;
+  bool multicast_data = false;  // Cyclone-only swarms: data and endpoint discovery by multicast
   std::string run_root = "/tmp";
 };
 

@@ -11,6 +11,7 @@
 
 #include "core/scenario.hpp"
 #include "orchestrator/batch.hpp"
+#include "orchestrator/interop.hpp"
 #include "orchestrator/launch.hpp"
 #include "orchestrator/report.hpp"
 #include "world/placement.hpp"
@@ -172,6 +173,23 @@ int cmd_launch(const LaunchFlags& f) {
   return failures ? 1 : 0;
 }
 
+int cmd_interop(const std::string& junit, const orchestrator::InteropOptions& o) {
+  const auto cases = orchestrator::run_interop(o);
+  int failed = 0;
+  for (const auto& c : cases) {
+    std::printf("%-4s %-30s %5.1f s  %s\n", c.passed ? "ok" : "FAIL", c.name.c_str(), c.seconds,
+                c.detail.c_str());
+    failed += !c.passed;
+  }
+  std::printf("%zu cases, %d failed\n", cases.size(), failed);
+  if (!junit.empty()) {
+    std::ofstream out(junit);
+    if (!out) throw std::runtime_error("cannot write " + junit);
+    out << orchestrator::junit_xml(cases);
+  }
+  return failed ? 1 : 0;
+}
+
 int cmd_check(const std::string& path) {
   Scenario s = load_scenario_file(path);
   check(s);
@@ -209,8 +227,31 @@ int main(int argc, char** argv) {
   lch->add_option("--timeout", launch_flags.options.timeout_s, "wall-clock limit of a run, seconds");
   lch->add_option("--ready-timeout", launch_flags.options.ready_timeout_s, "discovery limit, seconds");
   lch->add_flag("--keep", launch_flags.options.keep, "keep the run folder (logs, DDS configs, result)");
+  lch->add_flag("--multicast-data", launch_flags.options.multicast_data,
+                "Cyclone-only swarms: multicast for data and endpoint discovery too");
+  lch->add_option("--start-rate", launch_flags.options.start_rate,
+                  "body processes started per second (discovery of hundreds is paced)");
   lch->add_flag("--json", launch_flags.run.json, "one JSON object per run on stdout");
   lch->add_option("--out", launch_flags.run.out_dir, "append each run's JSON to DIR/launches.jsonl");
+
+  std::string junit;
+  orchestrator::InteropOptions interop_options;
+  auto* iop = app.add_subcommand(
+      "interop", "DDS vendor interoperability matrix: every type, pub vendor x sub vendor");
+  iop->add_option("--junit", junit, "write a JUnit XML report here");
+  iop->add_option("--domain", interop_options.base_domain, "first DDS domain id (one per case)");
+  iop->add_option("--timeout", interop_options.case_timeout_s, "seconds per case");
+  std::string peer_vendor, peer_type;
+  int peer_domain = 0;
+  double peer_seconds = 30;
+  bool peer_incompatible = false;
+  auto* peer = app.add_subcommand("interop-peer", "the publisher side of one interop case (internal)");
+  peer->group("");  // not listed in --help
+  peer->add_option("--vendor", peer_vendor)->required();
+  peer->add_option("--type", peer_type)->required();
+  peer->add_option("--domain", peer_domain)->required();
+  peer->add_option("--seconds", peer_seconds);
+  peer->add_flag("--incompatible", peer_incompatible);
 
   std::string check_path;
   auto* chk = app.add_subcommand("check", "validate a scenario and print it with every default");
@@ -229,6 +270,9 @@ int main(int argc, char** argv) {
   try {
     if (*run) return cmd_run(run_flags);
     if (*lch) return cmd_launch(launch_flags);
+    if (*iop) return cmd_interop(junit, interop_options);
+    if (*peer)
+      return orchestrator::interop_peer(peer_vendor, peer_type, peer_domain, peer_incompatible, peer_seconds);
     if (*chk) return cmd_check(check_path);
   } catch (const ScenarioError& e) {
     std::cerr << "swarm: " << e.what() << "\n";

@@ -5,7 +5,8 @@ add_executable(swarm_tests
   controller_test.cpp
   depot_test.cpp
   world_test.cpp
-  engine_test.cpp)
+  engine_test.cpp
+  manifest_test.cpp)
 target_link_libraries(swarm_tests PRIVATE swarm_engine GTest::gtest GTest::gtest_main)
 target_compile_definitions(swarm_tests PRIVATE SWARM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 include(GoogleTest)
@@ -17,6 +18,14 @@ target_link_libraries(directions_test PRIVATE swarm_engine GTest::gtest GTest::g
 target_compile_definitions(directions_test PRIVATE SWARM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_test(NAME directions COMMAND directions_test)
 set_tests_properties(directions PROPERTIES TIMEOUT 900 LABELS directions RUN_SERIAL TRUE)
+
+# Distributed runs (real DDS processes): lock-step equals the engine for every vendor mix,
+# crashes and Ctrl-C tear down; the interop matrix (JUnit XML in the build folder).
+add_test(NAME launch_lockstep_equals_run
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/launch_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR} 40)
+set_tests_properties(launch_lockstep_equals_run PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS dds)
+add_test(NAME dds_interop COMMAND swarm interop --junit ${CMAKE_BINARY_DIR}/interop.xml --domain 20)
+set_tests_properties(dds_interop PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS dds)
 
 # The command line itself: exit codes and messages for bad input.
 add_test(NAME cli_invalid_scenarios

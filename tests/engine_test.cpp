@@ -82,7 +82,11 @@ TEST(Engine, EveryShippedScenarioRunsAndConserves) {
       const auto r = run_in_process(s);
       EXPECT_EQ(r.metrics.ticks, 640u) << e.path();
       EXPECT_EQ(r.metrics.resources_lost + r.metrics.resources_duplicated, 0u) << e.path();
-      EXPECT_EQ(r.metrics.resources_placed, s.resources().count()) << e.path();
+      if (s.resources().replenish()) {  // one new resource per pickup
+        EXPECT_GE(r.metrics.resources_placed, s.resources().count()) << e.path();
+      } else {
+        EXPECT_EQ(r.metrics.resources_placed, s.resources().count()) << e.path();
+      }
     }
   }
 }

@@ -2,6 +2,7 @@
 // /dev/shm files after a kill and never crosses vendors), room for hundreds of participants.
 #include "transport/dds/config.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -19,7 +20,9 @@ std::string fast_profile_xml(const NetworkConfig& net) {
         <transport_id>swarm_udp</transport_id>
         <type>UDPv4</type>
         <interfaceWhiteList><address>)"
-    << net.interface_address << "</address></interfaceWhiteList>\n";
+    << net.interface_address << R"(</address></interfaceWhiteList>
+        <receiveBufferSize>)" << net.socket_buffer_bytes << R"(</receiveBufferSize>
+        <sendBufferSize>)" << net.socket_buffer_bytes << "</sendBufferSize>\n";
   if (!net.multicast)  // participant ids probed on each initial peer
     x << "        <maxInitialPeersRange>" << net.participants_per_host << "</maxInitialPeersRange>\n";
   x << R"(      </transport_descriptor>
@@ -42,6 +45,12 @@ std::string fast_profile_xml(const NetworkConfig& net) {
     x << "          </initialPeersList>\n";
   }
   x << R"(        </builtin>
+        <port>
+          <portBase>7400</portBase>
+          <domainIDGain>)" << net.domain_gain << R"(</domainIDGain>
+          <participantIDGain>2</participantIDGain>
+          <offsetd0>0</offsetd0><offsetd1>10</offsetd1><offsetd2>1</offsetd2><offsetd3>11</offsetd3>
+        </port>
       </rtps>
     </participant>
   </profiles>
@@ -61,14 +70,25 @@ std::string cyclone_config_xml(const NetworkConfig& net) {
     << net.interface_address << "\" multicast=\"" << (net.multicast ? "true" : "false") << R"("/>
       </Interfaces>
       <AllowMulticast>)"
-    // Multicast for participant discovery only: Debian's Fast DDS 2.9 aborts (a statistics
-    // assertion) when it sends user data to a Cyclone multicast locator.
-    << (net.multicast ? "spdp" : "false") << R"(</AllowMulticast>
+    << (!net.multicast ? "false" : net.multicast_data ? "true" : "spdp") << R"(</AllowMulticast>
     </General>
     <Discovery>
+      <!-- Hundreds of participants starting at once starve for CPU: a 10 s lease (the default)
+           expires before renewals get through, and their endpoints are dropped. -->
+      <LeaseDuration>120 s</LeaseDuration>
+      <SPDPInterval>5 s</SPDPInterval>
       <ParticipantIndex>auto</ParticipantIndex>
       <MaxAutoParticipantIndex>)"
-    << std::max(net.participants_per_host, 120) << R"(</MaxAutoParticipantIndex>
+    << std::min(max_participants(net) - 1, std::max(net.participants_per_host, 64)) << R"(</MaxAutoParticipantIndex>
+      <Ports>
+        <Base>7400</Base>
+        <DomainGain>)" << net.domain_gain << R"(</DomainGain>
+        <ParticipantGain>2</ParticipantGain>
+        <MulticastMetaOffset>0</MulticastMetaOffset>
+        <UnicastMetaOffset>10</UnicastMetaOffset>
+        <MulticastDataOffset>1</MulticastDataOffset>
+        <UnicastDataOffset>11</UnicastDataOffset>
+      </Ports>
 )";
   if (!net.multicast) {
     x << "      <Peers>\n";
@@ -76,11 +96,19 @@ std::string cyclone_config_xml(const NetworkConfig& net) {
     x << "      </Peers>\n";
   }
   x << R"(    </Discovery>
+    <Internal>
+      <SocketReceiveBufferSize min="default" max=")" << net.socket_buffer_bytes << R"(B"/>
+      <SocketSendBufferSize min="default" max=")" << net.socket_buffer_bytes << R"(B"/>
+    </Internal>
   </Domain>
 </CycloneDDS>
 )";
   return x.str();
 }
+
+int max_participants(const NetworkConfig& net) { return (net.domain_gain - 12) / 2; }
+
+int max_domain(const NetworkConfig& net) { return (65535 - 7400) / net.domain_gain - 1; }
 
 ConfigFiles write_config_files(const std::string& dir, const NetworkConfig& net) {
   ConfigFiles f{dir + "/fastdds.xml", dir + "/cyclonedds.xml"};

@@ -10,8 +10,19 @@ namespace swarm::transport::dds {
 struct NetworkConfig {
   std::string interface_address = "127.0.0.1";  // the only interface DDS may use
   bool multicast = true;                        // discovery by multicast on that interface
+  // Cyclone: multicast for data and endpoint discovery too. Much cheaper with hundreds of
+  // participants (one packet per sample instead of one per reader), but Debian's Fast DDS 2.9
+  // aborts (a statistics assertion) when it sends to a Cyclone multicast locator: only for
+  // swarms without Fast DDS participants.
+  bool multicast_data = false;
   std::vector<std::string> unicast_peers;       // with multicast off: where to look for peers
   int participants_per_host = 64;               // unicast: port range probed per peer
+  // Socket buffers: discovery of hundreds of participants arrives in bursts that overflow the
+  // kernel's 208 KiB default and then retransmit for minutes (capped by net.core.rmem_max).
+  int socket_buffer_bytes = 4 << 20;
+  // RTPS port mapping, the same for both vendors: the standard domain gain of 250 leaves room
+  // for only 120 participants per domain and address; 1000 fits about 490 (domains 0 to 57).
+  int domain_gain = 1000;
 };
 
 // Writes `dir`/fastdds.xml and `dir`/cyclonedds.xml; returns their paths.
@@ -22,6 +33,10 @@ struct ConfigFiles {
 ConfigFiles write_config_files(const std::string& dir, const NetworkConfig& net);
 
 std::string fast_profile_xml(const NetworkConfig& net);
+// Participants per domain and address that the port mapping allows.
+int max_participants(const NetworkConfig& net);
+// The largest domain id whose ports stay below 65536.
+int max_domain(const NetworkConfig& net);
 std::string cyclone_config_xml(const NetworkConfig& net);
 
 // FASTRTPS_DEFAULT_PROFILES_FILE and CYCLONEDDS_URI, for this process and its children.

@@ -205,18 +205,25 @@ class CyclonePort final : public Port {
     dds_lset_requested_incompatible_qos(listener_, &CyclonePort::on_requested_incompatible);
     dds_lset_offered_incompatible_qos(listener_, &CyclonePort::on_offered_incompatible);
 
+    // Sense and the radio topics keep their last samples for late joiners (transient local): a
+    // discovery probe written once reaches every reader that matches later.
+    const bool rt = spec.realtime;
     for (BodyKey b : spec.sense_writers)
-      sense_writers_[b] = writer(topic(&swarmdds_Sense_desc, sense_topic(b)), 8);
+      sense_writers_[b] = writer(topic(&swarmdds_Sense_desc, sense_topic(b)), rt ? 1 : 8, false, rt, !rt);
     for (BodyKey b : spec.sense_readers)
-      sense_readers_.push_back(reader(topic(&swarmdds_Sense_desc, sense_topic(b)), 8));
-    if (spec.write_commands) command_writer_ = writer(topic(&swarmdds_Command_desc, kCommandTopic), 8, true);
-    if (spec.read_commands) command_reader_ = reader(topic(&swarmdds_Command_desc, kCommandTopic), 8, true);
-    if (spec.write_pheromones) pheromone_writer_ = writer(topic(&swarmdds_Pheromone_desc, kPheromoneTopic), 64);
-    if (spec.read_pheromones)
-      pheromone_reader_ = reader(filtered(&swarmdds_Pheromone_desc, kPheromoneTopic, &pheromone_filter), 64);
-    if (spec.write_depot_status) status_writer_ = writer(topic(&swarmdds_DepotStatus_desc, kDepotStatusTopic), 64);
+      sense_readers_.push_back(reader(topic(&swarmdds_Sense_desc, sense_topic(b)), rt ? 1 : 8, false, rt, !rt));
+    if (spec.write_commands) command_writer_ = writer(topic(&swarmdds_Command_desc, kCommandTopic), rt ? 1 : 8, true, rt);
+    if (spec.read_commands) command_reader_ = reader(topic(&swarmdds_Command_desc, kCommandTopic), rt ? 1 : 8, true, rt);
+    if (spec.write_visits) visit_writer_ = writer(topic(&swarmdds_Pheromone_desc, kVisitTopic), 64, false, false, true);
+    if (spec.read_visits)
+      visit_reader_ = reader(filtered(&swarmdds_Pheromone_desc, kVisitTopic, &pheromone_filter), 64, false, false, true);
+    if (spec.write_replies) reply_writer_ = writer(topic(&swarmdds_Pheromone_desc, kReplyTopic), 64, false, false, true);
+    if (spec.read_replies)
+      reply_reader_ = reader(filtered(&swarmdds_Pheromone_desc, kReplyTopic, &pheromone_filter), 64, false, false, true);
+    if (spec.write_depot_status)
+      status_writer_ = writer(topic(&swarmdds_DepotStatus_desc, kDepotStatusTopic), 64, false, false, true);
     if (spec.read_depot_status)
-      status_reader_ = reader(filtered(&swarmdds_DepotStatus_desc, kDepotStatusTopic, &status_filter), 64);
+      status_reader_ = reader(filtered(&swarmdds_DepotStatus_desc, kDepotStatusTopic, &status_filter), 64, false, false, true);
     if (spec.write_pose) pose_writer_ = writer(topic(&swarmdds_Pose_desc, kPoseTopic), 1, false, true);
     if (spec.read_pose) pose_reader_ = reader(topic(&swarmdds_Pose_desc, kPoseTopic), 1, false, true);
     if (spec.write_clock) clock_writer_ = writer(topic(&swarmdds_Clock_desc, kClockTopic), 1, false, false, true);
@@ -235,7 +242,12 @@ class CyclonePort final : public Port {
     dds_write(it->second, &c.s);
   }
   void write(const Command& x) override { CCommand c(x); dds_write(command_writer_, &c.c); }
-  void write(const Pheromone& x) override { CPheromone c(x); dds_write(pheromone_writer_, &c.p); }
+  void write(const Pheromone& x) override {
+    const dds_entity_t w = x.kind == PheromoneKind::kVisit ? visit_writer_ : reply_writer_;
+    if (w == 0) throw std::logic_error("no writer for this kind of Pheromone");
+    CPheromone c(x);
+    dds_write(w, &c.p);
+  }
   void write(const DepotStatus& x) override { auto c = to_c(x); dds_write(status_writer_, &c); }
   void write(const Pose& x) override { auto c = to_c(x); dds_write(pose_writer_, &c); }
   void write(const Clock& x) override { auto c = to_c(x); dds_write(clock_writer_, &c); }
@@ -267,7 +279,8 @@ class CyclonePort final : public Port {
         if (n < static_cast<int>(kTakeBatch)) break;
       }
     }
-    if (pheromone_reader_) take<swarmdds_Pheromone>(pheromone_reader_, out.pheromones);
+    if (visit_reader_) take<swarmdds_Pheromone>(visit_reader_, out.pheromones);
+    if (reply_reader_) take<swarmdds_Pheromone>(reply_reader_, out.pheromones);
     if (status_reader_) take<swarmdds_DepotStatus>(status_reader_, out.depot_status);
     if (pose_reader_) take<swarmdds_Pose>(pose_reader_, out.poses);
     if (clock_reader_) take<swarmdds_Clock>(clock_reader_, out.clocks);
@@ -398,8 +411,10 @@ class CyclonePort final : public Port {
   std::map<std::string, dds_entity_t> topics_;
   std::map<BodyKey, dds_entity_t> sense_writers_;
   std::vector<dds_entity_t> sense_readers_;
-  dds_entity_t command_writer_ = 0, pheromone_writer_ = 0, status_writer_ = 0, pose_writer_ = 0, clock_writer_ = 0;
-  dds_entity_t command_reader_ = 0, pheromone_reader_ = 0, status_reader_ = 0, pose_reader_ = 0, clock_reader_ = 0;
+  dds_entity_t command_writer_ = 0, visit_writer_ = 0, reply_writer_ = 0, status_writer_ = 0, pose_writer_ = 0,
+               clock_writer_ = 0;
+  dds_entity_t command_reader_ = 0, visit_reader_ = 0, reply_reader_ = 0, status_reader_ = 0, pose_reader_ = 0,
+               clock_reader_ = 0;
   std::vector<dds_entity_t> writers_, readers_;
 
   std::mutex mu_;

@@ -330,14 +330,22 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     register_type<::swarmdds::ClockPubSubType>();
     filter_.self = spec.radio_self;
 
+    auto wq_sense = qos_sense(), wq_command = qos_command();
+    auto rq_sense = rqos_sense(), rq_command = rqos_command();
+    realtime(wq_sense);
+    realtime(wq_command);
+    realtime(rq_sense);
+    realtime(rq_command);
     for (BodyKey b : spec.sense_writers)
-      sense_writers_[b] = make_writer(topic(sense_topic(b), "swarmdds::Sense"), qos_sense());
+      sense_writers_[b] = make_writer(topic(sense_topic(b), "swarmdds::Sense"), wq_sense);
     for (BodyKey b : spec.sense_readers)
-      sense_readers_.push_back(make_reader(topic(sense_topic(b), "swarmdds::Sense"), rqos_sense()));
-    if (spec.write_commands) command_writer_ = make_writer(topic(kCommandTopic, "swarmdds::Command"), qos_command());
-    if (spec.read_commands) command_reader_ = make_reader(topic(kCommandTopic, "swarmdds::Command"), rqos_command());
-    if (spec.write_pheromones) pheromone_writer_ = make_writer(topic(kPheromoneTopic, "swarmdds::Pheromone"), qos_radio());
-    if (spec.read_pheromones) pheromone_reader_ = make_reader(filtered(kPheromoneTopic, "swarmdds::Pheromone"), rqos_radio());
+      sense_readers_.push_back(make_reader(topic(sense_topic(b), "swarmdds::Sense"), rq_sense));
+    if (spec.write_commands) command_writer_ = make_writer(topic(kCommandTopic, "swarmdds::Command"), wq_command);
+    if (spec.read_commands) command_reader_ = make_reader(topic(kCommandTopic, "swarmdds::Command"), rq_command);
+    if (spec.write_visits) visit_writer_ = make_writer(topic(kVisitTopic, "swarmdds::Pheromone"), qos_radio());
+    if (spec.read_visits) visit_reader_ = make_reader(filtered(kVisitTopic, "swarmdds::Pheromone"), rqos_radio());
+    if (spec.write_replies) reply_writer_ = make_writer(topic(kReplyTopic, "swarmdds::Pheromone"), qos_radio());
+    if (spec.read_replies) reply_reader_ = make_reader(filtered(kReplyTopic, "swarmdds::Pheromone"), rqos_radio());
     if (spec.write_depot_status) status_writer_ = make_writer(topic(kDepotStatusTopic, "swarmdds::DepotStatus"), qos_radio());
     if (spec.read_depot_status) status_reader_ = make_reader(filtered(kDepotStatusTopic, "swarmdds::DepotStatus"), rqos_radio());
     if (spec.write_pose) pose_writer_ = make_writer(topic(kPoseTopic, "swarmdds::Pose"), qos_pose());
@@ -358,7 +366,12 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     it->second->write(&x);
   }
   void write(const Command& c) override { auto x = to_fast(c); command_writer_->write(&x); }
-  void write(const Pheromone& p) override { auto x = to_fast(p); pheromone_writer_->write(&x); }
+  void write(const Pheromone& p) override {
+    fd::DataWriter* w = p.kind == PheromoneKind::kVisit ? visit_writer_ : reply_writer_;
+    if (w == nullptr) throw std::logic_error("no writer for this kind of Pheromone");
+    auto x = to_fast(p);
+    w->write(&x);
+  }
   void write(const DepotStatus& d) override { auto x = to_fast(d); status_writer_->write(&x); }
   void write(const Pose& p) override { auto x = to_fast(p); pose_writer_->write(&x); }
   void write(const Clock& c) override { auto x = to_fast(c); clock_writer_->write(&x); }
@@ -384,7 +397,8 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
         commander_of_[info.publication_handle] = c.body();
       }
     }
-    if (pheromone_reader_) take<::swarmdds::Pheromone>(pheromone_reader_, out.pheromones);
+    if (visit_reader_) take<::swarmdds::Pheromone>(visit_reader_, out.pheromones);
+    if (reply_reader_) take<::swarmdds::Pheromone>(reply_reader_, out.pheromones);
     if (status_reader_) take<::swarmdds::DepotStatus>(status_reader_, out.depot_status);
     if (pose_reader_) take<::swarmdds::Pose>(pose_reader_, out.poses);
     if (clock_reader_) take<::swarmdds::Clock>(clock_reader_, out.clocks);
@@ -408,18 +422,16 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
   }
 
   PortStatus status() override {
+    // get_matched_publications is not implemented in Fast DDS 2.9: use the matched statuses.
     PortStatus s;
     s.incompatible_qos = incompatible_.load();
-    std::vector<eprosima::fastrtps::rtps::InstanceHandle_t> h;
     for (auto* w : writers_) {
-      h.clear();
-      w->get_matched_subscriptions(h);
-      s.matched_readers += static_cast<int>(h.size());
+      fd::PublicationMatchedStatus st;
+      if (w->get_publication_matched_status(st) == ReturnCode_t::RETCODE_OK) s.matched_readers += st.current_count;
     }
     for (auto* r : readers_) {
-      h.clear();
-      r->get_matched_publications(h);
-      s.matched_writers += static_cast<int>(h.size());
+      fd::SubscriptionMatchedStatus st;
+      if (r->get_subscription_matched_status(st) == ReturnCode_t::RETCODE_OK) s.matched_writers += st.current_count;
     }
     return s;
   }
@@ -486,7 +498,26 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     q.reliability().kind = spec_.best_effort_writers ? fd::BEST_EFFORT_RELIABILITY_QOS
                                                      : fd::RELIABLE_RELIABILITY_QOS;
   }
+  // Sense and the radio topics keep their last samples for late joiners (transient local): a
+  // discovery probe written once reaches every reader that matches later.
   fd::DataWriterQos qos_sense() const {
+    fd::DataWriterQos q = qos_volatile();
+    q.durability().kind = fd::TRANSIENT_LOCAL_DURABILITY_QOS;
+    return q;
+  }
+  fd::DataReaderQos rqos_sense() const {
+    fd::DataReaderQos q = rqos_volatile();
+    q.durability().kind = fd::TRANSIENT_LOCAL_DURABILITY_QOS;
+    return q;
+  }
+  template <class Q>
+  void realtime(Q& q) const {  // Sense and Command in real time: best effort, latest only
+    if (!spec_.realtime) return;
+    q.reliability().kind = fd::BEST_EFFORT_RELIABILITY_QOS;
+    q.durability().kind = fd::VOLATILE_DURABILITY_QOS;
+    q.history().depth = 1;
+  }
+  fd::DataWriterQos qos_volatile() const {
     fd::DataWriterQos q = fd::DATAWRITER_QOS_DEFAULT;
     common(q);
     reliability(q);
@@ -494,7 +525,7 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     q.history().depth = 8;
     return q;
   }
-  fd::DataReaderQos rqos_sense() const {
+  fd::DataReaderQos rqos_volatile() const {
     fd::DataReaderQos q = fd::DATAREADER_QOS_DEFAULT;
     common(q);
     q.reliability().kind = fd::RELIABLE_RELIABILITY_QOS;
@@ -503,7 +534,7 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     return q;
   }
   fd::DataWriterQos qos_command() const {
-    fd::DataWriterQos q = qos_sense();
+    fd::DataWriterQos q = qos_volatile();
     q.liveliness().kind = fd::AUTOMATIC_LIVELINESS_QOS;
     q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 1000.0);
     q.liveliness().announcement_period =
@@ -511,7 +542,7 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     return q;
   }
   fd::DataReaderQos rqos_command() const {
-    fd::DataReaderQos q = rqos_sense();
+    fd::DataReaderQos q = rqos_volatile();
     q.liveliness().kind = fd::AUTOMATIC_LIVELINESS_QOS;
     q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 1000.0);
     return q;
@@ -527,13 +558,13 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     return q;
   }
   fd::DataWriterQos qos_pose() const {
-    fd::DataWriterQos q = qos_sense();
+    fd::DataWriterQos q = qos_volatile();
     q.reliability().kind = fd::BEST_EFFORT_RELIABILITY_QOS;  // telemetry: the latest is enough
     q.history().depth = 1;
     return q;
   }
   fd::DataReaderQos rqos_pose() const {
-    fd::DataReaderQos q = rqos_sense();
+    fd::DataReaderQos q = rqos_volatile();
     q.reliability().kind = fd::BEST_EFFORT_RELIABILITY_QOS;
     q.history().depth = 1;
     return q;
@@ -596,9 +627,11 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
   std::vector<fd::ContentFilteredTopic*> filtered_topics_;
   std::map<BodyKey, fd::DataWriter*> sense_writers_;
   std::vector<fd::DataReader*> sense_readers_;
-  fd::DataWriter *command_writer_ = nullptr, *pheromone_writer_ = nullptr, *status_writer_ = nullptr,
+  fd::DataWriter *command_writer_ = nullptr, *visit_writer_ = nullptr, *reply_writer_ = nullptr,
+                 *status_writer_ = nullptr,
                  *pose_writer_ = nullptr, *clock_writer_ = nullptr;
-  fd::DataReader *command_reader_ = nullptr, *pheromone_reader_ = nullptr, *status_reader_ = nullptr,
+  fd::DataReader *command_reader_ = nullptr, *visit_reader_ = nullptr, *reply_reader_ = nullptr,
+                 *status_reader_ = nullptr,
                  *pose_reader_ = nullptr, *clock_reader_ = nullptr;
   std::vector<fd::DataWriter*> writers_;
   std::vector<fd::DataReader*> readers_;

@@ -2,6 +2,7 @@
 #include "transport/dds/links.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <thread>
 
 namespace swarm::transport::dds {
@@ -50,13 +51,15 @@ DdsBodyLink::DdsBodyLink(BodyKey self, const LinkConfig& config, std::vector<Bod
   spec.name = body_name(self);
   spec.sense_readers = {self};
   spec.write_commands = true;
-  spec.write_pheromones = spec.read_pheromones = true;
+  spec.write_visits = spec.read_replies = !is_depot(self);
+  spec.read_visits = spec.write_replies = is_depot(self);
   spec.write_depot_status = is_depot(self);
   spec.read_depot_status = !is_depot(self);
   spec.write_pose = config.pose_period_ticks > 0;
   spec.read_clock = true;
   spec.radio_self = self;
   spec.liveliness_lease = config.liveliness_lease;
+  spec.realtime = config.mode == Mode::kRealtime;
   port_ = make_port(spec);
 }
 
@@ -106,6 +109,7 @@ void DdsBodyLink::probe() {
   hello.tick = kHelloTick;
   hello.sender = self_;
   hello.to = is_depot(self_) ? kAllRobots : kAllDepots;
+  hello.kind = is_depot(self_) ? PheromoneKind::kReply : PheromoneKind::kVisit;
   port_->write(hello);
   if (is_depot(self_)) {
     DepotStatus st;
@@ -114,6 +118,10 @@ void DdsBodyLink::probe() {
     port_->write(st);
   }
   ++stats_.probes;
+  if (stats_.probes % 25 == 0)  // a slow discovery explains itself in the process's log
+    std::fprintf(stderr, "%s: discovery: heard %zu/%zu radio peers, %zu/%zu depot beacons, world %s\n",
+                 body_name(self_).c_str(), heard_radio_.size(), radio_peers_.size(), heard_status_.size(),
+                 status_peers_.size(), world_probed_ ? "yes" : "not yet");
   // Both directions with the world carry data, and every peer was heard: ready.
   if (world_probed_ && heard_all_peers()) {
     Command ready;
@@ -234,6 +242,7 @@ DdsWorldLink::DdsWorldLink(const LinkConfig& config, std::vector<BodyKey> bodies
   spec.write_clock = true;
   spec.read_pose = config.pose_period_ticks > 0;
   spec.liveliness_lease = config.liveliness_lease;
+  spec.realtime = config.mode == Mode::kRealtime;
   port_ = make_port(spec);
 }
 

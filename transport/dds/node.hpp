@@ -36,9 +36,10 @@ inline LinkConfig link_config(const Scenario& s, Vendor vendor, int domain, Mode
   c.communication_radius = s.radio().communication_radius_m();
   const double hz = s.timing().tick_rate_hz();
   c.pose_period_ticks = static_cast<std::uint32_t>(std::max(1.0, std::round(hz)));  // 1 Hz telemetry
-  // Discovery probes: a few a second, fewer when there are many participants.
+  // Discovery probes: the radio and Sense topics are transient local, so a probe reaches readers
+  // that match later; repeats only cover losses, less often when there are many participants.
   const auto bodies = s.robots().count() + s.depots().count();
-  c.probe_period = std::chrono::milliseconds(std::max<std::uint32_t>(200, 3 * bodies));
+  c.probe_period = std::chrono::milliseconds(std::max<std::uint32_t>(300, 15 * bodies));
   return c;
 }
 

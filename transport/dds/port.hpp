@@ -22,7 +22,10 @@ bool parse_vendor(const std::string& name, Vendor& out);
 // one topic per other message type. Type names are "swarmdds::<Struct>" for both vendors.
 std::string sense_topic(BodyKey body);
 inline constexpr const char* kCommandTopic = "swarm_command";
-inline constexpr const char* kPheromoneTopic = "swarm_pheromone";
+// Pheromone messages travel on two directed topics, so that a robot's visit reaches depots only
+// and a depot's reply robots only (one shared topic would match every writer with every reader).
+inline constexpr const char* kVisitTopic = "swarm_pheromone_visit";
+inline constexpr const char* kReplyTopic = "swarm_pheromone_reply";
 inline constexpr const char* kDepotStatusTopic = "swarm_depot_status";
 inline constexpr const char* kPoseTopic = "swarm_pose";
 inline constexpr const char* kClockTopic = "swarm_clock";
@@ -36,7 +39,8 @@ struct PortSpec {
   std::vector<BodyKey> sense_writers;    // world
   std::vector<BodyKey> sense_readers;    // a body: its own key
   bool write_commands = false, read_commands = false;
-  bool write_pheromones = false, read_pheromones = false;
+  bool write_visits = false, read_visits = false;    // Pheromone, kind visit: robots -> depots
+  bool write_replies = false, read_replies = false;  // Pheromone, kind reply: depots -> robots
   bool write_depot_status = false, read_depot_status = false;
   bool write_pose = false, read_pose = false;
   bool write_clock = false, read_clock = false;
@@ -47,6 +51,9 @@ struct PortSpec {
   // Deliberately incompatible QoS, for the interop suite's negative case: best-effort writers
   // against reliable readers.
   bool best_effort_writers = false;
+  // Real time: Sense and Command are best effort, latest only (a late Command is replaced by
+  // the next one anyway), which halves the datagrams per tick.
+  bool realtime = false;
 };
 
 // Everything that arrived since the last drain, in arrival order.

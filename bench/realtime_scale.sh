@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Real-time scaling: robot processes (plus 16 depots and the world) at 32 Hz on this machine;
+# a size holds when world overruns and late commands stay under 1%. Usage:
+#   bench/realtime_scale.sh [VENDOR] [SIZES...]      e.g. bench/realtime_scale.sh cyclone 25 50 75
+set -euo pipefail
+cd "$(dirname "$0")/.."
+VENDOR="${1:-cyclone}"; shift || true
+SIZES=("$@"); [ ${#SIZES[@]} -gt 0 ] || SIZES=(25 50 75 100)
+printf "%-8s %7s %10s %10s %10s %10s %12s %10s\n" vendor robots processes ticks/s overrun% late% discovery_s MiB_total
+d=20
+for n in "${SIZES[@]}"; do
+  d=$((d + 1))
+  out=$(build/bin/swarm launch scenarios/bench-realtime.yaml --robots "$n" --vendor "$VENDOR" --mode realtime \
+          --duration 30 --ready-timeout 400 --domain $d --json 2>&1) || { echo "$VENDOR $n: failed: ${out:0:200}"; continue; }
+  python3 -c '
+import json, sys
+r = json.loads(sys.argv[3]); ticks = r["ticks"]; bodies = r["processes"] - 1
+print("%-8s %7s %10d %10.1f %10.2f %10.2f %12.1f %10.0f" % (sys.argv[1], sys.argv[2], r["processes"],
+      r["ticks_per_s"], 100.0 * r["world_overruns"] / ticks, 100.0 * r["late_commands"] / (ticks * bodies),
+      r["discovery_s"], r["memory_mib"]["total"]))' "$VENDOR" "$n" "$out"
+done

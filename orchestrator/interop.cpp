@@ -1,0 +1,397 @@
+// The interoperability matrix: known samples of every type, field-by-field checks, a QoS
+// mismatch that must be reported, and the radio range and address filters across vendors.
+#include "orchestrator/interop.hpp"
+
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "transport/dds/config.hpp"
+#include "transport/dds/port.hpp"
+
+namespace swarm::orchestrator {
+namespace {
+
+namespace dds = swarm::transport::dds;
+using SteadyClock = std::chrono::steady_clock;
+
+constexpr BodyKey kMe = robot_key(7);
+constexpr double kRadius = 2.0, kSlack = 1.0;
+
+// --- known samples: every field set, sequences with several elements, awkward values ---------
+
+Sense sample_sense() {
+  Sense s;
+  s.body = kMe;
+  s.tick = 123456;
+  s.position = {1.25, -3.5};
+  s.heading = -2.75;
+  s.radio_position = {1.5, -3.25};
+  s.carrying = true;
+  s.carried_density = 7;
+  s.load = 42;
+  s.resources.push_back({11, Vec2(0.1, 0.2)});
+  s.resources.push_back({4000000000u, Vec2(-4.9, 4.9)});
+  s.neighbors.push_back({Vec2(0.1, -0.2)});
+  s.beacons.push_back({2, Vec2(2.5, 2.5), 0.25});
+  s.beacons.push_back({0, Vec2(-2.5, -2.5), 0.15});
+  s.manifest.push_back({depot_key(3), {2, 1}});
+  return s;
+}
+
+Command sample_command() {
+  Command c;
+  c.body = kMe;
+  c.tick = 99;
+  c.linear_speed = 0.16;
+  c.angular_speed = -1.33;
+  c.pickup = true;
+  c.resource = 17;
+  c.drop = true;
+  c.activity = Activity::kAvoiding;
+  c.goal_seq = 5;
+  c.goal_remembered = true;
+  c.goal = {3.75, -0.5};
+  c.sends.push_back({depot_key(1), {1, 0}});
+  c.sends.push_back({kBroadcast, {0, 3}});
+  return c;
+}
+
+Pheromone sample_pheromone() {
+  Pheromone p;
+  p.tick = 77;
+  p.sender = depot_key(2);
+  p.to = kMe;
+  p.seq = 9;
+  p.sender_position = {0.5, 0.25};
+  p.kind = PheromoneKind::kReply;
+  p.request = true;
+  p.has_sighting = true;
+  p.sighting = {Vec2(1, 2), 0.5, 3};
+  p.waypoints = {{Vec2(3, -3), 0.999, 4}, {Vec2(-1.5, 2.25), 0.001, 0}, {Vec2(4.9, 4.9), 1.0, 8}};
+  return p;
+}
+
+DepotStatus sample_status() { return {32, depot_key(2), 4, {0.5, 0.25}, {-2.5, 2.5}, 0.15, 12, 5}; }
+Pose sample_pose() { return {64, kMe, {1.0, -1.0}, 3.0, Activity::kSearching, true}; }
+Clock sample_clock() { return {1000, 31.25, RunPhase::kRunning}; }
+
+// --- field-by-field comparison: the first difference, or empty -------------------------------
+
+std::string diff(const char* what, bool same) { return same ? "" : std::string(what) + " differs"; }
+
+std::string compare(const Sense& a, const Sense& b) {
+  if (a.body != b.body || a.tick != b.tick) return "body/tick differ";
+  if (a.position != b.position || a.heading != b.heading || a.radio_position != b.radio_position)
+    return "pose differs";
+  if (a.carrying != b.carrying || a.carried_density != b.carried_density || a.load != b.load)
+    return "carrying/density/load differ";
+  if (a.resources.size() != b.resources.size()) return "resources length differs";
+  for (std::size_t i = 0; i < a.resources.size(); ++i)
+    if (a.resources[i].id != b.resources[i].id || a.resources[i].position != b.resources[i].position)
+      return "resources[" + std::to_string(i) + "] differs";
+  if (a.neighbors.size() != b.neighbors.size() || (a.neighbors.size() && a.neighbors[0].offset != b.neighbors[0].offset))
+    return "neighbors differ";
+  if (a.beacons.size() != b.beacons.size()) return "beacons length differs";
+  for (std::size_t i = 0; i < a.beacons.size(); ++i)
+    if (a.beacons[i].depot != b.beacons[i].depot || a.beacons[i].position != b.beacons[i].position ||
+        a.beacons[i].radius != b.beacons[i].radius)
+      return "beacons[" + std::to_string(i) + "] differs";
+  if (a.manifest.size() != b.manifest.size()) return "manifest length differs";
+  for (std::size_t i = 0; i < a.manifest.size(); ++i)
+    if (a.manifest[i].sender != b.manifest[i].sender || a.manifest[i].counts[0] != b.manifest[i].counts[0] ||
+        a.manifest[i].counts[1] != b.manifest[i].counts[1])
+      return "manifest[" + std::to_string(i) + "] differs";
+  return "";
+}
+
+std::string compare(const Command& a, const Command& b) {
+  if (a.body != b.body || a.tick != b.tick) return "body/tick differ";
+  if (a.linear_speed != b.linear_speed || a.angular_speed != b.angular_speed) return "speeds differ";
+  if (a.pickup != b.pickup || a.resource != b.resource || a.drop != b.drop) return "pickup/drop differ";
+  if (a.activity != b.activity) return "activity differs";
+  if (a.goal_seq != b.goal_seq || a.goal_remembered != b.goal_remembered || a.goal != b.goal)
+    return "goal differs";
+  if (a.sends.size() != b.sends.size()) return "sends length differs";
+  for (std::size_t i = 0; i < a.sends.size(); ++i)
+    if (a.sends[i].to != b.sends[i].to || a.sends[i].counts[0] != b.sends[i].counts[0] ||
+        a.sends[i].counts[1] != b.sends[i].counts[1])
+      return "sends[" + std::to_string(i) + "] differs";
+  return "";
+}
+
+bool same(const Waypoint& a, const Waypoint& b) {
+  return a.position == b.position && a.strength == b.strength && a.density == b.density;
+}
+
+std::string compare(const Pheromone& a, const Pheromone& b) {
+  if (a.tick != b.tick || a.sender != b.sender || a.to != b.to || a.seq != b.seq) return "header differs";
+  if (a.sender_position != b.sender_position) return "sender_position differs";
+  if (a.kind != b.kind || a.request != b.request || a.has_sighting != b.has_sighting) return "flags differ";
+  if (!same(a.sighting, b.sighting)) return "sighting differs";
+  if (a.waypoints.size() != b.waypoints.size()) return "waypoints length differs";
+  for (std::size_t i = 0; i < a.waypoints.size(); ++i)
+    if (!same(a.waypoints[i], b.waypoints[i])) return "waypoints[" + std::to_string(i) + "] differs";
+  return "";
+}
+
+std::string compare(const DepotStatus& a, const DepotStatus& b) {
+  return diff("DepotStatus", a.tick == b.tick && a.depot == b.depot && a.seq == b.seq &&
+                                 a.sender_position == b.sender_position && a.position == b.position &&
+                                 a.radius == b.radius && a.load == b.load && a.waypoints == b.waypoints);
+}
+std::string compare(const Pose& a, const Pose& b) {
+  return diff("Pose", a.tick == b.tick && a.body == b.body && a.position == b.position &&
+                          a.heading == b.heading && a.activity == b.activity && a.carrying == b.carrying);
+}
+std::string compare(const Clock& a, const Clock& b) {
+  return diff("Clock", a.tick == b.tick && a.sim_time_s == b.sim_time_s && a.phase == b.phase);
+}
+
+// --- endpoints per case ------------------------------------------------------------------------
+
+dds::PortSpec spec_for(const std::string& type, bool writer, const std::string& vendor, int domain) {
+  dds::PortSpec s;
+  dds::parse_vendor(vendor, s.vendor);
+  s.domain = domain;
+  s.name = writer ? "interop_pub" : "interop_sub";
+  s.radio_self = kMe;
+  if (type == "Sense") (writer ? s.sense_writers : s.sense_readers) = {kMe};
+  if (type == "Command") (writer ? s.write_commands : s.read_commands) = true;
+  if (type == "Pheromone" || type == "RangeFilter") (writer ? s.write_replies : s.read_replies) = true;
+  if (type == "DepotStatus" || type == "RangeFilter") (writer ? s.write_depot_status : s.read_depot_status) = true;
+  if (type == "Pose") (writer ? s.write_pose : s.read_pose) = true;
+  if (type == "Clock") (writer ? s.write_clock : s.read_clock) = true;
+  return s;
+}
+
+// Range case samples: (DepotStatus seq, position) and pheromones (seq, to, position).
+const std::pair<std::uint32_t, Vec2> kStatusAt[] = {{1, {1.0, 0.5}}, {2, {2.5, 2.5}}, {3, {8, 8}}};
+struct AddressedAt {
+  std::uint32_t seq;
+  BodyKey to;
+  Vec2 at;
+};
+const AddressedAt kPheromoneAt[] = {{11, kMe, {0.5, -0.5}}, {12, robot_key(8), {0.5, -0.5}}, {13, kMe, {-9, 0}}};
+
+void publish_once(dds::Port& port, const std::string& type) {
+  if (type == "Sense") port.write(sample_sense());
+  if (type == "Command") port.write(sample_command());
+  if (type == "Pheromone") port.write(sample_pheromone());
+  if (type == "DepotStatus") port.write(sample_status());
+  if (type == "Pose") port.write(sample_pose());
+  if (type == "Clock") port.write(sample_clock());
+  if (type == "RangeFilter") {
+    for (const auto& [seq, at] : kStatusAt) {
+      DepotStatus d = sample_status();
+      d.seq = seq;
+      d.sender_position = at;
+      port.write(d);
+    }
+    for (const auto& p : kPheromoneAt) {
+      Pheromone x = sample_pheromone();
+      x.seq = p.seq;
+      x.to = p.to;
+      x.sender_position = p.at;
+      port.write(x);
+    }
+  }
+}
+
+std::atomic<bool> g_peer_stop{false};
+
+std::string self_exe() {
+  char buf[4096];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) throw std::runtime_error("cannot find this executable");
+  buf[n] = '\0';
+  return buf;
+}
+
+pid_t spawn_peer(const InteropCase& c, int domain, double seconds) {
+  const std::string exe = self_exe();
+  std::vector<std::string> argv{exe, "interop-peer", "--vendor", c.pub, "--type", c.type,
+                                "--domain", std::to_string(domain), "--seconds", std::to_string(seconds)};
+  if (c.incompatible) argv.push_back("--incompatible");
+  std::vector<char*> args;
+  for (auto& a : argv) args.push_back(a.data());
+  args.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    execv(args[0], args.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+void stop_peer(pid_t pid) {
+  if (pid <= 0) return;
+  kill(pid, SIGTERM);
+  for (int i = 0; i < 100; ++i) {
+    if (waitpid(pid, nullptr, WNOHANG) == pid) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+}
+
+template <class T>
+std::string check_received(const std::vector<T>& got, const T& want, bool& received) {
+  for (const auto& g : got) {
+    received = true;
+    const std::string d = compare(g, want);
+    if (!d.empty()) return "data not correct: " + d;
+  }
+  return "";
+}
+
+void run_case(InteropCase& c, int domain, double timeout_s) {
+  const auto t0 = SteadyClock::now();
+  const pid_t peer = spawn_peer(c, domain, timeout_s + 5);
+  auto port = dds::make_port(spec_for(c.type, false, c.sub, domain));
+  if (c.type == "RangeFilter") port->set_filter({0, 0}, kRadius + kSlack);
+  dds::Arrivals a;
+  bool received = false;
+  std::string wrong;
+  std::set<std::uint32_t> status_seqs, pheromone_seqs;
+  std::optional<SteadyClock::time_point> settled;  // when the outcome was first visible
+  const double linger = c.type == "RangeFilter" || c.incompatible ? 2.0 : 0.0;
+  while (std::chrono::duration<double>(SteadyClock::now() - t0).count() < timeout_s) {
+    port->wait(std::chrono::milliseconds(20));
+    port->drain(a);
+    std::string w;
+    if (c.type == "Sense") w = check_received(a.senses, sample_sense(), received);
+    if (c.type == "Command") w = check_received(a.commands, sample_command(), received);
+    if (c.type == "Pheromone") w = check_received(a.pheromones, sample_pheromone(), received);
+    if (c.type == "DepotStatus") w = check_received(a.depot_status, sample_status(), received);
+    if (c.type == "Pose") w = check_received(a.poses, sample_pose(), received);
+    if (c.type == "Clock") w = check_received(a.clocks, sample_clock(), received);
+    if (c.type == "RangeFilter") {
+      for (const auto& d : a.depot_status) status_seqs.insert(d.seq);
+      for (const auto& p : a.pheromones) pheromone_seqs.insert(p.seq);
+      received = status_seqs.count(1) && pheromone_seqs.count(11);
+    }
+    a.clear();
+    if (!w.empty()) wrong = w;
+    const auto st = port->status();
+    const bool visible = c.incompatible ? st.incompatible_qos > 0 : (received && st.matched_writers > 0);
+    if (visible && !settled) settled = SteadyClock::now();
+    if (settled && std::chrono::duration<double>(SteadyClock::now() - *settled).count() >= linger) break;
+  }
+  const auto st = port->status();
+  port.reset();
+  stop_peer(peer);
+  c.seconds = std::chrono::duration<double>(SteadyClock::now() - t0).count();
+  std::ostringstream d;
+  d << "matched writers " << st.matched_writers << ", incompatible QoS " << st.incompatible_qos
+    << ", data " << (received ? "received" : "not received");
+  if (c.incompatible) {
+    c.passed = st.incompatible_qos > 0 && !received;
+    d << " (expected: incompatible QoS reported, no data)";
+  } else if (c.type == "RangeFilter") {
+    // DDS-level filters: the far DepotStatus and the pheromone for someone else never arrive; the
+    // exact disc test (the links') keeps only the one inside the radius.
+    std::set<std::uint32_t> exact;
+    for (const auto& [seq, at] : kStatusAt)
+      if (status_seqs.count(seq) && within_range(at, {0, 0}, kRadius)) exact.insert(seq);
+    c.passed = received && !status_seqs.count(3) && !pheromone_seqs.count(12) && !pheromone_seqs.count(13) &&
+               exact == std::set<std::uint32_t>{1};
+    d << "; DepotStatus seqs arrived:";
+    for (auto s : status_seqs) d << " " << s;
+    d << "; Pheromone seqs arrived:";
+    for (auto s : pheromone_seqs) d << " " << s;
+    d << " (expected: 1 and 11 arrive, 3, 12 and 13 never; 2 arrives or not, the exact test drops it)";
+  } else {
+    c.passed = received && st.matched_writers > 0 && wrong.empty();
+    if (!wrong.empty()) d << "; " << wrong;
+    d << " (expected: matched, data received and correct)";
+  }
+  c.detail = d.str();
+}
+
+std::string xml_escape(const std::string& s) {
+  std::string o;
+  for (char ch : s) {
+    switch (ch) {
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '&': o += "&amp;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += ch;
+    }
+  }
+  return o;
+}
+
+}  // namespace
+
+std::vector<InteropCase> run_interop(const InteropOptions& o) {
+  const std::string dir = (std::filesystem::temp_directory_path() / ("swarm-interop-" + std::to_string(getpid()))).string();
+  std::filesystem::create_directories(dir);
+  dds::export_config(dds::write_config_files(dir, {}));
+  std::vector<InteropCase> cases;
+  for (const char* type : {"Sense", "Command", "Pheromone", "DepotStatus", "Pose", "Clock", "RangeFilter"})
+    for (const auto& pub : o.vendors)
+      for (const auto& sub : o.vendors)
+        cases.push_back({std::string(type) + " " + pub + "->" + sub, type, pub, sub});
+  for (const auto& pub : o.vendors)
+    for (const auto& sub : o.vendors)
+      cases.push_back({"IncompatibleQos " + pub + "->" + sub, "DepotStatus", pub, sub, true});
+  int domain = o.base_domain;
+  for (auto& c : cases) run_case(c, domain++, o.case_timeout_s);
+  std::filesystem::remove_all(dir);
+  return cases;
+}
+
+std::string junit_xml(const std::vector<InteropCase>& cases) {
+  int failures = 0;
+  double total = 0;
+  for (const auto& c : cases) {
+    failures += !c.passed;
+    total += c.seconds;
+  }
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  x << "<testsuites name=\"swarm-interop\" tests=\"" << cases.size() << "\" failures=\"" << failures
+    << "\" time=\"" << total << "\">\n";
+  x << "  <testsuite name=\"dds-interop\" tests=\"" << cases.size() << "\" failures=\"" << failures
+    << "\" time=\"" << total << "\">\n";
+  for (const auto& c : cases) {
+    const std::string cls = c.incompatible ? "IncompatibleQos" : c.type;
+    x << "    <testcase classname=\"interop." << cls << "\" name=\"" << c.pub << "->" << c.sub << "\" time=\""
+      << c.seconds << "\">\n";
+    if (!c.passed) x << "      <failure message=\"" << xml_escape(c.detail) << "\"/>\n";
+    x << "      <system-out>" << xml_escape(c.detail) << "</system-out>\n";
+    x << "    </testcase>\n";
+  }
+  x << "  </testsuite>\n</testsuites>\n";
+  return x.str();
+}
+
+int interop_peer(const std::string& vendor, const std::string& type, int domain, bool incompatible,
+                 double seconds) {
+  signal(SIGTERM, [](int) { g_peer_stop.store(true); });
+  dds::PortSpec spec = spec_for(type, true, vendor, domain);
+  spec.best_effort_writers = incompatible;
+  auto port = dds::make_port(spec);
+  const auto t0 = SteadyClock::now();
+  while (!g_peer_stop.load() && std::chrono::duration<double>(SteadyClock::now() - t0).count() < seconds) {
+    publish_once(*port, type);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return 0;
+}
+
+}  // namespace swarm::orchestrator

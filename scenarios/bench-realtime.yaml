@@ -1,0 +1,11 @@
+# Real-time scaling benchmark: robots spread over a 40 x 40 m arena with 16 collection zones and
+# 1 resource per m^2 (replenished), so that the swarm stays as dense as ch. 6's. `--robots N`
+# sets the swarm size; bench/realtime_scale.sh sweeps it.
+name: bench-realtime
+algorithm: mpfa_static
+arena: {width_m: 40, height_m: 40}
+robots: {count: 100}
+depots: {count: 16, radius_m: 0.25, placement: uniform}
+resources: {distribution: random, count: 1600, radius_m: 0.05, replenish: true}
+stop: {duration_s: 30}
+timing: {tick_rate_hz: 32, probability_check_period_s: 5.0}

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# swarm launch: every robot, depot and the world as processes over DDS. Lock-step with
+# --vendor fast, cyclone and mixed must give the in-process event_log_sha256; a crashed child
+# and Ctrl-C must tear everything down (no process left, no /dev/shm file).
+set -u
+SWARM="$1"; SRC="$2"; BASE_DOMAIN="${3:-40}"
+SCEN="$SRC/scenarios/ch5-small.yaml"
+fail=0
+left_over() {  # processes of domain $1 still alive
+  pgrep -f "swarm-(world|agent|depot) .*--domain $1 " || true
+}
+expected=$("$SWARM" run "$SCEN" --json --quiet | python3 -c 'import json,sys; print(json.load(sys.stdin)["event_log_sha256"])')
+echo "in-process: $expected"
+d=$BASE_DOMAIN
+for v in fast cyclone mixed; do
+  d=$((d + 1))
+  out=$(timeout 300 "$SWARM" launch "$SCEN" --vendor "$v" --mode lockstep --domain $d --json --timeout 240)
+  rc=$?
+  got=$(python3 -c 'import json,sys; d=json.loads(sys.argv[1]); print(d["event_log_sha256"], d["processes"], d["orphans"], len(d["shm_leftovers"]), round(d["ticks_per_s"]))' "$out" 2>/dev/null)
+  echo "$v: rc=$rc $got"
+  set -- $got
+  if [ "$rc" -ne 0 ] || [ "${1:-}" != "$expected" ] || [ "${2:-}" != 11 ] || [ "${3:-}" != False ] || [ "${4:-}" != 0 ]; then
+    echo "FAIL launch $v"; fail=1
+  fi
+  if [ -n "$(left_over $d)" ]; then echo "FAIL $v: processes left"; fail=1; fi
+done
+
+# A child that crashes mid-run: the launcher reports it, exits 1, and leaves nothing behind.
+d=$((d + 1))
+shm_before=$(ls /dev/shm | wc -l)
+timeout 300 "$SWARM" launch "$SCEN" --vendor mixed --mode realtime --domain $d --json --timeout 200 > /dev/null 2>&1 &
+lp=$!
+victim=""
+for _ in $(seq 1 100); do
+  victim=$(pgrep -f "swarm-agent .*--domain $d .*--index 3( |$)" | head -1)
+  [ -n "$victim" ] && break
+  sleep 0.1
+done
+sleep 4
+if [ -n "$victim" ]; then kill -SEGV "$victim"; fi
+wait $lp; rc=$?
+sleep 0.5
+if [ "$rc" -eq 0 ] || [ -z "$victim" ]; then echo "FAIL crash: launcher rc=$rc victim=$victim"; fail=1; else echo "ok   crash: launcher rc=$rc"; fi
+if [ -n "$(left_over $d)" ]; then echo "FAIL crash: processes left: $(left_over $d)"; fail=1; fi
+if [ "$(ls /dev/shm | wc -l)" -gt "$shm_before" ]; then echo "FAIL crash: /dev/shm leftovers"; fail=1; fi
+
+# Ctrl-C on the launcher: orderly teardown.
+d=$((d + 1))
+timeout 300 "$SWARM" launch "$SCEN" --vendor fast --mode realtime --domain $d --json --timeout 200 > /dev/null 2>&1 &
+lp=$!
+for _ in $(seq 1 100); do
+  [ -n "$(pgrep -f "swarm-depot .*--domain $d ")" ] && break
+  sleep 0.1
+done
+sleep 3
+kill -INT $lp
+wait $lp; rc=$?
+sleep 0.5
+if [ "$rc" -eq 0 ]; then echo "FAIL ctrl-c: launcher rc=0"; fail=1; else echo "ok   ctrl-c: launcher rc=$rc"; fi
+if [ -n "$(left_over $d)" ]; then echo "FAIL ctrl-c: processes left"; fail=1; fi
+exit $fail
