@@ -76,7 +76,7 @@ std::string cyclone_config_xml(const NetworkConfig& net) {
       <!-- Hundreds of participants starting at once starve for CPU: a 10 s lease (the default)
            expires before renewals get through, and their endpoints are dropped. -->
       <LeaseDuration>120 s</LeaseDuration>
-      <SPDPInterval>5 s</SPDPInterval>
+      <SPDPInterval>20 s</SPDPInterval>
       <ParticipantIndex>auto</ParticipantIndex>
       <MaxAutoParticipantIndex>)"
     << std::min(max_participants(net) - 1, std::max(net.participants_per_host, 64)) << R"(</MaxAutoParticipantIndex>

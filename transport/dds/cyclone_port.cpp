@@ -369,7 +369,12 @@ class CyclonePort final : public Port {
     dds_qset_resource_limits(q, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
     const dds_data_representation_id_t xcdr1[] = {DDS_DATA_REPRESENTATION_XCDR1};
     dds_qset_data_representation(q, 1, xcdr1);
-    if (liveliness) dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, DDS_MSECS(spec_.liveliness_lease.count()));
+    // Real time: asserted by the Commands themselves, 32 a second (automatic liveliness adds a
+    // participant message to every peer every period). Lock-step: automatic, because a world
+    // waiting for one body stops every other body's Commands.
+    if (liveliness)
+      dds_qset_liveliness(q, spec_.realtime ? DDS_LIVELINESS_MANUAL_BY_TOPIC : DDS_LIVELINESS_AUTOMATIC,
+                          DDS_MSECS(spec_.liveliness_lease.count()));
     return q;
   }
   dds_entity_t writer(dds_entity_t topic, int depth, bool liveliness = false, bool best_effort = false,

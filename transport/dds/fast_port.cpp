@@ -535,7 +535,10 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
   }
   fd::DataWriterQos qos_command() const {
     fd::DataWriterQos q = qos_volatile();
-    q.liveliness().kind = fd::AUTOMATIC_LIVELINESS_QOS;
+    // Real time: asserted by the Commands themselves, 32 a second (automatic liveliness adds a
+    // participant message to every peer every period). Lock-step: automatic, because a world
+    // waiting for one body stops every other body's Commands.
+    q.liveliness().kind = spec_.realtime ? fd::MANUAL_BY_TOPIC_LIVELINESS_QOS : fd::AUTOMATIC_LIVELINESS_QOS;
     q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 1000.0);
     q.liveliness().announcement_period =
         eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 4000.0);
@@ -543,7 +546,7 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
   }
   fd::DataReaderQos rqos_command() const {
     fd::DataReaderQos q = rqos_volatile();
-    q.liveliness().kind = fd::AUTOMATIC_LIVELINESS_QOS;
+    q.liveliness().kind = spec_.realtime ? fd::MANUAL_BY_TOPIC_LIVELINESS_QOS : fd::AUTOMATIC_LIVELINESS_QOS;
     q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 1000.0);
     return q;
   }

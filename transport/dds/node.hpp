@@ -2,6 +2,7 @@
 // every tick, in order; real time: the newest Sense), until the world says the run is over.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -39,7 +40,7 @@ inline LinkConfig link_config(const Scenario& s, Vendor vendor, int domain, Mode
   // Discovery probes: the radio and Sense topics are transient local, so a probe reaches readers
   // that match later; repeats only cover losses, less often when there are many participants.
   const auto bodies = s.robots().count() + s.depots().count();
-  c.probe_period = std::chrono::milliseconds(std::max<std::uint32_t>(300, 15 * bodies));
+  c.probe_period = std::chrono::milliseconds(std::clamp<std::uint32_t>(15 * bodies, 300, 1000));
   return c;
 }
 
@@ -140,7 +141,9 @@ NodeExit run_body(DdsBodyLink& link, Logic& logic, Mode mode, std::chrono::secon
       break;
     }
     reactor->work();
-    reactor->wait(std::chrono::milliseconds(50));
+    // Discovery needs the pump (probes); afterwards the DDS thread does the work and this
+    // thread only watches for the end, so it wakes rarely.
+    reactor->wait(std::chrono::milliseconds(link.phase() == RunPhase::kHello ? 50 : 250));
   }
   reactor->close();
   link.on_data(nullptr);
