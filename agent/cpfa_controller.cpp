@@ -69,6 +69,11 @@ RobotConfig robot_config(const Scenario& s) {
       1, static_cast<std::uint32_t>(std::lround(r.depot_reply_timeout_s() * c.tick_rate_hz)));
   c.forage_area = Rect::centred(s.arena().width_m(), s.arena().height_m())
                       .inset(s.arena().forage_inset_m());
+  for (const auto& o : s.obstacles()) {
+    const double hw = o.width_m() / 2 + r.radius_m(), hh = o.height_m() / 2 + r.radius_m();
+    c.obstacles.push_back({o.centre().x() - hw, o.centre().y() - hh, o.centre().x() + hw,
+                           o.centre().y() + hh});
+  }
   return c;
 }
 
@@ -135,7 +140,7 @@ void CpfaController::begin_search(bool informed) {
 void CpfaController::next_search_step() {
   double theta = heading_ + rng_.normal(0.0, turning_sd());
   Vec2 next = pos_ + config_.search_step * unit(theta);
-  for (int k = 0; k < 10 && !config_.forage_area.contains(next); ++k) {
+  for (int k = 0; k < 10 && config_.blocked(next); ++k) {
     theta -= kWallTurn;  // at the forage edge the research code turns right and tries again
     next = pos_ + config_.search_step * unit(theta);
   }
@@ -221,7 +226,9 @@ void CpfaController::arrive(Command& cmd, Outbox& out) {
       use_site_fidelity = rng_.uniform() < poisson_cdf(density_, p_.lambda_sf);
     }
   }
-  if (has_fidelity_) {
+  // The site a robot returns to is a sighting its depot may steer by (eq. 5.1); a visit
+  // without one withdraws the robot's last.
+  if (has_fidelity_ && use_site_fidelity) {
     visit.has_sighting = true;
     visit.sighting = {fidelity_, 1.0, density_};
   }
@@ -238,6 +245,11 @@ void CpfaController::arrive(Command& cmd, Outbox& out) {
 bool CpfaController::returning(const Sense& s, Command& cmd, Outbox& out, Motion& m) {
   for (const auto& b : s.beacons)
     if (b.depot == return_depot_) return_beacon_ = b;
+  // mpfa_central: while the depot carries its load to the centre, its foragers wait (ch. 5.7.5).
+  if (!return_beacon_.open) {
+    m = {};
+    return true;
+  }
   // Inside the zone (the research code's test); a hair inside so that the world, which checks
   // the same distance in true coordinates, agrees despite rounding.
   if (within_range(pos_, return_beacon_.position, return_beacon_.radius * (1 - 1e-9))) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "core/geometry.hpp"
 #include "core/messages.hpp"
@@ -30,6 +31,14 @@ struct RobotConfig {
   bool informed_clock_in_steps = false;         // eq. 5.2's t: seconds (false) or search steps
   std::uint32_t reply_timeout_ticks = 32;
   Rect forage_area;
+  // The arena's static obstacles, grown by the robot's radius: known a priori like the walls.
+  std::vector<Rect> obstacles;
+  bool blocked(const Vec2& p) const {
+    if (!forage_area.contains(p)) return true;
+    for (const auto& o : obstacles)
+      if (o.contains(p)) return true;
+    return false;
+  }
 };
 RobotConfig robot_config(const Scenario& s);
 

@@ -63,6 +63,7 @@ struct Beacon {
   std::uint32_t depot = 0;  // depot index
   Vec2 position{0, 0};
   double radius = 0;
+  bool open = true;  // takes deliveries now (false while the depot travels to the central depot)
 };
 
 // Distributed mode: how many counted messages a sender within range published at tick-1 for
@@ -87,7 +88,11 @@ struct Sense {
   Vec2 radio_position{0, 0};  // true position: stamped on radio messages by the node, not logic
   bool carrying = false;
   std::uint32_t carried_density = 0;  // resources near the carried one when it was picked up (c)
-  std::uint32_t load = 0;             // depots: resources delivered here
+  std::uint32_t load = 0;             // depots: resources held here
+  // Global information, only for mpfa_global_*: the centroid the world's k-means gives this
+  // depot. No other algorithm may read it.
+  bool has_oracle_goal = false;
+  Vec2 oracle_goal{0, 0};
   SmallVec<SensedResource, 8> resources;
   SmallVec<Neighbor, 8> neighbors;
   SmallVec<Beacon, 4> beacons;  // the nearest zones, nearest first

@@ -13,6 +13,7 @@ enum class Stream : std::uint64_t {
   kWorldNoise = 4,  // one per robot: the world's odometry error (ch. 5.6.1)
   kReplenish = 5,   // new resources placed after pickups
   kEvolution = 6,   // the genetic algorithm
+  kOracle = 7,      // global k-means seeding (mpfa_global_* only)
 };
 
 // xoshiro256** seeded through splitmix64; distributions are written here, not taken from

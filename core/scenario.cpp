@@ -271,6 +271,10 @@ Scenario default_scenario() {
   d->set_count(4);
   d->set_radius_m(0.25);
   d->set_placement(scenario::UNIFORM);
+  d->set_speed_mps(0.032);
+  d->set_capacity(24);
+  d->set_central_radius_m(0.25);
+  d->set_transport_speed_mps(0.16);
   auto* res = s.mutable_resources();
   res->set_distribution(scenario::PARTIALLY_CLUSTERED);
   res->set_count(256);
@@ -289,6 +293,7 @@ Scenario default_scenario() {
   t->set_tick_rate_hz(32);
   t->set_probability_check_period_s(5.0);
   t->set_informed_decay_clock(scenario::SECONDS);
+  s.mutable_ddsa()->set_gap_m(0.41);
   return s;
 }
 
@@ -390,6 +395,18 @@ void apply_overrides(Scenario& s, const Overrides& o) {
 
 ForagingParams foraging_params(const Scenario& s) {
   ForagingParams p = kCpfaStaticSet;
+  switch (s.algorithm()) {
+    case scenario::MPFA_DYNAMIC:
+    case scenario::MPFA_CENTRAL:
+      p = kDynamicMpfaSet;
+      break;
+    case scenario::MPFA_GLOBAL_STATIC:
+    case scenario::MPFA_GLOBAL_DYNAMIC:
+      p = kGlobalStaticMpfaSet;
+      break;
+    default:
+      break;
+  }
   const auto& f = s.parameters();
   if (f.has_probability_of_switching_to_search())
     p.p_switch_to_search = f.probability_of_switching_to_search();
@@ -572,6 +589,34 @@ std::vector<std::string> validate(const Scenario& s) {
   non_negative(fp.lambda_sf, "parameters.rate_of_site_fidelity");
   non_negative(fp.lambda_lp, "parameters.rate_of_laying_pheromone");
   non_negative(fp.lambda_pd, "parameters.rate_of_pheromone_decay");
+
+  const auto alg = s.algorithm();
+  need(alg != scenario::MPFA_EXPLOSION && alg != scenario::MPFA_T, "algorithm",
+       algorithm_name(alg) + " (ch. 6 transport networks) is not built yet");
+  if (alg == scenario::MPFA_DYNAMIC || alg == scenario::MPFA_GLOBAL_DYNAMIC || alg == scenario::MPFA_CENTRAL)
+    positive(d.speed_mps(), "depots.speed_mps");
+  if (alg == scenario::MPFA_CENTRAL) {
+    need(d.capacity() >= 1, "depots.capacity", "must be at least 1 for mpfa_central");
+    positive(d.central_radius_m(), "depots.central_radius_m");
+    positive(d.transport_speed_mps(), "depots.transport_speed_mps");
+  }
+  if (alg == scenario::DDSA) positive(s.ddsa().gap_m(), "ddsa.gap_m");
+  for (int i = 0; i < s.obstacles_size(); ++i) {
+    const auto& o = s.obstacles(i);
+    const std::string f = "obstacles[" + std::to_string(i) + "]";
+    positive(o.width_m(), f + ".width_m");
+    positive(o.height_m(), f + ".height_m");
+    need(std::abs(o.centre().x()) + o.width_m() / 2 < half_w &&
+             std::abs(o.centre().y()) + o.height_m() / 2 < half_h,
+         f, "lies outside the arena");
+    // Zones must stay reachable: an obstacle may not cover a uniform or explicit depot site,
+    // nor the central nest.
+    const double cx = o.centre().x(), cy = o.centre().y();
+    const double dx = std::max(0.0, std::abs(cx) - o.width_m() / 2);
+    const double dy = std::max(0.0, std::abs(cy) - o.height_m() / 2);
+    need(std::hypot(dx, dy) > d.radius_m() * std::sqrt(std::max<double>(1, d.count())) + r.radius_m() * 4,
+         f, "covers or crowds the central nest: keep it clear of the arena centre");
+  }
 
   positive(s.stop().duration_s(), "stop.duration_s");
   probability(s.stop().collected_fraction(), "stop.collected_fraction");

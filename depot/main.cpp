@@ -3,7 +3,7 @@
 
 #include <iostream>
 
-#include "depot/static_depot.hpp"
+#include "depot/logic.hpp"
 #include "transport/dds/node.hpp"
 #include "world/layout.hpp"
 
@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
     std::vector<BodyKey> robots;
     for (std::uint32_t i = 0; i < layout.robots.size(); ++i) robots.push_back(robot_key(i));
     dds::DdsBodyLink link(depot_key(index), dds::link_config(s, vendor, domain, mode), robots, {});
-    depot::StaticDepot logic(index, depot::depot_config(s, layout.depots[index].radius));
+    depot::DepotLogic logic(s, index, depot::site_info(layout, index));
     return static_cast<int>(dds::run_body(link, logic, mode, std::chrono::seconds(ready_timeout)));
   } catch (const std::exception& e) {
     std::cerr << "swarm-depot depot-" << index << ": " << e.what() << "\n";

@@ -5,7 +5,7 @@
 #include <chrono>
 
 #include "agent/cpfa_controller.hpp"
-#include "depot/static_depot.hpp"
+#include "depot/logic.hpp"
 #include "world/placement.hpp"
 
 namespace swarm::orchestrator {
@@ -26,9 +26,9 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
   for (std::uint32_t i = 0; i < layout.robots.size(); ++i)
     robots.emplace_back(i, params, rcfg, Rng(s.seed(), Stream::kRobot, i),
                         layout.robots[i].home_depot);
-  std::vector<depot::StaticDepot> depots;
+  std::vector<depot::DepotLogic> depots;
   for (std::uint32_t j = 0; j < layout.depots.size(); ++j)
-    depots.emplace_back(j, depot::depot_config(s, layout.depots[j].radius));
+    depots.emplace_back(s, j, depot::site_info(layout, j));
 
   const auto& keys = w.bodies();
   std::vector<transport::BodyLink*> links;
@@ -71,7 +71,7 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
   r.robots = w.robots();
   for (std::uint32_t j = 0; j < layout.depots.size(); ++j) {
     DepotView d;
-    d.position = layout.depots[j].position;
+    d.position = w.depot_position(j);
     d.radius = layout.depots[j].radius;
     d.load = r.metrics.collected_per_zone[j];
     depots[j].pheromones().live(w.sim_time(), d.waypoints);

@@ -45,7 +45,9 @@ Sense sample_sense() {
   s.resources.push_back({4000000000u, Vec2(-4.9, 4.9)});
   s.neighbors.push_back({Vec2(0.1, -0.2)});
   s.beacons.push_back({2, Vec2(2.5, 2.5), 0.25});
-  s.beacons.push_back({0, Vec2(-2.5, -2.5), 0.15});
+  s.beacons.push_back({0, Vec2(-2.5, -2.5), 0.15, false});
+  s.has_oracle_goal = true;
+  s.oracle_goal = Vec2(1.25, -3.5);
   s.manifest.push_back({depot_key(3), {2, 1}});
   return s;
 }
@@ -103,10 +105,11 @@ std::string compare(const Sense& a, const Sense& b) {
       return "resources[" + std::to_string(i) + "] differs";
   if (a.neighbors.size() != b.neighbors.size() || (a.neighbors.size() && a.neighbors[0].offset != b.neighbors[0].offset))
     return "neighbors differ";
+  if (a.has_oracle_goal != b.has_oracle_goal || a.oracle_goal != b.oracle_goal) return "oracle_goal differs";
   if (a.beacons.size() != b.beacons.size()) return "beacons length differs";
   for (std::size_t i = 0; i < a.beacons.size(); ++i)
     if (a.beacons[i].depot != b.beacons[i].depot || a.beacons[i].position != b.beacons[i].position ||
-        a.beacons[i].radius != b.beacons[i].radius)
+        a.beacons[i].radius != b.beacons[i].radius || a.beacons[i].open != b.beacons[i].open)
       return "beacons[" + std::to_string(i) + "] differs";
   if (a.manifest.size() != b.manifest.size()) return "manifest length differs";
   for (std::size_t i = 0; i < a.manifest.size(); ++i)

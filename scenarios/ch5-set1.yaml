@@ -16,15 +16,8 @@ stop:
   duration_s: 3600          # upper bound: one hour
   collected_fraction: 0.88
 metrics: {fraction: 0.88}
-# The CPFA / static MPFA set shipped with the research code (sigma 2.819 degrees).
-parameters:
-  probability_of_switching_to_search: 0.7231
-  probability_of_giving_up_search: 0.01476
-  uninformed_search_variation_rad: 0.049200
-  rate_of_informed_search_decay: 0.2058
-  rate_of_site_fidelity: 14.15
-  rate_of_laying_pheromone: 14.70
-  rate_of_pheromone_decay: 0.02451
+# No parameters: each algorithm takes its shipped set (core/params.hpp): the CPFA / static
+# set, the dynamic set (mpfa_dynamic, mpfa_central) or the global static set (mpfa_global_*).
 timing:
   tick_rate_hz: 32
   probability_check_period_s: 5.0   # the MPFA code's cadence these parameters were evolved with

@@ -39,12 +39,21 @@ std::vector<Vec2> uniform_positions(std::uint32_t count, const Rect& area) {
   return out;
 }
 
+bool central_nest(const Scenario& s) {
+  return s.algorithm() == scenario::CPFA || s.algorithm() == scenario::DDSA;
+}
+
+bool moving_depots(const Scenario& s) {
+  return s.algorithm() == scenario::MPFA_DYNAMIC || s.algorithm() == scenario::MPFA_GLOBAL_DYNAMIC ||
+         s.algorithm() == scenario::MPFA_CENTRAL;
+}
+
 Layout make_layout(const Scenario& s) {
   Layout l;
   l.arena = Rect::centred(s.arena().width_m(), s.arena().height_m());
   l.forage_area = l.arena.inset(s.arena().forage_inset_m());
   const auto& d = s.depots();
-  if (s.algorithm() == scenario::CPFA) {
+  if (central_nest(s)) {
     // One central nest with the area of all the scenario's nests together.
     l.depots.push_back({Vec2(0, 0), d.radius_m() * std::sqrt(static_cast<double>(d.count()))});
   } else if (d.placement() == scenario::EXPLICIT) {
@@ -52,13 +61,21 @@ Layout make_layout(const Scenario& s) {
   } else {
     for (const Vec2& p : uniform_positions(d.count(), l.arena)) l.depots.push_back({p, d.radius_m()});
   }
+  l.zones = static_cast<std::uint32_t>(l.depots.size());
+  if (s.algorithm() == scenario::MPFA_CENTRAL)
+    l.depots.push_back({Vec2(0, 0), d.central_radius_m(), DepotRole::kCentral});
+  for (const auto& o : s.obstacles()) {
+    const double cx = o.centre().x(), cy = o.centre().y();
+    l.obstacles.push_back({cx - o.width_m() / 2, cy - o.height_m() / 2, cx + o.width_m() / 2,
+                           cy + o.height_m() / 2});
+  }
 
   // Robots start evenly shared among the depots, on rings around them, facing outwards; ring
   // spacing keeps them farther apart than the collision-avoidance distance.
   const double r_robot = s.robots().radius_m();
   const double spacing = std::max(2.5 * r_robot, s.robots().collision_sensing_radius_m() + 0.05);
   const std::uint32_t n = s.robots().count();
-  const auto nd = static_cast<std::uint32_t>(l.depots.size());
+  const auto nd = l.zones;
   std::vector<std::uint32_t> placed(nd, 0);
   const Rect inside = l.arena.inset(r_robot + 0.01);
   for (std::uint32_t i = 0; i < n; ++i) {

@@ -39,6 +39,7 @@ struct Physics::Impl {
   std::vector<bool> solid;
   std::vector<Vec2> correction;
   std::unique_ptr<btBoxShape> shape_x, shape_y;  // walls along x (top, bottom) and along y
+  std::vector<std::unique_ptr<btBoxShape>> box_shapes;
 };
 
 Physics::Physics(const Rect& arena) : impl_(std::make_unique<Impl>()) {
@@ -67,6 +68,21 @@ Physics::Physics(const Rect& arena) : impl_(std::make_unique<Impl>()) {
 Physics::~Physics() {
   for (auto& b : impl_->bodies) impl_->world.removeCollisionObject(b.get());
   for (auto& w : impl_->walls) impl_->world.removeCollisionObject(w.get());
+}
+
+void Physics::add_box(const Rect& box) {
+  auto shape = std::make_unique<btBoxShape>(btVector3(box.width() / 2, box.height() / 2, 0.5));
+  auto o = std::make_unique<btCollisionObject>();
+  o->setCollisionShape(shape.get());
+  btTransform tr;
+  tr.setIdentity();
+  tr.setOrigin(btVector3((box.min_x + box.max_x) / 2, (box.min_y + box.max_y) / 2, 0));
+  o->setWorldTransform(tr);
+  o->setUserIndex(kWallHandle);
+  o->setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT);
+  impl_->world.addCollisionObject(o.get(), kWallGroup, kSolidGroup);
+  impl_->box_shapes.push_back(std::move(shape));
+  impl_->walls.push_back(std::move(o));
 }
 
 std::size_t Physics::size() const { return impl_->bodies.size(); }

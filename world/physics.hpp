@@ -24,6 +24,8 @@ class Physics {
   // Handles are dense and in insertion order; solid bodies collide with walls and each other,
   // others are present (queries, pictures) but never touch anything.
   std::size_t add_disc(const Vec2& p, double radius, bool solid);
+  // A static box, like a wall: solid bodies are pushed out of it (ch. 7 obstacles).
+  void add_box(const Rect& box);
   // Moves every body to `positions[handle]`, then corrects overlaps in place.
   // Returns the number of penetrating contacts found.
   int resolve(std::vector<Vec2>& positions);

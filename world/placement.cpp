@@ -6,13 +6,17 @@
 
 namespace swarm::world {
 
-Placer::Placer(const Rect& usable, double radius, const std::vector<DepotSite>& zones)
-    : usable_(usable), radius_(radius), zones_(zones), grid_(usable, 2 * radius) {}
+Placer::Placer(const Rect& usable, double radius, const std::vector<DepotSite>& zones,
+               const std::vector<Rect>& obstacles)
+    : usable_(usable), radius_(radius), zones_(zones), obstacles_(obstacles), grid_(usable, 2 * radius) {}
 
 bool Placer::free(const Vec2& p) const {
   if (!usable_.contains(p)) return false;
   for (const auto& z : zones_)
     if (distance_sq(p, z.position) < std::pow(z.radius + radius_, 2)) return false;
+  // Clear of obstacles by two diameters, so that a robot can reach the resource.
+  for (const auto& o : obstacles_)
+    if (o.inset(-4 * radius_).contains(p)) return false;
   const double min_d2 = 4 * radius_ * radius_;
   bool ok = true;
   grid_.for_each_near(p, 2 * radius_, [&](std::uint32_t id) {
@@ -120,7 +124,7 @@ void place_fixed(Placer& placer, const std::vector<Vec2>& cells, std::vector<Vec
 
 std::vector<Vec2> place_resources(const Scenario& s, const Layout& layout, Rng& rng) {
   const auto& r = s.resources();
-  Placer placer(resource_area(s, layout), r.radius_m(), layout.depots);
+  Placer placer(resource_area(s, layout), r.radius_m(), layout.depots, layout.obstacles);
   std::vector<Vec2> out;
   out.reserve(r.count());
   const double spacing = r.grid_spacing_m();

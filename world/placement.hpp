@@ -21,7 +21,8 @@ class PlacementError : public std::runtime_error {
 // resource and clear of every collection zone (the research code's IsOutOfBounds rules).
 class Placer {
  public:
-  Placer(const Rect& usable, double radius, const std::vector<DepotSite>& zones);
+  Placer(const Rect& usable, double radius, const std::vector<DepotSite>& zones,
+         const std::vector<Rect>& obstacles = {});
   bool free(const Vec2& p) const;
   void add(const Vec2& p);
   // A uniform random free point, or false after `attempts` tries.
@@ -32,6 +33,7 @@ class Placer {
   Rect usable_;
   double radius_;
   std::vector<DepotSite> zones_;
+  std::vector<Rect> obstacles_;
   std::vector<Vec2> placed_;
   CellGrid grid_;
 };

@@ -33,6 +33,10 @@ nlohmann::json run_summary(const Scenario& s, const Layout& layout, const WorldM
   j["commands_rejected"] = m.commands_rejected;
   j["commands_missing"] = m.commands_missing;
   j["pickups_refused"] = m.pickups_refused;
+  if (s.algorithm() == scenario::MPFA_CENTRAL) {
+    j["central_deliveries"] = m.central_deliveries;
+    j["central_trips"] = m.central_trips;
+  }
   return j;
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/kmeans.hpp"
 #include "world/placement.hpp"
 
 namespace swarm::world {
@@ -36,6 +37,8 @@ struct NearestK {
 // A robot's nearest zones are found among candidates gathered within this distance of where
 // they were last gathered (depots are static, so the candidates stay a superset).
 constexpr double kBeaconSlack = 1.0;
+// Obstacles share the neighbour ranking with robots, under ids from here.
+constexpr std::uint32_t kObstacleBase = 0x80000000u;
 }  // namespace
 
 struct World::Robot {
@@ -44,7 +47,7 @@ struct World::Robot {
   // anchor, so that within `slack` of it the k nearest are always among them.
   mutable std::vector<std::uint32_t> beacon_candidates;
   mutable Vec2 beacons_anchor{0, 0};
-  mutable bool beacons_valid = false;
+  mutable std::uint64_t beacons_epoch = 0;  // depot moves since the candidates were gathered
   double heading = 0;
   Vec2 odometry_error{0, 0};  // believed position minus true position
   bool carrying = false;
@@ -60,7 +63,9 @@ struct World::Robot {
 struct World::Depot {
   Vec2 position{0, 0};
   double radius = 0;
-  std::uint32_t load = 0;
+  std::uint32_t load = 0;  // resources held here now (delivered, not carried on to the centre)
+  DepotRole role = DepotRole::kZone;
+  bool open = true;  // takes robots' deliveries (closed while travelling to the central depot)
 };
 
 World::World(const Scenario& s, const Layout& layout, WorldOptions options)
@@ -90,15 +95,30 @@ World::World(const Scenario& s, const Layout& layout, WorldOptions options)
                                         std::max<std::size_t>(1, layout.depots.size())));
   depot_grid_ = std::make_unique<CellGrid>(layout.arena, depot_cell_);
   for (std::uint32_t j = 0; j < layout.depots.size(); ++j) {
-    depot_grid_->insert(j, layout.depots[j].position);
-    depots_.push_back({layout.depots[j].position, layout.depots[j].radius, 0});
+    depots_.push_back({layout.depots[j].position, layout.depots[j].radius, 0, layout.depots[j].role, true});
     keys_.push_back(depot_key(j));
     positions_.push_back(layout.depots[j].position);
-    // Static collection zones are floor areas: robots drive over them.
+    // Collection zones are floor areas: robots drive over them.
     physics_.add_disc(layout.depots[j].position, layout.depots[j].radius, false);
   }
+  for (const Rect& o : layout.obstacles) physics_.add_box(o);
   Rng placement(s.seed(), Stream::kPlacement, 0);
   for (const Vec2& p : place_resources(s, layout, placement)) field_.add(p);
+  const auto alg = s.algorithm();
+  global_ = alg == scenario::MPFA_GLOBAL_STATIC || alg == scenario::MPFA_GLOBAL_DYNAMIC;
+  if (global_) {
+    // Global information (only these two algorithms): k-means++ then Lloyd on the true
+    // positions; the static variant's zones start there, the dynamic one's move there.
+    std::vector<Vec2> points;
+    for (std::uint32_t id = 0; id < field_.size(); ++id) points.push_back(field_[id].position);
+    Rng oracle(s.seed(), Stream::kOracle, 0);
+    oracle_goals_ = kmeans_pp_lloyd(points, layout.zones, oracle);
+    for (auto& g : oracle_goals_) g = layout.forage_area.clamp(g);
+    if (alg == scenario::MPFA_GLOBAL_STATIC)
+      for (std::uint32_t j = 0; j < layout.zones && j < oracle_goals_.size(); ++j)
+        depots_[j].position = positions_[robots_.size() + j] = oracle_goals_[j];
+  }
+  rebuild_depot_grid();
   metrics_.resources_initial = metrics_.resources_placed = field_.size();
   metrics_.collected_per_zone.assign(depots_.size(), 0);
   target_collected_ = static_cast<std::uint32_t>(
@@ -113,6 +133,7 @@ World::World(const Scenario& s, const Layout& layout, WorldOptions options)
   for (std::uint32_t id = 0; id < field_.size(); ++id)
     events_.add(0, "place", "r%u %.6f %.6f", id, field_[id].position.x(), field_[id].position.y());
   robot_grid_.rebuild(std::vector<Vec2>(positions_.begin(), positions_.begin() + robots_.size()));
+  moving_ = moving_depots(s);
   if (max_ticks_ == 0) finished_ = true;
 }
 
@@ -136,6 +157,13 @@ void World::add_manifest(std::size_t index, Sense& out) const {
   }
 }
 
+void World::rebuild_depot_grid() {
+  depot_grid_ = std::make_unique<CellGrid>(layout_.arena, depot_cell_);
+  for (std::uint32_t j = 0; j < depots_.size(); ++j)
+    if (depots_[j].role == DepotRole::kZone) depot_grid_->insert(j, depots_[j].position);
+  ++depot_epoch_;
+}
+
 void World::sense(std::size_t index, Sense& out) const {
   out.tick = tick_;
   out.body = keys_[index];
@@ -151,6 +179,8 @@ void World::sense(std::size_t index, Sense& out) const {
     out.carrying = false;
     out.carried_density = 0;
     out.load = d.load;
+    out.has_oracle_goal = global_ && index - robots_.size() < oracle_goals_.size();
+    out.oracle_goal = out.has_oracle_goal ? oracle_goals_[index - robots_.size()] : Vec2(0, 0);
     return;
   }
   const Robot& r = robots_[index];
@@ -161,6 +191,8 @@ void World::sense(std::size_t index, Sense& out) const {
   out.carrying = r.carrying;
   out.carried_density = r.carrying ? r.density : 0;
   out.load = 0;
+  out.has_oracle_goal = false;
+  out.oracle_goal = Vec2(0, 0);
 
   // Each list keeps its nearest entries, ties broken by index, whatever the grid's cell order.
   if (r.activity == Activity::kSearching) {  // the resource sensor is on while searching
@@ -177,22 +209,33 @@ void World::sense(std::size_t index, Sense& out) const {
       const double d2 = distance_sq(robots_[j].position, r.position);
       if (d2 <= rc * rc) near.offer({d2, j});
     });
-    for (const auto& n : near) out.neighbors.push_back({robots_[n.id].position - r.position});
+    // Obstacles are sensed like robots, at their nearest point (ch. 7 configuration 2).
+    for (std::uint32_t k = 0; k < layout_.obstacles.size(); ++k) {
+      const Vec2 q = layout_.obstacles[k].clamp(r.position);
+      const double d2 = distance_sq(q, r.position);
+      if (d2 <= rc * rc) near.offer({d2, kObstacleBase + k});
+    }
+    for (const auto& n : near) {
+      const Vec2 at = n.id >= kObstacleBase ? layout_.obstacles[n.id - kObstacleBase].clamp(r.position)
+                                            : robots_[n.id].position;
+      out.neighbors.push_back({at - r.position});
+    }
   }
   {
     NearestK<decltype(out.beacons)::capacity()> near;
-    if (depots_.size() <= out.beacons.capacity()) {
-      for (std::uint32_t j = 0; j < depots_.size(); ++j)
+    if (layout_.zones <= out.beacons.capacity()) {
+      for (std::uint32_t j = 0; j < layout_.zones; ++j)
         near.offer({distance_sq(depots_[j].position, r.position), j});
     } else {
-      if (!r.beacons_valid || distance_sq(r.position, r.beacons_anchor) > kBeaconSlack * kBeaconSlack)
+      if (r.beacons_epoch != depot_epoch_ ||
+          distance_sq(r.position, r.beacons_anchor) > kBeaconSlack * kBeaconSlack)
         refresh_beacon_candidates(r);
       for (std::uint32_t j : r.beacon_candidates)
         near.offer({distance_sq(depots_[j].position, r.position), j});
     }
     for (const auto& n : near) {
       const Depot& d = depots_[n.id];
-      out.beacons.push_back({n.id, d.position + r.odometry_error, d.radius});
+      out.beacons.push_back({n.id, d.position + r.odometry_error, d.radius, d.open});
     }
   }
 }
@@ -220,7 +263,7 @@ void World::refresh_beacon_candidates(const Robot& r) const {
     if (distance_sq(depots_[j].position, r.position) <= reach * reach) r.beacon_candidates.push_back(j);
   });
   r.beacons_anchor = r.position;
-  r.beacons_valid = true;
+  r.beacons_epoch = depot_epoch_;
 }
 
 void World::apply_robot(std::uint32_t i, const Command* cmd) {
@@ -271,8 +314,8 @@ void World::apply_robot(std::uint32_t i, const Command* cmd) {
   }
   if (cmd->drop && r.carrying) {
     std::optional<std::uint32_t> zone;
-    for (std::uint32_t j = 0; j < depots_.size() && !zone; ++j)
-      if (within_range(r.position, depots_[j].position, depots_[j].radius)) zone = j;
+    for (std::uint32_t j = 0; j < layout_.zones && !zone; ++j)
+      if (depots_[j].open && within_range(r.position, depots_[j].position, depots_[j].radius)) zone = j;
     if (zone) {
       field_.deliver(r.resource, *zone);
       events_.add(tick_, "delivery", "robot-%u r%u depot-%u", i, r.resource, *zone);
@@ -292,6 +335,63 @@ void World::apply_robot(std::uint32_t i, const Command* cmd) {
   if (v != cmd->linear_speed || w != cmd->angular_speed) ++metrics_.commands_rejected;
   r.position += (v / hz_) * unit(r.heading);
   r.heading = wrap_angle(r.heading + w / hz_);
+}
+
+bool World::apply_depot(std::uint32_t j, const Command* cmd) {
+  Depot& d = depots_[j];
+  if (cmd == nullptr) {
+    ++metrics_.commands_missing;
+    return false;
+  }
+  const bool finite = std::isfinite(cmd->linear_speed) && std::isfinite(cmd->goal.x()) &&
+                      std::isfinite(cmd->goal.y());
+  if (!finite) {
+    ++metrics_.commands_rejected;
+    return false;
+  }
+  // In transit to or from the central depot (mpfa_central), a zone takes no deliveries.
+  const bool transit = cmd->activity == Activity::kDeparting || cmd->activity == Activity::kReturning;
+  const bool movable = moving_ && d.role == DepotRole::kZone;
+  if (d.open == transit && movable) {
+    d.open = !transit;
+    events_.add(tick_, d.open ? "depot_open" : "depot_closed", "depot-%u load=%u", j, d.load);
+  }
+  if (cmd->drop && movable && d.load > 0) {
+    // A full depot unloads at the central depot it stands in.
+    for (std::uint32_t c = layout_.zones; c < depots_.size(); ++c) {
+      if (!within_range(d.position, depots_[c].position, depots_[c].radius)) continue;
+      events_.add(tick_, "central_delivery", "depot-%u -> depot-%u n=%u", j, c, d.load);
+      depots_[c].load += d.load;
+      metrics_.central_deliveries += d.load;
+      ++metrics_.central_trips;
+      d.load = 0;
+      break;
+    }
+  }
+  if (cmd->linear_speed <= 0) return false;
+  const double vmax = transit ? scenario_.depots().transport_speed_mps() : scenario_.depots().speed_mps();
+  if (!movable || cmd->linear_speed > vmax * (1 + 1e-9)) {
+    ++metrics_.commands_rejected;
+    if (!movable) return false;
+  }
+  const double step = std::min(cmd->linear_speed, vmax) / hz_;
+  const Vec2 goal = layout_.forage_area.clamp(cmd->goal);
+  const Vec2 to = goal - d.position;
+  const double dist = to.norm();
+  if (dist < 1e-12) return false;
+  d.position = dist <= step ? goal : Vec2(d.position + (step / dist) * to);
+  return true;
+}
+
+void World::update_oracle() {
+  // Global information: Lloyd on the resources still on the ground, from the current
+  // centroids, so each zone keeps following its own cluster.
+  std::vector<Vec2> points;
+  for (std::uint32_t id = 0; id < field_.size(); ++id)
+    if (field_[id].state == ResourceState::kOnGround) points.push_back(field_[id].position);
+  if (points.empty()) return;
+  oracle_goals_ = lloyd(points, oracle_goals_);
+  for (auto& g : oracle_goals_) g = layout_.forage_area.clamp(g);
 }
 
 void World::record_delivery(std::uint32_t depot) {
@@ -314,6 +414,8 @@ void World::replenish() {
     bool clear = !field_.any_within(p, 2 * r);
     for (const auto& d : depots_)
       if (clear && distance_sq(p, d.position) < std::pow(d.radius + r, 2)) clear = false;
+    for (const auto& o : layout_.obstacles)
+      if (clear && o.inset(-4 * r).contains(p)) clear = false;
     if (!clear) continue;
     const std::uint32_t id = field_.add(p);
     ++metrics_.resources_placed;
@@ -335,12 +437,21 @@ void World::step(const std::vector<const Command*>& commands) {
       if (c != nullptr && !c->sends.empty()) last_sent_.push_back({keys_[i], at, c->sends});
     }
   }
+  const std::uint32_t collected_before = metrics_.resources_collected;
   for (std::uint32_t i = 0; i < robots_.size(); ++i)
     apply_robot(i, i < commands.size() ? commands[i] : nullptr);
-  for (std::size_t j = 0; j < depots_.size(); ++j) {
+  bool depots_moved = false;
+  for (std::uint32_t j = 0; j < depots_.size(); ++j) {
     const std::size_t k = robots_.size() + j;
-    if (k >= commands.size() || commands[k] == nullptr) ++metrics_.commands_missing;
+    if (apply_depot(j, k < commands.size() ? commands[k] : nullptr)) {
+      depots_moved = true;
+      positions_[k] = depots_[j].position;
+    }
   }
+  if (depots_moved) rebuild_depot_grid();
+  if (scenario_.algorithm() == scenario::MPFA_GLOBAL_DYNAMIC &&
+      metrics_.resources_collected != collected_before)
+    update_oracle();
 
   for (std::size_t i = 0; i < robots_.size(); ++i) positions_[i] = robots_[i].position;
   metrics_.contacts += physics_.resolve(positions_);
@@ -381,7 +492,7 @@ void World::check_conservation() {
                                " carries r" + std::to_string(r.resource) +
                                " but the resource is not carried by it");
   }
-  std::uint64_t delivered = 0;
+  std::uint64_t delivered = 0;  // held at zones, or carried on to the central depot
   for (const auto& d : depots_) delivered += d.load;
   if (c.total() != metrics_.resources_placed || c.carried != carried_by_robots ||
       c.delivered != delivered || c.delivered != metrics_.resources_collected)
@@ -410,6 +521,8 @@ void World::finish() {
 }
 
 std::size_t World::robot_count() const { return robots_.size(); }
+
+Vec2 World::depot_position(std::uint32_t j) const { return depots_[j].position; }
 
 std::vector<RobotView> World::robots() const {
   std::vector<RobotView> out;

@@ -51,6 +51,8 @@ struct WorldMetrics {
   std::uint64_t commands_rejected = 0;   // not finite, or out of bounds
   std::uint64_t commands_missing = 0;    // a live body sent none for a tick
   std::uint64_t pickups_refused = 0;     // lost the arbitration or out of reach
+  std::uint64_t central_deliveries = 0;  // mpfa_central: resources full depots carried to the centre
+  std::uint64_t central_trips = 0;
   std::string event_log_sha256;
 
   double collision_s() const { return seconds_by_activity[int(Activity::kAvoiding)]; }
@@ -93,12 +95,18 @@ class World {
   const Layout& layout() const { return layout_; }
   std::vector<RobotView> robots() const;
   std::size_t robot_count() const;
+  // Where depot j stands now (moving depots leave their layout site).
+  Vec2 depot_position(std::uint32_t j) const;
 
  private:
   struct Robot;
   struct Depot;
 
   void apply_robot(std::uint32_t i, const Command* cmd);
+  // Returns true when the depot moved.
+  bool apply_depot(std::uint32_t j, const Command* cmd);
+  void rebuild_depot_grid();
+  void update_oracle();
   void add_manifest(std::size_t index, Sense& out) const;
   void refresh_beacon_candidates(const Robot& r) const;
   void replenish();
@@ -121,7 +129,11 @@ class World {
   ResourceField field_;
   Physics physics_;
   MovingGrid robot_grid_;
-  std::unique_ptr<CellGrid> depot_grid_;  // depots are static: nearest beacons by grid search
+  std::unique_ptr<CellGrid> depot_grid_;  // zones, for the nearest beacons; rebuilt when one moves
+  std::uint64_t depot_epoch_ = 0;
+  bool moving_ = false;  // this algorithm's zones move
+  bool global_ = false;  // mpfa_global_*: the world tells depots the k-means centroids
+  std::vector<Vec2> oracle_goals_;
   double depot_cell_ = 1;
   std::vector<Vec2> positions_;  // physics handles: robots, then depots
   Rng replenish_rng_;

@@ -45,9 +45,11 @@ struct CSense {
     s.carrying = x.carrying;
     s.carried_density = x.carried_density;
     s.load = x.load;
+    s.has_oracle_goal = x.has_oracle_goal;
+    s.oracle_goal = to_c(x.oracle_goal);
     for (const auto& r : x.resources) resources.push_back({r.id, to_c(r.position)});
     for (const auto& n : x.neighbors) neighbors.push_back({to_c(n.offset)});
-    for (const auto& b : x.beacons) beacons.push_back({b.depot, to_c(b.position), b.radius});
+    for (const auto& b : x.beacons) beacons.push_back({b.depot, to_c(b.position), b.radius, b.open});
     for (const auto& m : x.manifest) manifest.push_back({m.sender, m.counts[0], m.counts[1]});
     point(s.resources, resources);
     point(s.neighbors, neighbors);
@@ -65,13 +67,15 @@ Sense from_c(const swarmdds_Sense& s) {
   o.carrying = s.carrying;
   o.carried_density = s.carried_density;
   o.load = s.load;
+  o.has_oracle_goal = s.has_oracle_goal;
+  o.oracle_goal = from_c(s.oracle_goal);
   for (std::uint32_t i = 0; i < s.resources._length; ++i)
     o.resources.push_back({s.resources._buffer[i].id, from_c(s.resources._buffer[i].position)});
   for (std::uint32_t i = 0; i < s.neighbors._length; ++i)
     o.neighbors.push_back({from_c(s.neighbors._buffer[i].offset)});
   for (std::uint32_t i = 0; i < s.beacons._length; ++i) {
     const auto& b = s.beacons._buffer[i];
-    o.beacons.push_back({b.depot, from_c(b.position), b.radius});
+    o.beacons.push_back({b.depot, from_c(b.position), b.radius, b.open});
   }
   for (std::uint32_t i = 0; i < s.manifest._length; ++i) {
     const auto& m = s.manifest._buffer[i];

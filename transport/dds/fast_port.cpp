@@ -62,6 +62,8 @@ Waypoint from_fast(const ::swarmdds::Waypoint& w) {
   o.carrying(s.carrying);
   o.carried_density(s.carried_density);
   o.load(s.load);
+  o.has_oracle_goal(s.has_oracle_goal);
+  o.oracle_goal(to_fast(s.oracle_goal));
   for (const auto& r : s.resources) {
     ::swarmdds::SensedResource x;
     x.id(r.id);
@@ -78,6 +80,7 @@ Waypoint from_fast(const ::swarmdds::Waypoint& w) {
     x.depot(b.depot);
     x.position(to_fast(b.position));
     x.radius(b.radius);
+    x.open(b.open);
     o.beacons().push_back(x);
   }
   for (const auto& m : s.manifest) {
@@ -99,9 +102,11 @@ Sense from_fast(const ::swarmdds::Sense& s) {
   o.carrying = s.carrying();
   o.carried_density = s.carried_density();
   o.load = s.load();
+  o.has_oracle_goal = s.has_oracle_goal();
+  o.oracle_goal = from_fast(s.oracle_goal());
   for (const auto& r : s.resources()) o.resources.push_back({r.id(), from_fast(r.position())});
   for (const auto& n : s.neighbors()) o.neighbors.push_back({from_fast(n.offset())});
-  for (const auto& b : s.beacons()) o.beacons.push_back({b.depot(), from_fast(b.position()), b.radius()});
+  for (const auto& b : s.beacons()) o.beacons.push_back({b.depot(), from_fast(b.position()), b.radius(), b.open()});
   for (const auto& m : s.manifest()) o.manifest.push_back({m.sender(), {m.pheromones(), m.depot_status()}});
   return o;
 }
