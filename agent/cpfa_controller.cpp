@@ -152,7 +152,11 @@ void CpfaController::next_search_step() {
 void CpfaController::begin_return(const Sense& s) {
   // The closest depot (the world lists beacons nearest first); the CPFA has only one.
   phase_ = Phase::kReturning;
-  if (!s.beacons.empty()) {
+  if (config_.home_only) {
+    return_depot_ = home_depot_;  // ch. 6: a robot serves its own region's zone
+    for (const auto& b : s.beacons)
+      if (b.depot == home_depot_) return_beacon_ = b;
+  } else if (!s.beacons.empty()) {
     return_depot_ = s.beacons[0].depot;
     return_beacon_ = s.beacons[0];
   }

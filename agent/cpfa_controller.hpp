@@ -33,6 +33,7 @@ struct RobotConfig {
   Rect forage_area;
   // The arena's static obstacles, grown by the robot's radius: known a priori like the walls.
   std::vector<Rect> obstacles;
+  bool home_only = false;  // ch. 6: deliver only to the home zone (the region's)
   bool blocked(const Vec2& p) const {
     if (!forage_area.contains(p)) return true;
     for (const auto& o : obstacles)

@@ -3,7 +3,7 @@
 
 #include <iostream>
 
-#include "agent/cpfa_controller.hpp"
+#include "agent/logic.hpp"
 #include "transport/dds/node.hpp"
 #include "world/layout.hpp"
 
@@ -11,7 +11,7 @@ using namespace swarm;
 namespace dds = swarm::transport::dds;
 
 int main(int argc, char** argv) {
-  CLI::App app{"swarm-agent: one searching robot (CPFA / MPFA controller) over DDS"};
+  CLI::App app{"swarm-agent: one searching robot (CPFA / MPFA or DDSA controller) over DDS"};
   std::string scenario_path, vendor_name = "cyclone", mode_name = "lockstep";
   std::uint32_t index = 0;
   int domain = 0, ready_timeout = 60;
@@ -40,8 +40,7 @@ int main(int argc, char** argv) {
     std::vector<BodyKey> depots;
     for (std::uint32_t j = 0; j < layout.depots.size(); ++j) depots.push_back(depot_key(j));
     dds::DdsBodyLink link(robot_key(index), dds::link_config(s, vendor, domain, mode), depots, depots);
-    agent::CpfaController robot(index, foraging_params(s), agent::robot_config(s),
-                                Rng(s.seed(), Stream::kRobot, index), layout.robots[index].home_depot);
+    agent::RobotLogic robot(s, index, agent::site_info(layout, index));
     return static_cast<int>(dds::run_body(link, robot, mode, std::chrono::seconds(ready_timeout)));
   } catch (const std::exception& e) {
     std::cerr << "swarm-agent robot-" << index << ": " << e.what() << "\n";

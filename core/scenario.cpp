@@ -294,6 +294,16 @@ Scenario default_scenario() {
   t->set_probability_check_period_s(5.0);
   t->set_informed_decay_clock(scenario::SECONDS);
   s.mutable_ddsa()->set_gap_m(0.41);
+  auto* tr = s.mutable_transport();
+  tr->set_regions(1);
+  tr->set_scale_capacity(false);
+  tr->set_base_capacity(4);
+  tr->set_delivery_depots(0);
+  tr->set_depot_speed_mps(0.16);
+  tr->set_ideal(false);
+  tr->set_patience_s(0);
+  tr->set_lane_offset_m(0.12);
+  tr->set_depot_radius_m(0.085);
   return s;
 }
 
@@ -390,7 +400,16 @@ void apply_overrides(Scenario& s, const Overrides& o) {
   if (o.duration_s) s.mutable_stop()->set_duration_s(*o.duration_s);
   if (o.seed) s.set_seed(*o.seed);
   if (o.replicates) s.set_replicates(*o.replicates);
+  if (o.ideal_transport) s.mutable_transport()->set_ideal(true);
   if (!problems.empty()) throw ScenarioError(problems);
+}
+
+double transport_dock_distance(const Scenario& s) {
+  return s.depots().radius_m() + s.transport().depot_radius_m() + 0.02;
+}
+
+double transport_reach(const Scenario& s) {
+  return std::hypot(transport_dock_distance(s), s.transport().lane_offset_m()) + 0.05;
 }
 
 ForagingParams foraging_params(const Scenario& s) {
@@ -591,8 +610,25 @@ std::vector<std::string> validate(const Scenario& s) {
   non_negative(fp.lambda_pd, "parameters.rate_of_pheromone_decay");
 
   const auto alg = s.algorithm();
-  need(alg != scenario::MPFA_EXPLOSION && alg != scenario::MPFA_T, "algorithm",
-       algorithm_name(alg) + " (ch. 6 transport networks) is not built yet");
+  if (alg == scenario::MPFA_EXPLOSION || alg == scenario::MPFA_T) {
+    const auto& t = s.transport();
+    std::uint32_t n = t.regions();
+    while (n > 1 && n % 4 == 0) n /= 4;
+    need(t.regions() >= 1 && n == 1, "transport.regions",
+         "must be a power of 4 (1, 4, 16, 64, 256), got " + std::to_string(t.regions()));
+    need(t.regions() <= 4096, "transport.regions", "must be at most 4096");
+    need(a.width_m() == a.height_m(), "arena", "must be square for a transport network");
+    positive(t.base_capacity(), "transport.base_capacity");
+    positive(t.depot_speed_mps(), "transport.depot_speed_mps");
+    non_negative(t.patience_s(), "transport.patience_s");
+    non_negative(t.lane_offset_m(), "transport.lane_offset_m");
+    positive(t.depot_radius_m(), "transport.depot_radius_m");
+    need(t.lane_offset_m() >= t.depot_radius_m(), "transport.lane_offset_m",
+         "must be at least transport.depot_radius_m, so that the two directions pass");
+    need(r.count() >= t.regions(), "robots.count", "must be at least one robot per region");
+    const double region = a.width_m() / std::sqrt(static_cast<double>(t.regions()));
+    need(2 * d.radius_m() < region / 2, "depots.radius_m", "zones do not fit their regions");
+  }
   if (alg == scenario::MPFA_DYNAMIC || alg == scenario::MPFA_GLOBAL_DYNAMIC || alg == scenario::MPFA_CENTRAL)
     positive(d.speed_mps(), "depots.speed_mps");
   if (alg == scenario::MPFA_CENTRAL) {
@@ -643,6 +679,20 @@ std::vector<std::string> validate(const Scenario& s) {
 void check(const Scenario& s) {
   auto problems = validate(s);
   if (!problems.empty()) throw ScenarioError(problems);
+}
+
+Scenario with_effective_parameters(const Scenario& s) {
+  Scenario out = s;
+  const ForagingParams p = foraging_params(s);
+  auto* f = out.mutable_parameters();
+  f->set_probability_of_switching_to_search(p.p_switch_to_search);
+  f->set_probability_of_giving_up_search(p.p_give_up);
+  f->set_uninformed_search_variation_rad(p.sigma);
+  f->set_rate_of_informed_search_decay(p.lambda_id);
+  f->set_rate_of_site_fidelity(p.lambda_sf);
+  f->set_rate_of_laying_pheromone(p.lambda_lp);
+  f->set_rate_of_pheromone_decay(p.lambda_pd);
+  return out;
 }
 
 std::string to_yaml(const Scenario& s) {

@@ -41,6 +41,7 @@ struct Overrides {
   std::optional<double> duration_s;
   std::optional<std::uint64_t> seed;
   std::optional<std::uint32_t> replicates;
+  bool ideal_transport = false;  // MPFA*, MPFA_T*: delivery depots pass through everything
 };
 // Throws ScenarioError for an unknown algorithm or distribution name.
 void apply_overrides(Scenario& s, const Overrides& o);
@@ -49,6 +50,11 @@ void apply_overrides(Scenario& s, const Overrides& o);
 std::vector<std::string> validate(const Scenario& s);
 // validate() and throw ScenarioError when anything is wrong.
 void check(const Scenario& s);
+
+// ch. 6: how far from a zone's centre delivery depots dock (the world's reach for loading and
+// unloading is this plus the lane offset and a margin).
+double transport_dock_distance(const Scenario& s);
+double transport_reach(const Scenario& s);
 
 // The 7 parameters in effect: the file's values over the algorithm's shipped set.
 ForagingParams foraging_params(const Scenario& s);
@@ -59,6 +65,10 @@ std::optional<scenario::Algorithm> parse_algorithm(const std::string& name);
 std::optional<scenario::Distribution> parse_distribution(const std::string& name);
 std::vector<std::string> algorithm_names();
 std::vector<std::string> distribution_names();
+
+// The scenario with the parameters in effect written into it (the algorithm's shipped set
+// where the file gives none).
+Scenario with_effective_parameters(const Scenario& s);
 
 // The scenario as YAML, every field written (what a run actually used).
 std::string to_yaml(const Scenario& s);

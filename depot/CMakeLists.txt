@@ -1,5 +1,5 @@
 # depot/: the depot's pure logic: pheromone store, exchanges with robots at it.
-add_library(swarm_depot STATIC pheromone_store.cpp static_depot.cpp dynamic_depot.cpp logic.cpp transport_network.cpp)
+add_library(swarm_depot STATIC pheromone_store.cpp static_depot.cpp dynamic_depot.cpp transport_depot.cpp logic.cpp)
 target_link_libraries(swarm_depot PUBLIC swarm_core)
 
 # swarm-depot: one depot per process.

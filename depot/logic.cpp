@@ -1,12 +1,29 @@
 // The algorithm -> depot logic table.
 #include "depot/logic.hpp"
 
+#include <cmath>
+
 namespace swarm::depot {
 namespace {
 
-std::variant<StaticDepot, MovingDepot> make(const Scenario& s, std::uint32_t index,
-                                            const DepotSiteInfo& site) {
+std::variant<StaticDepot, MovingDepot, TransportDepot> make(const Scenario& s, std::uint32_t index,
+                                                            const DepotSiteInfo& site) {
   const DepotConfig zone = depot_config(s, site.radius);
+  if (site.delivery) {
+    TransportConfig t;
+    t.source = site.source;
+    t.destination = site.destination;
+    t.capacity = site.capacity;
+    t.speed = site.speed;
+    t.lane_offset = s.transport().lane_offset_m();
+    t.dock_distance = transport_dock_distance(s);
+    t.tick_rate_hz = s.timing().tick_rate_hz();
+    const double patience_s = s.transport().patience_s() > 0
+                                  ? s.transport().patience_s()
+                                  : 2 * std::sqrt(distance_sq(t.source, t.destination)) / t.speed;
+    t.patience_ticks = static_cast<std::uint32_t>(std::lround(patience_s * t.tick_rate_hz));
+    return TransportDepot(index, t);
+  }
   const auto alg = s.algorithm();
   const bool moves = !site.central && (alg == scenario::MPFA_DYNAMIC ||
                                        alg == scenario::MPFA_GLOBAL_DYNAMIC ||

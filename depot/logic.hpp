@@ -8,6 +8,7 @@
 #include "core/scenario.hpp"
 #include "depot/dynamic_depot.hpp"
 #include "depot/static_depot.hpp"
+#include "depot/transport_depot.hpp"
 
 namespace swarm::depot {
 
@@ -17,18 +18,30 @@ struct DepotSiteInfo {
   bool central = false;  // the central depot of mpfa_central: a static zone for full depots
   Vec2 central_position{0, 0};
   double central_radius = 0.25;
+  // ch. 6 delivery depots: the route between two zones, capacity and speed.
+  bool delivery = false;
+  Vec2 source{0, 0}, destination{0, 0};
+  double capacity = 0, speed = 0;
 };
 
-// From a layout (world::Layout or anything shaped like it): depots [0, zones) are zones, any
-// after them central depots.
+// From a layout (world::Layout or anything shaped like it). Before ch. 6 depots [0, zones) are
+// zones and any after them the central depot; in ch. 6 delivery depots carry their route.
 template <class Layout>
 DepotSiteInfo site_info(const Layout& l, std::uint32_t j) {
   DepotSiteInfo info;
-  info.radius = l.depots[j].radius;
-  info.central = j >= l.zones;
-  if (l.depots.size() > l.zones) {
+  const auto& d = l.depots[j];
+  info.radius = d.radius;
+  info.central = !l.transport && j >= l.zones;
+  if (!l.transport && l.depots.size() > l.zones) {
     info.central_position = l.depots[l.zones].position;
     info.central_radius = l.depots[l.zones].radius;
+  }
+  if (d.source >= 0 && d.destination >= 0) {
+    info.delivery = true;
+    info.source = l.depots[d.source].position;
+    info.destination = l.depots[d.destination].position;
+    info.capacity = d.capacity;
+    info.speed = d.speed;
   }
   return info;
 }
@@ -46,7 +59,7 @@ class DepotLogic {
   const MovingDepot* moving() const { return std::get_if<MovingDepot>(&logic_); }
 
  private:
-  std::variant<StaticDepot, MovingDepot> logic_;
+  std::variant<StaticDepot, MovingDepot, TransportDepot> logic_;
 };
 
 }  // namespace swarm::depot

@@ -4,7 +4,7 @@
 
 #include <chrono>
 
-#include "agent/cpfa_controller.hpp"
+#include "agent/logic.hpp"
 #include "depot/logic.hpp"
 #include "world/placement.hpp"
 
@@ -20,12 +20,9 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
   world::World w(s, layout, wopt);
   transport::InprocBus bus(w.bodies(), s.radio().communication_radius_m(), layout.arena);
 
-  const ForagingParams params = foraging_params(s);
-  const agent::RobotConfig rcfg = agent::robot_config(s);
-  std::vector<agent::CpfaController> robots;
+  std::vector<agent::RobotLogic> robots;
   for (std::uint32_t i = 0; i < layout.robots.size(); ++i)
-    robots.emplace_back(i, params, rcfg, Rng(s.seed(), Stream::kRobot, i),
-                        layout.robots[i].home_depot);
+    robots.emplace_back(s, i, agent::site_info(layout, i));
   std::vector<depot::DepotLogic> depots;
   for (std::uint32_t j = 0; j < layout.depots.size(); ++j)
     depots.emplace_back(s, j, depot::site_info(layout, j));

@@ -47,6 +47,8 @@ void add_override_flags(CLI::App* cmd, RunFlags& f) {
   cmd->add_option("--robots", f.overrides.robots, "number of searching robots");
   cmd->add_option("--depots", f.overrides.depots, "number of depots (collection zones)");
   cmd->add_option("--duration", f.overrides.duration_s, "simulated seconds (upper bound)");
+  cmd->add_flag("--ideal-transport", f.overrides.ideal_transport,
+                "mpfa_explosion / mpfa_t: delivery depots pass through everything (MPFA*, MPFA_T*)");
 }
 
 Scenario load(const RunFlags& f) {
@@ -80,7 +82,7 @@ int cmd_run(const RunFlags& f) {
   std::ofstream runs_csv, runs_jsonl;
   if (write_out) {
     fs::create_directories(f.out_dir);
-    write_file(fs::path(f.out_dir) / "scenario.yaml", to_yaml(s));
+    write_file(fs::path(f.out_dir) / "scenario.yaml", to_yaml(with_effective_parameters(s)));
     runs_csv.open(fs::path(f.out_dir) / "runs.csv");
     runs_jsonl.open(fs::path(f.out_dir) / "runs.jsonl");
     runs_csv << orchestrator::csv_header();
@@ -193,7 +195,7 @@ int cmd_interop(const std::string& junit, const orchestrator::InteropOptions& o)
 int cmd_check(const std::string& path) {
   Scenario s = load_scenario_file(path);
   check(s);
-  std::cout << to_yaml(s);
+  std::cout << to_yaml(with_effective_parameters(s));
   return 0;
 }
 

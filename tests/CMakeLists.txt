@@ -3,6 +3,7 @@ add_executable(swarm_tests
   core_test.cpp
   scenario_test.cpp
   controller_test.cpp
+  ddsa_test.cpp
   depot_test.cpp
   world_test.cpp
   engine_test.cpp

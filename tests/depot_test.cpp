@@ -4,7 +4,9 @@
 #include <cmath>
 
 #include "depot/pheromone_store.hpp"
+#include "depot/dynamic_depot.hpp"
 #include "depot/static_depot.hpp"
+#include "depot/transport_depot.hpp"
 
 namespace swarm::depot {
 namespace {
@@ -81,6 +83,151 @@ TEST(StaticDepot, HeartbeatOnItsPeriodOnly) {
     if (!out.depot_status.empty()) EXPECT_EQ(out.depot_status[0].load, 7u);
   }
   EXPECT_EQ(beats, 10);
+}
+
+TEST(MovingDepot, WeightedCentroidOfKnownSightings) {
+  // w = resources sensed there: the one found plus its c neighbours.
+  const std::vector<Waypoint> pts = {{Vec2(0, 0), 1, 0}, {Vec2(4, 0), 1, 2}, {Vec2(0, 6), 1, 1}};
+  const auto c = weighted_centroid(pts);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_NEAR(c->x(), (1 * 0 + 3 * 4 + 2 * 0) / 6.0, 1e-12);
+  EXPECT_NEAR(c->y(), (1 * 0 + 3 * 0 + 2 * 6) / 6.0, 1e-12);
+  EXPECT_FALSE(weighted_centroid({}).has_value());
+}
+
+Pheromone sighting_visit(BodyKey from, Vec2 where, std::uint32_t c, std::vector<Waypoint> laid = {}) {
+  Pheromone p = visit(from, depot_key(0), false, std::move(laid));
+  p.has_sighting = true;
+  p.sighting = {where, 1.0, c};
+  return p;
+}
+
+TEST(MovingDepot, MovesTowardsTheCentroidOfWhatRobotsReportedAndForgetsWithdrawals) {
+  DepotConfig zone;
+  zone.decay_rate = 0.0001;  // pheromones live through the test
+  MovingDepotConfig m;
+  m.speed = 0.032;
+  MovingDepot d(0, zone, m);
+  Sense s;
+  s.body = depot_key(0);
+  s.position = Vec2(0, 0);
+  Inbox in;
+  Outbox out;
+  // Robot 1 returns to (2, 0) by site fidelity (c = 1); robot 2 lays a pheromone at (0, 4) (c = 3).
+  in.pheromones.push_back(sighting_visit(robot_key(1), Vec2(2, 0), 1));
+  in.pheromones.push_back(visit(robot_key(2), depot_key(0), false, {{Vec2(0, 4), 1, 3}}));
+  Command c = d.step(s, in, out);
+  ASSERT_TRUE(d.target().has_value());
+  // (2 x (2,0) + 4 x (0,4)) / 6: the waypoint counts with its c + 1 too.
+  EXPECT_NEAR(d.target()->x(), 4.0 / 6, 1e-12);
+  EXPECT_NEAR(d.target()->y(), 16.0 / 6, 1e-12);
+  EXPECT_EQ(c.goal, *d.target());
+  EXPECT_DOUBLE_EQ(c.linear_speed, 0.032);
+  // Robot 1 comes back without using site fidelity: its sighting no longer counts.
+  in.pheromones.clear();
+  in.pheromones.push_back(visit(robot_key(1), depot_key(0), true));
+  s.tick = 1;
+  out.clear();
+  d.step(s, in, out);
+  EXPECT_NEAR(d.target()->x(), 0.0, 1e-12);
+  EXPECT_NEAR(d.target()->y(), 4.0, 1e-12);
+  // Visits to another depot are not its business.
+  in.pheromones.clear();
+  Pheromone other = sighting_visit(robot_key(3), Vec2(-5, -5), 9);
+  other.to = depot_key(1);
+  in.pheromones.push_back(other);
+  out.clear();
+  d.step(s, in, out);
+  EXPECT_NEAR(d.target()->y(), 4.0, 1e-12);
+}
+
+TEST(MovingDepot, FullDepotCarriesItsLoadToTheCentreAndComesBack) {
+  DepotConfig zone;
+  MovingDepotConfig m;
+  m.capacity = 24;
+  m.central = Vec2(0, 0);
+  m.central_radius = 0.25;
+  m.transport_speed = 0.16;
+  MovingDepot d(0, zone, m);
+  Sense s;
+  s.body = depot_key(0);
+  s.position = Vec2(2, 2);
+  s.load = 23;
+  Inbox in;
+  Outbox out;
+  Command c = d.step(s, in, out);
+  EXPECT_EQ(d.trip(), Trip::kForaging);
+  EXPECT_NE(c.activity, Activity::kDeparting);  // open: takes deliveries
+  s.load = 24;
+  c = d.step(s, in, out);
+  EXPECT_EQ(d.trip(), Trip::kToCentral);
+  EXPECT_EQ(c.activity, Activity::kDeparting);  // closed while away
+  EXPECT_EQ(c.goal, Vec2(0, 0));
+  s.position = Vec2(0.1, 0.1);
+  c = d.step(s, in, out);
+  EXPECT_TRUE(c.drop);  // unload at the centre
+  s.load = 0;
+  c = d.step(s, in, out);
+  EXPECT_EQ(d.trip(), Trip::kBack);
+  EXPECT_EQ(c.goal, Vec2(2, 2));  // back where it left
+  s.position = Vec2(2, 2);
+  c = d.step(s, in, out);
+  EXPECT_EQ(d.trip(), Trip::kForaging);
+}
+
+TEST(TransportDepot, LoadsCarriesOnTheRightLaneUnloadsAndReturnsOnTheOther) {
+  TransportConfig t;
+  t.source = Vec2(0, 0);
+  t.destination = Vec2(4, 0);
+  t.capacity = 4;
+  t.lane_offset = 0.12;
+  t.dock_distance = 0.3;
+  t.patience_ticks = 100;
+  TransportDepot d(0, t);
+  // Docks: loading on the return lane at the source's rim, unloading on the outbound lane.
+  EXPECT_NEAR(d.load_point().x(), 0.3, 1e-12);
+  EXPECT_NEAR(d.load_point().y(), 0.12, 1e-12);
+  EXPECT_NEAR(d.unload_point().x(), 3.7, 1e-12);
+  EXPECT_NEAR(d.unload_point().y(), -0.12, 1e-12);
+  Sense s;
+  s.position = d.load_point();
+  Inbox in;
+  Outbox out;
+  Command c = d.step(s, in, out);
+  EXPECT_TRUE(c.pickup);
+  EXPECT_EQ(d.haul(), Haul::kLoading);
+  s.load = 4;  // full
+  s.tick = 1;
+  c = d.step(s, in, out);
+  EXPECT_EQ(d.haul(), Haul::kCrossingOut);
+  EXPECT_LT(c.goal.y(), 0);  // onto the outbound (right-hand) lane
+  s.position = Vec2(0.3, -0.12);
+  c = d.step(s, in, out);
+  EXPECT_EQ(d.haul(), Haul::kDelivering);
+  EXPECT_EQ(c.goal, d.unload_point());
+  s.position = d.unload_point();
+  c = d.step(s, in, out);
+  EXPECT_TRUE(c.drop);
+  s.load = 0;
+  c = d.step(s, in, out);
+  EXPECT_EQ(d.haul(), Haul::kCrossingBack);
+  EXPECT_GT(c.goal.y(), 0);  // the return lane
+  s.position = Vec2(3.7, 0.12);
+  c = d.step(s, in, out);
+  EXPECT_EQ(d.haul(), Haul::kReturning);
+  EXPECT_EQ(c.goal, d.load_point());
+  // A partial load leaves after the patience, not before.
+  s.position = d.load_point();
+  s.tick = 1000;
+  d.step(s, in, out);
+  EXPECT_EQ(d.haul(), Haul::kLoading);
+  s.load = 1;
+  s.tick = 1099;
+  d.step(s, in, out);
+  EXPECT_EQ(d.haul(), Haul::kLoading);
+  s.tick = 1100;
+  d.step(s, in, out);
+  EXPECT_EQ(d.haul(), Haul::kCrossingOut);
 }
 
 }  // namespace

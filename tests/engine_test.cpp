@@ -77,8 +77,12 @@ TEST(Engine, EveryShippedScenarioRunsAndConserves) {
     if (e.path().extension() != ".yaml") continue;
     Scenario s = load_scenario_file(e.path().string());
     s.mutable_stop()->set_duration_s(20);
-    for (auto a : {scenario::CPFA, scenario::MPFA_STATIC}) {
+    // Every algorithm on every shipped scenario (ch. 5 set 1 "works with every algorithm").
+    for (int k = 1; k < scenario::Algorithm_descriptor()->value_count(); ++k) {
+      const auto a = static_cast<scenario::Algorithm>(scenario::Algorithm_descriptor()->value(k)->number());
       s.set_algorithm(a);
+      SCOPED_TRACE(e.path().string() + " " + algorithm_name(a));
+      ASSERT_TRUE(validate(s).empty()) << validate(s)[0];
       const auto r = run_in_process(s);
       EXPECT_EQ(r.metrics.ticks, 640u) << e.path();
       EXPECT_EQ(r.metrics.resources_lost + r.metrics.resources_duplicated, 0u) << e.path();

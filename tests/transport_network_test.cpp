@@ -1,5 +1,5 @@
 // depot/transport_network: the MPFA_T hierarchy, the MPFA explosion network and Table 6.2.
-#include "depot/transport_network.hpp"
+#include "core/transport_network.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace swarm::depot {
+namespace swarm::network {
 namespace {
 
 const double kSqrt2 = std::sqrt(2.0);
@@ -348,4 +348,4 @@ TEST(Spec, TableLookup) {
 }
 
 }  // namespace
-}  // namespace swarm::depot
+}  // namespace swarm::network

@@ -313,3 +313,191 @@ TEST(World, RunsConserveResourcesAndStopOnTime) {
 
 }  // namespace
 }  // namespace swarm::world
+
+namespace swarm::world {
+namespace {
+
+// Drives robot 0 (true frame) towards `target`, a tick at a time; returns its Sense there.
+Sense drive_robot0(World& w, const Vec2& target, Command& c, int max_ticks = 4000) {
+  std::vector<const Command*> cmds(w.bodies().size(), nullptr);
+  cmds[0] = &c;
+  Sense se;
+  for (int t = 0; t < max_ticks; ++t) {
+    w.sense(0, se);
+    const Vec2 to = target - se.radio_position;
+    if (to.norm() < 0.03) break;
+    const double err = wrap_angle(std::atan2(to.y(), to.x()) - se.heading);
+    c.angular_speed = std::clamp(err * 32, -1.33, 1.33);
+    c.linear_speed = std::abs(err) < 0.1 ? std::min(0.16, to.norm() * 32) : 0;
+    c.activity = Activity::kDeparting;
+    w.step(cmds);
+  }
+  w.sense(0, se);
+  return se;
+}
+
+TEST(World, OdometryErrorDrawnInsideAZoneLastsUntilTheRobotComesBack) {
+  Scenario s = small_scenario();
+  s.mutable_noise()->set_odometry_error(0.4);
+  Layout l = make_layout(s);
+  const Vec2 zone = l.depots[0].position;
+  l.robots[0].position = zone;  // the trip starts inside the zone, as every trip does
+  World w(s, l);
+  Command c;
+  c.goal_seq = 1;
+  c.goal_remembered = true;
+  c.goal = zone + Vec2(2, 0);
+  Sense out = drive_robot0(w, zone + Vec2(2, 0), c);
+  const Vec2 error = out.position - out.radio_position;
+  EXPECT_GT(error.norm(), 0.0);  // survived the ticks spent leaving the zone
+  Sense back = drive_robot0(w, zone, c);
+  EXPECT_EQ(back.position, back.radio_position);  // relocalised on entering
+}
+
+TEST(World, ObstaclesAreSensedLikeRobotsAndPushRobotsOut) {
+  Scenario s = small_scenario();
+  auto* o = s.add_obstacles();
+  o->mutable_centre()->set_x(1.0);
+  o->mutable_centre()->set_y(4.0);
+  o->set_width_m(1.0);
+  o->set_height_m(0.5);
+  Layout l = make_layout(s);
+  l.robots[0].position = {1.0, 3.6};  // 0.15 m below the box
+  World w(s, l);
+  Sense se;
+  w.sense(0, se);
+  ASSERT_GE(se.neighbors.size(), 1u);
+  EXPECT_NEAR(se.neighbors[0].offset.y(), 0.15, 1e-9);
+  // Driving into it: the world keeps the robot outside the box (Bullet contact).
+  Command c;
+  drive_robot0(w, Vec2(1.0, 4.0), c, 200);
+  w.sense(0, se);
+  EXPECT_LT(se.radio_position.y(), 3.75 - 0.085 + 0.02);
+  // No resource lies in it.
+  for (std::uint32_t id = 0; id < w.resources().size(); ++id)
+    EXPECT_FALSE(l.obstacles[0].contains(w.resources()[id].position));
+}
+
+TEST(World, MovingDepotsMoveAtTheirSpeedOnlyWhenTheAlgorithmLetsThem) {
+  Scenario s = small_scenario();
+  s.set_algorithm(scenario::MPFA_DYNAMIC);
+  const Layout l = make_layout(s);
+  World w(s, l);
+  const std::size_t d0 = l.robots.size();
+  Command c;
+  c.goal = l.depots[0].position + Vec2(1, 0);
+  c.linear_speed = s.depots().speed_mps();
+  std::vector<const Command*> cmds(w.bodies().size(), nullptr);
+  cmds[d0] = &c;
+  for (int t = 0; t < 32; ++t) w.step(cmds);
+  EXPECT_NEAR(w.depot_position(0).x() - l.depots[0].position.x(), s.depots().speed_mps(), 1e-9);
+  Sense se;
+  w.sense(0, se);
+  bool seen = false;
+  for (const auto& b : se.beacons)
+    if (b.depot == 0) seen = distance_sq(b.position - se.position, w.depot_position(0) - se.radio_position) < 1e-18;
+  EXPECT_TRUE(seen);  // robots see the zone where it is now
+  // A static algorithm's zones do not move, and the command is counted as rejected.
+  Scenario st = small_scenario();
+  World ws(st, make_layout(st));
+  ws.step(cmds);
+  EXPECT_EQ(ws.depot_position(0), l.depots[0].position);
+  EXPECT_EQ(ws.metrics().commands_rejected, 1u);
+}
+
+TEST(World, GlobalStaticZonesStartAtTheKMeansCentroids) {
+  Scenario s = small_scenario();
+  s.set_algorithm(scenario::MPFA_GLOBAL_STATIC);
+  s.mutable_resources()->set_distribution(scenario::CLUSTERED);
+  s.mutable_resources()->set_count(256);
+  const Layout l = make_layout(s);
+  World w(s, l);
+  // Each zone sits at the mean of the resources nearest to it (a Lloyd fixed point).
+  std::vector<Vec2> sum(l.depots.size(), Vec2(0, 0));
+  std::vector<int> n(l.depots.size(), 0);
+  for (std::uint32_t id = 0; id < w.resources().size(); ++id) {
+    const Vec2 p = w.resources()[id].position;
+    std::uint32_t best = 0;
+    for (std::uint32_t j = 1; j < l.depots.size(); ++j)
+      if (distance_sq(p, w.depot_position(j)) < distance_sq(p, w.depot_position(best))) best = j;
+    sum[best] += p;
+    ++n[best];
+  }
+  for (std::uint32_t j = 0; j < l.depots.size(); ++j) {
+    ASSERT_GT(n[j], 0);
+    EXPECT_NEAR(std::sqrt(distance_sq(sum[j] / n[j], w.depot_position(j))), 0.0, 1e-9);
+  }
+  Sense se;
+  w.sense(l.robots.size(), se);
+  EXPECT_TRUE(se.has_oracle_goal);  // global information, told to the depot
+  Scenario dyn = s;
+  dyn.set_algorithm(scenario::MPFA_DYNAMIC);
+  World wd(dyn, make_layout(dyn));
+  wd.sense(l.robots.size(), se);
+  EXPECT_FALSE(se.has_oracle_goal);  // and to no other algorithm's
+}
+
+TEST(World, DeliveryDepotsLoadAtTheirSourceAndCollectAtTheCentre) {
+  Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch6-set3-r4.yaml");
+  const Layout l = make_layout(s);
+  ASSERT_TRUE(l.transport);
+  World w(s, l);
+  const std::size_t R = l.robots.size();
+  // Robot 0 brings one resource to its region's zone: held there, not yet collected.
+  std::uint32_t first_delivery = 0;
+  for (std::uint32_t j = 0; j < l.depots.size(); ++j)
+    if (l.depots[j].role == DepotRole::kDelivery && l.depots[j].source == std::int32_t(l.robots[0].home_depot)) {
+      first_delivery = j;
+      break;
+    }
+  ASSERT_GT(first_delivery, 0u);
+  std::uint32_t resource = 0;
+  Vec2 rp = w.resources()[0].position;
+  Command c;
+  drive_robot0(w, rp + Vec2(0.1, 0), c);  // within pickup radius
+  c = Command{};
+  c.pickup = true;
+  c.resource = resource;
+  c.activity = Activity::kSearching;
+  std::vector<const Command*> cmds(w.bodies().size(), nullptr);
+  cmds[0] = &c;
+  w.step(cmds);
+  Sense se;
+  w.sense(0, se);
+  ASSERT_TRUE(se.carrying);
+  Command d;
+  const std::uint32_t home = l.robots[0].home_depot;
+  drive_robot0(w, l.depots[home].position, d);
+  d = Command{};
+  d.drop = true;
+  cmds[0] = &d;
+  w.step(cmds);
+  EXPECT_EQ(w.metrics().resources_collected, 0u);  // ch. 6: collected means at the centre
+  EXPECT_EQ(w.depot_load(home), 1u);
+  // The delivery depot docks at the zone, loads it, carries it to the centre and unloads.
+  cmds[0] = nullptr;
+  Command t;
+  t.pickup = true;
+  t.goal = l.depots[home].position;
+  t.linear_speed = s.transport().depot_speed_mps();
+  cmds[R + first_delivery] = &t;
+  for (int k = 0; k < 400 && w.depot_load(first_delivery) == 0; ++k) w.step(cmds);
+  EXPECT_EQ(w.depot_load(first_delivery), 1u);
+  EXPECT_EQ(w.depot_load(home), 0u);
+  t = Command{};
+  t.drop = true;
+  t.goal = l.depots[0].position;  // the root: the central collection zone
+  t.linear_speed = s.transport().depot_speed_mps();
+  for (int k = 0; k < 2000 && w.metrics().resources_collected == 0; ++k) w.step(cmds);
+  EXPECT_EQ(w.metrics().resources_collected, 1u);
+  EXPECT_EQ(w.depot_load(first_delivery), 0u);
+  EXPECT_EQ(w.depot_load(0), 1u);
+  // Faster than its speed is refused.
+  t.linear_speed = 10;
+  const auto rejected = w.metrics().commands_rejected;
+  w.step(cmds);
+  EXPECT_EQ(w.metrics().commands_rejected, rejected + 1);
+}
+
+}  // namespace
+}  // namespace swarm::world

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "core/transport_network.hpp"
+
 namespace swarm::world {
 
 std::vector<Vec2> uniform_positions(std::uint32_t count, const Rect& area) {
@@ -48,11 +50,105 @@ bool moving_depots(const Scenario& s) {
          s.algorithm() == scenario::MPFA_CENTRAL;
 }
 
+namespace {
+
+// Bodies on rings around a centre, `spacing` apart, starting just outside `inner`.
+Vec2 ring_slot(const Vec2& centre, double inner, double spacing, std::uint32_t j, double& angle) {
+  double ring_r = inner;
+  std::uint32_t ring = 0;
+  while (true) {
+    const auto per_ring = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(kTwoPi * ring_r / spacing));
+    if (j < per_ring) {
+      angle = kTwoPi * j / per_ring + 0.5 * ring;
+      return centre + ring_r * unit(angle);
+    }
+    j -= per_ring;
+    ring_r += spacing;
+    ++ring;
+  }
+}
+
+// ch. 6: zones of the network, then their delivery depots; robots bound to regions.
+void transport_layout(const Scenario& s, Layout& l) {
+  const auto& t = s.transport();
+  network::NetworkSpec spec;
+  spec.regions = t.regions();
+  spec.arena_width_m = s.arena().width_m();
+  spec.arena_height_m = s.arena().height_m();
+  spec.scale_capacity = t.scale_capacity();
+  spec.base_capacity = t.base_capacity();
+  spec.total_delivery_depots = t.delivery_depots();
+  const auto net = s.algorithm() == scenario::MPFA_T ? network::hierarchical_network(spec)
+                                                     : network::explosion_network(spec);
+  l.transport = true;
+  const auto leaves = static_cast<std::uint32_t>(net.size()) - spec.regions;
+  for (const auto& z : net) {
+    DepotSite d;
+    d.position = z.position;
+    d.radius = s.depots().radius_m();
+    const bool leaf = z.index >= leaves;
+    d.role = leaf ? DepotRole::kZone : (z.parent < 0 ? DepotRole::kCentral : DepotRole::kHub);
+    d.final = z.parent < 0;
+    l.depots.push_back(d);
+  }
+  l.zones = spec.regions;
+  // Robots take the first ring slots around their zone, the zone's depots the next ones.
+  const double r_depot = t.depot_radius_m();
+  const double r_robot = s.robots().radius_m();
+  const double spacing = std::max({2.5 * r_depot, 2.5 * r_robot, s.robots().collision_sensing_radius_m() + 0.05});
+  const double inner = s.depots().radius_m() + std::max(r_depot, r_robot) + 0.05;
+  const std::uint32_t per_region = (s.robots().count() + spec.regions - 1) / spec.regions;
+  for (const auto& z : net) {
+    if (z.parent < 0) continue;
+    for (std::uint32_t k = 0; k < z.depots; ++k) {
+      DepotSite d;
+      double angle = 0;
+      d.position = l.forage_area.clamp(
+          ring_slot(z.position, inner, spacing, (z.index >= leaves ? per_region : 0) + k, angle));
+      d.radius = r_depot;
+      d.role = DepotRole::kDelivery;
+      d.final = false;
+      d.source = static_cast<std::int32_t>(z.index);
+      d.destination = z.parent;
+      d.capacity = z.capacity;
+      d.speed = t.depot_speed_mps();
+      d.solid = !t.ideal();
+      l.depots.push_back(d);
+    }
+  }
+  const auto regions = network::region_centres(spec);
+  std::vector<std::uint32_t> placed(spec.regions, 0);
+  for (std::uint32_t i = 0; i < s.robots().count(); ++i) {
+    const std::uint32_t region = i % spec.regions;
+    const std::uint32_t home = network::leaf_zone_index(net, spec.regions, region);
+    RobotStart r;
+    double angle = 0;
+    r.position = l.arena.inset(r_robot + 0.01).clamp(
+        ring_slot(l.depots[home].position, inner, spacing, placed[region]++, angle));
+    r.heading = wrap_angle(angle);
+    r.home_depot = home;
+    r.region_bound = true;
+    r.region = network::region_rect(spec, region);
+    l.robots.push_back(r);
+  }
+}
+
+}  // namespace
+
 Layout make_layout(const Scenario& s) {
   Layout l;
   l.arena = Rect::centred(s.arena().width_m(), s.arena().height_m());
   l.forage_area = l.arena.inset(s.arena().forage_inset_m());
   const auto& d = s.depots();
+  for (const auto& o : s.obstacles()) {
+    const double cx = o.centre().x(), cy = o.centre().y();
+    l.obstacles.push_back({cx - o.width_m() / 2, cy - o.height_m() / 2, cx + o.width_m() / 2,
+                           cy + o.height_m() / 2});
+  }
+  if (s.algorithm() == scenario::MPFA_EXPLOSION || s.algorithm() == scenario::MPFA_T) {
+    transport_layout(s, l);
+    return l;
+  }
   if (central_nest(s)) {
     // One central nest with the area of all the scenario's nests together.
     l.depots.push_back({Vec2(0, 0), d.radius_m() * std::sqrt(static_cast<double>(d.count()))});
@@ -62,12 +158,13 @@ Layout make_layout(const Scenario& s) {
     for (const Vec2& p : uniform_positions(d.count(), l.arena)) l.depots.push_back({p, d.radius_m()});
   }
   l.zones = static_cast<std::uint32_t>(l.depots.size());
-  if (s.algorithm() == scenario::MPFA_CENTRAL)
-    l.depots.push_back({Vec2(0, 0), d.central_radius_m(), DepotRole::kCentral});
-  for (const auto& o : s.obstacles()) {
-    const double cx = o.centre().x(), cy = o.centre().y();
-    l.obstacles.push_back({cx - o.width_m() / 2, cy - o.height_m() / 2, cx + o.width_m() / 2,
-                           cy + o.height_m() / 2});
+  if (s.algorithm() == scenario::MPFA_CENTRAL) {
+    DepotSite c;
+    c.position = Vec2(0, 0);
+    c.radius = d.central_radius_m();
+    c.role = DepotRole::kCentral;
+    c.final = false;  // ch. 5.7.5 counts collection at the zones; the centre's count is reported
+    l.depots.push_back(c);
   }
 
   // Robots start evenly shared among the depots, on rings around them, facing outwards; ring

@@ -9,19 +9,31 @@
 
 namespace swarm::world {
 
-// A zone takes robots' deliveries; the central depot of mpfa_central takes only full depots'.
-enum class DepotRole : std::uint8_t { kZone = 0, kCentral = 1 };
+// A zone takes searching robots' deliveries. Only depots deliver to a hub (ch. 6) or to a
+// central depot (mpfa_central, ch. 6). A delivery depot carries resources between zones.
+enum class DepotRole : std::uint8_t { kZone = 0, kCentral = 1, kHub = 2, kDelivery = 3 };
 
 struct DepotSite {
   Vec2 position{0, 0};
   double radius = 0;
   DepotRole role = DepotRole::kZone;
+  // A resource arriving here is collected: every zone before ch. 6, the centre in ch. 6.
+  bool final = true;
+  // Delivery depots: the route (depot indices of its source and destination zones), the load
+  // it carries and its speed.
+  std::int32_t source = -1, destination = -1;
+  double capacity = 0;
+  double speed = 0;
+  bool solid = false;  // collides with robots, depots and walls
 };
 
 struct RobotStart {
   Vec2 position{0, 0};
   double heading = 0;
   std::uint32_t home_depot = 0;
+  // ch. 6: the robot forages only in its region and delivers only to its region's zone.
+  bool region_bound = false;
+  Rect region;
 };
 
 struct Layout {
@@ -30,7 +42,8 @@ struct Layout {
   std::vector<DepotSite> depots;
   std::vector<RobotStart> robots;
   std::vector<Rect> obstacles;  // static boxes (ch. 7 configuration 2)
-  std::uint32_t zones = 0;      // depots[0..zones) are zones; any after are central depots
+  std::uint32_t zones = 0;      // collection zones robots deliver to (role kZone)
+  bool transport = false;       // a ch. 6 delivery network: collected means at the centre
 };
 
 // Algorithms whose robots deliver to one central nest: the CPFA and the DDSA.

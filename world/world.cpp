@@ -50,6 +50,7 @@ struct World::Robot {
   mutable std::uint64_t beacons_epoch = 0;  // depot moves since the candidates were gathered
   double heading = 0;
   Vec2 odometry_error{0, 0};  // believed position minus true position
+  bool in_zone = true;        // robots start at their zones
   bool carrying = false;
   std::uint32_t resource = 0;
   std::uint32_t density = 0;
@@ -66,6 +67,9 @@ struct World::Depot {
   std::uint32_t load = 0;  // resources held here now (delivered, not carried on to the centre)
   DepotRole role = DepotRole::kZone;
   bool open = true;  // takes robots' deliveries (closed while travelling to the central depot)
+  bool final = true;  // resources arriving here are collected
+  std::int32_t source = -1, destination = -1;  // delivery depots' route
+  double capacity = 0, speed = 0;
 };
 
 World::World(const Scenario& s, const Layout& layout, WorldOptions options)
@@ -95,11 +99,22 @@ World::World(const Scenario& s, const Layout& layout, WorldOptions options)
                                         std::max<std::size_t>(1, layout.depots.size())));
   depot_grid_ = std::make_unique<CellGrid>(layout.arena, depot_cell_);
   for (std::uint32_t j = 0; j < layout.depots.size(); ++j) {
-    depots_.push_back({layout.depots[j].position, layout.depots[j].radius, 0, layout.depots[j].role, true});
+    const DepotSite& site = layout.depots[j];
+    Depot d;
+    d.position = site.position;
+    d.radius = site.radius;
+    d.role = site.role;
+    d.final = site.final;
+    d.source = site.source;
+    d.destination = site.destination;
+    d.capacity = site.capacity;
+    d.speed = site.speed;
+    depots_.push_back(d);
     keys_.push_back(depot_key(j));
-    positions_.push_back(layout.depots[j].position);
-    // Collection zones are floor areas: robots drive over them.
-    physics_.add_disc(layout.depots[j].position, layout.depots[j].radius, false);
+    positions_.push_back(site.position);
+    // Collection zones are floor areas robots drive over; delivery depots are robots.
+    physics_.add_disc(site.position, site.radius, site.solid);
+    if (site.solid) solid_depots_.push_back(j);
   }
   for (const Rect& o : layout.obstacles) physics_.add_box(o);
   Rng placement(s.seed(), Stream::kPlacement, 0);
@@ -132,7 +147,7 @@ World::World(const Scenario& s, const Layout& layout, WorldOptions options)
               field_.size(), static_cast<unsigned long long>(s.seed()));
   for (std::uint32_t id = 0; id < field_.size(); ++id)
     events_.add(0, "place", "r%u %.6f %.6f", id, field_[id].position.x(), field_[id].position.y());
-  robot_grid_.rebuild(std::vector<Vec2>(positions_.begin(), positions_.begin() + robots_.size()));
+  rebuild_robot_grid();
   moving_ = moving_depots(s);
   if (max_ticks_ == 0) finished_ = true;
 }
@@ -161,6 +176,9 @@ void World::rebuild_depot_grid() {
   depot_grid_ = std::make_unique<CellGrid>(layout_.arena, depot_cell_);
   for (std::uint32_t j = 0; j < depots_.size(); ++j)
     if (depots_[j].role == DepotRole::kZone) depot_grid_->insert(j, depots_[j].position);
+  zone_ids_.clear();
+  for (std::uint32_t j = 0; j < depots_.size(); ++j)
+    if (depots_[j].role == DepotRole::kZone) zone_ids_.push_back(j);
   ++depot_epoch_;
 }
 
@@ -204,9 +222,10 @@ void World::sense(std::size_t index, Sense& out) const {
   {
     NearestK<decltype(out.neighbors)::capacity()> near;
     const double rc = cfg.collision_sensing_radius_m();
+    // The grid holds robots, then solid delivery depots (ch. 6), which robots avoid alike.
     robot_grid_.for_each_near(r.position, rc, [&](std::uint32_t j) {
       if (j == index) return;
-      const double d2 = distance_sq(robots_[j].position, r.position);
+      const double d2 = distance_sq(grid_point(j), r.position);
       if (d2 <= rc * rc) near.offer({d2, j});
     });
     // Obstacles are sensed like robots, at their nearest point (ch. 7 configuration 2).
@@ -217,15 +236,18 @@ void World::sense(std::size_t index, Sense& out) const {
     }
     for (const auto& n : near) {
       const Vec2 at = n.id >= kObstacleBase ? layout_.obstacles[n.id - kObstacleBase].clamp(r.position)
-                                            : robots_[n.id].position;
+                                            : grid_point(n.id);
       out.neighbors.push_back({at - r.position});
     }
   }
   {
     NearestK<decltype(out.beacons)::capacity()> near;
-    if (layout_.zones <= out.beacons.capacity()) {
-      for (std::uint32_t j = 0; j < layout_.zones; ++j)
-        near.offer({distance_sq(depots_[j].position, r.position), j});
+    if (layout_.robots[index].region_bound) {
+      // ch. 6: a robot serves its region's zone and hears only its beacon.
+      const std::uint32_t j = layout_.robots[index].home_depot;
+      near.offer({distance_sq(depots_[j].position, r.position), j});
+    } else if (zone_ids_.size() <= out.beacons.capacity()) {
+      for (std::uint32_t j : zone_ids_) near.offer({distance_sq(depots_[j].position, r.position), j});
     } else {
       if (r.beacons_epoch != depot_epoch_ ||
           distance_sq(r.position, r.beacons_anchor) > kBeaconSlack * kBeaconSlack)
@@ -314,8 +336,12 @@ void World::apply_robot(std::uint32_t i, const Command* cmd) {
   }
   if (cmd->drop && r.carrying) {
     std::optional<std::uint32_t> zone;
-    for (std::uint32_t j = 0; j < layout_.zones && !zone; ++j)
-      if (depots_[j].open && within_range(r.position, depots_[j].position, depots_[j].radius)) zone = j;
+    for (std::uint32_t j : zone_ids_) {
+      if (depots_[j].open && within_range(r.position, depots_[j].position, depots_[j].radius)) {
+        zone = j;
+        break;
+      }
+    }
     if (zone) {
       field_.deliver(r.resource, *zone);
       events_.add(tick_, "delivery", "robot-%u r%u depot-%u", i, r.resource, *zone);
@@ -349,6 +375,10 @@ bool World::apply_depot(std::uint32_t j, const Command* cmd) {
     ++metrics_.commands_rejected;
     return false;
   }
+  if (d.role == DepotRole::kDelivery) {
+    transfer(j, *cmd);
+    return move_depot(d, *cmd, d.speed, true);
+  }
   // In transit to or from the central depot (mpfa_central), a zone takes no deliveries.
   const bool transit = cmd->activity == Activity::kDeparting || cmd->activity == Activity::kReturning;
   const bool movable = moving_ && d.role == DepotRole::kZone;
@@ -358,8 +388,10 @@ bool World::apply_depot(std::uint32_t j, const Command* cmd) {
   }
   if (cmd->drop && movable && d.load > 0) {
     // A full depot unloads at the central depot it stands in.
-    for (std::uint32_t c = layout_.zones; c < depots_.size(); ++c) {
-      if (!within_range(d.position, depots_[c].position, depots_[c].radius)) continue;
+    for (std::uint32_t c = 0; c < depots_.size(); ++c) {
+      if (depots_[c].role != DepotRole::kCentral ||
+          !within_range(d.position, depots_[c].position, depots_[c].radius))
+        continue;
       events_.add(tick_, "central_delivery", "depot-%u -> depot-%u n=%u", j, c, d.load);
       depots_[c].load += d.load;
       metrics_.central_deliveries += d.load;
@@ -368,19 +400,49 @@ bool World::apply_depot(std::uint32_t j, const Command* cmd) {
       break;
     }
   }
-  if (cmd->linear_speed <= 0) return false;
   const double vmax = transit ? scenario_.depots().transport_speed_mps() : scenario_.depots().speed_mps();
-  if (!movable || cmd->linear_speed > vmax * (1 + 1e-9)) {
+  return move_depot(d, *cmd, vmax, movable);
+}
+
+bool World::move_depot(Depot& d, const Command& cmd, double vmax, bool movable) {
+  if (cmd.linear_speed <= 0) return false;
+  if (!movable || cmd.linear_speed > vmax * (1 + 1e-9)) {
     ++metrics_.commands_rejected;
     if (!movable) return false;
   }
-  const double step = std::min(cmd->linear_speed, vmax) / hz_;
-  const Vec2 goal = layout_.forage_area.clamp(cmd->goal);
+  const double step = std::min(cmd.linear_speed, vmax) / hz_;
+  const Vec2 goal = layout_.forage_area.clamp(cmd.goal);
   const Vec2 to = goal - d.position;
   const double dist = to.norm();
   if (dist < 1e-12) return false;
   d.position = dist <= step ? goal : Vec2(d.position + (step / dist) * to);
   return true;
+}
+
+void World::transfer(std::uint32_t j, const Command& cmd) {
+  // ch. 6: a delivery depot loads at its source zone and unloads at its destination, each
+  // only while it is docked there (within reach of the zone's centre).
+  Depot& d = depots_[j];
+  if (cmd.pickup && d.load < d.capacity && d.source >= 0) {
+    Depot& z = depots_[d.source];
+    if (z.load > 0 && within_range(d.position, z.position, transport_reach(scenario_))) {
+      const auto n = static_cast<std::uint32_t>(std::min<double>(z.load, d.capacity - d.load));
+      z.load -= n;
+      d.load += n;
+      events_.add(tick_, "load", "depot-%u <- depot-%d n=%u", j, d.source, n);
+    }
+  }
+  if (cmd.drop && d.load > 0 && d.destination >= 0) {
+    Depot& z = depots_[d.destination];
+    if (within_range(d.position, z.position, transport_reach(scenario_))) {
+      const std::uint32_t n = d.load;
+      events_.add(tick_, "unload", "depot-%u -> depot-%d n=%u", j, d.destination, n);
+      z.load += n;
+      d.load = 0;
+      ++metrics_.delivery_trips;
+      if (z.final) collect(n);
+    }
+  }
 }
 
 void World::update_oracle() {
@@ -396,11 +458,15 @@ void World::update_oracle() {
 
 void World::record_delivery(std::uint32_t depot) {
   ++depots_[depot].load;
-  ++metrics_.resources_collected;
   ++metrics_.collected_per_zone[depot];
+  if (depots_[depot].final) collect(1);
+}
+
+void World::collect(std::uint32_t n) {
+  metrics_.resources_collected += n;
   const std::size_t minute = static_cast<std::size_t>(tick_ / (60.0 * hz_));
   if (metrics_.collected_per_minute.size() <= minute) metrics_.collected_per_minute.resize(minute + 1, 0);
-  ++metrics_.collected_per_minute[minute];
+  metrics_.collected_per_minute[minute] += n;
   if (!metrics_.time_to_fraction_s && metrics_.resources_collected >= target_collected_)
     metrics_.time_to_fraction_s = (tick_ + 1) / hz_;
 }
@@ -448,23 +514,27 @@ void World::step(const std::vector<const Command*>& commands) {
       positions_[k] = depots_[j].position;
     }
   }
-  if (depots_moved) rebuild_depot_grid();
+  if (depots_moved && !zone_grid_static()) rebuild_depot_grid();
   if (scenario_.algorithm() == scenario::MPFA_GLOBAL_DYNAMIC &&
       metrics_.resources_collected != collected_before)
     update_oracle();
 
   for (std::size_t i = 0; i < robots_.size(); ++i) positions_[i] = robots_[i].position;
   metrics_.contacts += physics_.resolve(positions_);
+  for (std::uint32_t j : solid_depots_) depots_[j].position = positions_[robots_.size() + j];
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     Robot& r = robots_[i];
     r.position = positions_[i];
-    // Robots relocalise at a collection zone's beacon (ch. 7.7).
-    if (r.odometry_error.x() != 0 || r.odometry_error.y() != 0) {
-      for (const auto& d : depots_)
-        if (within_range(r.position, d.position, d.radius)) r.odometry_error = Vec2(0, 0);
-    }
+    // Robots relocalise at a collection zone's beacon (ch. 7.7) as they enter it: an error
+    // drawn for a trip that starts inside a zone must survive until the robot is back.
+    if (!scenario_.noise().odometry_error()) continue;
+    bool inside = false;
+    for (std::uint32_t j : zone_ids_)
+      if (within_range(r.position, depots_[j].position, depots_[j].radius)) inside = true;
+    if (inside && !r.in_zone) r.odometry_error = Vec2(0, 0);
+    r.in_zone = inside;
   }
-  robot_grid_.rebuild(std::vector<Vec2>(positions_.begin(), positions_.begin() + robots_.size()));
+  rebuild_robot_grid();
 
   const auto trail_every = std::max<std::uint32_t>(1, std::lround(options_.trail_period_s * hz_));
   if (options_.record_trails && tick_ % trail_every == 0)
@@ -492,10 +562,10 @@ void World::check_conservation() {
                                " carries r" + std::to_string(r.resource) +
                                " but the resource is not carried by it");
   }
-  std::uint64_t delivered = 0;  // held at zones, or carried on to the central depot
+  std::uint64_t delivered = 0;  // held at zones, carried by depots, or at the centre
   for (const auto& d : depots_) delivered += d.load;
   if (c.total() != metrics_.resources_placed || c.carried != carried_by_robots ||
-      c.delivered != delivered || c.delivered != metrics_.resources_collected)
+      c.delivered != delivered || metrics_.resources_collected > c.delivered)
     throw InvariantViolation(
         "tick " + std::to_string(tick_) + ": conservation failed: placed " +
         std::to_string(metrics_.resources_placed) + ", on ground " + std::to_string(c.on_ground) +
@@ -523,6 +593,18 @@ void World::finish() {
 std::size_t World::robot_count() const { return robots_.size(); }
 
 Vec2 World::depot_position(std::uint32_t j) const { return depots_[j].position; }
+
+std::uint32_t World::depot_load(std::uint32_t j) const { return depots_[j].load; }
+
+Vec2 World::grid_point(std::uint32_t j) const {
+  return j < robots_.size() ? robots_[j].position : depots_[solid_depots_[j - robots_.size()]].position;
+}
+
+void World::rebuild_robot_grid() {
+  grid_points_.assign(positions_.begin(), positions_.begin() + robots_.size());
+  for (std::uint32_t j : solid_depots_) grid_points_.push_back(depots_[j].position);
+  robot_grid_.rebuild(grid_points_);
+}
 
 std::vector<RobotView> World::robots() const {
   std::vector<RobotView> out;

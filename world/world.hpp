@@ -53,6 +53,7 @@ struct WorldMetrics {
   std::uint64_t pickups_refused = 0;     // lost the arbitration or out of reach
   std::uint64_t central_deliveries = 0;  // mpfa_central: resources full depots carried to the centre
   std::uint64_t central_trips = 0;
+  std::uint64_t delivery_trips = 0;  // ch. 6: loads delivery depots unloaded
   std::string event_log_sha256;
 
   double collision_s() const { return seconds_by_activity[int(Activity::kAvoiding)]; }
@@ -97,6 +98,7 @@ class World {
   std::size_t robot_count() const;
   // Where depot j stands now (moving depots leave their layout site).
   Vec2 depot_position(std::uint32_t j) const;
+  std::uint32_t depot_load(std::uint32_t j) const;  // held at a zone, or carried by a depot
 
  private:
   struct Robot;
@@ -105,7 +107,14 @@ class World {
   void apply_robot(std::uint32_t i, const Command* cmd);
   // Returns true when the depot moved.
   bool apply_depot(std::uint32_t j, const Command* cmd);
+  bool move_depot(Depot& d, const Command& cmd, double vmax, bool movable);
+  void transfer(std::uint32_t j, const Command& cmd);
+  void collect(std::uint32_t n);
   void rebuild_depot_grid();
+  void rebuild_robot_grid();
+  Vec2 grid_point(std::uint32_t j) const;
+  // Zones only move in the algorithms with moving depots; delivery depots are not zones.
+  bool zone_grid_static() const { return !moving_; }
   void update_oracle();
   void add_manifest(std::size_t index, Sense& out) const;
   void refresh_beacon_candidates(const Robot& r) const;
@@ -134,6 +143,9 @@ class World {
   bool moving_ = false;  // this algorithm's zones move
   bool global_ = false;  // mpfa_global_*: the world tells depots the k-means centroids
   std::vector<Vec2> oracle_goals_;
+  std::vector<std::uint32_t> zone_ids_;      // depots robots deliver to (role kZone)
+  std::vector<std::uint32_t> solid_depots_;  // delivery depots that collide (ch. 6)
+  std::vector<Vec2> grid_points_;            // robots, then solid depots
   double depot_cell_ = 1;
   std::vector<Vec2> positions_;  // physics handles: robots, then depots
   Rng replenish_rng_;

@@ -7,7 +7,7 @@
 
 #include "core/geometry.hpp"
 
-namespace swarm::depot {
+namespace swarm::network {
 
 // One collection zone. Indices: the root (central collection zone) is 0, then level by level.
 // In the hierarchical network each level is in quadtree (Z) order, so the parent of zone i is
@@ -99,4 +99,4 @@ std::vector<Zone> hierarchical_network(const NetworkSpec& spec);
 // With one region the only zone is the root.
 std::vector<Zone> explosion_network(const NetworkSpec& spec);
 
-}  // namespace swarm::depot
+}  // namespace swarm::network

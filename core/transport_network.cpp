@@ -1,11 +1,11 @@
 // Builds the explosion (MPFA) and hierarchical (MPFA_T) transport networks of ch. 6.
-#include "depot/transport_network.hpp"
+#include "core/transport_network.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-namespace swarm::depot {
+namespace swarm::network {
 namespace {
 
 // m with m * m == b: the side of the grid each zone's cell is split into.
@@ -300,4 +300,4 @@ std::vector<Zone> explosion_network(const NetworkSpec& spec) {
   return zones;
 }
 
-}  // namespace swarm::depot
+}  // namespace swarm::network

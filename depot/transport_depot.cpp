@@ -1,0 +1,133 @@
+// Delivery depot trips: load at the source, drive the right-hand lane, unload, drive back.
+#include "depot/transport_depot.hpp"
+
+#include <cmath>
+
+namespace swarm::depot {
+
+const char* haul_name(Haul h) {
+  switch (h) {
+    case Haul::kLoading: return "loading";
+    case Haul::kCrossingOut: return "crossing_out";
+    case Haul::kDelivering: return "delivering";
+    case Haul::kUnloading: return "unloading";
+    case Haul::kCrossingBack: return "crossing_back";
+    case Haul::kReturning: return "returning";
+  }
+  return "?";
+}
+
+namespace {
+// The right-hand normal of the route from a to b.
+Vec2 right_of(const Vec2& a, const Vec2& b) {
+  const Vec2 u = b - a;
+  const double n = u.norm();
+  return n > 1e-12 ? Vec2(u.y() / n, -u.x() / n) : Vec2(0, 0);
+}
+}  // namespace
+
+TransportDepot::TransportDepot(std::uint32_t index, const TransportConfig& config)
+    : index_(index), config_(config), normal_(right_of(config.source, config.destination)) {
+  const Vec2 u(-normal_.y(), normal_.x());  // along the route, source to destination
+  dock_source_ = config.source + config.dock_distance * u;
+  dock_destination_ = config.destination - config.dock_distance * u;
+}
+
+Vec2 TransportDepot::load_point() const { return dock_source_ - config_.lane_offset * normal_; }
+Vec2 TransportDepot::unload_point() const { return dock_destination_ + config_.lane_offset * normal_; }
+
+Command TransportDepot::step(const Sense& s, const Inbox&, Outbox&) {
+  if (!started_) {
+    started_ = true;
+    waiting_since_ = s.tick;
+  }
+  const double tol2 = config_.arrival_tolerance * config_.arrival_tolerance;
+  auto there = [&](const Vec2& p) { return distance_sq(s.position, p) <= tol2; };
+  // Docked: near enough the dock for the world to transfer; others queueing there push a depot
+  // about, so an exact point is not required.
+  auto docked = [&](const Vec2& dock) {
+    return distance_sq(s.position, dock) <= std::pow(config_.lane_offset + config_.arrival_tolerance, 2);
+  };
+  // Crossed over: on the far side of the route's centre line, whatever pushed it along.
+  const double lateral = (s.position - config_.source).dot(normal_);
+  // Each phase ends on arrival (or a full load); a changed phase is handled in the same tick.
+  for (int pass = 0; pass < 3; ++pass) {
+    switch (haul_) {
+      case Haul::kLoading: {
+        const bool full = s.load + 1e-9 >= config_.capacity;
+        const bool waited = s.load > 0 && s.tick - waiting_since_ >= config_.patience_ticks;
+        if (full || waited) {
+          haul_ = Haul::kCrossingOut;
+          continue;
+        }
+        break;
+      }
+      case Haul::kCrossingOut:
+        if (lateral >= 0.6 * config_.lane_offset) {
+          haul_ = Haul::kDelivering;
+          continue;
+        }
+        break;
+      case Haul::kDelivering:
+        if (there(unload_point()) || (docked(dock_destination_) && lateral > 0)) {
+          haul_ = Haul::kUnloading;
+          continue;
+        }
+        break;
+      case Haul::kUnloading:
+        if (s.load == 0) {
+          haul_ = Haul::kCrossingBack;
+          continue;
+        }
+        break;
+      case Haul::kCrossingBack:
+        if (lateral <= -0.6 * config_.lane_offset) {
+          haul_ = Haul::kReturning;
+          continue;
+        }
+        break;
+      case Haul::kReturning:
+        if (there(load_point()) || (docked(dock_source_) && lateral < 0)) {
+          haul_ = Haul::kLoading;
+          waiting_since_ = s.tick;
+          continue;
+        }
+        break;
+    }
+    break;
+  }
+  Command cmd;
+  cmd.linear_speed = config_.speed;
+  switch (haul_) {
+    case Haul::kLoading:
+      cmd.pickup = true;  // the world loads what the zone holds while the depot stands in it
+      cmd.goal = load_point();
+      cmd.activity = Activity::kAtDepot;
+      break;
+    case Haul::kCrossingOut:
+      cmd.goal = dock_source_ + config_.lane_offset * normal_;
+      cmd.activity = Activity::kDeparting;
+      break;
+    case Haul::kDelivering:
+      cmd.goal = unload_point();
+      cmd.activity = Activity::kDeparting;
+      break;
+    case Haul::kUnloading:
+      cmd.drop = true;
+      cmd.goal = unload_point();
+      cmd.activity = Activity::kAtDepot;
+      break;
+    case Haul::kCrossingBack:
+      cmd.goal = dock_destination_ - config_.lane_offset * normal_;
+      cmd.activity = Activity::kReturning;
+      break;
+    case Haul::kReturning:
+      cmd.goal = load_point();
+      cmd.activity = Activity::kReturning;
+      break;
+  }
+  if (distance_sq(s.position, cmd.goal) < 1e-18) cmd.linear_speed = 0;
+  return cmd;
+}
+
+}  // namespace swarm::depot

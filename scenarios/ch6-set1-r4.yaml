@@ -1,0 +1,25 @@
+# Chapter 6, Table 6.2 Set I: 4 region(s) of 2 x 2 m in a 4 x 4 m arena,
+# 4 searching robots per region, 16 resources at density 1 per m^2 replenished on pickup,
+# delivery depots at 0.16 m/s with capacity 4; 30 minutes.
+# Run with --algorithm mpfa_explosion (the MPFA) or mpfa_t (MPFA_T), and --ideal-transport
+# for MPFA* / MPFA_T* (depots pass through everything). Depot counts follow Table 6.2.
+name: ch6-set1-r4
+description: "ch. 6 Set I, N_r = 4, A = 4 x 4 m"
+algorithm: mpfa_t
+seed: 1
+arena: {width_m: 4, height_m: 4}
+robots: {count: 16}
+depots: {radius_m: 0.15}
+resources:
+  distribution: random
+  count: 16
+  radius_m: 0.05
+  replenish: true
+transport:
+  regions: 4
+  scale_capacity: false
+  base_capacity: 4
+  depot_speed_mps: 0.16
+  lane_offset_m: 0.12
+stop: {duration_s: 1800}
+timing: {tick_rate_hz: 32, probability_check_period_s: 5.0}

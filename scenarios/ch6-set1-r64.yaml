@@ -1,0 +1,25 @@
+# Chapter 6, Table 6.2 Set I: 64 region(s) of 8 x 8 m in a 64 x 64 m arena,
+# 4 searching robots per region, 4096 resources at density 1 per m^2 replenished on pickup,
+# delivery depots at 0.16 m/s with capacity 4; 30 minutes.
+# Run with --algorithm mpfa_explosion (the MPFA) or mpfa_t (MPFA_T), and --ideal-transport
+# for MPFA* / MPFA_T* (depots pass through everything). Depot counts follow Table 6.2.
+name: ch6-set1-r64
+description: "ch. 6 Set I, N_r = 64, A = 64 x 64 m"
+algorithm: mpfa_t
+seed: 1
+arena: {width_m: 64, height_m: 64}
+robots: {count: 256}
+depots: {radius_m: 0.15}
+resources:
+  distribution: random
+  count: 4096
+  radius_m: 0.05
+  replenish: true
+transport:
+  regions: 64
+  scale_capacity: false
+  base_capacity: 4
+  depot_speed_mps: 0.16
+  lane_offset_m: 0.12
+stop: {duration_s: 1800}
+timing: {tick_rate_hz: 32, probability_check_period_s: 5.0}

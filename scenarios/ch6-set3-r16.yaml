@@ -1,0 +1,25 @@
+# Chapter 6, Table 6.2 Set III: 16 region(s) of 5 x 5 m in a 20 x 20 m arena,
+# 4 searching robots per region, 400 resources at density 1 per m^2 replenished on pickup,
+# delivery depots at 0.16 m/s with capacity x 8 per level towards the centre (4, 32, 256, 2048); 30 minutes.
+# Run with --algorithm mpfa_explosion (the MPFA) or mpfa_t (MPFA_T), and --ideal-transport
+# for MPFA* / MPFA_T* (depots pass through everything). Depot counts follow Table 6.2.
+name: ch6-set3-r16
+description: "ch. 6 Set III, N_r = 16, A = 20 x 20 m"
+algorithm: mpfa_t
+seed: 1
+arena: {width_m: 20, height_m: 20}
+robots: {count: 64}
+depots: {radius_m: 0.15}
+resources:
+  distribution: random
+  count: 400
+  radius_m: 0.05
+  replenish: true
+transport:
+  regions: 16
+  scale_capacity: true
+  base_capacity: 4
+  depot_speed_mps: 0.16
+  lane_offset_m: 0.12
+stop: {duration_s: 1800}
+timing: {tick_rate_hz: 32, probability_check_period_s: 5.0}

@@ -1,0 +1,25 @@
+# Chapter 7, Table 7.1 configuration 1: power-law clusters, no obstacles: 4 robots, 14 x 14 m,
+# 128 cubes, 20 minutes. Run with --algorithm ddsa or cpfa.
+name: ch7-config1
+description: "ch. 7 configuration 1: power-law clusters, no obstacles"
+algorithm: ddsa
+seed: 1
+arena: {width_m: 14, height_m: 14}
+robots: {count: 4}
+# One central collection zone (the CPFA and the DDSA both use the central nest).
+depots: {count: 1, radius_m: 0.5}
+stop: {duration_s: 1200}
+timing: {tick_rate_hz: 32, probability_check_period_s: 0.5}
+# g: neighbouring spiral paths this far apart. The Swarmies' 0.41 m matched their camera;
+# here a path sweeps 2 x pickup radius (0.26 m), so g = 0.26 leaves no unswept strips.
+ddsa: {gap_m: 0.26}
+resources:
+  distribution: partially_clustered
+  count: 128
+  radius_m: 0.05
+  # 1 cluster of 4 x 8, 2 of 4 x 4, 8 of 2 x 2 and 32 single cubes (ch. 7.7).
+  clusters:
+    - {count: 1, size: 32, columns: 4}
+    - {count: 2, size: 16, columns: 4}
+    - {count: 8, size: 4, columns: 2}
+    - {count: 32, size: 1}
