@@ -1,0 +1,21 @@
+# A chapter 6 transport network small enough for tests: Set I's 4 regions of 2 x 2 m in a
+# 4 x 4 m arena, 2 searching robots per region, one delivery depot per zone, 90 seconds.
+name: ch6-small
+description: "ch. 6 Set I variant for tests: N_r = 4, 8 robots, 4 delivery depots"
+algorithm: mpfa_t
+seed: 1
+arena: {width_m: 4, height_m: 4}
+robots: {count: 8}
+depots: {radius_m: 0.15}
+resources:
+  distribution: random
+  count: 16
+  radius_m: 0.05
+  replenish: true
+transport:
+  regions: 4
+  base_capacity: 4
+  depot_speed_mps: 0.16
+  lane_offset_m: 0.12
+stop: {duration_s: 90}
+timing: {tick_rate_hz: 32, probability_check_period_s: 5.0}
