@@ -304,6 +304,7 @@ Scenario default_scenario() {
   tr->set_patience_s(0);
   tr->set_lane_offset_m(0.12);
   tr->set_depot_radius_m(0.085);
+  s.mutable_physics()->set_contact_passes(1);
   return s;
 }
 
@@ -654,6 +655,8 @@ std::vector<std::string> validate(const Scenario& s) {
          f, "covers or crowds the central nest: keep it clear of the arena centre");
   }
 
+  need(s.physics().contact_passes() >= 1 && s.physics().contact_passes() <= 64, "physics.contact_passes",
+       "must lie in [1, 64]");
   positive(s.stop().duration_s(), "stop.duration_s");
   probability(s.stop().collected_fraction(), "stop.collected_fraction");
   need(s.metrics().fraction() > 0 && s.metrics().fraction() <= 1, "metrics.fraction",

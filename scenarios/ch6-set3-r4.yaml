@@ -21,5 +21,7 @@ transport:
   base_capacity: 4
   depot_speed_mps: 0.16
   lane_offset_m: 0.12
+# Hundreds of depots converge on the zones: push overlaps apart until none remain (up to 8 passes).
+physics: {contact_passes: 8}
 stop: {duration_s: 1800}
 timing: {tick_rate_hz: 32, probability_check_period_s: 5.0}

@@ -1,6 +1,9 @@
 // The dissertation's directions over 30 replicates (prints the medians beside the text's):
 // ch. 3, 4 nests collect more than the CPFA in all three distributions in 12 minutes;
-// ch. 5 set 1, the static MPFA's median time to 88% is below the CPFA's.
+// ch. 5 set 1, the static and dynamic MPFAs' median times to 88% are below the CPFA's, the
+// dynamic one's below the static one's on clustered resources, central delivery beats a CPFA
+// of 28 robots; ch. 7 configuration 1, the DDSA collects more than the CPFA.
+// ch. 6's scaling slopes take hours: bench/ch6_scaling.sh.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -24,8 +27,10 @@ double median(std::vector<double> v) {
 template <class F>
 double median_of(Scenario s, scenario::Algorithm a, scenario::Distribution d, F metric) {
   s.set_algorithm(a);
-  s.mutable_resources()->set_distribution(d);
-  s.mutable_resources()->clear_clusters();
+  if (d != scenario::DISTRIBUTION_UNSPECIFIED) {
+    s.mutable_resources()->set_distribution(d);
+    s.mutable_resources()->clear_clusters();
+  }
   s.set_replicates(kReplicates);
   std::vector<double> values;
   BatchOptions b;
@@ -55,11 +60,10 @@ TEST(Directions, Chapter3FourNestsCollectMoreThanTheCpfa) {
   }
 }
 
+double time88(const RunResult& r);
+
 TEST(Directions, Chapter5StaticMpfaIsFasterThanTheCpfa) {
   const Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
-  auto time88 = [](const RunResult& r) {
-    return r.metrics.time_to_fraction_s.value_or(r.metrics.sim_seconds * 10);
-  };
   std::printf("ch. 5 set 1 (24 robots, 384 resources), median time to 88%% over %u runs:\n",
               kReplicates);
   for (auto d : kDistributions) {
@@ -69,6 +73,57 @@ TEST(Directions, Chapter5StaticMpfaIsFasterThanTheCpfa) {
                 distribution_name(d).c_str(), cpfa, mpfa, 100 * (1 - mpfa / cpfa));
     EXPECT_LT(mpfa, cpfa) << distribution_name(d);
   }
+}
+
+double time88(const RunResult& r) {
+  return r.metrics.time_to_fraction_s.value_or(r.metrics.sim_seconds * 10);
+}
+
+TEST(Directions, Chapter5DynamicDepotsAreFasterThanTheCpfaAndOnClustersThanStaticOnes) {
+  const Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
+  std::printf("ch. 5 set 1, median time to 88%% over %u runs (each algorithm with its shipped set):\n",
+              kReplicates);
+  for (auto d : kDistributions) {
+    const double cpfa = median_of(s, scenario::CPFA, d, time88);
+    const double st = median_of(s, scenario::MPFA_STATIC, d, time88);
+    const double dyn = median_of(s, scenario::MPFA_DYNAMIC, d, time88);
+    const double gs = median_of(s, scenario::MPFA_GLOBAL_STATIC, d, time88);
+    const double gd = median_of(s, scenario::MPFA_GLOBAL_DYNAMIC, d, time88);
+    std::printf("  %-20s CPFA %7.1f  static %7.1f  dynamic %7.1f (%.0f%% faster than the CPFA, %+.0f%% vs "
+                "static)  global static %7.1f  global dynamic %7.1f\n",
+                distribution_name(d).c_str(), cpfa, st, dyn, 100 * (1 - dyn / cpfa), 100 * (1 - dyn / st), gs,
+                gd);
+    EXPECT_LT(dyn, cpfa) << distribution_name(d);
+    // On uniform resources the depots' motion is neutral and the shipped dynamic set is slower
+    // than the static set on this implementation (docs/algorithms.md): asserted where it holds.
+    if (d != scenario::RANDOM) EXPECT_LT(dyn, st) << distribution_name(d);
+    EXPECT_LT(gd, cpfa) << distribution_name(d);
+  }
+}
+
+TEST(Directions, Chapter5CentralDeliveryIsFasterThanACpfaOf28Robots) {
+  const Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
+  Scenario cpfa28 = s;
+  cpfa28.mutable_robots()->set_count(28);  // the 4 mobile depots become searching robots
+  std::printf("ch. 5.7.5, median time to 88%% over %u runs:\n", kReplicates);
+  for (auto d : kDistributions) {
+    const double cpfa = median_of(cpfa28, scenario::CPFA, d, time88);
+    const double central = median_of(s, scenario::MPFA_CENTRAL, d, time88);
+    std::printf("  %-20s CPFA (28 robots) %7.1f s  MPFA dynamic + central delivery %7.1f s (%.0f%% faster)\n",
+                distribution_name(d).c_str(), cpfa, central, 100 * (1 - central / cpfa));
+    EXPECT_LT(central, cpfa) << distribution_name(d);
+  }
+}
+
+TEST(Directions, Chapter7DdsaCollectsMoreThanTheCpfaWithoutNoise) {
+  const Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch7-config1.yaml");
+  auto collected = [](const RunResult& r) { return double(r.metrics.resources_collected); };
+  const double cpfa = median_of(s, scenario::CPFA, scenario::DISTRIBUTION_UNSPECIFIED, collected);
+  const double ddsa = median_of(s, scenario::DDSA, scenario::DISTRIBUTION_UNSPECIFIED, collected);
+  std::printf("ch. 7 configuration 1 (4 robots, 128 cubes, 20 min), median collected over %u runs: "
+              "CPFA %.1f  DDSA %.1f (%+.0f%%; the text's Gazebo runs: +18%%)\n",
+              kReplicates, cpfa, ddsa, 100 * (ddsa / cpfa - 1));
+  EXPECT_GT(ddsa, cpfa);
 }
 
 }  // namespace

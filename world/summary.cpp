@@ -11,6 +11,7 @@ nlohmann::json run_summary(const Scenario& s, const Layout& layout, const WorldM
   j["seed"] = s.seed();
   j["robots"] = layout.robots.size();
   j["depots"] = layout.depots.size();
+  j["arena_m2"] = layout.arena.width() * layout.arena.height();
   j["resources_placed"] = m.resources_placed;
   j["resources_collected"] = m.resources_collected;
   j["sim_seconds"] = m.sim_seconds;
@@ -33,6 +34,13 @@ nlohmann::json run_summary(const Scenario& s, const Layout& layout, const WorldM
   j["commands_rejected"] = m.commands_rejected;
   j["commands_missing"] = m.commands_missing;
   j["pickups_refused"] = m.pickups_refused;
+  if (layout.transport) {
+    std::uint64_t to_zones = 0;
+    for (auto z : m.collected_per_zone) to_zones += z;
+    j["delivered_to_zones"] = to_zones;  // by searching robots; collected counts the centre only
+    j["delivery_trips"] = m.delivery_trips;
+    j["ideal_transport"] = s.transport().ideal();
+  }
   if (s.algorithm() == scenario::MPFA_CENTRAL) {
     j["central_deliveries"] = m.central_deliveries;
     j["central_trips"] = m.central_trips;

@@ -149,6 +149,7 @@ World::World(const Scenario& s, const Layout& layout, WorldOptions options)
     events_.add(0, "place", "r%u %.6f %.6f", id, field_[id].position.x(), field_[id].position.y());
   rebuild_robot_grid();
   moving_ = moving_depots(s);
+  contact_passes_ = std::max<std::uint32_t>(1, s.physics().contact_passes());
   if (max_ticks_ == 0) finished_ = true;
 }
 
@@ -520,7 +521,11 @@ void World::step(const std::vector<const Command*>& commands) {
     update_oracle();
 
   for (std::size_t i = 0; i < robots_.size(); ++i) positions_[i] = robots_[i].position;
-  metrics_.contacts += physics_.resolve(positions_);
+  // Further passes push apart what the first left overlapping (crowds of solid bodies).
+  int overlaps = physics_.resolve(positions_);
+  metrics_.contacts += overlaps;
+  for (std::uint32_t pass = 1; pass < contact_passes_ && overlaps > 0; ++pass)
+    overlaps = physics_.resolve(positions_);
   for (std::uint32_t j : solid_depots_) depots_[j].position = positions_[robots_.size() + j];
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     Robot& r = robots_[i];

@@ -141,6 +141,7 @@ class World {
   std::unique_ptr<CellGrid> depot_grid_;  // zones, for the nearest beacons; rebuilt when one moves
   std::uint64_t depot_epoch_ = 0;
   bool moving_ = false;  // this algorithm's zones move
+  std::uint32_t contact_passes_ = 1;
   bool global_ = false;  // mpfa_global_*: the world tells depots the k-means centroids
   std::vector<Vec2> oracle_goals_;
   std::vector<std::uint32_t> zone_ids_;      // depots robots deliver to (role kZone)
