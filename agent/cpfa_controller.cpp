@@ -9,9 +9,6 @@ namespace swarm::agent {
 namespace {
 
 constexpr double kWallTurn = 37.5 * kPi / 180.0;  // the research code's turn at the forage edge
-// Obstacles inside this cone ahead trigger avoidance; the turn puts them outside it (the
-// research code's proximity rule, CPFA-ARGoS CollisionDetection).
-constexpr double kAvoidCone = 37.5 * kPi / 180.0;
 
 Activity activity_of(Phase p) {
   switch (p) {
@@ -84,22 +81,11 @@ CpfaController::CpfaController(std::uint32_t index, const ForagingParams& params
 }
 
 CpfaController::Motion CpfaController::drive_to(const Vec2& target) const {
-  const Vec2 d = target - pos_;
-  const double dist = d.norm();
-  if (dist < 1e-9) return {};
-  const double err = wrap_angle(std::atan2(d.y(), d.x()) - heading_);
-  const double hz = config_.tick_rate_hz;
-  const double w = std::clamp(err * hz, -config_.rotation_speed, config_.rotation_speed);
-  if (std::abs(err) > config_.angle_tolerance) return {0.0, w};  // turn on the spot first
-  return {std::min(config_.forward_speed, dist * hz), w};
+  return motion::drive_to(config_, pos_, heading_, target);
 }
 
 CpfaController::Motion CpfaController::rotate(double& remaining) const {
-  const double hz = config_.tick_rate_hz;
-  const double w = std::clamp(remaining * hz, -config_.rotation_speed, config_.rotation_speed);
-  remaining -= w / hz;
-  if (std::abs(remaining) < 1e-12) remaining = 0;
-  return {0.0, w};
+  return motion::rotate(config_, remaining);
 }
 
 double CpfaController::turning_sd() const {
@@ -302,44 +288,6 @@ bool CpfaController::at_depot(const Inbox& in, Motion& m) {
   return true;
 }
 
-CpfaController::Motion CpfaController::avoid(const Sense& s, Motion m) {
-  // Committed manoeuvre: finish the turn, then the short drive (physics resolves any bump),
-  // so that a robot in a crowd still makes progress instead of spinning on the spot.
-  if (avoid_turn_ != 0) return rotate(avoid_turn_);
-  if (avoid_drive_ > 0) {
-    const double v = std::min(config_.forward_speed, avoid_drive_ * config_.tick_rate_hz);
-    avoid_drive_ -= v / config_.tick_rate_hz;
-    if (avoid_drive_ < 1e-12) avoid_drive_ = 0;
-    return {v, 0.0};
-  }
-  // Another robot closer than the sensing distance and ahead: turn left or right away from it,
-  // then drive a short step (ch. 4.8.2: "turns left or right ... moving approximately 8 cm").
-  Vec2 ahead_sum(0, 0), repulsion(0, 0);
-  bool ahead = false;
-  for (const auto& n : s.neighbors) {
-    const double d2 = std::max(n.offset.squaredNorm(), 1e-6);
-    repulsion -= n.offset / d2;
-    const double bearing = wrap_angle(std::atan2(n.offset.y(), n.offset.x()) - heading_);
-    if (std::abs(bearing) < kAvoidCone) {
-      ahead_sum += n.offset;
-      ahead = true;
-    }
-  }
-  if (!ahead) {
-    avoiding_ = false;
-    return m;
-  }
-  const double b = wrap_angle(std::atan2(ahead_sum.y(), ahead_sum.x()) - heading_);
-  // Turn towards the freer side: where the neighbours' repulsion points, else away from the
-  // obstacle ahead.
-  const Vec2 left = unit(heading_ + kPi / 2);
-  const double lateral = repulsion.dot(left);
-  const bool turn_left = lateral != 0 ? lateral > 0 : b < 0;
-  avoid_turn_ = (turn_left ? 1 : -1) * (kAvoidCone + std::abs(b));
-  avoid_drive_ = config_.avoidance_step;
-  avoiding_ = true;
-  return rotate(avoid_turn_);
-}
 
 Command CpfaController::step(const Sense& s, const Inbox& in, Outbox& out) {
   tick_ = s.tick;
@@ -376,15 +324,14 @@ Command CpfaController::step(const Sense& s, const Inbox& in, Outbox& out) {
     m = {};
   }
   if (moving_phase() && !cmd.pickup && !cmd.drop) {
-    m = avoid(s, m);
+    m = avoidance_.apply(config_, s, heading_, m);
   } else {
-    avoiding_ = false;
-    avoid_turn_ = avoid_drive_ = 0;
+    avoidance_.reset();
   }
 
   cmd.linear_speed = m.v;
   cmd.angular_speed = m.w;
-  cmd.activity = avoiding_ ? Activity::kAvoiding : activity_of(phase_);
+  cmd.activity = avoidance_.active() ? Activity::kAvoiding : activity_of(phase_);
   cmd.goal_seq = goal_seq_;
   cmd.goal_remembered = goal_remembered_;
   cmd.goal = target_;

@@ -10,38 +10,14 @@
 #include "core/params.hpp"
 #include "core/rng.hpp"
 #include "core/scenario.hpp"
+#include "agent/motion.hpp"
+#include "agent/robot_config.hpp"
 
 namespace swarm::agent {
 
 // POIS(k, lambda) = exp(-lambda) sum_{i=0..floor(k)} lambda^i / i!  (eq. 5.3)
 double poisson_cdf(double k, double lambda);
 
-// Everything a robot knows a priori: its body, its clock and the forage area.
-struct RobotConfig {
-  double tick_rate_hz = 32;
-  double forward_speed = 0.16;
-  double rotation_speed = 1.33;
-  double search_step = 0.08;
-  double pickup_radius = 0.13;
-  double avoidance_step = 0.08;
-  double target_tolerance = 0.05;
-  double angle_tolerance = 0.1;
-  bool survey = true;
-  std::uint32_t probability_check_ticks = 160;  // p_s and p_r are sampled on these ticks
-  bool informed_clock_in_steps = false;         // eq. 5.2's t: seconds (false) or search steps
-  std::uint32_t reply_timeout_ticks = 32;
-  Rect forage_area;
-  // The arena's static obstacles, grown by the robot's radius: known a priori like the walls.
-  std::vector<Rect> obstacles;
-  bool home_only = false;  // ch. 6: deliver only to the home zone (the region's)
-  bool blocked(const Vec2& p) const {
-    if (!forage_area.contains(p)) return true;
-    for (const auto& o : obstacles)
-      if (o.contains(p)) return true;
-    return false;
-  }
-};
-RobotConfig robot_config(const Scenario& s);
 
 enum class Phase : std::uint8_t { kStart, kDeparting, kSearching, kSurveying, kReturning, kAtDepot };
 const char* phase_name(Phase p);
@@ -56,7 +32,7 @@ class CpfaController {
   Phase phase() const { return phase_; }
   bool informed_search() const { return informed_search_; }
   bool informed_trip() const { return informed_trip_; }
-  bool avoiding() const { return avoiding_; }
+  bool avoiding() const { return avoidance_.active(); }
   bool has_site_fidelity() const { return has_fidelity_; }
   Vec2 site_fidelity() const { return fidelity_; }
   Vec2 target() const { return target_; }
@@ -65,9 +41,7 @@ class CpfaController {
   double turning_sd() const;
 
  private:
-  struct Motion {
-    double v = 0, w = 0;
-  };
+  using Motion = motion::Motion;
   bool decision_tick() const { return tick_ % config_.probability_check_ticks == 0; }
   bool moving_phase() const {
     return phase_ == Phase::kDeparting || phase_ == Phase::kSearching || phase_ == Phase::kReturning;
@@ -81,7 +55,6 @@ class CpfaController {
   bool surveying(const Sense& s, Motion& m);
   bool returning(const Sense& s, Command& cmd, Outbox& out, Motion& m);
   bool at_depot(const Inbox& in, Motion& m);
-  Motion avoid(const Sense& s, Motion m);
 
   void depart_uninformed();
   void depart_informed(const Vec2& goal);
@@ -123,9 +96,7 @@ class CpfaController {
   Beacon return_beacon_;
   std::uint32_t wait_since_ = 0;
 
-  bool avoiding_ = false;
-  double avoid_turn_ = 0;
-  double avoid_drive_ = 0;
+  motion::Avoidance avoidance_;
 };
 
 }  // namespace swarm::agent

@@ -1,12 +1,12 @@
 // How a searching robot drives: turn-then-go towards a point, turn on the spot, and the
 // committed collision-avoidance manoeuvre of ch. 4.8.2. The same rules as the CPFA controller
-// (agent/cpfa_controller.cpp), as free functions so that other controllers can share them.
+// shared by the CPFA and DDSA controllers.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 
-#include "agent/cpfa_controller.hpp"
+#include "agent/robot_config.hpp"
 #include "core/geometry.hpp"
 #include "core/messages.hpp"
 

@@ -177,22 +177,13 @@ Layout make_layout(const Scenario& s) {
   const Rect inside = l.arena.inset(r_robot + 0.01);
   for (std::uint32_t i = 0; i < n; ++i) {
     const std::uint32_t home = i % nd;
-    std::uint32_t j = placed[home]++;
-    double ring_r = l.depots[home].radius + r_robot + 0.05;
-    std::uint32_t ring = 0;
-    while (true) {
-      const auto per_ring =
-          std::max<std::uint32_t>(1, static_cast<std::uint32_t>(kTwoPi * ring_r / spacing));
-      if (j < per_ring) {
-        const double angle = kTwoPi * j / per_ring + 0.5 * ring;
-        const Vec2 p = inside.clamp(l.depots[home].position + ring_r * unit(angle));
-        l.robots.push_back({p, wrap_angle(angle), home});
-        break;
-      }
-      j -= per_ring;
-      ring_r += spacing;
-      ++ring;
-    }
+    double angle = 0;
+    RobotStart r;
+    r.position = inside.clamp(ring_slot(l.depots[home].position, l.depots[home].radius + r_robot + 0.05,
+                                        spacing, placed[home]++, angle));
+    r.heading = wrap_angle(angle);
+    r.home_depot = home;
+    l.robots.push_back(r);
   }
   return l;
 }

@@ -1,0 +1,40 @@
+// What a searching robot knows a priori, whatever its algorithm: its body, its clock, the
+// forage area and the arena's obstacles.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/geometry.hpp"
+#include "core/scenario.hpp"
+
+namespace swarm::agent {
+
+// Everything a robot knows a priori: its body, its clock and the forage area.
+struct RobotConfig {
+  double tick_rate_hz = 32;
+  double forward_speed = 0.16;
+  double rotation_speed = 1.33;
+  double search_step = 0.08;
+  double pickup_radius = 0.13;
+  double avoidance_step = 0.08;
+  double target_tolerance = 0.05;
+  double angle_tolerance = 0.1;
+  bool survey = true;
+  std::uint32_t probability_check_ticks = 160;  // p_s and p_r are sampled on these ticks
+  bool informed_clock_in_steps = false;         // eq. 5.2's t: seconds (false) or search steps
+  std::uint32_t reply_timeout_ticks = 32;
+  Rect forage_area;
+  // The arena's static obstacles, grown by the robot's radius: known a priori like the walls.
+  std::vector<Rect> obstacles;
+  bool home_only = false;  // ch. 6: deliver only to the home zone (the region's)
+  bool blocked(const Vec2& p) const {
+    if (!forage_area.contains(p)) return true;
+    for (const auto& o : obstacles)
+      if (o.contains(p)) return true;
+    return false;
+  }
+};
+RobotConfig robot_config(const Scenario& s);
+
+}  // namespace swarm::agent
