@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -329,7 +330,29 @@ Scenario load_scenario_file(const std::string& path) {
   if (!in) throw ScenarioError({path + ": cannot open the scenario file"});
   std::stringstream ss;
   ss << in.rdbuf();
-  return parse_scenario_yaml(ss.str(), path);
+  Scenario s = parse_scenario_yaml(ss.str(), path);
+  if (!s.parameters_file().empty()) {
+    std::filesystem::path p(s.parameters_file());
+    if (p.is_relative()) p = std::filesystem::path(path).parent_path() / p;
+    std::ifstream pin(p);
+    if (!pin) throw ScenarioError({"parameters_file: cannot open " + p.string()});
+    YAML::Node root;
+    try {
+      root = YAML::Load(std::string(std::istreambuf_iterator<char>(pin), {}));
+    } catch (const YAML::Exception& e) {
+      throw ScenarioError({p.string() + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg});
+    }
+    if (!root.IsMap() || !root["parameters"])
+      throw ScenarioError({"parameters_file: " + p.string() + " has no parameters: block"});
+    scenario::ForagingParameters from_file;
+    YamlToProto walker(p.string());
+    walker.message(root["parameters"], &from_file, "parameters");
+    if (!walker.problems.empty()) throw ScenarioError(walker.problems);
+    from_file.MergeFrom(s.parameters());  // the scenario's own values win
+    *s.mutable_parameters() = from_file;
+    s.clear_parameters_file();  // now held inline: a copy written elsewhere stays complete
+  }
+  return s;
 }
 
 std::string algorithm_name(Algorithm a) {

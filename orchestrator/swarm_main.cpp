@@ -11,6 +11,7 @@
 
 #include "core/scenario.hpp"
 #include "orchestrator/batch.hpp"
+#include "orchestrator/evolve.hpp"
 #include "orchestrator/interop.hpp"
 #include "orchestrator/launch.hpp"
 #include "orchestrator/report.hpp"
@@ -40,8 +41,8 @@ void add_override_flags(CLI::App* cmd, RunFlags& f) {
                   "number of runs, seeds SEED, SEED+1, ...")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--algorithm", f.overrides.algorithm,
-                  "cpfa | mpfa_static (cpfa on a multi-nest scenario: one central nest of the "
-                  "nests' total area)");
+                  "cpfa | mpfa_static | mpfa_dynamic | mpfa_global_static | mpfa_global_dynamic | "
+                  "mpfa_central | mpfa_explosion | mpfa_t | ddsa (docs/algorithms.md)");
   cmd->add_option("--distribution", f.overrides.distribution,
                   "random | partially_clustered | clustered | edges | corners");
   cmd->add_option("--robots", f.overrides.robots, "number of searching robots");
@@ -192,6 +193,42 @@ int cmd_interop(const std::string& junit, const orchestrator::InteropOptions& o)
   return failed ? 1 : 0;
 }
 
+struct EvolveFlags {
+  RunFlags run;
+  orchestrator::EvolveOptions options;
+};
+
+int cmd_evolve(EvolveFlags& f) {
+  const Scenario s = load(f.run);
+  if (f.run.overrides.seed) f.options.seed = *f.run.overrides.seed;
+  f.options.threads = std::max(1u, f.run.threads);
+  const fs::path out = f.run.out_dir.empty() ? fs::path("evolve-" + s.name()) : fs::path(f.run.out_dir);
+  fs::create_directories(out);
+  std::ofstream csv(out / "generations.csv");
+  if (!csv) throw std::runtime_error("cannot write " + (out / "generations.csv").string());
+  csv << orchestrator::generations_csv_header();
+  std::fprintf(stderr, "swarm evolve: %s, %s, population %u x %u placements, %u to %u generations, %u threads\n",
+               s.name().c_str(), algorithm_name(s.algorithm()).c_str(), f.options.population,
+               f.options.placements, std::min(f.options.min_generations, f.options.max_generations),
+               f.options.max_generations, f.options.threads);
+  const auto result = orchestrator::evolve(s, f.options, [&](const orchestrator::GenerationStats& g) {
+    csv << orchestrator::generations_csv_row(g) << std::flush;
+    if (!f.run.quiet)
+      std::fprintf(stderr, "generation %3u  best %8.4f  mean %8.4f  diversity %.3f  (%.1f s)\n", g.generation,
+                   g.best, g.mean, g.diversity, g.wall_s);
+  });
+  char comment[256];
+  std::snprintf(comment, sizeof comment,
+                "swarm evolve %s --algorithm %s --seed %llu: fitness %.4f resources per minute, %zu generations (%s)",
+                s.name().c_str(), algorithm_name(s.algorithm()).c_str(),
+                static_cast<unsigned long long>(f.options.seed), result.best_fitness, result.generations.size(),
+                result.stop_reason.c_str());
+  write_file(out / "best.yaml", orchestrator::parameters_yaml(result.best, comment));
+  std::printf("%s\nwritten: %s, %s (use it with `parameters_file: %s` in a scenario)\n", comment,
+              (out / "generations.csv").c_str(), (out / "best.yaml").c_str(), fs::absolute(out / "best.yaml").c_str());
+  return 0;
+}
+
 int cmd_check(const std::string& path) {
   Scenario s = load_scenario_file(path);
   check(s);
@@ -255,6 +292,23 @@ int main(int argc, char** argv) {
   peer->add_option("--seconds", peer_seconds);
   peer->add_flag("--incompatible", peer_incompatible);
 
+  EvolveFlags evolve_flags;
+  auto* evo = app.add_subcommand("evolve", "evolve the 7 parameters for a scenario with the GA of ch. 3.5.1 / 5.5.2");
+  add_override_flags(evo, evolve_flags.run);
+  evo->add_option("--population", evolve_flags.options.population, "genomes per generation")->capture_default_str();
+  evo->add_option("--generations", evolve_flags.options.max_generations, "at most this many generations")
+      ->capture_default_str();
+  evo->add_option("--min-generations", evolve_flags.options.min_generations,
+                  "no convergence stop before this many")
+      ->capture_default_str();
+  evo->add_option("--placements", evolve_flags.options.placements,
+                  "fitness: mean over this many random resource placements")
+      ->capture_default_str();
+  evo->add_option("--threads", evolve_flags.run.threads, "runs in parallel (results do not depend on it)")
+      ->check(CLI::PositiveNumber);
+  evo->add_option("--out", evolve_flags.run.out_dir, "write generations.csv and best.yaml here (default evolve-NAME)");
+  evo->add_flag("--quiet", evolve_flags.run.quiet, "no progress lines");
+
   std::string check_path;
   auto* chk = app.add_subcommand("check", "validate a scenario and print it with every default");
   chk->add_option("SCENARIO", check_path, "scenario file (YAML)")->required();
@@ -276,11 +330,15 @@ int main(int argc, char** argv) {
     if (*peer)
       return orchestrator::interop_peer(peer_vendor, peer_type, peer_domain, peer_incompatible, peer_seconds);
     if (*chk) return cmd_check(check_path);
+    if (*evo) return cmd_evolve(evolve_flags);
   } catch (const ScenarioError& e) {
     std::cerr << "swarm: " << e.what() << "\n";
     return kExitInvalid;
   } catch (const world::PlacementError& e) {
     std::cerr << "swarm: invalid scenario: " << e.what() << "\n";
+    return kExitInvalid;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "swarm: " << e.what() << "\n";
     return kExitInvalid;
   } catch (const world::InvariantViolation& e) {
     std::cerr << "swarm: run stopped: invariant violated: " << e.what() << "\n";

@@ -9,7 +9,8 @@ add_executable(swarm_tests
   engine_test.cpp
   manifest_test.cpp
   kmeans_test.cpp
-  transport_network_test.cpp)
+  transport_network_test.cpp
+  evolve_test.cpp)
 target_link_libraries(swarm_tests PRIVATE swarm_engine GTest::gtest GTest::gtest_main)
 target_compile_definitions(swarm_tests PRIVATE SWARM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 include(GoogleTest)
