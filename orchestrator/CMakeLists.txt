@@ -1,5 +1,5 @@
 # orchestrator/: the in-process engine, batches, reports and the `swarm` command.
-add_library(swarm_engine STATIC engine.cpp batch.cpp report.cpp evolve.cpp)
+add_library(swarm_engine STATIC engine.cpp batch.cpp report.cpp evolve.cpp stats.cpp experiment.cpp)
 target_link_libraries(swarm_engine PUBLIC swarm_world swarm_agent swarm_depot swarm_transport
                       nlohmann_json::nlohmann_json Threads::Threads)
 

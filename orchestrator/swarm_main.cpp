@@ -12,6 +12,7 @@
 #include "core/scenario.hpp"
 #include "orchestrator/batch.hpp"
 #include "orchestrator/evolve.hpp"
+#include "orchestrator/experiment.hpp"
 #include "orchestrator/interop.hpp"
 #include "orchestrator/launch.hpp"
 #include "orchestrator/report.hpp"
@@ -229,6 +230,28 @@ int cmd_evolve(EvolveFlags& f) {
   return 0;
 }
 
+struct ExperimentFlags {
+  std::string name;
+  bool list = false;
+  std::string scenarios = "scenarios";
+  orchestrator::ExperimentOptions options;
+  bool quiet = false;
+};
+
+int cmd_experiment(ExperimentFlags& f) {
+  if (f.list || f.name.empty()) {
+    for (const auto& e : orchestrator::experiments()) std::printf("%-16s %s\n", e.name.c_str(), e.description.c_str());
+    return f.list ? 0 : kExitInvalid;
+  }
+  const auto e = orchestrator::make_experiment(f.name, f.scenarios);
+  if (f.options.out_dir.empty()) f.options.out_dir = "experiment-" + f.name;
+  f.options.progress = !f.quiet;
+  std::fprintf(stderr, "swarm experiment %s: %zu cells x %u replicates on %u threads -> %s\n", e.name.c_str(),
+               e.cells.size(), f.options.replicates, f.options.threads, f.options.out_dir.c_str());
+  std::cout << orchestrator::run_experiment(e, f.options);
+  return 0;
+}
+
 int cmd_check(const std::string& path) {
   Scenario s = load_scenario_file(path);
   check(s);
@@ -309,6 +332,17 @@ int main(int argc, char** argv) {
   evo->add_option("--out", evolve_flags.run.out_dir, "write generations.csv and best.yaml here (default evolve-NAME)");
   evo->add_flag("--quiet", evolve_flags.run.quiet, "no progress lines");
 
+  ExperimentFlags exp_flags;
+  auto* exq = app.add_subcommand("experiment", "run an experiment set of the dissertation: CSV, statistics, plots");
+  exq->add_option("NAME", exp_flags.name, "experiment (see --list)");
+  exq->add_flag("--list", exp_flags.list, "name every experiment");
+  exq->add_option("--replicates", exp_flags.options.replicates, "runs per cell")->capture_default_str()->check(CLI::PositiveNumber);
+  exq->add_option("--seed", exp_flags.options.seed, "seed of the first replicate")->capture_default_str();
+  exq->add_option("--threads", exp_flags.options.threads, "runs in parallel")->check(CLI::PositiveNumber);
+  exq->add_option("--out", exp_flags.options.out_dir, "output folder (default experiment-NAME)");
+  exq->add_option("--scenarios", exp_flags.scenarios, "folder of the scenario files")->capture_default_str();
+  exq->add_flag("--quiet", exp_flags.quiet, "no progress bar");
+
   std::string check_path;
   auto* chk = app.add_subcommand("check", "validate a scenario and print it with every default");
   chk->add_option("SCENARIO", check_path, "scenario file (YAML)")->required();
@@ -331,6 +365,7 @@ int main(int argc, char** argv) {
       return orchestrator::interop_peer(peer_vendor, peer_type, peer_domain, peer_incompatible, peer_seconds);
     if (*chk) return cmd_check(check_path);
     if (*evo) return cmd_evolve(evolve_flags);
+    if (*exq) return cmd_experiment(exp_flags);
   } catch (const ScenarioError& e) {
     std::cerr << "swarm: " << e.what() << "\n";
     return kExitInvalid;

@@ -1,0 +1,421 @@
+// The experiment table, the batch over its cells, and the CSV, statistics, plots and report.
+#include "orchestrator/experiment.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "orchestrator/batch.hpp"
+#include "orchestrator/report.hpp"
+#include "orchestrator/stats.hpp"
+
+namespace swarm::orchestrator {
+namespace fs = std::filesystem;
+
+namespace {
+
+const scenario::Distribution kThree[] = {scenario::RANDOM, scenario::PARTIALLY_CLUSTERED, scenario::CLUSTERED};
+const scenario::Algorithm kCh5[] = {scenario::CPFA, scenario::MPFA_STATIC, scenario::MPFA_DYNAMIC,
+                                    scenario::MPFA_GLOBAL_STATIC, scenario::MPFA_GLOBAL_DYNAMIC};
+
+Scenario file(const std::string& dir, const std::string& name) {
+  return load_scenario_file((fs::path(dir) / (name + ".yaml")).string());
+}
+
+Scenario with(Scenario s, scenario::Algorithm a, scenario::Distribution d = scenario::DISTRIBUTION_UNSPECIFIED) {
+  s.set_algorithm(a);
+  if (d != scenario::DISTRIBUTION_UNSPECIFIED) {
+    s.mutable_resources()->set_distribution(d);
+    s.mutable_resources()->clear_clusters();
+  }
+  return s;
+}
+
+void add(Experiment& e, const std::string& group, const std::string& series, const Scenario& s, double x = 0) {
+  e.cells.push_back({group + "/" + series, group, series, x, s});
+}
+
+// ch. 5 sets: five algorithms per distribution; the MPFA_dynamic is compared with each.
+void ch5_cells(Experiment& e, const Scenario& base, const std::string& prefix = "") {
+  for (auto d : kThree) {
+    const std::string g = prefix + distribution_name(d);
+    for (auto a : kCh5) add(e, g, algorithm_name(a), with(base, a, d));
+    for (auto a : kCh5)
+      if (a != scenario::MPFA_DYNAMIC) e.comparisons.push_back({g + "/mpfa_dynamic", g + "/" + algorithm_name(a)});
+  }
+}
+
+void ch6_cells(Experiment& e, const std::string& dir, int set, const std::vector<int>& regions) {
+  e.metric = Metric::kCollected;
+  e.x_name = "arena_m2";
+  const char* variants[][2] = {{"mpfa_explosion", "MPFA"}, {"mpfa_t", "MPFA_T"}, {"mpfa_explosion", "MPFA*"},
+                               {"mpfa_t", "MPFA_T*"}};
+  for (int r : regions) {
+    const Scenario s = file(dir, "ch6-set" + std::to_string(set) + "-r" + std::to_string(r));
+    const std::string g = "r" + std::to_string(r);
+    for (int v = 0; v < 4; ++v) {
+      Scenario t = with(s, *parse_algorithm(variants[v][0]));
+      t.mutable_transport()->set_ideal(v >= 2);
+      add(e, g, variants[v][1], t, s.arena().width_m() * s.arena().height_m());
+    }
+    e.comparisons.push_back({g + "/MPFA_T", g + "/MPFA"});
+    e.comparisons.push_back({g + "/MPFA_T*", g + "/MPFA*"});
+  }
+}
+
+}  // namespace
+
+const std::vector<ExperimentInfo>& experiments() {
+  static const std::vector<ExperimentInfo> list{
+      {"ch3", "Table 3.1: CPFA and MPFA with 2, 4, 8 nests, 3 distributions, resources in 12 min"},
+      {"ch4-scalability", "Table 4.1: 4 to 64 robots, 1024 targets, CPFA and MPFA"},
+      {"ch4-adaptation", "Table 4.1: 32 robots, 128 to 2048 targets, CPFA and MPFA"},
+      {"ch5-set1", "Table 5.2 set 1: 5 algorithms x 3 distributions, time to 88% (Fig. 5.7)"},
+      {"ch5-set1-noise", "set 1 with odometry error e = 0.4 (ch. 5.6.1)"},
+      {"ch5-set2", "Table 5.2 set 2: arena 10, 12, 14, 16 m, 24 robots, partially clustered"},
+      {"ch5-set3", "Table 5.2 set 3: 50 x 50 m, 96 robots, 3 distributions"},
+      {"ch5-set4", "Table 5.2 set 4 / ch. 5.7.5: MPFA_dynamic with central delivery vs a CPFA of 28"},
+      {"ch6-set1", "Table 6.2 Set I: MPFA, MPFA_T and ideal variants, 4 to 64 regions (slopes)"},
+      {"ch6-set2", "Table 6.2 Set II: depot speed ~ A^(1/6), 16 and 256 regions (slopes)"},
+      {"ch6-set3", "Table 6.2 Set III: scaled capacity, 4 to 256 regions (slopes)"},
+      {"ch7", "Table 7.1: DDSA and CPFA, configurations 1 to 4"},
+  };
+  return list;
+}
+
+Experiment make_experiment(const std::string& name, const std::string& dir) {
+  Experiment e;
+  e.name = name;
+  for (const auto& i : experiments())
+    if (i.name == name) e.description = i.description;
+  if (e.description.empty()) throw std::invalid_argument("unknown experiment '" + name + "' (see --list)");
+  if (name == "ch3") {
+    e.metric = Metric::kCollected;
+    e.claim = "8 nests collect 13% / 19% / 27% more than the CPFA (random / partially clustered / clustered)";
+    const std::pair<const char*, const char*> nests[] = {
+        {"ch3-mpfa-2nests", "mpfa_2"}, {"ch3-mpfa", "mpfa_4"}, {"ch3-mpfa-8nests", "mpfa_8"}};
+    for (auto d : kThree) {
+      const std::string g = distribution_name(d);
+      add(e, g, "cpfa", with(file(dir, "ch3-mpfa"), scenario::CPFA, d));
+      for (const auto& [f, label] : nests) {
+        add(e, g, label, with(file(dir, f), scenario::MPFA_STATIC, d));
+        e.comparisons.push_back({g + "/" + label, g + "/cpfa"});
+      }
+    }
+  } else if (name == "ch4-scalability" || name == "ch4-adaptation") {
+    e.metric = Metric::kCollected;
+    const bool scal = name == "ch4-scalability";
+    e.x_name = scal ? "robots" : "targets";
+    e.claim = scal ? "MPFA per-robot efficiency up to 66% above the CPFA at 64 robots"
+                   : "the MPFA's advantage grows with the number of targets";
+    const std::vector<int> sizes = scal ? std::vector<int>{4, 8, 16, 32, 64} : std::vector<int>{128, 256, 512, 1024, 2048};
+    for (int n : sizes) {
+      const Scenario s = file(dir, std::string(scal ? "ch4-scalability-r" : "ch4-adaptation-t") + std::to_string(n));
+      const std::string g = (scal ? "r" : "t") + std::to_string(n);
+      add(e, g, "cpfa", with(s, scenario::CPFA), n);
+      add(e, g, "mpfa_static", with(s, scenario::MPFA_STATIC), n);
+      e.comparisons.push_back({g + "/mpfa_static", g + "/cpfa"});
+    }
+  } else if (name == "ch5-set1" || name == "ch5-set1-noise") {
+    e.metric = Metric::kTimeToFraction;
+    e.claim = "MPFA_dynamic 41% faster than the CPFA and 13% faster than MPFA_static on average";
+    Scenario s = file(dir, "ch5-set1");
+    if (name == "ch5-set1-noise") s.mutable_noise()->set_odometry_error(0.4);
+    ch5_cells(e, s);
+  } else if (name == "ch5-set2") {
+    e.metric = Metric::kTimeToFraction;
+    e.x_name = "arena_m2";
+    e.claim = "arena size hurts MPFA_dynamic least";
+    for (int w : {10, 12, 14, 16}) {
+      Scenario s = file(dir, "ch5-set1");
+      s.mutable_arena()->set_width_m(w);
+      s.mutable_arena()->set_height_m(w);
+      const std::string g = "w" + std::to_string(w);
+      for (auto a : kCh5) add(e, g, algorithm_name(a), with(s, a), double(w) * w);
+      e.comparisons.push_back({g + "/mpfa_dynamic", g + "/cpfa"});
+      e.comparisons.push_back({g + "/mpfa_dynamic", g + "/mpfa_static"});
+    }
+  } else if (name == "ch5-set3") {
+    e.metric = Metric::kTimeToFraction;
+    e.claim = "MPFA_dynamic scales best to a large arena and swarm";
+    Scenario s = file(dir, "ch5-set1");
+    s.mutable_arena()->set_width_m(50);
+    s.mutable_arena()->set_height_m(50);
+    s.mutable_robots()->set_count(96);
+    ch5_cells(e, s);
+  } else if (name == "ch5-set4") {
+    e.metric = Metric::kTimeToFraction;
+    e.claim = "with central delivery MPFA_dynamic is still 30% faster than a CPFA of 28 robots";
+    const Scenario s = file(dir, "ch5-set1");
+    Scenario cpfa28 = s;
+    cpfa28.mutable_robots()->set_count(28);
+    for (auto d : kThree) {
+      const std::string g = distribution_name(d);
+      add(e, g, "cpfa_28", with(cpfa28, scenario::CPFA, d));
+      add(e, g, "mpfa_central", with(s, scenario::MPFA_CENTRAL, d));
+      e.comparisons.push_back({g + "/mpfa_central", g + "/cpfa_28"});
+    }
+  } else if (name == "ch6-set1") {
+    e.claim = "slopes about 0.5; MPFA* and MPFA_T* 0.46 and 0.45";
+    ch6_cells(e, dir, 1, {4, 16, 64});
+  } else if (name == "ch6-set2") {
+    e.claim = "slope 0.64 (prediction 2/3)";
+    ch6_cells(e, dir, 2, {16, 256});
+  } else if (name == "ch6-set3") {
+    e.claim = "MPFA_T 0.86 with collisions, 0.95 without; MPFA 0.56";
+    ch6_cells(e, dir, 3, {4, 16, 64, 256});
+  } else if (name == "ch7") {
+    e.metric = Metric::kCollected;
+    e.claim = "in simulation the DDSA collects 18% more than the CPFA without obstacles, 26% with";
+    for (int c = 1; c <= 4; ++c) {
+      const Scenario s = file(dir, "ch7-config" + std::to_string(c));
+      const std::string g = "config" + std::to_string(c);
+      add(e, g, "cpfa", with(s, scenario::CPFA));
+      add(e, g, "ddsa", with(s, scenario::DDSA));
+      e.comparisons.push_back({g + "/ddsa", g + "/cpfa"});
+    }
+  }
+  return e;
+}
+
+namespace {
+
+double metric_of(Metric m, const RunResult& r) {
+  if (m == Metric::kCollected) return r.metrics.resources_collected;
+  // Not reached: the run's upper bound, so that a failure ranks as the slowest.
+  return r.metrics.time_to_fraction_s.value_or(r.metrics.sim_seconds);
+}
+
+std::string fmt(double v, int digits = 4) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*g", digits + 2, v);
+  return b;
+}
+
+const char* kPalette[] = {"#c6dbef", "#9ecae1", "#6baed6", "#3182bd", "#08519c", "#fdae6b", "#e6550d"};
+
+// Notched box plots, grouped (Fig. 5.7).
+std::string boxplot_svg(const Experiment& e, const std::map<std::string, BoxStats>& box,
+                        const std::vector<std::string>& groups, const std::vector<std::string>& series) {
+  double lo = 1e300, hi = -1e300;
+  for (const auto& [k, b] : box) {
+    lo = std::min(lo, b.min);
+    hi = std::max(hi, b.max);
+  }
+  if (!(hi > lo)) hi = lo + 1;
+  const double W = 120.0 + groups.size() * (series.size() * 28 + 30), H = 420, top = 40, bottom = 360;
+  auto Y = [&](double v) { return bottom - (v - lo) / (hi - lo) * (bottom - top); };
+  std::ostringstream s;
+  s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
+    << "' font-family='sans-serif' font-size='11'>\n<rect width='100%' height='100%' fill='white'/>\n";
+  s << "<text x='10' y='20' font-size='13'>" << e.name << ": "
+    << (e.metric == Metric::kCollected ? "resources collected" : "time to collect the fraction (s)")
+    << " (notches: ~95% interval of the median)</text>\n";
+  for (int t = 0; t <= 5; ++t) {
+    const double v = lo + (hi - lo) * t / 5;
+    s << "<line x1='70' x2='" << W - 10 << "' y1='" << Y(v) << "' y2='" << Y(v) << "' stroke='#eee'/>"
+      << "<text x='5' y='" << Y(v) + 4 << "'>" << fmt(v, 3) << "</text>\n";
+  }
+  double x = 80;
+  for (const auto& g : groups) {
+    const double gx = x;
+    for (std::size_t k = 0; k < series.size(); ++k) {
+      auto it = box.find(g + "/" + series[k]);
+      if (it == box.end()) continue;
+      const BoxStats& b = it->second;
+      const double cx = x + 12, w = 10;
+      const double nl = std::max(b.notch_low, b.q1), nh = std::min(b.notch_high, b.q3);
+      s << "<line x1='" << cx << "' x2='" << cx << "' y1='" << Y(b.max) << "' y2='" << Y(b.min) << "' stroke='#333'/>\n";
+      s << "<polygon fill='" << kPalette[k % 7] << "' stroke='#333' points='" << cx - w << "," << Y(b.q3) << " "
+        << cx + w << "," << Y(b.q3) << " " << cx + w << "," << Y(nh) << " " << cx + w / 2 << "," << Y(b.median)
+        << " " << cx + w << "," << Y(nl) << " " << cx + w << "," << Y(b.q1) << " " << cx - w << "," << Y(b.q1)
+        << " " << cx - w << "," << Y(nl) << " " << cx - w / 2 << "," << Y(b.median) << " " << cx - w << ","
+        << Y(nh) << "'/>\n";
+      s << "<line x1='" << cx - w / 2 << "' x2='" << cx + w / 2 << "' y1='" << Y(b.median) << "' y2='"
+        << Y(b.median) << "' stroke='black' stroke-width='2'/>\n";
+      x += 28;
+    }
+    s << "<text x='" << gx << "' y='" << bottom + 18 << "'>" << g << "</text>\n";
+    x += 30;
+  }
+  for (std::size_t k = 0; k < series.size(); ++k)
+    s << "<rect x='" << 80 + k * 110 << "' y='" << H - 30 << "' width='12' height='12' fill='" << kPalette[k % 7]
+      << "' stroke='#333'/><text x='" << 96 + k * 110 << "' y='" << H - 20 << "'>" << series[k] << "</text>\n";
+  s << "</svg>\n";
+  return s.str();
+}
+
+// log2 metric against log2 x per series, with the fitted lines (Fig. 6.3).
+std::string loglog_svg(const Experiment& e, const std::map<std::string, std::vector<std::pair<double, double>>>& pts,
+                       const std::map<std::string, Fit>& fits) {
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (const auto& [k, v] : pts)
+    for (const auto& [x, y] : v) {
+      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    }
+  if (!(x1 > x0)) x1 = x0 + 1;
+  if (!(y1 > y0)) y1 = y0 + 1;
+  const double W = 640, H = 440, L = 60, R = 620, T = 40, B = 380;
+  auto X = [&](double v) { return L + (v - x0) / (x1 - x0) * (R - L); };
+  auto Y = [&](double v) { return B - (v - y0) / (y1 - y0) * (B - T); };
+  std::ostringstream s;
+  s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
+    << "' font-family='sans-serif' font-size='11'>\n<rect width='100%' height='100%' fill='white'/>\n"
+    << "<text x='10' y='20' font-size='13'>" << e.name << ": log2 " << (e.metric == Metric::kCollected ? "collected" : "time")
+    << " vs log2 " << e.x_name << "</text>\n<rect x='" << L << "' y='" << T << "' width='" << R - L << "' height='"
+    << B - T << "' fill='none' stroke='#999'/>\n";
+  std::size_t k = 0;
+  for (const auto& [series, v] : pts) {
+    const char* c = kPalette[(k + 2) % 7];
+    for (const auto& [x, y] : v) s << "<circle cx='" << X(x) << "' cy='" << Y(y) << "' r='2' fill='" << c << "'/>\n";
+    const Fit& f = fits.at(series);
+    s << "<line x1='" << X(x0) << "' y1='" << Y(f.intercept + f.slope * x0) << "' x2='" << X(x1) << "' y2='"
+      << Y(f.intercept + f.slope * x1) << "' stroke='" << c << "' stroke-width='2'/>\n"
+      << "<text x='" << L + 10 << "' y='" << T + 16 + 14 * k << "' fill='" << c << "'>" << series << ": slope "
+      << fmt(f.slope, 2) << ", r2 " << fmt(f.r2, 2) << "</text>\n";
+    ++k;
+  }
+  s << "<text x='" << L << "' y='" << B + 18 << "'>" << fmt(x0, 3) << "</text><text x='" << R - 20 << "' y='" << B + 18
+    << "'>" << fmt(x1, 3) << "</text></svg>\n";
+  return s.str();
+}
+
+// Mean collected per minute per cell (Fig. 3.4).
+std::string per_minute_svg(const Experiment& e, const std::map<std::string, std::vector<double>>& curves) {
+  double ymax = 1, n = 1;
+  for (const auto& [k, v] : curves) {
+    for (double y : v) ymax = std::max(ymax, y);
+    n = std::max(n, double(v.size()));
+  }
+  const double W = 640, H = 440, L = 50, R = 620, T = 40, B = 380;
+  std::ostringstream s;
+  s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
+    << "' font-family='sans-serif' font-size='11'>\n<rect width='100%' height='100%' fill='white'/>\n"
+    << "<text x='10' y='20' font-size='13'>" << e.name << ": mean resources collected per minute</text>\n"
+    << "<rect x='" << L << "' y='" << T << "' width='" << R - L << "' height='" << B - T << "' fill='none' stroke='#999'/>\n"
+    << "<text x='5' y='" << T + 4 << "'>" << fmt(ymax, 3) << "</text><text x='" << R - 40 << "' y='" << B + 18
+    << "'>minute " << n << "</text>\n";
+  std::size_t k = 0;
+  for (const auto& [label, v] : curves) {
+    const char* c = kPalette[(k + 1) % 7];
+    s << "<polyline fill='none' stroke='" << c << "' stroke-width='1.5' points='";
+    for (std::size_t i = 0; i < v.size(); ++i) s << L + (i + 0.5) / n * (R - L) << "," << B - v[i] / ymax * (B - T) << " ";
+    s << "'/>\n";
+    if (k < 24) s << "<text x='" << L + 8 << "' y='" << T + 14 + 12 * k << "' fill='" << c << "'>" << label << "</text>\n";
+    ++k;
+  }
+  s << "</svg>\n";
+  return s.str();
+}
+
+}  // namespace
+
+std::string run_experiment(const Experiment& e, const ExperimentOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  fs::create_directories(o.out_dir);
+  std::vector<Scenario> runs;
+  for (const auto& c : e.cells) {
+    Scenario s = c.scenario;
+    s.set_seed(o.seed);
+    s.set_replicates(o.replicates);
+    check(s);
+    for (auto& r : replicate(s)) runs.push_back(std::move(r));
+  }
+  std::map<std::string, std::vector<double>> values, minutes;
+  std::ofstream csv(fs::path(o.out_dir) / "runs.csv");
+  csv << "experiment,cell,group,series,x,metric," << csv_header();
+  BatchOptions bo;
+  bo.threads = std::max(1u, o.threads);
+  bo.progress_bar = o.progress;
+  run_batch(runs, bo, [&](std::size_t i, RunResult& r) {
+    const Cell& c = e.cells[i / o.replicates];
+    const double v = metric_of(e.metric, r);
+    values[c.label].push_back(v);
+    auto& m = minutes[c.label];
+    const auto& per = r.metrics.collected_per_minute;
+    if (m.size() < per.size()) m.resize(per.size(), 0);
+    for (std::size_t k = 0; k < per.size(); ++k) m[k] += double(per[k]) / o.replicates;
+    csv << e.name << "," << c.label << "," << c.group << "," << c.series << "," << c.x << "," << v << ","
+        << csv_row(r);
+  });
+
+  std::vector<std::string> groups, series;
+  for (const auto& c : e.cells) {
+    if (std::find(groups.begin(), groups.end(), c.group) == groups.end()) groups.push_back(c.group);
+    if (std::find(series.begin(), series.end(), c.series) == series.end()) series.push_back(c.series);
+  }
+  std::map<std::string, BoxStats> box;
+  std::ostringstream summary, report;
+  summary << "cell,group,series,x,n,median,q1,q3,notch_low,notch_high,mean,min,max\n";
+  const char* unit = e.metric == Metric::kCollected ? "collected" : "time to fraction (s)";
+  report << "# " << e.name << ": " << e.description << "\n\n" << o.replicates << " replicates per cell, seeds "
+         << o.seed << "..." << o.seed + o.replicates - 1 << ". The dissertation: " << e.claim << ".\n\n| cell | n | median "
+         << unit << " | q1 | q3 | notch |\n|---|---|---|---|---|---|\n";
+  for (const auto& c : e.cells) {
+    const BoxStats b = box_stats(values[c.label]);
+    box[c.label] = b;
+    summary << c.label << "," << c.group << "," << c.series << "," << c.x << "," << b.n << "," << b.median << "," << b.q1
+            << "," << b.q3 << "," << b.notch_low << "," << b.notch_high << "," << b.mean << "," << b.min << "," << b.max
+            << "\n";
+    report << "| " << c.label << " | " << b.n << " | " << fmt(b.median) << " | " << fmt(b.q1) << " | " << fmt(b.q3)
+           << " | " << fmt(b.notch_low) << "-" << fmt(b.notch_high) << " |\n";
+  }
+  std::ofstream(fs::path(o.out_dir) / "summary.csv") << summary.str();
+
+  std::ostringstream tests;
+  tests << "a,b,median_a,median_b,difference_pct,u,z,p\n";
+  report << "\n| comparison | medians | difference | Mann-Whitney p |\n|---|---|---|---|\n";
+  for (const auto& cmp : e.comparisons) {
+    const auto mw = mann_whitney(values[cmp.a], values[cmp.b]);
+    const double ma = box[cmp.a].median, mb = box[cmp.b].median;
+    const double diff = mb != 0 ? 100 * (ma / mb - 1) : 0;
+    tests << cmp.a << "," << cmp.b << "," << ma << "," << mb << "," << diff << "," << mw.u << "," << mw.z << "," << mw.p
+          << "\n";
+    report << "| " << cmp.a << " vs " << cmp.b << " | " << fmt(ma) << " vs " << fmt(mb) << " | " << fmt(diff, 2)
+           << "% | " << fmt(mw.p, 2) << " |\n";
+  }
+  std::ofstream(fs::path(o.out_dir) / "tests.csv") << tests.str();
+  std::ofstream(fs::path(o.out_dir) / "boxplot.svg") << boxplot_svg(e, box, groups, series);
+  std::ofstream(fs::path(o.out_dir) / "per_minute.svg") << per_minute_svg(e, minutes);
+
+  if (!e.x_name.empty()) {
+    std::map<std::string, std::vector<std::pair<double, double>>> pts;
+    std::map<std::string, Fit> fits;
+    std::ostringstream slopes;
+    slopes << "series,slope,intercept,r2,n\n";
+    report << "\n| series | log-log slope vs " << e.x_name << " | r^2 | runs |\n|---|---|---|---|\n";
+    for (const auto& sname : series) {
+      std::vector<double> xs, ys;
+      for (const auto& c : e.cells) {
+        if (c.series != sname) continue;
+        for (double v : values[c.label]) {
+          if (v <= 0 || c.x <= 0) continue;  // log of 0: a run that collected nothing is left out
+          xs.push_back(std::log2(c.x));
+          ys.push_back(std::log2(v));
+          pts[sname].push_back({xs.back(), ys.back()});
+        }
+      }
+      const Fit f = least_squares(xs, ys);
+      fits[sname] = f;
+      slopes << sname << "," << f.slope << "," << f.intercept << "," << f.r2 << "," << f.n << "\n";
+      report << "| " << sname << " | " << fmt(f.slope, 3) << " | " << fmt(f.r2, 3) << " | " << f.n << " |\n";
+    }
+    std::ofstream(fs::path(o.out_dir) / "slopes.csv") << slopes.str();
+    std::ofstream(fs::path(o.out_dir) / "loglog.svg") << loglog_svg(e, pts, fits);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  report << "\n" << runs.size() << " runs in " << fmt(wall, 3) << " s wall on " << bo.threads
+         << " threads. Files: runs.csv, summary.csv, tests.csv" << (e.x_name.empty() ? "" : ", slopes.csv, loglog.svg")
+         << ", boxplot.svg, per_minute.svg.\n";
+  std::ofstream(fs::path(o.out_dir) / "report.md") << report.str();
+  return report.str();
+}
+
+}  // namespace swarm::orchestrator

@@ -1,0 +1,55 @@
+// `swarm experiment NAME`: an experiment set of the dissertation as cells (algorithm x
+// distribution x size), all replicates run in parallel, then statistics and plots.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/scenario.hpp"
+
+namespace swarm::orchestrator {
+
+enum class Metric { kTimeToFraction, kCollected };
+
+struct Cell {
+  std::string label;  // unique, e.g. "partially_clustered/mpfa_dynamic"
+  std::string group;  // cells compared side by side (a distribution, a size, ...)
+  std::string series;  // the algorithm (variant), the line of a scaling plot
+  double x = 0;        // scaling sets: arena area or swarm size
+  Scenario scenario;
+};
+
+struct Comparison {
+  std::string a, b;  // cell labels; Mann-Whitney U between them
+};
+
+struct Experiment {
+  std::string name, description, claim;  // claim: the dissertation's figure to hold it against
+  Metric metric = Metric::kCollected;
+  std::string x_name;  // non-empty: a scaling set (log-log slope of metric vs x per series)
+  std::vector<Cell> cells;
+  std::vector<Comparison> comparisons;
+};
+
+struct ExperimentInfo {
+  std::string name, description;
+};
+const std::vector<ExperimentInfo>& experiments();
+// Throws std::invalid_argument for an unknown name; scenarios are read from `scenarios_dir`.
+Experiment make_experiment(const std::string& name, const std::string& scenarios_dir);
+
+struct ExperimentOptions {
+  std::uint32_t replicates = 30;
+  std::uint64_t seed = 1;
+  unsigned threads = 1;
+  bool progress = true;
+  std::string out_dir;
+};
+
+// Runs every cell's replicates and writes into out_dir: runs.csv, summary.csv, tests.csv,
+// slopes.csv (scaling sets), boxplot.svg, loglog.svg (scaling sets), per_minute.svg, and
+// report.md; returns the report's text.
+std::string run_experiment(const Experiment& e, const ExperimentOptions& o);
+
+}  // namespace swarm::orchestrator

@@ -1,0 +1,88 @@
+// The statistics and the experiment runner: known values, and a small experiment's files.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "orchestrator/experiment.hpp"
+#include "orchestrator/stats.hpp"
+
+namespace swarm::orchestrator {
+namespace {
+
+TEST(Stats, QuartilesAndNotchesOfAKnownSample) {
+  const BoxStats b = box_stats({7, 1, 3, 5, 9});
+  EXPECT_DOUBLE_EQ(b.median, 5);
+  EXPECT_DOUBLE_EQ(b.q1, 3);
+  EXPECT_DOUBLE_EQ(b.q3, 7);
+  EXPECT_NEAR(b.notch_high - b.median, 1.57 * 4 / std::sqrt(5.0), 1e-12);
+  EXPECT_DOUBLE_EQ(box_stats({1, 2, 3, 4}).median, 2.5);
+}
+
+TEST(Stats, MannWhitneyMatchesTheNormalApproximation) {
+  // Fully separated samples of 5: U = 0, z = (12.5 - 0.5) / sqrt(25 x 11 / 12), p = 0.0122.
+  const auto r = mann_whitney({1, 2, 3, 4, 5}, {6, 7, 8, 9, 10});
+  EXPECT_DOUBLE_EQ(r.u, 0);
+  EXPECT_NEAR(r.z, -12.0 / std::sqrt(25.0 * 11 / 12), 1e-12);
+  EXPECT_NEAR(r.p, 0.01219, 1e-4);
+  // Identical samples: no evidence at all; ties are corrected for.
+  EXPECT_NEAR(mann_whitney({3, 3, 4, 4}, {3, 3, 4, 4}).p, 1.0, 1e-12);
+  EXPECT_GT(mann_whitney({1, 2, 3}, {1.5, 2.5, 3.5}).p, 0.3);
+}
+
+TEST(Stats, LeastSquaresRecoversAPowerLaw) {
+  std::vector<double> x, y;
+  for (double a : {4.0, 16.0, 64.0, 256.0}) {
+    x.push_back(std::log2(a));
+    y.push_back(std::log2(3.0 * std::pow(a, 0.86)));
+  }
+  const Fit f = least_squares(x, y);
+  EXPECT_NEAR(f.slope, 0.86, 1e-12);
+  EXPECT_NEAR(f.intercept, std::log2(3.0), 1e-12);
+  EXPECT_NEAR(f.r2, 1.0, 1e-12);
+}
+
+TEST(Experiment, EveryListedExperimentBuildsValidCells) {
+  for (const auto& info : experiments()) {
+    const Experiment e = make_experiment(info.name, SWARM_SOURCE_DIR "/scenarios");
+    EXPECT_FALSE(e.cells.empty()) << info.name;
+    EXPECT_FALSE(e.comparisons.empty()) << info.name;
+    for (const auto& c : e.cells) EXPECT_TRUE(validate(c.scenario).empty()) << c.label;
+  }
+  EXPECT_THROW(make_experiment("ch9", SWARM_SOURCE_DIR "/scenarios"), std::invalid_argument);
+}
+
+TEST(Experiment, WritesRunsStatisticsTestsAndPlots) {
+  Experiment e = make_experiment("ch6-set3", SWARM_SOURCE_DIR "/scenarios");
+  // Only the two smallest sizes, for 2 minutes: enough to check every output.
+  std::vector<Cell> small;
+  for (auto& c : e.cells)
+    if (c.group == "r4" || c.group == "r16") {
+      c.scenario.mutable_stop()->set_duration_s(120);
+      small.push_back(c);
+    }
+  e.cells = small;
+  std::vector<Comparison> cmp;
+  for (const auto& c : e.comparisons)
+    if (c.a.rfind("r4/", 0) == 0 || c.a.rfind("r16/", 0) == 0) cmp.push_back(c);
+  e.comparisons = cmp;
+  ExperimentOptions o;
+  o.replicates = 2;
+  o.threads = 2;
+  o.progress = false;
+  o.out_dir = (std::filesystem::temp_directory_path() / "swarm-experiment-test").string();
+  const std::string report = run_experiment(e, o);
+  for (const char* f : {"runs.csv", "summary.csv", "tests.csv", "slopes.csv", "boxplot.svg", "loglog.svg",
+                        "per_minute.svg", "report.md"})
+    EXPECT_TRUE(std::filesystem::file_size(std::filesystem::path(o.out_dir) / f) > 0) << f;
+  std::ifstream runs(std::filesystem::path(o.out_dir) / "runs.csv");
+  std::size_t lines = 0;
+  for (std::string l; std::getline(runs, l);) ++lines;
+  EXPECT_EQ(lines, 1 + e.cells.size() * 2);
+  EXPECT_NE(report.find("log-log slope"), std::string::npos);
+  std::filesystem::remove_all(o.out_dir);
+}
+
+}  // namespace
+}  // namespace swarm::orchestrator
