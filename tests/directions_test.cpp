@@ -3,7 +3,7 @@
 // ch. 5 set 1, the static and dynamic MPFAs' median times to 88% are below the CPFA's, the
 // dynamic one's below the static one's on clustered resources, central delivery beats a CPFA
 // of 28 robots; ch. 7 configuration 1, the DDSA collects more than the CPFA.
-// ch. 6's scaling slopes take hours: bench/ch6_scaling.sh.
+// ch. 6's scaling slopes take most of an hour: bench/ch6_scaling.sh (docs/RESULTS.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
