@@ -323,15 +323,7 @@ Command CpfaController::step(const Sense& s, const Inbox& in, Outbox& out) {
     if (done) break;
     m = {};
   }
-  if (moving_phase() && !cmd.pickup && !cmd.drop) {
-    m = avoidance_.apply(config_, s, heading_, m);
-  } else {
-    avoidance_.reset();
-  }
-
-  cmd.linear_speed = m.v;
-  cmd.angular_speed = m.w;
-  cmd.activity = avoidance_.active() ? Activity::kAvoiding : activity_of(phase_);
+  motion::drive(cmd, avoidance_, config_, s, heading_, m, moving_phase(), activity_of(phase_));
   cmd.goal_seq = goal_seq_;
   cmd.goal_remembered = goal_remembered_;
   cmd.goal = target_;

@@ -240,15 +240,7 @@ Command DdsaController::step(const Sense& s, const Inbox& /*in*/, Outbox& /*out*
     if (done) break;
     m = {};
   }
-  if (moving_phase() && !cmd.pickup && !cmd.drop) {
-    m = avoid_.apply(config_, s, heading_, m);
-  } else {
-    avoid_.reset();
-  }
-
-  cmd.linear_speed = m.v;
-  cmd.angular_speed = m.w;
-  cmd.activity = avoid_.active() ? Activity::kAvoiding : activity_of(phase_);
+  motion::drive(cmd, avoid_, config_, s, heading_, m, moving_phase(), activity_of(phase_));
   cmd.goal_seq = goal_seq_;
   cmd.goal_remembered = goal_remembered_;
   cmd.goal = target_;

@@ -95,4 +95,18 @@ class Avoidance {
   double drive_ = 0;  // m still to drive
 };
 
+// The tick's wheels: avoidance overrides the task's motion while the robot moves and neither
+// picks up nor drops; the activity says which of the two drove it.
+inline void drive(Command& cmd, Avoidance& avoidance, const RobotConfig& c, const Sense& s, double heading,
+                  Motion m, bool moving, Activity task) {
+  if (moving && !cmd.pickup && !cmd.drop) {
+    m = avoidance.apply(c, s, heading, m);
+  } else {
+    avoidance.reset();
+  }
+  cmd.linear_speed = m.v;
+  cmd.angular_speed = m.w;
+  cmd.activity = avoidance.active() ? Activity::kAvoiding : task;
+}
+
 }  // namespace swarm::agent::motion

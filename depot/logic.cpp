@@ -17,11 +17,10 @@ std::variant<StaticDepot, MovingDepot, TransportDepot> make(const Scenario& s, s
     t.speed = site.speed;
     t.lane_offset = s.transport().lane_offset_m();
     t.dock_distance = transport_dock_distance(s);
-    t.tick_rate_hz = s.timing().tick_rate_hz();
     const double patience_s = s.transport().patience_s() > 0
                                   ? s.transport().patience_s()
                                   : 2 * std::sqrt(distance_sq(t.source, t.destination)) / t.speed;
-    t.patience_ticks = static_cast<std::uint32_t>(std::lround(patience_s * t.tick_rate_hz));
+    t.patience_ticks = static_cast<std::uint32_t>(std::lround(patience_s * s.timing().tick_rate_hz()));
     return TransportDepot(index, t);
   }
   const auto alg = s.algorithm();

@@ -26,8 +26,9 @@ Vec2 right_of(const Vec2& a, const Vec2& b) {
 }
 }  // namespace
 
-TransportDepot::TransportDepot(std::uint32_t index, const TransportConfig& config)
-    : index_(index), config_(config), normal_(right_of(config.source, config.destination)) {
+TransportDepot::TransportDepot(std::uint32_t /*index: its route says all it needs*/,
+                               const TransportConfig& config)
+    : config_(config), normal_(right_of(config.source, config.destination)) {
   const Vec2 u(-normal_.y(), normal_.x());  // along the route, source to destination
   dock_source_ = config.source + config.dock_distance * u;
   dock_destination_ = config.destination - config.dock_distance * u;

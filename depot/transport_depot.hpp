@@ -20,7 +20,6 @@ struct TransportConfig {
   double arrival_tolerance = 0.03;  // pushed by others, a depot counts as there this close
   // A depot holding resources leaves after waiting this many ticks for a full load.
   std::uint32_t patience_ticks = 0;
-  double tick_rate_hz = 32;
 };
 
 // Lanes: out along S + off n -> D + off n, back along D - off n -> S - off n (n the outbound
@@ -41,7 +40,6 @@ class TransportDepot {
   const PheromoneStore& pheromones() const { return none_; }  // it holds no waypoints
 
  private:
-  std::uint32_t index_;
   TransportConfig config_;
   Haul haul_ = Haul::kLoading;
   std::uint32_t waiting_since_ = 0;

@@ -80,7 +80,9 @@ TEST(StaticDepot, HeartbeatOnItsPeriodOnly) {
     const Command c = depot.step(s, in, out);
     EXPECT_EQ(c.linear_speed, 0.0);  // static zones do not move
     beats += static_cast<int>(out.depot_status.size());
-    if (!out.depot_status.empty()) EXPECT_EQ(out.depot_status[0].load, 7u);
+    if (!out.depot_status.empty()) {
+      EXPECT_EQ(out.depot_status[0].load, 7u);
+    }
   }
   EXPECT_EQ(beats, 10);
 }

@@ -66,9 +66,7 @@ TEST(Engine, EveryDistributionAndAlgorithmConservesResources) {
   Scenario rep = ch5(60);  // replenishment keeps the count on the ground
   rep.mutable_resources()->set_replenish(true);
   const auto r = run_in_process(rep);
-  std::size_t pickups = 0;  // every pickup placed one new resource
-  EXPECT_GT(r.metrics.resources_placed, 384u);
-  (void)pickups;
+  EXPECT_GT(r.metrics.resources_placed, 384u);  // every pickup placed one new resource
   EXPECT_EQ(r.metrics.resources_lost, 0u);
 }
 

@@ -515,7 +515,7 @@ void World::step(const std::vector<const Command*>& commands) {
       positions_[k] = depots_[j].position;
     }
   }
-  if (depots_moved && !zone_grid_static()) rebuild_depot_grid();
+  if (depots_moved && moving_) rebuild_depot_grid();  // zones moved (delivery depots are not zones)
   if (scenario_.algorithm() == scenario::MPFA_GLOBAL_DYNAMIC &&
       metrics_.resources_collected != collected_before)
     update_oracle();

@@ -113,8 +113,6 @@ class World {
   void rebuild_depot_grid();
   void rebuild_robot_grid();
   Vec2 grid_point(std::uint32_t j) const;
-  // Zones only move in the algorithms with moving depots; delivery depots are not zones.
-  bool zone_grid_static() const { return !moving_; }
   void update_oracle();
   void add_manifest(std::size_t index, Sense& out) const;
   void refresh_beacon_candidates(const Robot& r) const;
