@@ -142,9 +142,9 @@ void CpfaController::begin_return(const Sense& s) {
     return_depot_ = home_depot_;  // ch. 6: a robot serves its own region's zone
     for (const auto& b : s.beacons)
       if (b.depot == home_depot_) return_beacon_ = b;
-  } else if (!s.beacons.empty()) {
-    return_depot_ = s.beacons[0].depot;
-    return_beacon_ = s.beacons[0];
+  } else if (const Beacon* b = live_.nearest(s.beacons)) {
+    return_depot_ = b->depot;
+    return_beacon_ = *b;
   }
   ++goal_seq_;
   goal_remembered_ = false;
@@ -233,6 +233,11 @@ void CpfaController::arrive(Command& cmd, Outbox& out) {
 }
 
 bool CpfaController::returning(const Sense& s, Command& cmd, Outbox& out, Motion& m) {
+  // Its depot died on the way (the transport said so): the nearest live one instead.
+  if (live_.down(return_depot_) && !config_.home_only) {
+    const Beacon* b = live_.nearest(s.beacons);
+    if (b != nullptr && b->depot != return_depot_) begin_return(s);
+  }
   for (const auto& b : s.beacons)
     if (b.depot == return_depot_) return_beacon_ = b;
   // mpfa_central: while the depot carries its load to the centre, its foragers wait (ch. 5.7.5).
@@ -259,6 +264,10 @@ bool CpfaController::returning(const Sense& s, Command& cmd, Outbox& out, Motion
 
 bool CpfaController::at_depot(const Inbox& in, Motion& m) {
   const BodyKey depot = depot_key(return_depot_);
+  if (live_.down(return_depot_)) {
+    depart_uninformed();  // a dead depot will not answer
+    return false;
+  }
   for (const auto& p : in.pheromones) {
     if (p.kind != PheromoneKind::kReply || p.sender != depot || p.to != robot_key(index_)) continue;
     // Roulette wheel on strength (Algorithm 1 line 14): stronger trails recruit more robots.
@@ -305,6 +314,11 @@ Command CpfaController::step(const Sense& s, const Inbox& in, Outbox& out) {
     }
   }
   carrying_ = s.carrying;
+  live_.update(in);
+  // Still holding what it dropped: the depot refused it (it is dead, though the robot has not
+  // heard yet). Take it to the nearest depot still believed alive.
+  if (carrying_ && (phase_ == Phase::kAtDepot || phase_ == Phase::kDeparting || phase_ == Phase::kSearching))
+    begin_return(s);
 
   Motion m;
   for (int dispatch = 0; dispatch < 4; ++dispatch) {
@@ -327,6 +341,7 @@ Command CpfaController::step(const Sense& s, const Inbox& in, Outbox& out) {
   cmd.goal_seq = goal_seq_;
   cmd.goal_remembered = goal_remembered_;
   cmd.goal = target_;
+  cmd.depot = phase_ == Phase::kReturning || phase_ == Phase::kAtDepot ? return_depot_ : kNoDepot;
   return cmd;
 }
 

@@ -10,6 +10,7 @@
 #include "core/params.hpp"
 #include "core/rng.hpp"
 #include "core/scenario.hpp"
+#include "agent/live_depots.hpp"
 #include "agent/motion.hpp"
 #include "agent/robot_config.hpp"
 
@@ -97,6 +98,7 @@ class CpfaController {
   std::uint32_t wait_since_ = 0;
 
   motion::Avoidance avoidance_;
+  LiveDepots live_;
 };
 
 }  // namespace swarm::agent

@@ -106,9 +106,9 @@ void DdsaController::begin_search() {
 void DdsaController::begin_return(const Sense& s) {
   // The closest zone (the world lists beacons nearest first).
   phase_ = DdsaPhase::kReturning;
-  if (!s.beacons.empty()) {
-    return_depot_ = s.beacons[0].depot;
-    return_beacon_ = s.beacons[0];
+  if (const Beacon* b = live_.nearest(s.beacons)) {
+    return_depot_ = b->depot;
+    return_beacon_ = *b;
   }
   ++goal_seq_;
   goal_remembered_ = false;
@@ -162,6 +162,10 @@ bool DdsaController::searching(const Sense& s, Command& cmd, Motion& m) {
 }
 
 bool DdsaController::returning(const Sense& s, Command& cmd, Motion& m) {
+  if (live_.down(return_depot_)) {  // its depot died on the way: the nearest live one instead
+    const Beacon* b = live_.nearest(s.beacons);
+    if (b != nullptr && b->depot != return_depot_) begin_return(s);
+  }
   for (const auto& b : s.beacons)
     if (b.depot == return_depot_) return_beacon_ = b;
   // A hair inside the zone, so that the world, which checks the same distance in true
@@ -194,7 +198,7 @@ bool DdsaController::at_depot(const Sense& s) {
   return false;
 }
 
-Command DdsaController::step(const Sense& s, const Inbox& /*in*/, Outbox& /*out*/) {
+Command DdsaController::step(const Sense& s, const Inbox& in, Outbox& /*out*/) {
   tick_ = s.tick;
   pos_ = s.position;
   heading_ = s.heading;
@@ -213,6 +217,7 @@ Command DdsaController::step(const Sense& s, const Inbox& /*in*/, Outbox& /*out*
     }
   }
   carrying_ = s.carrying;
+  live_.update(in);
   if (carrying_ && (phase_ == DdsaPhase::kDeparting || phase_ == DdsaPhase::kSearching))
     begin_return(s);  // whatever it holds goes home first
 
@@ -244,6 +249,7 @@ Command DdsaController::step(const Sense& s, const Inbox& /*in*/, Outbox& /*out*
   cmd.goal_seq = goal_seq_;
   cmd.goal_remembered = goal_remembered_;
   cmd.goal = target_;
+  cmd.depot = phase_ == DdsaPhase::kReturning || phase_ == DdsaPhase::kAtDepot ? return_depot_ : kNoDepot;
   return cmd;
 }
 

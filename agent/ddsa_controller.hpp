@@ -1,13 +1,14 @@
 // The searching robot of the DDSA (ch. 7.6, Fig. 7.1b): pure logic, a function of (own state,
 // this tick's Sense). It follows its arm of the interlocking spirals, carries each find straight
 // to the nest, returns to where it found it (site fidelity on every trip) and resumes the spiral
-// leg it left. No radio: the Outbox stays empty and the Inbox is ignored.
+// leg it left. No radio: the Outbox stays empty; the Inbox only says which depots are dead.
 #pragma once
 
 #include <cstdint>
 
 #include "agent/cpfa_controller.hpp"
 #include "agent/ddsa_spiral.hpp"
+#include "agent/live_depots.hpp"
 #include "agent/motion.hpp"
 #include "core/geometry.hpp"
 #include "core/messages.hpp"
@@ -94,6 +95,7 @@ class DdsaController {
   Beacon return_beacon_;
 
   motion::Avoidance avoid_;
+  LiveDepots live_;
 };
 
 }  // namespace swarm::agent

@@ -35,6 +35,7 @@ inline constexpr bool receives(BodyKey receiver, Topic t) {
 inline constexpr std::uint32_t kHelloTick = 0xFFFFFFFFu;
 inline constexpr BodyKey kAllRobots = 0xFFFFFFFEu;
 inline constexpr BodyKey kAllDepots = 0xFFFFFFFDu;
+inline constexpr std::uint32_t kNoDepot = 0xFFFFFFFFu;
 
 // What a robot is doing this tick: the world sums these into search, travel and collision time.
 enum class Activity : std::uint8_t {
@@ -114,6 +115,7 @@ struct Command {
   std::uint32_t goal_seq = 0;
   bool goal_remembered = false;
   Vec2 goal{0, 0};
+  std::uint32_t depot = kNoDepot;  // the depot a returning robot heads for (the world logs changes)
   std::vector<RadioSend> sends;  // filled by the Bus from the tick's radio messages
 };
 
@@ -168,13 +170,16 @@ struct Pose {
   bool carrying = false;
 };
 
-// Radio messages a body holds for the coming tick, each list in (sender, seq) order.
+// Radio messages a body holds for the coming tick, each list in (sender, seq) order, and the
+// depots its transport says are dead (DDS liveliness lost; in process, the engine's faults).
 struct Inbox {
   std::vector<Pheromone> pheromones;
   std::vector<DepotStatus> depot_status;
+  std::vector<std::uint32_t> depots_down;  // depot indices, ascending
   void clear() {
     pheromones.clear();
     depot_status.clear();
+    depots_down.clear();
   }
 };
 

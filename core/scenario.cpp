@@ -1,6 +1,8 @@
 // YAML onto the Protobuf scenario schema by reflection, then defaults, overrides and validation.
 #include "core/scenario.hpp"
 
+#include "core/faults.hpp"
+
 #include <google/protobuf/descriptor.h>
 #include <google/protobuf/reflection.h>
 #include <yaml-cpp/yaml.h>
@@ -290,6 +292,7 @@ Scenario default_scenario() {
   s.mutable_noise()->set_odometry_error(0);
   s.mutable_radio()->set_communication_radius_m(2.0);
   s.mutable_radio()->set_depot_status_period_s(1.0);
+  s.mutable_radio()->set_liveliness_lease_s(1.0);
   auto* t = s.mutable_timing();
   t->set_tick_rate_hz(32);
   t->set_probability_check_period_s(5.0);
@@ -691,6 +694,12 @@ std::vector<std::string> validate(const Scenario& s) {
        "must reach at least a zone's edge (depots.radius_m + robots.radius_m) so that robots at "
        "a depot can talk to it");
   positive(s.radio().depot_status_period_s(), "radio.depot_status_period_s");
+  need(s.radio().liveliness_lease_s() >= 0.1 && s.radio().liveliness_lease_s() <= 600,
+       "radio.liveliness_lease_s", "must lie in [0.1, 600] seconds");
+  fault_schedule(s, &p);
+  for (int i = 0; i < s.faults_size(); ++i)
+    need(!(s.faults(i).at_s() >= s.stop().duration_s()), "faults[" + std::to_string(i) + "].at_s",
+         "is after the run ends (stop.duration_s)");
   const double hz = s.timing().tick_rate_hz();
   need(std::isfinite(hz) && hz > 0 && hz <= 1000, "timing.tick_rate_hz", "must lie in (0, 1000]");
   need(hz > 0 && s.timing().probability_check_period_s() * hz >= 1 - 1e-9,

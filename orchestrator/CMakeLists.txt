@@ -1,12 +1,21 @@
 # orchestrator/: the in-process engine, batches, reports and the `swarm` command.
+# The history checker, shared by in-process runs and launches.
+add_library(swarm_checker STATIC checker.cpp)
+target_link_libraries(swarm_checker PUBLIC swarm_core nlohmann_json::nlohmann_json)
+
 add_library(swarm_engine STATIC engine.cpp batch.cpp report.cpp evolve.cpp stats.cpp experiment.cpp)
-target_link_libraries(swarm_engine PUBLIC swarm_world swarm_agent swarm_depot swarm_transport
+target_link_libraries(swarm_engine PUBLIC swarm_checker swarm_world swarm_agent swarm_depot swarm_transport
                       nlohmann_json::nlohmann_json Threads::Threads)
 
 add_library(swarm_launch STATIC launch.cpp interop.cpp)
-target_link_libraries(swarm_launch PUBLIC swarm_world swarm_dds nlohmann_json::nlohmann_json)
+target_link_libraries(swarm_launch PUBLIC swarm_checker swarm_world swarm_dds nlohmann_json::nlohmann_json)
 
 add_executable(swarm swarm_main.cpp)
 target_link_libraries(swarm PRIVATE swarm_engine swarm_launch CLI11::CLI11)
 # swarm launch starts these from its own folder.
 add_dependencies(swarm swarm-world swarm-agent swarm-depot)
+
+# A hostile participant for robustness tests (swarm launch --rogue).
+add_executable(swarm-rogue rogue_main.cpp)
+target_link_libraries(swarm-rogue PRIVATE swarm_dds CLI11::CLI11)
+add_dependencies(swarm swarm-rogue)

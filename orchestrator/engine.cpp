@@ -2,7 +2,10 @@
 // then the world applies Commands(t).
 #include "orchestrator/engine.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <optional>
 
 #include "agent/logic.hpp"
 #include "depot/logic.hpp"
@@ -10,12 +13,41 @@
 
 namespace swarm::orchestrator {
 
+namespace {
+
+// Process faults in simulated time: what happens at which tick, to whom.
+struct Scheduled {
+  std::uint32_t tick;
+  enum What { kFault, kDepotDownHeard, kRestartDone } what;
+  FaultEvent fault;
+  std::uint32_t epoch = 0;  // notices: the death they follow (a later rejoin voids them)
+};
+
+std::vector<Scheduled> in_process_schedule(const Scenario& s) {
+  std::vector<std::string> problems;
+  std::vector<Scheduled> out;
+  const double hz = s.timing().tick_rate_hz();
+  const auto faults = fault_schedule(s, &problems);
+  for (std::size_t i = 0; i < faults.size(); ++i) {
+    const FaultEvent& f = faults[i];
+    if (!is_process_fault(f.action) || f.target.kind == FaultTarget::kWorld)
+      problems.push_back("faults: " + f.describe() + " needs `swarm launch` (network and world faults have no "
+                         "meaning in one process)");
+    out.push_back({static_cast<std::uint32_t>(std::ceil(f.at_s * hz - 1e-9)), Scheduled::kFault, f, 0});
+  }
+  if (!problems.empty()) throw ScenarioError(problems);
+  return out;
+}
+
+}  // namespace
+
 RunResult run_in_process(const Scenario& s, const RunOptions& options) {
   check(s);
   const auto t0 = std::chrono::steady_clock::now();
   const world::Layout layout = world::make_layout(s);
+  std::vector<Scheduled> schedule = in_process_schedule(s);
   world::WorldOptions wopt;
-  wopt.keep_event_lines = options.keep_event_lines;
+  wopt.keep_event_lines = options.keep_event_lines || !schedule.empty();
   wopt.record_trails = options.record_trails;
   world::World w(s, layout, wopt);
   transport::InprocBus bus(w.bodies(), s.radio().communication_radius_m(), layout.arena);
@@ -36,18 +68,87 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
   Inbox inbox;
   Outbox outbox;
   const double total_ticks = s.stop().duration_s() * s.timing().tick_rate_hz();
+  const auto lease_ticks = static_cast<std::uint32_t>(
+      std::max(1.0, std::round(s.radio().liveliness_lease_s() * s.timing().tick_rate_hz())));
+  std::vector<bool> alive(keys.size(), true);
+  std::vector<std::uint32_t> epoch(keys.size(), 0);  // deaths so far: a late notice for an earlier death is void
+  std::size_t next_fault = 0;
+  // Applies what is due at tick t; the schedule grows as deaths schedule their notices.
+  auto apply_due = [&](std::uint32_t t) {
+    std::stable_sort(schedule.begin() + next_fault, schedule.end(),
+                     [](const Scheduled& a, const Scheduled& b) { return a.tick < b.tick; });
+    while (next_fault < schedule.size() && schedule[next_fault].tick <= t) {
+      Scheduled e = schedule[next_fault++];
+      FaultTarget& target = e.fault.target;
+      if (target.kind == FaultTarget::kRobot && target.index == FaultTarget::kCarrying) {
+        std::optional<std::uint32_t> carrier;
+        for (std::uint32_t i = 0; i < robots.size() && !carrier; ++i)
+          if (alive[i] && w.carrying(i)) carrier = i;
+        if (!carrier) {  // nobody carries yet: try again next tick
+          schedule.push_back({t + 1, e.what, e.fault, e.epoch});
+          continue;
+        }
+        target.index = *carrier;
+      }
+      const bool depot = target.kind == FaultTarget::kDepot;
+      const std::size_t k = depot ? robots.size() + target.index : target.index;
+      if (e.what == Scheduled::kDepotDownHeard) {
+        if (!alive[k] && epoch[k] == e.epoch) bus.set_depot_down(target.index, true);
+        continue;
+      }
+      if (e.what == Scheduled::kRestartDone) {
+        if (alive[k] || epoch[k] != e.epoch) continue;
+        // A new process: fresh logic, the world's truth for its body.
+        if (depot) depots[target.index] = depot::DepotLogic(s, target.index, depot::site_info(layout, target.index));
+        else robots[target.index] = agent::RobotLogic(s, target.index, agent::site_info(layout, target.index));
+        alive[k] = true;
+        w.set_alive(k, true, "restarted");
+        if (depot) bus.set_depot_down(target.index, false);
+        continue;
+      }
+      w.note("fault", std::string(fault_action_name(e.fault.action)) + " " + target.name());
+      switch (e.fault.action) {
+        case FaultAction::kKill:
+        case FaultAction::kStop:
+        case FaultAction::kRestart: {
+          if (!alive[k]) break;
+          alive[k] = false;
+          ++epoch[k];
+          w.set_alive(k, false, e.fault.action == FaultAction::kStop ? "stopped" : "killed");
+          if (depot) schedule.push_back({t + lease_ticks, Scheduled::kDepotDownHeard, e.fault, epoch[k]});
+          if (e.fault.action == FaultAction::kRestart)
+            schedule.push_back({t + 2 * lease_ticks, Scheduled::kRestartDone, e.fault, epoch[k]});
+          break;
+        }
+        case FaultAction::kCont:
+          if (alive[k]) break;
+          alive[k] = true;
+          w.set_alive(k, true, "continued");
+          if (depot) bus.set_depot_down(target.index, false);
+          break;
+        default: break;
+      }
+      std::stable_sort(schedule.begin() + next_fault, schedule.end(),
+                       [](const Scheduled& a, const Scheduled& b) { return a.tick < b.tick; });
+    }
+  };
   const auto loop_start = std::chrono::steady_clock::now();
 
   while (!w.finished()) {
     const std::uint32_t t = w.tick();
+    if (next_fault < schedule.size()) apply_due(t);
     for (std::size_t i = 0; i < keys.size(); ++i) {
       w.sense(i, sense);
       world_link.publish(sense);
     }
-    for (std::size_t i = 0; i < robots.size(); ++i)
-      transport::step_body(*links[i], robots[i], t, inbox, outbox);
-    for (std::size_t j = 0; j < depots.size(); ++j)
-      transport::step_body(*links[robots.size() + j], depots[j], t, inbox, outbox);
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      if (alive[i]) {
+        if (i < robots.size()) transport::step_body(*links[i], robots[i], t, inbox, outbox);
+        else transport::step_body(*links[i], depots[i - robots.size()], t, inbox, outbox);
+      } else {
+        links[i]->inbox(sense, inbox);  // a dead body hears nothing: drop what arrived for it
+      }
+    }
     bus.end_tick(t);
     for (std::size_t i = 0; i < keys.size(); ++i) commands[i] = world_link.command(keys[i], t);
     w.step(commands);
@@ -78,6 +179,8 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
     if (w.resources()[id].state == world::ResourceState::kOnGround)
       r.resources_on_ground.push_back(w.resources()[id].position);
   r.layout = layout;
+  r.faults = fault_schedule(s);
+  if (wopt.keep_event_lines) r.check = check_history(w.events().lines(), s.timing().tick_rate_hz());
   if (options.progress) options.progress->store(1.0);
   return r;
 }

@@ -7,8 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "core/faults.hpp"
 #include "core/messages.hpp"
 #include "core/scenario.hpp"
+#include "orchestrator/checker.hpp"
 #include "transport/inproc_bus.hpp"
 #include "world/layout.hpp"
 #include "world/world.hpp"
@@ -41,10 +43,15 @@ struct RunResult {
   std::vector<DepotView> depots;
   std::vector<Vec2> resources_on_ground;
   world::Layout layout;
+  std::vector<FaultEvent> faults;     // the scenario's schedule, as run
+  std::optional<HistoryCheck> check;  // the history checker's verdict (runs with faults or a log)
 };
 
-// Runs one scenario (its seed) to its stop rule. Throws ScenarioError, PlacementError or
-// InvariantViolation.
+// Runs one scenario (its seed) to its stop rule, with its process faults (kill, stop, cont,
+// restart of robots and depots; network and world faults need `swarm launch`). In process, a
+// depot's death reaches robots radio.liveliness_lease_s after it (as DDS liveliness would) and a
+// restarted body is back, with fresh state, two leases after its kill. Throws ScenarioError,
+// PlacementError or InvariantViolation.
 RunResult run_in_process(const Scenario& s, const RunOptions& options = {});
 
 }  // namespace swarm::orchestrator

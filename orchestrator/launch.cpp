@@ -2,6 +2,7 @@
 // memory sampling, and a teardown that leaves no process and no /dev/shm file behind.
 #include "orchestrator/launch.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/stat.h>
@@ -15,12 +16,15 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
 
+#include "core/faults.hpp"
 #include "core/messages.hpp"
+#include "orchestrator/checker.hpp"
 #include "transport/dds/config.hpp"
 #include "world/layout.hpp"
 
@@ -39,6 +43,37 @@ struct Child {
   bool running = false;
   int status = 0;      // from waitpid
   double max_rss_mib = 0;
+  std::vector<std::string> argv;  // to restart it
+  bool faulted = false;           // killed by the fault schedule: its death is no crash
+  bool stopped = false;           // SIGSTOPped by the fault schedule
+  int restarts = 0;
+};
+
+// The world's clock as its --clock-fd lines tell it: the tick, and which robots carry.
+struct WorldClock {
+  int fd = -1;
+  std::string partial;
+  std::uint32_t tick = 0;
+  std::vector<std::uint32_t> carrying;
+  void read_lines() {
+    char buf[4096];
+    ssize_t n;
+    while (fd >= 0 && (n = read(fd, buf, sizeof buf)) > 0) partial.append(buf, static_cast<std::size_t>(n));
+    std::size_t start = 0, nl;
+    while ((nl = partial.find('\n', start)) != std::string::npos) {
+      std::istringstream line(partial.substr(start, nl - start));
+      std::string word;
+      std::uint32_t t = 0;
+      if (line >> word >> t && word == "tick") {
+        tick = t;
+        carrying.clear();
+        line >> word;  // "carrying"
+        for (std::uint32_t i; line >> i;) carrying.push_back(i);
+      }
+      start = nl + 1;
+    }
+    partial.erase(0, start);
+  }
 };
 
 std::string self_dir() {
@@ -79,7 +114,7 @@ std::string describe(int status) {
 
 // fork + exec into the launch's process group, dying with the launcher (no orphans even if the
 // launcher is killed), output to a log file in the run folder.
-pid_t spawn(const std::vector<std::string>& argv, pid_t group, const std::string& log) {
+pid_t spawn(const std::vector<std::string>& argv, pid_t group, const std::string& log, int clock_fd = -1) {
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -91,8 +126,9 @@ pid_t spawn(const std::vector<std::string>& argv, pid_t group, const std::string
     prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (getppid() != parent) _exit(127);  // the launcher died before we could arm the signal
     signal(SIGINT, SIG_IGN);  // Ctrl-C is the launcher's to handle: it tears down in order
-    FILE* f = std::freopen(log.c_str(), "w", stdout);
+    FILE* f = std::freopen(log.c_str(), "a", stdout);
     if (f != nullptr) dup2(fileno(stdout), fileno(stderr));
+    if (clock_fd >= 0) dup2(clock_fd, 3);  // the world's clock pipe (dup2 clears close-on-exec)
     execv(args[0], args.data());
     _exit(127);
   }
@@ -116,6 +152,19 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   if (o.mode != "lockstep" && o.mode != "realtime")
     throw ScenarioError({"--mode: '" + o.mode + "' is not lockstep or realtime"});
   const world::Layout layout = world::make_layout(scenario);
+  const std::vector<FaultEvent> faults = fault_schedule(scenario);
+  {
+    std::vector<std::string> problems;
+    for (const auto& f : faults) {
+      if (!is_process_fault(f.action))
+        problems.push_back("--fault " + f.describe() + ": network faults need swarm launch --netns");
+      else if (o.mode == "lockstep" && f.action != FaultAction::kKill)
+        problems.push_back("--fault " + f.describe() + ": stop, cont and restart need --mode realtime (in "
+                           "lock-step a body that comes back cannot catch up with the tick it missed)");
+    }
+    if (!problems.empty()) throw ScenarioError(problems);
+  }
+  const double hz = scenario.timing().tick_rate_hz();
   const std::string bin = self_dir();
   transport::dds::NetworkConfig net;
   net.participants_per_host = static_cast<int>(layout.robots.size() + layout.depots.size() + 8);
@@ -140,6 +189,12 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   const auto shm_before = shm_files();
 
   std::vector<Child> children;
+  // The world tells its simulated clock on a pipe: faults are scheduled in simulated seconds.
+  int clock_pipe[2] = {-1, -1};
+  if (pipe2(clock_pipe, O_CLOEXEC) != 0) throw std::runtime_error("cannot create the clock pipe");
+  WorldClock clock;
+  clock.fd = clock_pipe[0];
+  fcntl(clock.fd, F_SETFL, fcntl(clock.fd, F_GETFL) | O_NONBLOCK);
   auto common = [&](const std::string& vendor) {
     return std::vector<std::string>{"--scenario", dir + "/scenario.yaml", "--vendor", vendor,
                                     "--domain", std::to_string(domain), "--mode", o.mode};
@@ -147,12 +202,22 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   auto start = [&](const std::string& exe, const std::string& name, std::vector<std::string> extra,
                    const std::string& vendor, pid_t group) {
     std::vector<std::string> argv{bin + "/" + exe};
-    for (auto& a : common(vendor)) argv.push_back(a);
+    if (exe != "swarm-rogue")
+      for (auto& a : common(vendor)) argv.push_back(a);
     for (auto& a : extra) argv.push_back(a);
-    Child c{name, vendor, -1, true, 0, 0};
-    c.pid = spawn(argv, group, dir + "/" + name + ".log");
+    Child c;
+    c.name = name;
+    c.vendor = vendor;
+    c.running = true;
+    c.argv = argv;
+    c.pid = spawn(argv, group, dir + "/" + name + ".log", name == "world" ? clock_pipe[1] : -1);
     children.push_back(c);
     return c.pid;
+  };
+  auto child = [&](const std::string& name) -> Child* {
+    for (auto& c : children)
+      if (c.name == name) return &c;
+    return nullptr;
   };
 
   const auto t0 = SteadyClock::now();
@@ -162,8 +227,11 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   try {
     std::size_t k = 0;
     group = start("swarm-world", "world",
-                  {"--result", dir + "/result.json", "--ready-timeout", std::to_string(o.ready_timeout_s)},
+                  {"--result", dir + "/result.json", "--ready-timeout", std::to_string(o.ready_timeout_s),
+                   "--events", dir + "/events.log", "--clock-fd", "3"},
                   vendor_of(o.vendor, k++), 0);
+    close(clock_pipe[1]);
+    clock_pipe[1] = -1;
     const auto gap = std::chrono::duration<double>(1.0 / std::max(1.0, o.start_rate));
     auto pace = [&, next = SteadyClock::now()]() mutable {
       next += std::chrono::duration_cast<SteadyClock::duration>(gap);
@@ -180,8 +248,82 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   } catch (const std::exception& e) {
     failure = e.what();
   }
+  if (clock_pipe[1] >= 0) close(clock_pipe[1]);
 
-  // Watch: reap, sample memory; the run ends when the world exits.
+  // The fault schedule, in simulated time. While the world itself is stopped its clock is
+  // frozen: the schedule goes on at the nominal rate from where it stopped.
+  struct Applied {
+    FaultEvent fault;
+    std::string target;  // robot-carrying resolved
+    std::uint32_t tick = 0;
+    double wall_s = 0;
+    pid_t pid = -1;
+    std::string note;
+  };
+  std::vector<Applied> applied;
+  std::size_t next_fault = 0;
+  std::optional<std::pair<std::uint32_t, SteadyClock::time_point>> world_stopped;
+  auto sim_tick = [&]() -> double {
+    if (world_stopped)
+      return world_stopped->first + hz * std::chrono::duration<double>(SteadyClock::now() - world_stopped->second).count();
+    return clock.tick;
+  };
+  auto apply_fault = [&](const FaultEvent& f) -> bool {  // false: not yet (no robot carries)
+    std::string name = f.target.name();
+    if (f.target.kind == FaultTarget::kRobot && f.target.index == FaultTarget::kCarrying) {
+      name.clear();
+      for (std::uint32_t i : clock.carrying) {
+        const Child* c = child(body_name(robot_key(i)));
+        if (c != nullptr && c->running && !c->faulted && !c->stopped) {
+          name = c->name;
+          break;
+        }
+      }
+      if (name.empty()) return false;
+    }
+    Child* c = child(name);
+    Applied a{f, name, static_cast<std::uint32_t>(sim_tick()),
+              std::chrono::duration<double>(SteadyClock::now() - t0).count(), c ? c->pid : -1, ""};
+    if (c == nullptr || !c->running) {
+      a.note = "target not running";
+    } else {
+      switch (f.action) {
+        case FaultAction::kKill:
+          c->faulted = true;
+          kill(c->pid, SIGKILL);
+          break;
+        case FaultAction::kStop:
+          c->stopped = true;
+          kill(c->pid, SIGSTOP);
+          if (name == "world") world_stopped = {clock.tick, SteadyClock::now()};
+          break;
+        case FaultAction::kCont:
+          c->stopped = false;
+          kill(c->pid, SIGCONT);
+          if (name == "world") world_stopped.reset();
+          break;
+        case FaultAction::kRestart: {
+          kill(c->pid, SIGKILL);
+          waitpid(c->pid, nullptr, 0);
+          ++c->restarts;
+          c->stopped = false;
+          c->faulted = false;
+          c->pid = spawn(c->argv, group, dir + "/" + c->name + ".log");
+          a.note = "new pid " + std::to_string(c->pid);
+          break;
+        }
+        default: break;
+      }
+    }
+    std::fprintf(stderr, "swarm launch: fault %s:%s at %.2f s simulated (%.2f s wall)%s%s\n",
+                 fault_action_name(f.action), name.c_str(), a.tick / hz, a.wall_s, a.note.empty() ? "" : ": ",
+                 a.note.c_str());
+    applied.push_back(a);
+    return true;
+  };
+
+  bool rogue_started = false;
+  // Watch: reap, sample memory, apply faults; the run ends when the world exits.
   std::optional<SteadyClock::time_point> world_done;
   auto last_sample = SteadyClock::now() - std::chrono::seconds(1);
   while (failure.empty()) {
@@ -195,13 +337,28 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
         const bool clean = WIFEXITED(status) && WEXITSTATUS(status) == 0;
         if (c.name == "world") {
           world_done = SteadyClock::now();
-          if (!clean) failure = "the world stopped: " + describe(status) + " (see its log)";
-        } else if (!clean && !world_done) {
+          if (!clean)
+            failure = std::string(c.faulted ? "the world was killed by the fault schedule: " : "the world stopped: ") +
+                      describe(status) + " (see its log)";
+        } else if (!clean && !world_done && !c.faulted) {
           failure = c.name + " crashed: " + describe(status);
         }
       }
     }
     if (!failure.empty()) break;
+    clock.read_lines();
+    if (!o.rogue_vendor.empty() && !rogue_started && clock.tick > 0) {
+      rogue_started = true;  // after discovery, so that it cannot be first to claim an id
+      start("swarm-rogue", "rogue",
+            {"--vendor", o.rogue_vendor, "--domain", std::to_string(domain), "--robots",
+             std::to_string(layout.robots.size()), "--depots", std::to_string(layout.depots.size()), "--seconds",
+             std::to_string(o.rogue_seconds)},
+            "", group);
+    }
+    while (!world_done && next_fault < faults.size() && faults[next_fault].at_s * hz <= sim_tick() + 1e-9) {
+      if (!apply_fault(faults[next_fault])) break;
+      ++next_fault;
+    }
     const bool any_body = std::any_of(children.begin(), children.end(),
                                       [](const Child& c) { return c.running && c.name != "world"; });
     if (world_done && (!any_body || SteadyClock::now() - *world_done > std::chrono::seconds(10))) break;
@@ -222,7 +379,9 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   }
 
   // Teardown: TERM (each process deletes its participant), then KILL whatever is left.
+  if (clock.fd >= 0) close(clock.fd);
   if (group > 0) {
+    kill(-group, SIGCONT);  // a stopped process cannot hear TERM
     kill(-group, SIGTERM);
     const auto term_deadline = SteadyClock::now() + std::chrono::seconds(5);
     while (SteadyClock::now() < term_deadline) {
@@ -260,6 +419,64 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
         failure = std::string("the world's result is not JSON: ") + e.what();
       }
     }
+  }
+  if (failure.empty()) {
+    // The history: the world's events with the faults merged in at their ticks (a fault before
+    // the world's events of its tick), checked resource by resource.
+    std::vector<std::string> events, history;
+    {
+      std::ifstream ev(dir + "/events.log");
+      for (std::string line; std::getline(ev, line);) events.push_back(line);
+    }
+    nlohmann::json fault_history = nlohmann::json::array();
+    std::vector<std::pair<std::uint32_t, std::string>> fault_lines;
+    for (const auto& a : applied) {
+      char line[256];
+      std::snprintf(line, sizeof line, "%u fault %s %s scheduled_s=%g sim_s=%.3f wall_s=%.3f pid=%d", a.tick,
+                    fault_action_name(a.fault.action), a.target.c_str(), a.fault.at_s, a.tick / hz, a.wall_s,
+                    static_cast<int>(a.pid));
+      fault_lines.emplace_back(a.tick, line);
+      fault_history.push_back({{"action", fault_action_name(a.fault.action)},
+                               {"target", a.target},
+                               {"scheduled_s", a.fault.at_s},
+                               {"sim_s", a.tick / hz},
+                               {"wall_s", a.wall_s},
+                               {"pid", a.pid},
+                               {"note", a.note}});
+    }
+    std::size_t k = 0;
+    for (const auto& line : events) {
+      const auto tick = static_cast<std::uint32_t>(std::strtoul(line.c_str(), nullptr, 10));
+      while (k < fault_lines.size() && fault_lines[k].first <= tick) history.push_back(fault_lines[k++].second);
+      history.push_back(line);
+    }
+    while (k < fault_lines.size()) history.push_back(fault_lines[k++].second);
+    {
+      std::ofstream out(dir + "/history.log");
+      for (const auto& line : history) out << line << "\n";
+    }
+    if (!o.history_path.empty()) fs::copy_file(dir + "/history.log", o.history_path, fs::copy_options::overwrite_existing);
+    add_check(result, check_history(history, hz), faults);
+    // What the bodies refused (each prints its counts as it leaves), and what the rogue sent.
+    nlohmann::json by_bodies = {{"forged", 0}, {"invalid", 0}, {"unknown", 0}, {"out_of_time", 0}};
+    for (const auto& c : children) {
+      std::ifstream log(dir + "/" + c.name + ".log");
+      for (std::string line; std::getline(log, line);) {
+        const auto at = line.find(": rejected forged=");
+        if (c.name == "rogue" && line.find("swarm-rogue: sent") != std::string::npos) result["rogue"] = line;
+        if (at == std::string::npos) continue;
+        std::istringstream in(line.substr(at + 11));
+        for (std::string kv; in >> kv;) {
+          const auto eq = kv.find('=');
+          if (eq != std::string::npos && by_bodies.contains(kv.substr(0, eq)))
+            by_bodies[kv.substr(0, eq)] = by_bodies[kv.substr(0, eq)].get<std::uint64_t>() +
+                                          std::stoull(kv.substr(eq + 1));
+        }
+      }
+    }
+    result["rejected_by_bodies"] = by_bodies;
+    result["fault_history"] = fault_history;
+    result["faults_pending"] = faults.size() - next_fault;  // scheduled after the run ended
   }
   const double wall_s = std::chrono::duration<double>(SteadyClock::now() - t0).count();
   if (!failure.empty()) {

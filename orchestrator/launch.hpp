@@ -22,10 +22,15 @@ struct LaunchOptions {
   double start_rate = 25;
   bool multicast_data = false;  // Cyclone-only swarms: data and endpoint discovery by multicast
   std::string run_root = "/tmp";
+  std::string history_path;  // also write the merged history (events and faults) here
+  // A hostile participant (swarm-rogue) of this vendor joins once the run has started: "" none.
+  std::string rogue_vendor;
+  double rogue_seconds = 20;
 };
 
-// Runs one scenario (its seed) as processes; returns the world's summary with launch fields
-// added (processes, vendor_mix, discovery_s, memory, ...). Throws on failure, after teardown.
+// Runs one scenario (its seed) as processes, with its fault schedule (docs/faults.md); returns
+// the world's summary with launch fields added (processes, vendor_mix, discovery_s, memory,
+// faults, checker, max_reroute_s, ...). Throws on failure, after teardown.
 nlohmann::json launch(const Scenario& s, const LaunchOptions& options);
 
 // The vendor of process k (0: the world, then robots, then depots) for a vendor mix.

@@ -3,6 +3,7 @@
 
 #include "world/summary.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -39,6 +40,7 @@ nlohmann::json summary_json(const RunResult& r) {
                    {"depot_status", r.bus.depot_status},
                    {"sense", r.bus.senses},
                    {"command", r.bus.commands}};
+  if (r.check) add_check(j, *r.check, r.faults);
   return j;
 }
 

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <thread>
 
+#include "core/faults.hpp"
 #include "core/scenario.hpp"
 #include "orchestrator/batch.hpp"
 #include "orchestrator/evolve.hpp"
@@ -25,6 +26,7 @@ using namespace swarm;
 namespace {
 
 constexpr int kExitInvalid = 2;  // bad flags or scenario: nothing ran
+constexpr int kExitLost = 5;     // the history checker found resources lost or counted twice
 
 struct RunFlags {
   std::string scenario_path;
@@ -33,6 +35,7 @@ struct RunFlags {
   bool json = false;
   std::string out_dir;
   bool quiet = false;
+  std::vector<std::string> faults;  // --fault ACTION[:PARAMS]:TARGET@SECONDS
 };
 
 void add_override_flags(CLI::App* cmd, RunFlags& f) {
@@ -53,9 +56,17 @@ void add_override_flags(CLI::App* cmd, RunFlags& f) {
                 "mpfa_explosion / mpfa_t: delivery depots pass through everything (MPFA*, MPFA_T*)");
 }
 
+void add_fault_flag(CLI::App* cmd, RunFlags& f) {
+  cmd->add_option("--fault", f.faults,
+                  "ACTION:TARGET@SECONDS (simulated), repeatable: kill|stop|cont|restart of depot-N, "
+                  "robot-N or world; with --netns also netem:loss=10%,delay=50ms:all@0, "
+                  "partition:depot-2@40, heal:all@60 (docs/faults.md)");
+}
+
 Scenario load(const RunFlags& f) {
   Scenario s = load_scenario_file(f.scenario_path);
   apply_overrides(s, f.overrides);
+  for (const auto& flag : f.faults) *s.add_faults() = parse_fault_flag(flag);
   if (s.name() == "unnamed") s.set_name(fs::path(f.scenario_path).stem().string());
   check(s);
   return s;
@@ -91,6 +102,7 @@ int cmd_run(const RunFlags& f) {
   }
   std::vector<double> times;
   std::vector<double> collected;
+  std::size_t unsound = 0;  // runs whose history shows a resource lost or counted twice
   if (!f.json) {
     std::printf("%-6s %-12s %9s %10s %9s %9s %9s %9s\n", "seed", "algorithm", "collected",
                 "t_frac_s", "search_s", "travel_s", "collide_s", "wall_s");
@@ -107,6 +119,11 @@ int cmd_run(const RunFlags& f) {
                   m.time_to_fraction_s ? std::to_string(*m.time_to_fraction_s).c_str() : "-",
                   m.search_s(), m.travel_s(), m.collision_s(), r.wall_s);
       std::fflush(stdout);
+    }
+    if (r.check && !r.check->ok()) {
+      ++unsound;
+      std::fprintf(stderr, "swarm run: seed %llu: the history checker failed: %s\n",
+                   static_cast<unsigned long long>(r.scenario.seed()), orchestrator::to_json(*r.check).dump().c_str());
     }
     if (r.metrics.time_to_fraction_s) times.push_back(*r.metrics.time_to_fraction_s);
     collected.push_back(r.metrics.resources_collected);
@@ -134,7 +151,7 @@ int cmd_run(const RunFlags& f) {
                 median(collected), 100 * s.metrics().fraction(), median(times), times.size(),
                 runs.size());
   }
-  return 0;
+  return unsound ? kExitLost : 0;
 }
 
 struct LaunchFlags {
@@ -147,11 +164,16 @@ int cmd_launch(const LaunchFlags& f) {
   signal(SIGINT, [](int) { orchestrator::request_launch_stop(); });
   signal(SIGTERM, [](int) { orchestrator::request_launch_stop(); });
   const auto runs = orchestrator::replicate(s);
-  int failures = 0;
+  int failures = 0, unsound = 0;
   for (const auto& r : runs) {
     nlohmann::json j;
     try {
-      j = orchestrator::launch(r, f.options);
+      orchestrator::LaunchOptions o = f.options;
+      if (!f.run.out_dir.empty()) {
+        fs::create_directories(f.run.out_dir);
+        o.history_path = (fs::path(f.run.out_dir) / ("history-s" + std::to_string(r.seed()) + ".log")).string();
+      }
+      j = orchestrator::launch(r, o);
     } catch (const std::exception& e) {
       std::cerr << "swarm launch: seed " << r.seed() << ": " << e.what() << "\n";
       ++failures;
@@ -173,8 +195,16 @@ int cmd_launch(const LaunchFlags& f) {
       fs::create_directories(f.run.out_dir);
       std::ofstream(fs::path(f.run.out_dir) / "launches.jsonl", std::ios::app) << j.dump() << "\n";
     }
+    if (j.contains("checker") && !j["checker"].value("ok", false)) {
+      ++unsound;
+      std::cerr << "swarm launch: seed " << r.seed() << ": the history checker failed: " << j["checker"].dump() << "\n";
+    }
+    if (!j.value("fault_history", nlohmann::json::array()).empty() && !f.run.json)
+      std::printf("  faults %zu  lost %llu  duplicated %llu  max re-route %.2f s\n", j["fault_history"].size(),
+                  j.value("resources_lost", 0ull), j.value("resources_duplicated", 0ull), j.value("max_reroute_s", 0.0));
   }
-  return failures ? 1 : 0;
+  if (failures) return 1;
+  return unsound ? kExitLost : 0;
 }
 
 int cmd_interop(const std::string& junit, const orchestrator::InteropOptions& o) {
@@ -276,11 +306,13 @@ int main(int argc, char** argv) {
                   "write runs.csv, runs.jsonl and, per run, events.log, per_minute.csv, "
                   "arena.svg, summary.json");
   run->add_flag("--quiet", run_flags.quiet, "no progress bar");
+  add_fault_flag(run, run_flags);
 
   LaunchFlags launch_flags;
   auto* lch = app.add_subcommand(
       "launch", "run a scenario as one OS process per robot, per depot and for the world, over DDS");
   add_override_flags(lch, launch_flags.run);
+  add_fault_flag(lch, launch_flags.run);
   lch->add_option("--vendor", launch_flags.options.vendor,
                   "fast | cyclone | mixed (mixed: alternate processes use the other vendor)");
   lch->add_option("--mode", launch_flags.options.mode,
@@ -293,6 +325,11 @@ int main(int argc, char** argv) {
                 "Cyclone-only swarms: multicast for data and endpoint discovery too");
   lch->add_option("--start-rate", launch_flags.options.start_rate,
                   "body processes started per second (discovery of hundreds is paced)");
+  lch->add_option("--rogue", launch_flags.options.rogue_vendor,
+                  "fast | cyclone: a hostile participant joins once the run has started and sends forged and "
+                  "invalid messages (the rejections are counted in the result)");
+  lch->add_option("--rogue-seconds", launch_flags.options.rogue_seconds, "how long the rogue sends")
+      ->capture_default_str();
   lch->add_flag("--json", launch_flags.run.json, "one JSON object per run on stdout");
   lch->add_option("--out", launch_flags.run.out_dir, "append each run's JSON to DIR/launches.jsonl");
 

@@ -11,7 +11,8 @@ add_executable(swarm_tests
   kmeans_test.cpp
   transport_network_test.cpp
   evolve_test.cpp
-  stats_test.cpp)
+  stats_test.cpp
+  fault_test.cpp)
 target_link_libraries(swarm_tests PRIVATE swarm_engine GTest::gtest GTest::gtest_main)
 target_compile_definitions(swarm_tests PRIVATE SWARM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 include(GoogleTest)
@@ -29,6 +30,9 @@ set_tests_properties(directions PROPERTIES TIMEOUT 900 LABELS directions RUN_SER
 add_test(NAME launch_lockstep_equals_run
          COMMAND ${CMAKE_SOURCE_DIR}/tests/launch_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR} 40)
 set_tests_properties(launch_lockstep_equals_run PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS dds)
+add_test(NAME launch_faults
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/fault_launch_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR} 30)
+set_tests_properties(launch_faults PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS dds)
 add_test(NAME dds_interop COMMAND swarm interop --junit ${CMAKE_BINARY_DIR}/interop.xml --domain 20)
 set_tests_properties(dds_interop PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS dds)
 

@@ -27,6 +27,7 @@ class InprocBus::Body final : public BodyLink {
   bool inbox(const Sense&, Inbox& inbox) override {
     std::swap(inbox, slot_.delivered);
     slot_.delivered.clear();
+    inbox.depots_down = bus_.depots_down_;
     return true;
   }
   void send(const Sense& sense, Outbox& out, Command& cmd) override {
@@ -97,6 +98,13 @@ InprocBus::Slot& InprocBus::slot(BodyKey key) {
   if (i >= slots_.size() || slots_[i]->key != key)
     throw std::out_of_range("InprocBus: unknown body " + body_name(key));
   return *slots_[i];
+}
+
+void InprocBus::set_depot_down(std::uint32_t depot, bool down) {
+  auto it = std::lower_bound(depots_down_.begin(), depots_down_.end(), depot);
+  const bool listed = it != depots_down_.end() && *it == depot;
+  if (down && !listed) depots_down_.insert(it, depot);
+  if (!down && listed) depots_down_.erase(it);
 }
 
 BodyLink& InprocBus::body(BodyKey key) { return *body_links_[slot(key).index]; }

@@ -2,6 +2,11 @@
 // for every live body's Command each tick, in real time it steps on the wall clock.
 #include <CLI/CLI.hpp>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
@@ -24,7 +29,7 @@ double seconds_since(SteadyClock::time_point t) {
 }
 
 struct Loop {
-  std::uint64_t overruns = 0, late = 0, commands = 0;
+  std::uint64_t overruns = 0, late = 0, commands = 0, pauses = 0;
   std::vector<std::string> dead;
 };
 
@@ -32,8 +37,8 @@ struct Loop {
 
 int main(int argc, char** argv) {
   CLI::App app{"swarm-world: the world server of a distributed swarm run"};
-  std::string scenario_path, vendor_name = "cyclone", mode_name = "lockstep", result_path;
-  int domain = 0, ready_timeout = 120;
+  std::string scenario_path, vendor_name = "cyclone", mode_name = "lockstep", result_path, events_path;
+  int domain = 0, ready_timeout = 120, clock_fd = -1;
   double stall_timeout = 20;
   app.add_option("--scenario", scenario_path, "scenario file as run (written by swarm launch)")->required();
   app.add_option("--vendor", vendor_name, "fast | cyclone");
@@ -41,6 +46,9 @@ int main(int argc, char** argv) {
   app.add_option("--mode", mode_name, "lockstep | realtime");
   app.add_option("--result", result_path, "write the run's summary (JSON) here")->required();
   app.add_option("--ready-timeout", ready_timeout, "seconds to wait for every body to be discovered");
+  app.add_option("--events", events_path, "write the event log here at the end");
+  app.add_option("--clock-fd", clock_fd,
+                 "write 'tick T carrying I J ...' lines to this file descriptor (the launcher's fault clock)");
   app.add_option("--stall-timeout", stall_timeout,
                  "lock-step: seconds without a live body's Command before it is declared dead");
   CLI11_PARSE(app, argc, argv);
@@ -54,9 +62,12 @@ int main(int argc, char** argv) {
     const Scenario s = load_scenario_file(scenario_path);
     check(s);
     dds::install_stop_handler();
+    std::signal(SIGPIPE, SIG_IGN);  // the launcher's clock pipe may close first
     const world::Layout layout = world::make_layout(s);
     world::WorldOptions wopt;
     wopt.radio_manifests = mode == dds::Mode::kLockstep;
+    wopt.keep_event_lines = !events_path.empty();
+    if (clock_fd >= 0) fcntl(clock_fd, F_SETFL, fcntl(clock_fd, F_GETFL) | O_NONBLOCK);
     world::World w(s, layout, wopt);
     const auto& keys = w.bodies();
     dds::DdsWorldLink link(dds::link_config(s, vendor, domain, mode), keys);
@@ -71,14 +82,33 @@ int main(int argc, char** argv) {
     link.announce({0, 0.0, RunPhase::kRunning});
 
     std::vector<bool> alive(keys.size(), true);
+    std::vector<std::uint32_t> died_at(keys.size(), 0);
     std::vector<const Command*> commands(keys.size(), nullptr);
     Sense sense;
     Loop loop;
     auto mark_dead = [&](std::size_t i, const char* why) {
       if (!alive[i]) return;
       alive[i] = false;
+      died_at[i] = w.tick();
+      w.set_alive(i, false, why);
+      link.release(keys[i]);  // its restarted process will command under a new writer
       loop.dead.push_back(body_name(keys[i]) + ": " + why);
       std::cerr << "swarm-world: " << body_name(keys[i]) << " " << why << " at tick " << w.tick() << "\n";
+    };
+    // Real time: a body whose Commands answer Senses newer than its death is back (continued
+    // after a stop, or restarted); it rejoins with whatever the world still holds for it.
+    auto rejoin = [&](std::size_t i) {
+      alive[i] = true;
+      w.set_alive(i, true, "rejoined");
+      std::cerr << "swarm-world: " << body_name(keys[i]) << " rejoined at tick " << w.tick() << "\n";
+    };
+    auto report_clock = [&](std::uint32_t t) {
+      if (clock_fd < 0 || t % 4 != 0) return;
+      std::string line = "tick " + std::to_string(t) + " carrying";
+      for (std::uint32_t i = 0; i < w.robot_count(); ++i)
+        if (alive[i] && w.carrying(i)) line += " " + std::to_string(i);
+      line += "\n";
+      if (write(clock_fd, line.data(), line.size()) < 0 && errno == EPIPE) clock_fd = -1;
     };
     auto index_of = [&](BodyKey k) {
       return static_cast<std::size_t>(std::find(keys.begin(), keys.end(), k) - keys.begin());
@@ -104,13 +134,22 @@ int main(int argc, char** argv) {
 
     while (!w.finished() && !dds::stop_requested()) {
       const std::uint32_t t = w.tick();
+      report_clock(t);
+      {
+        std::lock_guard<std::mutex> lock(reactor.work_mutex());
+        link.set_tick(t);
+      }
+      if (mode == dds::Mode::kRealtime && SteadyClock::now() - scheduled > std::chrono::seconds(1)) {
+        ++loop.pauses;  // stopped (a fault) or starved: go on from now rather than race to catch up
+        scheduled = SteadyClock::now();
+      }
       if (mode == dds::Mode::kRealtime && SteadyClock::now() - scheduled > period)
         ++loop.overruns;  // this tick started more than one period late
       {
         std::lock_guard<std::mutex> lock(reactor.work_mutex());
         awaited = t;
         for (std::size_t i = 0; i < keys.size(); ++i) {
-          if (!alive[i]) continue;
+          if (!alive[i] && mode == dds::Mode::kLockstep) continue;  // real time: the dead may come back
           w.sense(i, sense);
           link.publish(sense);
         }
@@ -147,7 +186,9 @@ int main(int argc, char** argv) {
         } else {
           // The newest command of each body; one older than this tick is late, and the body
           // keeps doing what it said last.
-          commands[i] = alive[i] ? link.latest(keys[i]) : nullptr;
+          const Command* newest = link.latest(keys[i]);
+          if (!alive[i] && newest != nullptr && newest->tick > died_at[i]) rejoin(i);
+          commands[i] = alive[i] ? newest : nullptr;
           if (alive[i] && (commands[i] == nullptr || commands[i]->tick != t)) ++loop.late;
         }
         loop.commands += commands[i] != nullptr;
@@ -172,6 +213,7 @@ int main(int argc, char** argv) {
     j["ticks_per_s"] = loop_s > 0 ? w.metrics().ticks / loop_s : 0.0;
     j["robot_ticks_per_s"] = loop_s > 0 ? layout.robots.size() * double(w.metrics().ticks) / loop_s : 0.0;
     j["world_overruns"] = loop.overruns;
+    j["world_pauses"] = loop.pauses;
     j["late_commands"] = loop.late;
     j["commands"] = loop.commands;
     j["messages"] = {{"sense", st.senses},
@@ -181,7 +223,15 @@ int main(int argc, char** argv) {
                      {"pose", st.poses},
                      {"discovery_probes", st.probes}};
     j["dead"] = loop.dead;
+    j["rejected"] = {{"forged", st.rejected.forged},
+                     {"invalid", st.rejected.invalid},
+                     {"unknown", st.rejected.unknown},
+                     {"out_of_time", st.rejected.out_of_time}};
     j["stopped"] = dds::stop_requested().load();
+    if (!events_path.empty()) {
+      std::ofstream ev(events_path);
+      for (const auto& line : w.events().lines()) ev << line << "\n";
+    }
     std::ofstream out(result_path);
     out << j.dump(2) << "\n";
     return dds::stop_requested() ? 3 : 0;

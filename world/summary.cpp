@@ -34,6 +34,9 @@ nlohmann::json run_summary(const Scenario& s, const Layout& layout, const WorldM
   j["commands_rejected"] = m.commands_rejected;
   j["commands_missing"] = m.commands_missing;
   j["pickups_refused"] = m.pickups_refused;
+  j["drops_refused"] = m.drops_refused;
+  j["deaths"] = m.deaths;
+  j["rejoins"] = m.rejoins;
   if (layout.transport) {
     std::uint64_t to_zones = 0;
     for (auto z : m.collected_per_zone) to_zones += z;

@@ -55,6 +55,8 @@ struct World::Robot {
   std::uint32_t resource = 0;
   std::uint32_t density = 0;
   std::uint32_t goal_seq = 0;
+  std::uint32_t heading_to = kNoDepot;  // the depot its commands say it returns to
+  bool alive = true;
   Activity activity = Activity::kIdle;
   Rng noise;
   std::vector<Vec2> trail;
@@ -70,6 +72,7 @@ struct World::Depot {
   bool final = true;  // resources arriving here are collected
   std::int32_t source = -1, destination = -1;  // delivery depots' route
   double capacity = 0, speed = 0;
+  bool alive = true;
 };
 
 World::World(const Scenario& s, const Layout& layout, WorldOptions options)
@@ -307,6 +310,14 @@ void World::apply_robot(std::uint32_t i, const Command* cmd) {
   }
   r.activity = cmd->activity;
   metrics_.seconds_by_activity[activity] += 1.0 / hz_;
+  const std::uint32_t heading_to = cmd->depot < depots_.size() ? cmd->depot : kNoDepot;
+  if (cmd->depot != heading_to && cmd->depot != kNoDepot) ++metrics_.commands_rejected;
+  if (heading_to != r.heading_to) {
+    // The history the checker measures re-routing by (a depot's death to robots turning away).
+    r.heading_to = heading_to;
+    if (heading_to == kNoDepot) events_.add(tick_, "heading", "robot-%u none", i);
+    else events_.add(tick_, "heading", "robot-%u depot-%u", i, heading_to);
+  }
 
   if (cmd->goal_seq != r.goal_seq) {
     r.goal_seq = cmd->goal_seq;
@@ -337,13 +348,20 @@ void World::apply_robot(std::uint32_t i, const Command* cmd) {
   }
   if (cmd->drop && r.carrying) {
     std::optional<std::uint32_t> zone;
+    bool refused = false;
     for (std::uint32_t j : zone_ids_) {
       if (depots_[j].open && within_range(r.position, depots_[j].position, depots_[j].radius)) {
+        if (!depots_[j].alive) {
+          refused = true;  // a dead depot takes nothing; the robot keeps its load
+          continue;
+        }
         zone = j;
         break;
       }
     }
-    if (zone) {
+    if (refused && !zone) {
+      ++metrics_.drops_refused;
+    } else if (zone) {
       field_.deliver(r.resource, *zone);
       events_.add(tick_, "delivery", "robot-%u r%u depot-%u", i, r.resource, *zone);
       record_delivery(*zone);
@@ -352,8 +370,10 @@ void World::apply_robot(std::uint32_t i, const Command* cmd) {
       events_.add(tick_, "drop", "robot-%u r%u %.6f %.6f", i, r.resource, r.position.x(),
                   r.position.y());
     }
-    r.carrying = false;
-    r.density = 0;
+    if (!refused || zone) {
+      r.carrying = false;
+      r.density = 0;
+    }
   }
 
   const double v = std::clamp(cmd->linear_speed, 0.0, cfg.forward_speed_mps());
@@ -426,7 +446,7 @@ void World::transfer(std::uint32_t j, const Command& cmd) {
   Depot& d = depots_[j];
   if (cmd.pickup && d.load < d.capacity && d.source >= 0) {
     Depot& z = depots_[d.source];
-    if (z.load > 0 && within_range(d.position, z.position, transport_reach(scenario_))) {
+    if (z.alive && z.load > 0 && within_range(d.position, z.position, transport_reach(scenario_))) {
       const auto n = static_cast<std::uint32_t>(std::min<double>(z.load, d.capacity - d.load));
       z.load -= n;
       d.load += n;
@@ -435,7 +455,7 @@ void World::transfer(std::uint32_t j, const Command& cmd) {
   }
   if (cmd.drop && d.load > 0 && d.destination >= 0) {
     Depot& z = depots_[d.destination];
-    if (within_range(d.position, z.position, transport_reach(scenario_))) {
+    if (z.alive && within_range(d.position, z.position, transport_reach(scenario_))) {
       const std::uint32_t n = d.load;
       events_.add(tick_, "unload", "depot-%u -> depot-%d n=%u", j, d.destination, n);
       z.load += n;
@@ -505,12 +525,14 @@ void World::step(const std::vector<const Command*>& commands) {
     }
   }
   const std::uint32_t collected_before = metrics_.resources_collected;
-  for (std::uint32_t i = 0; i < robots_.size(); ++i)
-    apply_robot(i, i < commands.size() ? commands[i] : nullptr);
+  for (std::uint32_t i = 0; i < robots_.size(); ++i) {
+    if (robots_[i].alive) apply_robot(i, i < commands.size() ? commands[i] : nullptr);
+    else robots_[i].activity = Activity::kIdle;
+  }
   bool depots_moved = false;
   for (std::uint32_t j = 0; j < depots_.size(); ++j) {
     const std::size_t k = robots_.size() + j;
-    if (apply_depot(j, k < commands.size() ? commands[k] : nullptr)) {
+    if (depots_[j].alive && apply_depot(j, k < commands.size() ? commands[k] : nullptr)) {
       depots_moved = true;
       positions_[k] = depots_[j].position;
     }
@@ -587,13 +609,53 @@ void World::finish() {
                                 : 0;
   metrics_.resources_duplicated =
       c.total() > metrics_.resources_placed ? c.total() - metrics_.resources_placed : 0;
-  events_.add(tick_, "end", "collected=%u placed=%u on_ground=%llu carried=%llu",
+  std::uint64_t in_depots = 0;
+  for (const auto& d : depots_) in_depots += d.load;
+  events_.add(tick_, "end", "collected=%u placed=%u on_ground=%llu carried=%llu held=%llu",
               metrics_.resources_collected, metrics_.resources_placed,
               static_cast<unsigned long long>(c.on_ground),
-              static_cast<unsigned long long>(c.carried));
+              static_cast<unsigned long long>(c.carried),
+              static_cast<unsigned long long>(in_depots - metrics_.resources_collected));
   metrics_.event_log_sha256 = events_.sha256();
   finished_ = true;
 }
+
+void World::set_alive(std::size_t index, bool alive, const char* why) {
+  if (index >= keys_.size() || this->alive(index) == alive) return;
+  const std::string name = body_name(keys_[index]);
+  if (index < robots_.size()) {
+    Robot& r = robots_[index];
+    r.alive = alive;
+    if (!alive && r.carrying) {
+      // What a dead robot carried falls where it stood: on the ground, never lost.
+      field_.put_down(r.resource, r.position);
+      events_.add(tick_, "fault_drop", "robot-%zu r%u %.6f %.6f", index, r.resource, r.position.x(),
+                  r.position.y());
+      r.carrying = false;
+      r.density = 0;
+    }
+    if (!alive && r.heading_to != kNoDepot) {
+      r.heading_to = kNoDepot;
+      events_.add(tick_, "heading", "robot-%zu none", index);
+    }
+    r.activity = Activity::kIdle;
+  } else {
+    Depot& d = depots_[index - robots_.size()];
+    d.alive = alive;
+  }
+  ++(alive ? metrics_.rejoins : metrics_.deaths);
+  events_.add(tick_, alive ? "rejoin" : "death", "%s %s", name.c_str(), why);
+  check_conservation();
+}
+
+bool World::alive(std::size_t index) const {
+  if (index < robots_.size()) return robots_[index].alive;
+  return index < keys_.size() && depots_[index - robots_.size()].alive;
+}
+
+bool World::carrying(std::uint32_t robot) const { return robot < robots_.size() && robots_[robot].carrying; }
+
+void World::note(const char* kind, const std::string& text) { events_.add(tick_, kind, "%s", text.c_str()); }
 
 std::size_t World::robot_count() const { return robots_.size(); }
 

@@ -51,6 +51,8 @@ struct WorldMetrics {
   std::uint64_t commands_rejected = 0;   // not finite, or out of bounds
   std::uint64_t commands_missing = 0;    // a live body sent none for a tick
   std::uint64_t pickups_refused = 0;     // lost the arbitration or out of reach
+  std::uint64_t drops_refused = 0;       // a drop in the zone of a dead depot: the robot keeps it
+  std::uint64_t deaths = 0, rejoins = 0;
   std::uint64_t central_deliveries = 0;  // mpfa_central: resources full depots carried to the centre
   std::uint64_t central_trips = 0;
   std::uint64_t delivery_trips = 0;  // ch. 6: loads delivery depots unloaded
@@ -89,6 +91,15 @@ class World {
   void step(const std::vector<const Command*>& commands);
   // Closes the event log and audits conservation one last time.
   void finish();
+
+  // Faults. A dead body's commands are ignored and its body stays where it stopped. A robot that
+  // dies drops what it carries where it stands; a dead depot keeps what it holds (counted as
+  // held) and takes no deliveries until it rejoins. `why` goes into the event log.
+  void set_alive(std::size_t index, bool alive, const char* why);
+  bool alive(std::size_t index) const;
+  bool carrying(std::uint32_t robot) const;
+  // A line in the event log at the current tick (the fault history beside ordinary events).
+  void note(const char* kind, const std::string& text);
 
   const WorldMetrics& metrics() const { return metrics_; }
   const EventLog& events() const { return events_; }

@@ -98,6 +98,7 @@ struct CCommand {
     c.activity = static_cast<swarmdds_Activity>(x.activity);
     c.goal_seq = x.goal_seq;
     c.goal_remembered = x.goal_remembered;
+    c.depot = x.depot;
     c.goal = to_c(x.goal);
     for (const auto& s : x.sends) sends.push_back({s.to, s.counts[0], s.counts[1]});
     point(c.sends, sends);
@@ -112,9 +113,10 @@ Command from_c(const swarmdds_Command& c) {
   o.pickup = c.pickup;
   o.resource = c.resource;
   o.drop = c.drop;
-  o.activity = static_cast<Activity>(c.activity);
+  o.activity = wire_enum<Activity>(c.activity);
   o.goal_seq = c.goal_seq;
   o.goal_remembered = c.goal_remembered;
+  o.depot = c.depot;
   o.goal = from_c(c.goal);
   for (std::uint32_t i = 0; i < c.sends._length; ++i) {
     const auto& s = c.sends._buffer[i];
@@ -147,7 +149,7 @@ Pheromone from_c(const swarmdds_Pheromone& p) {
   o.to = p.to;
   o.seq = p.seq;
   o.sender_position = from_c(p.sender_position);
-  o.kind = static_cast<PheromoneKind>(p.kind);
+  o.kind = wire_enum<PheromoneKind>(p.kind);
   o.request = p.request;
   o.has_sighting = p.has_sighting;
   o.sighting = from_c(p.sighting);
@@ -165,10 +167,10 @@ swarmdds_Pose to_c(const Pose& p) {
   return {p.body, p.tick, to_c(p.position), p.heading, static_cast<swarmdds_Activity>(p.activity), p.carrying};
 }
 Pose from_c(const swarmdds_Pose& p) {
-  return {p.tick, p.body, from_c(p.position), p.heading, static_cast<Activity>(p.activity), p.carrying};
+  return {p.tick, p.body, from_c(p.position), p.heading, wire_enum<Activity>(p.activity), p.carrying};
 }
 swarmdds_Clock to_c(const Clock& c) { return {c.tick, c.sim_time_s, static_cast<swarmdds_RunPhase>(c.phase)}; }
-Clock from_c(const swarmdds_Clock& c) { return {c.tick, c.sim_time_s, static_cast<RunPhase>(c.phase)}; }
+Clock from_c(const swarmdds_Clock& c) { return {c.tick, c.sim_time_s, wire_enum<RunPhase>(c.phase)}; }
 
 // The radio filter, read by Cyclone's receive threads: the centre moves atomically.
 struct FilterState {
@@ -216,8 +218,8 @@ class CyclonePort final : public Port {
       sense_writers_[b] = writer(topic(&swarmdds_Sense_desc, sense_topic(b)), rt ? 1 : 8, false, rt, !rt);
     for (BodyKey b : spec.sense_readers)
       sense_readers_.push_back(reader(topic(&swarmdds_Sense_desc, sense_topic(b)), rt ? 1 : 8, false, rt, !rt));
-    if (spec.write_commands) command_writer_ = writer(topic(&swarmdds_Command_desc, kCommandTopic), rt ? 1 : 8, true, rt);
-    if (spec.read_commands) command_reader_ = reader(topic(&swarmdds_Command_desc, kCommandTopic), rt ? 1 : 8, true, rt);
+    if (spec.write_commands) command_writer_ = writer(topic(&swarmdds_Command_desc, kCommandTopic), rt ? 1 : 8, kByMode, rt);
+    if (spec.read_commands) command_reader_ = reader(topic(&swarmdds_Command_desc, kCommandTopic), rt ? 1 : 8, kByMode, rt);
     if (spec.write_visits) visit_writer_ = writer(topic(&swarmdds_Pheromone_desc, kVisitTopic), 64, false, false, true);
     if (spec.read_visits)
       visit_reader_ = reader(filtered(&swarmdds_Pheromone_desc, kVisitTopic, &pheromone_filter), 64, false, false, true);
@@ -225,9 +227,10 @@ class CyclonePort final : public Port {
     if (spec.read_replies)
       reply_reader_ = reader(filtered(&swarmdds_Pheromone_desc, kReplyTopic, &pheromone_filter), 64, false, false, true);
     if (spec.write_depot_status)
-      status_writer_ = writer(topic(&swarmdds_DepotStatus_desc, kDepotStatusTopic), 64, false, false, true);
+      status_writer_ = writer(topic(&swarmdds_DepotStatus_desc, kDepotStatusTopic), 64, kManual, false, true);
     if (spec.read_depot_status)
-      status_reader_ = reader(filtered(&swarmdds_DepotStatus_desc, kDepotStatusTopic, &status_filter), 64, false, false, true);
+      status_reader_ =
+          reader(filtered(&swarmdds_DepotStatus_desc, kDepotStatusTopic, &status_filter), 64, kManual, false, true);
     if (spec.write_pose) pose_writer_ = writer(topic(&swarmdds_Pose_desc, kPoseTopic), 1, false, true);
     if (spec.read_pose) pose_reader_ = reader(topic(&swarmdds_Pose_desc, kPoseTopic), 1, false, true);
     if (spec.write_clock) clock_writer_ = writer(topic(&swarmdds_Clock_desc, kClockTopic), 1, false, false, true);
@@ -255,39 +258,26 @@ class CyclonePort final : public Port {
   void write(const DepotStatus& x) override { auto c = to_c(x); dds_write(status_writer_, &c); }
   void write(const Pose& x) override { auto c = to_c(x); dds_write(pose_writer_, &c); }
   void write(const Clock& x) override { auto c = to_c(x); dds_write(clock_writer_, &c); }
+  void assert_liveliness() override {
+    if (status_writer_) dds_assert_liveliness(status_writer_);
+  }
 
   void drain(Arrivals& out) override {
     {
       std::lock_guard<std::mutex> lock(mu_);
       pending_ = false;
-      for (auto h : lost_handles_) {
-        auto it = commander_of_.find(h);
-        if (it != commander_of_.end()) out.commanders_lost.push_back(it->second);
-      }
+      for (auto h : lost_handles_) out.command_writers_lost.push_back(h);
       lost_handles_.clear();
+      for (const auto& [h, alive] : status_changes_) out.status_writer_changes.emplace_back(h, alive);
+      status_changes_.clear();
     }
-    for (auto r : sense_readers_) take<swarmdds_Sense>(r, out.senses);
-    if (command_reader_) {
-      void* samples[kTakeBatch] = {nullptr};
-      dds_sample_info_t infos[kTakeBatch];
-      int n;
-      while ((n = dds_take(command_reader_, samples, infos, kTakeBatch, kTakeBatch)) > 0) {
-        for (int i = 0; i < n; ++i) {
-          if (!infos[i].valid_data) continue;
-          const auto* c = static_cast<const swarmdds_Command*>(samples[i]);
-          out.commands.push_back(from_c(*c));
-          std::lock_guard<std::mutex> lock(mu_);
-          commander_of_[infos[i].publication_handle] = c->body;
-        }
-        dds_return_loan(command_reader_, samples, n);
-        if (n < static_cast<int>(kTakeBatch)) break;
-      }
-    }
-    if (visit_reader_) take<swarmdds_Pheromone>(visit_reader_, out.pheromones);
-    if (reply_reader_) take<swarmdds_Pheromone>(reply_reader_, out.pheromones);
-    if (status_reader_) take<swarmdds_DepotStatus>(status_reader_, out.depot_status);
-    if (pose_reader_) take<swarmdds_Pose>(pose_reader_, out.poses);
-    if (clock_reader_) take<swarmdds_Clock>(clock_reader_, out.clocks);
+    for (auto r : sense_readers_) take<swarmdds_Sense>(r, out.senses, &out.sense_from);
+    if (command_reader_) take<swarmdds_Command>(command_reader_, out.commands, &out.command_from);
+    if (visit_reader_) take<swarmdds_Pheromone>(visit_reader_, out.pheromones, &out.pheromone_from);
+    if (reply_reader_) take<swarmdds_Pheromone>(reply_reader_, out.pheromones, &out.pheromone_from);
+    if (status_reader_) take<swarmdds_DepotStatus>(status_reader_, out.depot_status, &out.status_from);
+    if (pose_reader_) take<swarmdds_Pose>(pose_reader_, out.poses, nullptr);
+    if (clock_reader_) take<swarmdds_Clock>(clock_reader_, out.clocks, &out.clock_from);
   }
 
   void set_data_callback(std::function<void()> callback) override {
@@ -323,6 +313,10 @@ class CyclonePort final : public Port {
     if (reader == self->command_reader_ && st.not_alive_count_change > 0) {
       std::lock_guard<std::mutex> lock(self->mu_);
       self->lost_handles_.push_back(st.last_publication_handle);
+    }
+    if (reader == self->status_reader_ && (st.not_alive_count_change != 0 || st.alive_count_change != 0)) {
+      std::lock_guard<std::mutex> lock(self->mu_);
+      self->status_changes_.emplace_back(st.last_publication_handle, st.alive_count_change > 0);
     }
     self->notify();
   }
@@ -364,7 +358,10 @@ class CyclonePort final : public Port {
     return t;
   }
 
-  dds_qos_t* qos(int depth, bool liveliness, bool best_effort, bool transient_local, bool writer) const {
+  // Liveliness: none; the Commands' (manual in real time, automatic in lock-step); manual by
+  // topic (DepotStatus: robots watch each depot, asserted by the depot).
+  enum Liveliness { kNone = 0, kByMode = 1, kManual = 2 };
+  dds_qos_t* qos(int depth, int liveliness, bool best_effort, bool transient_local, bool writer) const {
     dds_qos_t* q = dds_create_qos();
     const bool reliable = !best_effort && !(writer && spec_.best_effort_writers);
     dds_qset_reliability(q, reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT, DDS_SECS(1));
@@ -376,12 +373,13 @@ class CyclonePort final : public Port {
     // Real time: asserted by the Commands themselves, 32 a second (automatic liveliness adds a
     // participant message to every peer every period). Lock-step: automatic, because a world
     // waiting for one body stops every other body's Commands.
-    if (liveliness)
-      dds_qset_liveliness(q, spec_.realtime ? DDS_LIVELINESS_MANUAL_BY_TOPIC : DDS_LIVELINESS_AUTOMATIC,
+    if (liveliness != kNone)
+      dds_qset_liveliness(q, spec_.realtime || liveliness == kManual ? DDS_LIVELINESS_MANUAL_BY_TOPIC
+                                                                     : DDS_LIVELINESS_AUTOMATIC,
                           DDS_MSECS(spec_.liveliness_lease.count()));
     return q;
   }
-  dds_entity_t writer(dds_entity_t topic, int depth, bool liveliness = false, bool best_effort = false,
+  dds_entity_t writer(dds_entity_t topic, int depth, int liveliness = kNone, bool best_effort = false,
                       bool transient_local = false) {
     dds_qos_t* q = qos(depth, liveliness, best_effort, transient_local, true);
     const dds_entity_t w = dds_create_writer(participant_, topic, q, listener_);
@@ -390,7 +388,7 @@ class CyclonePort final : public Port {
     writers_.push_back(w);
     return w;
   }
-  dds_entity_t reader(dds_entity_t topic, int depth, bool liveliness = false, bool best_effort = false,
+  dds_entity_t reader(dds_entity_t topic, int depth, int liveliness = kNone, bool best_effort = false,
                       bool transient_local = false) {
     dds_qos_t* q = qos(depth, liveliness, best_effort, transient_local, false);
     const dds_entity_t r = dds_create_reader(participant_, topic, q, listener_);
@@ -401,13 +399,16 @@ class CyclonePort final : public Port {
   }
 
   template <class CType, class Core>
-  void take(dds_entity_t r, std::vector<Core>& out) {
+  void take(dds_entity_t r, std::vector<Core>& out, std::vector<WriterId>* from) {
     void* samples[kTakeBatch] = {nullptr};
     dds_sample_info_t infos[kTakeBatch];
     int n;
     while ((n = dds_take(r, samples, infos, kTakeBatch, kTakeBatch)) > 0) {
-      for (int i = 0; i < n; ++i)
-        if (infos[i].valid_data) out.push_back(from_c(*static_cast<const CType*>(samples[i])));
+      for (int i = 0; i < n; ++i) {
+        if (!infos[i].valid_data) continue;
+        out.push_back(from_c(*static_cast<const CType*>(samples[i])));
+        if (from) from->push_back(infos[i].publication_handle);
+      }
       dds_return_loan(r, samples, n);
       if (n < static_cast<int>(kTakeBatch)) break;
     }
@@ -431,7 +432,7 @@ class CyclonePort final : public Port {
   bool pending_ = false;
   std::function<void()> callback_;
   std::vector<dds_instance_handle_t> lost_handles_;
-  std::map<dds_instance_handle_t, BodyKey> commander_of_;
+  std::vector<std::pair<dds_instance_handle_t, bool>> status_changes_;  // (writer, alive)
   std::atomic<int> incompatible_{0};
 };
 

@@ -123,6 +123,7 @@ Sense from_fast(const ::swarmdds::Sense& s) {
   o.activity(static_cast<::swarmdds::Activity>(c.activity));
   o.goal_seq(c.goal_seq);
   o.goal_remembered(c.goal_remembered);
+  o.depot(c.depot);
   o.goal(to_fast(c.goal));
   for (const auto& s : c.sends) {
     ::swarmdds::RadioSend x;
@@ -142,9 +143,10 @@ Command from_fast(const ::swarmdds::Command& c) {
   o.pickup = c.pickup();
   o.resource = c.resource();
   o.drop = c.drop();
-  o.activity = static_cast<Activity>(c.activity());
+  o.activity = wire_enum<Activity>(c.activity());
   o.goal_seq = c.goal_seq();
   o.goal_remembered = c.goal_remembered();
+  o.depot = c.depot();
   o.goal = from_fast(c.goal());
   for (const auto& s : c.sends()) o.sends.push_back({s.to(), {s.pheromones(), s.depot_status()}});
   return o;
@@ -171,7 +173,7 @@ Pheromone from_fast(const ::swarmdds::Pheromone& p) {
   o.to = p.to();
   o.seq = p.seq();
   o.sender_position = from_fast(p.sender_position());
-  o.kind = static_cast<PheromoneKind>(p.kind());
+  o.kind = wire_enum<PheromoneKind>(p.kind());
   o.request = p.request();
   o.has_sighting = p.has_sighting();
   o.sighting = from_fast(p.sighting());
@@ -208,7 +210,7 @@ DepotStatus from_fast(const ::swarmdds::DepotStatus& d) {
 }
 Pose from_fast(const ::swarmdds::Pose& p) {
   return {p.tick(), p.body(), from_fast(p.position()), p.heading(),
-          static_cast<Activity>(p.activity()), p.carrying()};
+          wire_enum<Activity>(p.activity()), p.carrying()};
 }
 
 ::swarmdds::Clock to_fast(const Clock& c) {
@@ -219,7 +221,7 @@ Pose from_fast(const ::swarmdds::Pose& p) {
   return o;
 }
 Clock from_fast(const ::swarmdds::Clock& c) {
-  return {c.tick(), c.sim_time_s(), static_cast<RunPhase>(c.phase())};
+  return {c.tick(), c.sim_time_s(), wire_enum<RunPhase>(c.phase())};
 }
 
 // --- the radio content filter ----------------------------------------------------------------
@@ -351,8 +353,8 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     if (spec.read_visits) visit_reader_ = make_reader(filtered(kVisitTopic, "swarmdds::Pheromone"), rqos_radio());
     if (spec.write_replies) reply_writer_ = make_writer(topic(kReplyTopic, "swarmdds::Pheromone"), qos_radio());
     if (spec.read_replies) reply_reader_ = make_reader(filtered(kReplyTopic, "swarmdds::Pheromone"), rqos_radio());
-    if (spec.write_depot_status) status_writer_ = make_writer(topic(kDepotStatusTopic, "swarmdds::DepotStatus"), qos_radio());
-    if (spec.read_depot_status) status_reader_ = make_reader(filtered(kDepotStatusTopic, "swarmdds::DepotStatus"), rqos_radio());
+    if (spec.write_depot_status) status_writer_ = make_writer(topic(kDepotStatusTopic, "swarmdds::DepotStatus"), qos_status());
+    if (spec.read_depot_status) status_reader_ = make_reader(filtered(kDepotStatusTopic, "swarmdds::DepotStatus"), rqos_status());
     if (spec.write_pose) pose_writer_ = make_writer(topic(kPoseTopic, "swarmdds::Pose"), qos_pose());
     if (spec.read_pose) pose_reader_ = make_reader(topic(kPoseTopic, "swarmdds::Pose"), rqos_pose());
     if (spec.write_clock) clock_writer_ = make_writer(topic(kClockTopic, "swarmdds::Clock"), qos_clock());
@@ -385,28 +387,18 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     {
       std::lock_guard<std::mutex> lock(mu_);
       pending_ = false;
-      for (auto h : lost_handles_) {
-        auto it = commander_of_.find(h);
-        if (it != commander_of_.end()) out.commanders_lost.push_back(it->second);
-      }
+      for (const auto& h : lost_handles_) out.command_writers_lost.push_back(writer_id(h));
       lost_handles_.clear();
+      for (const auto& [h, alive] : status_changes_) out.status_writer_changes.emplace_back(writer_id(h), alive);
+      status_changes_.clear();
     }
-    for (auto* r : sense_readers_) take<::swarmdds::Sense>(r, out.senses);
-    if (command_reader_) {
-      ::swarmdds::Command c;
-      fd::SampleInfo info;
-      while (command_reader_->take_next_sample(&c, &info) == ReturnCode_t::RETCODE_OK) {
-        if (!info.valid_data) continue;
-        out.commands.push_back(from_fast(c));
-        std::lock_guard<std::mutex> lock(mu_);
-        commander_of_[info.publication_handle] = c.body();
-      }
-    }
-    if (visit_reader_) take<::swarmdds::Pheromone>(visit_reader_, out.pheromones);
-    if (reply_reader_) take<::swarmdds::Pheromone>(reply_reader_, out.pheromones);
-    if (status_reader_) take<::swarmdds::DepotStatus>(status_reader_, out.depot_status);
-    if (pose_reader_) take<::swarmdds::Pose>(pose_reader_, out.poses);
-    if (clock_reader_) take<::swarmdds::Clock>(clock_reader_, out.clocks);
+    for (auto* r : sense_readers_) take<::swarmdds::Sense>(r, out.senses, &out.sense_from);
+    if (command_reader_) take<::swarmdds::Command>(command_reader_, out.commands, &out.command_from);
+    if (visit_reader_) take<::swarmdds::Pheromone>(visit_reader_, out.pheromones, &out.pheromone_from);
+    if (reply_reader_) take<::swarmdds::Pheromone>(reply_reader_, out.pheromones, &out.pheromone_from);
+    if (status_reader_) take<::swarmdds::DepotStatus>(status_reader_, out.depot_status, &out.status_from);
+    if (pose_reader_) take<::swarmdds::Pose>(pose_reader_, out.poses, nullptr);
+    if (clock_reader_) take<::swarmdds::Clock>(clock_reader_, out.clocks, &out.clock_from);
   }
 
   void set_data_callback(std::function<void()> callback) override {
@@ -417,6 +409,10 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
   void wait(std::chrono::microseconds timeout) override {
     std::unique_lock<std::mutex> lock(mu_);
     cv_.wait_for(lock, timeout, [this] { return pending_; });
+  }
+
+  void assert_liveliness() override {
+    if (status_writer_) status_writer_->assert_liveliness();
   }
 
   void set_filter(const Vec2& c, double half) override {
@@ -447,6 +443,10 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     if (reader == command_reader_ && st.not_alive_count_change > 0) {
       std::lock_guard<std::mutex> lock(mu_);
       lost_handles_.push_back(st.last_publication_handle);
+    }
+    if (reader == status_reader_ && (st.not_alive_count_change != 0 || st.alive_count_change != 0)) {
+      std::lock_guard<std::mutex> lock(mu_);
+      status_changes_.emplace_back(st.last_publication_handle, st.alive_count_change > 0);
     }
     notify();
   }
@@ -565,6 +565,20 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     q.history().depth = 64;
     return q;
   }
+  // DepotStatus: robots watch each depot's liveliness, asserted by the depot (manual by topic:
+  // a stopped process lapses as surely as a killed one).
+  fd::DataWriterQos qos_status() const {
+    fd::DataWriterQos q = qos_radio();
+    q.liveliness().kind = fd::MANUAL_BY_TOPIC_LIVELINESS_QOS;
+    q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 1000.0);
+    return q;
+  }
+  fd::DataReaderQos rqos_status() const {
+    fd::DataReaderQos q = rqos_radio();
+    q.liveliness().kind = fd::MANUAL_BY_TOPIC_LIVELINESS_QOS;
+    q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 1000.0);
+    return q;
+  }
   fd::DataWriterQos qos_pose() const {
     fd::DataWriterQos q = qos_volatile();
     q.reliability().kind = fd::BEST_EFFORT_RELIABILITY_QOS;  // telemetry: the latest is enough
@@ -606,11 +620,20 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
   }
 
   template <class FastType, class Core>
-  void take(fd::DataReader* r, std::vector<Core>& out) {
+  void take(fd::DataReader* r, std::vector<Core>& out, std::vector<WriterId>* from) {
     FastType x;
     fd::SampleInfo info;
-    while (r->take_next_sample(&x, &info) == ReturnCode_t::RETCODE_OK)
-      if (info.valid_data) out.push_back(from_fast(x));
+    while (r->take_next_sample(&x, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      out.push_back(from_fast(x));
+      if (from) from->push_back(writer_id(info.publication_handle));
+    }
+  }
+  // The writer's GUID (16 bytes), folded.
+  static WriterId writer_id(const eprosima::fastrtps::rtps::InstanceHandle_t& h) {
+    WriterId id = 1469598103934665603ull;  // FNV-1a
+    for (std::size_t i = 0; i < 16; ++i) id = (id ^ static_cast<std::uint8_t>(h.value[i])) * 1099511628211ull;
+    return id;
   }
 
   void notify() {
@@ -650,7 +673,7 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
   bool pending_ = false;
   std::function<void()> callback_;
   std::vector<eprosima::fastrtps::rtps::InstanceHandle_t> lost_handles_;
-  std::map<eprosima::fastrtps::rtps::InstanceHandle_t, BodyKey> commander_of_;
+  std::vector<std::pair<eprosima::fastrtps::rtps::InstanceHandle_t, bool>> status_changes_;  // (writer, alive)
   std::atomic<int> incompatible_{0};
 };
 

@@ -2,6 +2,8 @@
 #include "transport/dds/links.hpp"
 
 #include <algorithm>
+
+#include "core/validate.hpp"
 #include <cstdio>
 #include <thread>
 
@@ -37,6 +39,32 @@ bool parse_mode(const std::string& s, Mode& out) {
   return false;
 }
 
+// --- who may speak for whom -------------------------------------------------------------------
+
+bool WriterBindings::accept(BodyKey key, WriterId writer, bool hello, bool rebind_on_hello) {
+  auto it = writer_of_.find(key);
+  if (it == writer_of_.end() || (hello && rebind_on_hello && it->second != writer)) {
+    if (it != writer_of_.end()) key_of_.erase(it->second);
+    writer_of_[key] = writer;
+    key_of_[writer] = key;
+    return true;
+  }
+  return it->second == writer;
+}
+
+void WriterBindings::release(BodyKey key) {
+  auto it = writer_of_.find(key);
+  if (it == writer_of_.end()) return;
+  key_of_.erase(it->second);
+  writer_of_.erase(it);
+}
+
+std::optional<BodyKey> WriterBindings::key_of(WriterId writer) const {
+  auto it = key_of_.find(writer);
+  if (it == key_of_.end()) return std::nullopt;
+  return it->second;
+}
+
 // --- bodies ----------------------------------------------------------------------------------
 
 DdsBodyLink::DdsBodyLink(BodyKey self, const LinkConfig& config, std::vector<BodyKey> radio_peers,
@@ -70,39 +98,105 @@ bool DdsBodyLink::heard_all_peers() const {
 }
 
 void DdsBodyLink::absorb(Arrivals& a) {
-  for (const auto& c : a.clocks) phase_ = c.phase;
-  for (auto& s : a.senses) {
+  const bool rebind = config_.mode == Mode::kRealtime;  // restarted peers rejoin only in real time
+  Rejections& bad = stats_.rejected;
+  for (std::size_t k = 0; k < a.clocks.size(); ++k) {
+    const Clock& c = a.clocks[k];
+    if (invalid(c)) ++bad.invalid;
+    else if (!world_clock_.accept(0, a.clock_from[k], false, false)) ++bad.forged;
+    else phase_ = c.phase;
+  }
+  for (std::size_t k = 0; k < a.senses.size(); ++k) {
+    Sense& s = a.senses[k];
+    if (s.body != self_) {
+      ++bad.unknown;
+      continue;
+    }
+    if (invalid(s)) {
+      ++bad.invalid;
+      continue;
+    }
+    if (!world_sense_.accept(0, a.sense_from[k], false, false)) {
+      ++bad.forged;
+      continue;
+    }
     if (s.tick == kHelloTick) {
       world_probed_ = true;
       continue;
     }
     ++stats_.senses;
+    newest_tick_ = std::max(newest_tick_, s.tick);
     radio_positions_[s.tick] = s.radio_position;
     senses_[s.tick] = std::move(s);
   }
-  for (auto& p : a.pheromones) {
+  // Radio: from a peer, sound, under its own writer, stamped neither before what was already
+  // delivered nor far beyond the newest Sense (a flood of such would otherwise pile up).
+  auto radio_ok = [&](BodyKey sender, bool peer, const char* why_invalid, std::uint32_t tick,
+                      WriterBindings& bindings, WriterId writer) {
+    const bool hello = tick == kHelloTick;
+    if (!peer) ++bad.unknown;
+    else if (why_invalid) ++bad.invalid;
+    else if (!hello && (tick < consumed_below_ || (newest_tick_ > 0 && tick > newest_tick_ + 64))) ++bad.out_of_time;
+    else if (!bindings.accept(sender, writer, hello, rebind)) ++bad.forged;
+    else return true;
+    return false;
+  };
+  for (std::size_t k = 0; k < a.pheromones.size(); ++k) {
+    Pheromone& p = a.pheromones[k];
+    if (!radio_ok(p.sender, radio_peers_.count(p.sender) > 0, invalid(p), p.tick, radio_senders_,
+                  a.pheromone_from[k]))
+      continue;
     if (p.tick == kHelloTick) {
-      if (radio_peers_.count(p.sender)) heard_radio_.insert(p.sender);
+      heard_radio_.insert(p.sender);
       continue;
     }
     if (p.to != self_ && p.to != kBroadcast) continue;  // the DDS filter should have dropped it
     ++stats_.pheromones;
     pheromones_[p.tick].push_back(std::move(p));
   }
-  for (auto& d : a.depot_status) {
+  for (std::size_t k = 0; k < a.depot_status.size(); ++k) {
+    DepotStatus& d = a.depot_status[k];
+    if (!radio_ok(d.depot, status_peers_.count(d.depot) > 0, invalid(d), d.tick, status_senders_,
+                  a.status_from[k]))
+      continue;
+    depots_down_.erase(body_index(d.depot));  // a sample proves it lives (again)
     if (d.tick == kHelloTick) {
-      if (status_peers_.count(d.depot)) heard_status_.insert(d.depot);
+      heard_status_.insert(d.depot);
       continue;
     }
     ++stats_.depot_status;
     status_[d.tick].push_back(d);
   }
+  // Depot deaths, only as DDS tells them: its DepotStatus writer's liveliness lapsed, or came
+  // back. Writers that never spoke as a depot (a rogue) change nothing.
+  for (const auto& [writer, alive] : a.status_writer_changes) {
+    const auto depot = status_senders_.key_of(writer);
+    if (!depot) continue;
+    if (alive) depots_down_.erase(body_index(*depot));
+    else if (config_.watch_depot_liveliness) depots_down_.insert(body_index(*depot));
+  }
   a.clear();
 }
 
 void DdsBodyLink::probe() {
-  if (phase_ != RunPhase::kHello) return;
   const auto now = Clock_::now();
+  if (is_depot(self_) && now - last_assert_ >= config_.liveliness_lease / 4) {
+    port_->assert_liveliness();  // robots take a depot for dead once this stops
+    last_assert_ = now;
+  }
+  if (phase_ != RunPhase::kHello) {
+    // A depot joining a running swarm (restarted): a few beacon hellos let every robot, in range
+    // or not, hear that it lives again.
+    if (is_depot(self_) && late_hellos_ < 10 && now - last_probe_ >= config_.probe_period) {
+      last_probe_ = now;
+      ++late_hellos_;
+      DepotStatus st;
+      st.tick = kHelloTick;
+      st.depot = self_;
+      port_->write(st);
+    }
+    return;
+  }
   if (now - last_probe_ < config_.probe_period) return;
   last_probe_ = now;
   Pheromone hello;
@@ -190,7 +284,9 @@ bool DdsBodyLink::inbox(const Sense& sense, Inbox& inbox) {
   }
   sort_by_sender(inbox.pheromones);
   sort_by_sender(inbox.depot_status);
+  inbox.depots_down.assign(depots_down_.begin(), depots_down_.end());
   senses_.erase(senses_.begin(), senses_.lower_bound(sense.tick));
+  if (config_.mode == Mode::kLockstep) consumed_below_ = std::max(consumed_below_, sense.tick);
   radio_positions_.erase(radio_positions_.begin(),
                          radio_positions_.lower_bound(sense.tick > 0 ? sense.tick - 1 : 0));
   return true;
@@ -232,7 +328,7 @@ void DdsBodyLink::send(const Sense& sense, Outbox& out, Command& cmd) {
 // --- the world -------------------------------------------------------------------------------
 
 DdsWorldLink::DdsWorldLink(const LinkConfig& config, std::vector<BodyKey> bodies)
-    : config_(config), bodies_(std::move(bodies)) {
+    : config_(config), bodies_(std::move(bodies)), known_(bodies_.begin(), bodies_.end()) {
   PortSpec spec;
   spec.vendor = config.vendor;
   spec.domain = config.domain;
@@ -265,8 +361,29 @@ const Command* DdsWorldLink::latest(BodyKey body) const {
 
 std::vector<BodyKey> DdsWorldLink::poll() {
   port_->drain(scratch_);
-  for (auto& c : scratch_.commands) {
-    if (c.tick == kHelloTick) {
+  const bool rebind = false;  // a restarted body is bound afresh only after release()
+  Rejections& bad = stats_.rejected;
+  for (std::size_t k = 0; k < scratch_.commands.size(); ++k) {
+    Command& c = scratch_.commands[k];
+    const bool hello = c.tick == kHelloTick;
+    if (!known_.count(c.body)) {
+      ++bad.unknown;
+      continue;
+    }
+    if (invalid(c)) {
+      ++bad.invalid;
+      continue;
+    }
+    // A tick already applied, or beyond the next: no honest body sends one.
+    if (!hello && (c.tick > tick_ + 2 || c.tick + 4096 < tick_)) {
+      ++bad.out_of_time;
+      continue;
+    }
+    if (!commanders_.accept(c.body, scratch_.command_from[k], hello, rebind)) {
+      ++bad.forged;
+      continue;
+    }
+    if (hello) {
       ready_.insert(c.body);
       continue;
     }
@@ -279,7 +396,9 @@ std::vector<BodyKey> DdsWorldLink::poll() {
     if (it == latest_.end() || it->second.tick <= c.tick) latest_[c.body] = std::move(c);
   }
   stats_.poses += scratch_.poses.size();
-  std::vector<BodyKey> lost = scratch_.commanders_lost;
+  std::vector<BodyKey> lost;
+  for (WriterId w : scratch_.command_writers_lost)
+    if (auto body = commanders_.key_of(w)) lost.push_back(*body);  // a rogue's lapse kills nobody
   scratch_.clear();
   return lost;
 }

@@ -29,12 +29,41 @@ struct LinkConfig {
   double filter_slack = 1.0;
   std::uint32_t pose_period_ticks = 32;  // Pose telemetry, 0: never
   std::chrono::milliseconds liveliness_lease{2000};
+  // Robots act on depots' lost liveliness (always in real time; in lock-step only when faults are
+  // scheduled, so that a starved process cannot make a fault-free run differ from the engine).
+  bool watch_depot_liveliness = true;
   std::chrono::milliseconds probe_period{200};  // discovery probes while not all peers are heard
+};
+
+// What a link refused to use, by reason (docs/faults.md: bad input).
+struct Rejections {
+  std::uint64_t forged = 0;       // an id bound to another DDS writer
+  std::uint64_t invalid = 0;      // not finite, out of range, too long
+  std::uint64_t unknown = 0;      // an id that is not one of this link's peers
+  std::uint64_t out_of_time = 0;  // a tick already consumed, or far in the future
+  std::uint64_t total() const { return forged + invalid + unknown + out_of_time; }
 };
 
 struct LinkStats {
   std::uint64_t senses = 0, commands = 0, pheromones = 0, depot_status = 0, poses = 0;
   std::uint64_t probes = 0;
+  Rejections rejected;
+};
+
+// Binds each sender id to the first DDS writer heard using it; later samples under that id from
+// any other writer are forgeries. A restarted process has a new writer: it is bound afresh after
+// release() (the world, once the old one's liveliness lapsed), or by its discovery hello when
+// `rebind_on_hello` (real time). Without DDS Security, a participant that forges the very first
+// hello of an id still wins it.
+class WriterBindings {
+ public:
+  bool accept(BodyKey key, WriterId writer, bool hello, bool rebind_on_hello);
+  void release(BodyKey key);
+  std::optional<BodyKey> key_of(WriterId writer) const;
+
+ private:
+  std::map<BodyKey, WriterId> writer_of_;
+  std::map<WriterId, BodyKey> key_of_;
 };
 
 // A robot's or depot's link. Discovery: it probes the radio topics and answers the world's
@@ -76,6 +105,13 @@ class DdsBodyLink final : public BodyLink {
   bool world_probed_ = false;
   RunPhase phase_ = RunPhase::kHello;
   std::chrono::steady_clock::time_point last_probe_{};
+  std::chrono::steady_clock::time_point last_assert_{};
+  int late_hellos_ = 0;
+  std::set<std::uint32_t> depots_down_;  // depot indices whose liveliness DDS says lapsed
+  // The world's writers (Sense, Clock) and the radio senders', as bound.
+  WriterBindings world_sense_, world_clock_, radio_senders_, status_senders_;
+  std::uint32_t newest_tick_ = 0;    // the newest Sense tick held
+  std::uint32_t consumed_below_ = 0;  // radio messages stamped earlier were already delivered
 
   std::map<std::uint32_t, Sense> senses_;                   // by tick
   std::map<std::uint32_t, Vec2> radio_positions_;            // mine, by tick
@@ -108,6 +144,10 @@ class DdsWorldLink final : public WorldLink {
   void on_data(std::function<void()> callback) { port_->set_data_callback(std::move(callback)); }
   // The newest command of `body`, whatever its tick (real-time mode).
   const Command* latest(BodyKey body) const;
+  // The tick the world is at: Commands stamped far from it are refused.
+  void set_tick(std::uint32_t tick) { tick_ = tick; }
+  // `body` is dead: the next writer to command under its id (its restarted process) is bound.
+  void release(BodyKey body) { commanders_.release(body); }
   const LinkStats& stats() const { return stats_; }
   PortStatus port_status() { return port_->status(); }
 
@@ -117,6 +157,9 @@ class DdsWorldLink final : public WorldLink {
   std::unique_ptr<Port> port_;
   std::set<BodyKey> ready_;
   std::map<BodyKey, Command> latest_;
+  std::set<BodyKey> known_;
+  WriterBindings commanders_;
+  std::uint32_t tick_ = 0;
   Arrivals scratch_;
   LinkStats stats_;
 };

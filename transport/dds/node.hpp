@@ -5,12 +5,14 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <mutex>
 #include <csignal>
 #include <functional>
 #include <memory>
 #include <cstdint>
+#include <cstdio>
 
 #include "core/scenario.hpp"
 #include "transport/dds/links.hpp"
@@ -35,6 +37,8 @@ inline LinkConfig link_config(const Scenario& s, Vendor vendor, int domain, Mode
   c.domain = domain;
   c.mode = mode;
   c.communication_radius = s.radio().communication_radius_m();
+  c.liveliness_lease = std::chrono::milliseconds(std::llround(1000 * s.radio().liveliness_lease_s()));
+  c.watch_depot_liveliness = mode == Mode::kRealtime || s.faults_size() > 0;
   const double hz = s.timing().tick_rate_hz();
   c.pose_period_ticks = static_cast<std::uint32_t>(std::max(1.0, std::round(hz)));  // 1 Hz telemetry
   // Discovery probes: the radio and Sense topics are transient local, so a probe reaches readers
@@ -147,6 +151,11 @@ NodeExit run_body(DdsBodyLink& link, Logic& logic, Mode mode, std::chrono::secon
   }
   reactor->close();
   link.on_data(nullptr);
+  const Rejections& r = link.stats().rejected;  // the launcher sums these from the logs
+  std::fprintf(stderr, "%s: rejected forged=%llu invalid=%llu unknown=%llu out_of_time=%llu\n",
+               body_name(link.key()).c_str(), static_cast<unsigned long long>(r.forged),
+               static_cast<unsigned long long>(r.invalid), static_cast<unsigned long long>(r.unknown),
+               static_cast<unsigned long long>(r.out_of_time));
   return result;
 }
 

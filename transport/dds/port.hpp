@@ -56,7 +56,20 @@ struct PortSpec {
   bool realtime = false;
 };
 
-// Everything that arrived since the last drain, in arrival order.
+// An enum off the wire: any value at all may arrive; one outside the byte range becomes 255,
+// which no enum of the protocol uses, and validation rejects it.
+template <class E, class W>
+E wire_enum(W v) {
+  const auto x = static_cast<long long>(v);
+  return static_cast<E>(x >= 0 && x < 255 ? static_cast<std::uint8_t>(x) : 255);
+}
+
+// Which DDS writer a sample came from (the vendor's publication handle, folded to 64 bits): the
+// links bind each sender id to its writer, so that a participant forging another's id is caught.
+using WriterId = std::uint64_t;
+
+// Everything that arrived since the last drain, in arrival order; each *_from vector is aligned
+// with its samples.
 struct Arrivals {
   std::vector<Sense> senses;
   std::vector<Command> commands;
@@ -64,7 +77,11 @@ struct Arrivals {
   std::vector<DepotStatus> depot_status;
   std::vector<Pose> poses;
   std::vector<Clock> clocks;
-  std::vector<BodyKey> commanders_lost;  // Command writers whose liveliness lapsed
+  std::vector<WriterId> sense_from, command_from, pheromone_from, status_from, clock_from;
+  std::vector<WriterId> command_writers_lost;  // Command writers whose liveliness lapsed
+  // DepotStatus writers whose liveliness lapsed (false) or came back (true): how robots learn
+  // that a depot died, only through DDS.
+  std::vector<std::pair<WriterId, bool>> status_writer_changes;
   void clear();
   bool empty() const;
 };
@@ -94,6 +111,9 @@ class Port {
   // Moves the radio readers' DDS filter box (Fast DDS: content filter parameters, evaluated on
   // the writer side when the writer knows the filter; Cyclone: a reader-side filter function).
   virtual void set_filter(const Vec2& centre, double half_extent) = 0;
+  // A depot: asserts the liveliness of its DepotStatus writer (manual by topic, so a stopped
+  // or killed depot lapses within the lease whatever it publishes).
+  virtual void assert_liveliness() = 0;
   virtual PortStatus status() = 0;
 };
 

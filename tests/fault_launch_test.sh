@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Faults in a real distributed run (issue: fault injection): ch. 5 set 1 in real time, mixed
+# vendors; two depots killed at different times, a robot killed while it carries, a depot
+# stopped and continued. The run must complete with nothing lost or duplicated, robots must
+# turn away from dead depots within 2 s (they learn only through DDS liveliness), and nothing
+# may be left behind.
+set -u
+SWARM="$1"; SRC="$2"; DOMAIN="${3:-30}"
+OUT=$(mktemp -d /tmp/swarm-fault-test-XXXXXX)
+trap 'rm -rf "$OUT"' EXIT
+shm_before=$(ls /dev/shm | wc -l)
+timeout 400 "$SWARM" launch "$SRC/scenarios/ch5-set1.yaml" --vendor mixed --mode realtime --duration 60 \
+  --domain "$DOMAIN" --timeout 300 --out "$OUT" --json \
+  --fault kill:depot-1@20 --fault kill:robot-carrying@25 --fault kill:depot-3@30 \
+  --fault stop:depot-2@35 --fault cont:depot-2@45 > "$OUT/result.json"
+rc=$?
+echo "swarm launch exit $rc"
+python3 - "$OUT/result.json" "$OUT" <<'PY'
+import glob, json, sys
+j = json.loads(open(sys.argv[1]).read())
+c = j["checker"]
+hist = open(glob.glob(sys.argv[2] + "/history-s*.log")[0]).read().splitlines()
+kinds = [l.split()[1] for l in hist if len(l.split()) > 1]
+print("collected %d, lost %d, duplicated %d, max re-route %.2f s over %d robots, deaths %d, rejoins %d" %
+      (j["resources_collected"], j["resources_lost"], j["resources_duplicated"], j["max_reroute_s"],
+       c["reroutes"], j["deaths"], j["rejoins"]))
+print("faults:", [(f["action"], f["target"], round(f["sim_s"], 2), round(f["wall_s"], 2)) for f in j["fault_history"]])
+problems = []
+if not c["ok"]: problems.append("checker: %s" % c)
+if j["resources_lost"] or j["resources_duplicated"]: problems.append("lost or duplicated")
+if j["max_reroute_s"] >= 2: problems.append("re-routing took %.2f s" % j["max_reroute_s"])
+if c["reroutes"] < 1: problems.append("no robot was heading for a killed depot: nothing shown")
+if c["reroutes_unfinished"]: problems.append("robots never turned away")
+if len(j["fault_history"]) != 5: problems.append("%d faults applied" % len(j["fault_history"]))
+if "fault_drop" not in kinds: problems.append("the killed robot carried nothing")
+if j["deaths"] < 4 or j["rejoins"] < 1: problems.append("deaths %d rejoins %d" % (j["deaths"], j["rejoins"]))
+if j["orphans"] or j["shm_leftovers"]: problems.append("left behind: orphans %s shm %s" % (j["orphans"], j["shm_leftovers"]))
+for p in problems: print("FAIL", p)
+sys.exit(1 if problems else 0)
+PY
+ok=$?
+if pgrep -f "swarm-(world|agent|depot) .*--domain $DOMAIN " > /dev/null; then echo "FAIL processes left"; ok=1; fi
+if [ "$(ls /dev/shm | wc -l)" -gt "$shm_before" ]; then echo "FAIL /dev/shm files left"; ok=1; fi
+[ "$rc" -eq 0 ] && [ "$ok" -eq 0 ] && echo "PASS" && exit 0
+exit 1

@@ -1,0 +1,320 @@
+// Faults: the schedule's syntax and checks, the world's accounting of dead bodies, robots that
+// re-route from dead depots, the history checker, and whole in-process runs with faults.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <sstream>
+
+#include "agent/live_depots.hpp"
+#include "core/faults.hpp"
+#include "orchestrator/checker.hpp"
+#include "orchestrator/engine.hpp"
+#include "orchestrator/report.hpp"
+#include "world/world.hpp"
+
+namespace swarm {
+namespace {
+
+std::string problems_of(const Scenario& s) {
+  std::string all;
+  for (const auto& p : validate(s)) all += p + "\n";
+  return all;
+}
+
+TEST(FaultFlag, ParsesActionTargetAndSimulatedSeconds) {
+  const auto f = parse_fault_flag("kill:depot-1@23");
+  EXPECT_EQ(f.action(), "kill");
+  EXPECT_EQ(f.target(), "depot-1");
+  EXPECT_DOUBLE_EQ(f.at_s(), 23);
+  const auto n = parse_fault_flag("netem:loss=10%,delay=50ms:all@0.5");
+  EXPECT_EQ(n.action(), "netem");
+  EXPECT_EQ(n.params(), "loss=10%,delay=50ms");
+  EXPECT_EQ(n.target(), "all");
+  EXPECT_DOUBLE_EQ(n.at_s(), 0.5);
+}
+
+TEST(FaultFlag, MalformedFlagsNameThemselves) {
+  for (const char* bad : {"kill:depot-1", "kill@3", "kill:depot-1@soon", "kill:depot-1@"}) {
+    try {
+      parse_fault_flag(bad);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const ScenarioError& e) {
+      EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(FaultSchedule, ImpossibleFaultsAreErrorsNamingTheField) {
+  Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
+  auto add = [&](const std::string& flag) { *s.add_faults() = parse_fault_flag(flag); };
+  add("explode:depot-1@3");
+  add("kill:depot-9@3");
+  add("kill:robot-24@3");
+  add("cont:robot-carrying@3");
+  add("kill:all@3");
+  add("restart:world@3");
+  add("netem:loss=200%:all@3");
+  add("netem:speed=1:all@3");
+  add("kill:depot-1@-1");
+  add("kill:depot-1@99999");
+  add("kill:depot-0@3");  // the only good one
+  const std::string p = problems_of(s);
+  EXPECT_NE(p.find("faults[0].action: 'explode'"), std::string::npos) << p;
+  EXPECT_NE(p.find("faults[1].target: 'depot-9' does not exist (4 depots)"), std::string::npos) << p;
+  EXPECT_NE(p.find("faults[2].target: 'robot-24' does not exist (24 robots)"), std::string::npos) << p;
+  EXPECT_NE(p.find("faults[3].target: robot-carrying"), std::string::npos) << p;
+  EXPECT_NE(p.find("faults[4].target: 'all' is only for netem and heal"), std::string::npos) << p;
+  EXPECT_NE(p.find("faults[5].target: the world cannot be restarted"), std::string::npos) << p;
+  EXPECT_NE(p.find("faults[6].params: 'loss=200%'"), std::string::npos) << p;
+  EXPECT_NE(p.find("faults[7].params: unknown netem setting 'speed'"), std::string::npos) << p;
+  EXPECT_NE(p.find("faults[8].at_s"), std::string::npos) << p;
+  EXPECT_NE(p.find("faults[9].at_s: is after the run ends"), std::string::npos) << p;
+  EXPECT_EQ(p.find("faults[10]"), std::string::npos) << p;
+}
+
+TEST(FaultSchedule, NetemSettingsBecomeTcArguments) {
+  std::string error;
+  const auto n = parse_netem("delay=50ms,jitter=5ms,loss=10%,duplicate=1%", error);
+  ASSERT_TRUE(n) << error;
+  EXPECT_EQ(n->tc_args(), "delay 50ms 5ms loss 10% duplicate 1%");
+  EXPECT_FALSE(parse_netem("jitter=5ms", error));
+  EXPECT_NE(error.find("jitter needs a delay"), std::string::npos);
+}
+
+TEST(LiveDepots, TheNearestLiveBeaconWinsAndAllDeadFallsBackToTheNearest) {
+  SmallVec<Beacon, 4> beacons;
+  beacons.push_back({1, {1, 0}, 0.25, true});
+  beacons.push_back({0, {3, 0}, 0.25, true});
+  agent::LiveDepots live;
+  Inbox in;
+  live.update(in);
+  EXPECT_EQ(live.nearest(beacons)->depot, 1u);
+  in.depots_down = {1};
+  live.update(in);
+  EXPECT_TRUE(live.down(1));
+  EXPECT_EQ(live.nearest(beacons)->depot, 0u);
+  in.depots_down = {0, 1};
+  live.update(in);
+  EXPECT_EQ(live.nearest(beacons)->depot, 1u);
+}
+
+// --- the world's accounting -------------------------------------------------------------------
+
+Scenario two_robots() {
+  Scenario s = default_scenario();
+  s.set_algorithm(scenario::MPFA_STATIC);
+  s.mutable_robots()->set_count(2);
+  s.mutable_resources()->set_distribution(scenario::RANDOM);
+  s.mutable_resources()->set_count(50);
+  s.mutable_stop()->set_duration_s(100);
+  return s;
+}
+
+TEST(WorldFaults, AKilledRobotDropsWhatItCarriesWhereItStands) {
+  const Scenario s = two_robots();
+  world::Layout l = world::make_layout(s);
+  world::World probe(s, l);
+  const Vec2 r0 = probe.resources()[0].position;
+  l.robots[0].position = r0 + Vec2(0.05, 0);
+  world::World w(s, l, {.keep_event_lines = true});
+  Command pick;
+  pick.pickup = true;
+  pick.resource = 0;
+  std::vector<const Command*> cmds(w.bodies().size(), nullptr);
+  cmds[0] = &pick;
+  w.step(cmds);
+  ASSERT_TRUE(w.carrying(0));
+  w.set_alive(0, false, "killed");
+  EXPECT_FALSE(w.carrying(0));
+  EXPECT_EQ(w.resources()[0].state, world::ResourceState::kOnGround);
+  EXPECT_NEAR((w.resources()[0].position - (r0 + Vec2(0.05, 0))).norm(), 0, 1e-9);
+  // Its commands are ignored while it is dead: no pickup, no motion.
+  const Vec2 before = w.robots()[0].position;
+  Command go;
+  go.linear_speed = 0.16;
+  go.pickup = true;
+  go.resource = 0;
+  cmds[0] = &go;
+  w.step(cmds);
+  EXPECT_EQ(w.resources()[0].state, world::ResourceState::kOnGround);
+  EXPECT_EQ(w.robots()[0].position, before);
+  w.set_alive(0, true, "restarted");
+  w.step(cmds);
+  EXPECT_EQ(w.resources()[0].state, world::ResourceState::kCarried);
+  EXPECT_EQ(w.metrics().deaths, 1u);
+  EXPECT_EQ(w.metrics().rejoins, 1u);
+  w.finish();
+  const auto c = orchestrator::check_history(w.events().lines(), 32);
+  EXPECT_TRUE(c.ok()) << orchestrator::to_json(c).dump();
+  EXPECT_EQ(c.picked_up, 2u);
+}
+
+TEST(WorldFaults, ADeadDepotTakesNoDeliveryAndTheRobotKeepsItsLoad) {
+  Scenario s = two_robots();
+  world::Layout l = world::make_layout(s);
+  world::World probe(s, l);
+  // Robot 0 starts beside resource 0, picks it up and drives into zone 0.
+  const Vec2 zone = l.depots[0].position;
+  world::Layout l2 = l;
+  l2.robots[0].position = probe.resources()[0].position + Vec2(0.05, 0);
+  world::World w2(s, l2);
+  const std::size_t depot0 = w2.robot_count();
+  Command pick;
+  pick.pickup = true;
+  pick.resource = 0;
+  std::vector<const Command*> cmds(w2.bodies().size(), nullptr);
+  cmds[0] = &pick;
+  w2.step(cmds);
+  ASSERT_TRUE(w2.carrying(0));
+  // Drive it into zone 0, kill depot 0, drop.
+  for (int k = 0; k < 20000; ++k) {
+    Sense se;
+    w2.sense(0, se);
+    const Vec2 d = zone - se.radio_position;
+    if (d.norm() < 0.05) break;
+    Command go;
+    const double err = wrap_angle(std::atan2(d.y(), d.x()) - se.heading);
+    go.angular_speed = std::clamp(err * 32, -1.33, 1.33);
+    go.linear_speed = std::abs(err) < 0.1 ? 0.16 : 0.0;
+    cmds[0] = &go;
+    w2.step(cmds);
+  }
+  w2.set_alive(depot0, false, "killed");
+  Command drop;
+  drop.drop = true;
+  cmds[0] = &drop;
+  w2.step(cmds);
+  EXPECT_TRUE(w2.carrying(0));
+  EXPECT_EQ(w2.metrics().drops_refused, 1u);
+  EXPECT_EQ(w2.metrics().resources_collected, 0u);
+  w2.set_alive(depot0, true, "restarted");
+  w2.step(cmds);
+  EXPECT_FALSE(w2.carrying(0));
+  EXPECT_EQ(w2.metrics().resources_collected, 1u);
+}
+
+// --- the history checker -----------------------------------------------------------------------
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+TEST(Checker, ASoundHistoryBalances) {
+  const auto c = orchestrator::check_history(lines("0 place r0 1 1\n0 place r1 2 2\n0 place r2 3 3\n"
+                                                   "5 pickup robot-0 r0 1 1 c=0\n9 delivery robot-0 r0 depot-1\n"
+                                                   "10 pickup robot-1 r1 2 2 c=0\n12 fault_drop robot-1 r1 2 2\n"
+                                                   "13 pickup robot-0 r2 3 3 c=0\n"
+                                                   "20 end collected=1 placed=3 on_ground=1 carried=1 held=0\n"),
+                                             32);
+  EXPECT_TRUE(c.ok()) << orchestrator::to_json(c).dump();
+  EXPECT_EQ(c.picked_up, 3u);
+  EXPECT_EQ(c.delivered, 1u);
+  EXPECT_EQ(c.on_ground, 1u);
+  EXPECT_EQ(c.carried, 1u);
+}
+
+TEST(Checker, CountsLostAndDuplicatedResources) {
+  // r1 vanishes (never let go of, but the robot picks up another); r0 is picked up twice.
+  const auto c = orchestrator::check_history(lines("0 place r0 1 1\n0 place r1 2 2\n"
+                                                   "5 pickup robot-0 r0 1 1 c=0\n6 pickup robot-1 r0 1 1 c=0\n"
+                                                   "7 delivery robot-1 r0 depot-0\n"
+                                                   "8 end collected=1 placed=2 on_ground=1 carried=0 held=0\n"),
+                                             32);
+  EXPECT_FALSE(c.ok());
+  EXPECT_GE(c.duplicated, 1u);
+  EXPECT_FALSE(c.anomalies.empty());
+  const auto lost = orchestrator::check_history(
+      lines("0 place r0 1 1\n0 place r1 2 2\n8 end collected=0 placed=2 on_ground=2 carried=0 held=0\n"
+            "0 place r2 1 1\n"),  // placed after the end line: the world never counted it
+      32);
+  EXPECT_FALSE(lost.ok());
+  const auto unfinished = orchestrator::check_history(lines("0 place r0 1 1\n"), 32);
+  EXPECT_FALSE(unfinished.ended);
+  EXPECT_FALSE(unfinished.ok());
+}
+
+TEST(Checker, ReRoutingRunsFromTheKillToTheLastRobotTurningAway) {
+  const auto c = orchestrator::check_history(lines("0 place r0 1 1\n"
+                                                   "10 heading robot-0 depot-1\n12 heading robot-1 depot-1\n"
+                                                   "14 heading robot-2 depot-0\n"
+                                                   "32 fault kill depot-1\n"
+                                                   "40 heading robot-3 depot-1\n"  // chose it after the kill
+                                                   "64 heading robot-0 depot-0\n80 heading robot-1 none\n"
+                                                   "96 heading robot-3 depot-0\n"
+                                                   "200 end collected=0 placed=1 on_ground=1 carried=0 held=0\n"),
+                                             32);
+  EXPECT_TRUE(c.ok());
+  EXPECT_EQ(c.reroutes, 3u);
+  EXPECT_EQ(c.reroutes_unfinished, 0u);
+  EXPECT_DOUBLE_EQ(c.max_reroute_s, (96 - 32) / 32.0);
+}
+
+// --- whole runs in process --------------------------------------------------------------------
+
+Scenario ch5_with_faults() {
+  Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
+  s.mutable_stop()->set_duration_s(240);
+  for (const char* f : {"kill:depot-1@40", "kill:robot-carrying@50", "kill:depot-3@70", "stop:depot-2@80",
+                        "cont:depot-2@95", "restart:depot-0@120", "stop:robot-5@60", "cont:robot-5@75"})
+    *s.add_faults() = parse_fault_flag(f);
+  return s;
+}
+
+TEST(EngineFaults, DeadDepotsLoseNothingAndRobotsReRouteWithinALease) {
+  const Scenario s = ch5_with_faults();
+  const auto r = orchestrator::run_in_process(s, {.keep_event_lines = true});
+  ASSERT_TRUE(r.check);
+  const auto& c = *r.check;
+  EXPECT_TRUE(c.ok()) << orchestrator::to_json(c).dump();
+  EXPECT_EQ(c.lost, 0u);
+  EXPECT_EQ(c.duplicated, 0u);
+  EXPECT_EQ(c.faults, 8u);
+  EXPECT_GT(c.reroutes, 0u) << "no robot was heading for a killed depot: the test shows nothing";
+  EXPECT_EQ(c.reroutes_unfinished, 0u);
+  // Robots hear of a death one lease after it and turn on their next tick.
+  EXPECT_LE(c.max_reroute_s, s.radio().liveliness_lease_s() + 2.0 / 32);
+  EXPECT_GT(r.metrics.resources_collected, 0u);
+  EXPECT_EQ(r.metrics.deaths, 6u);   // depot-1, the carrier, depot-3, depot-2, depot-0, robot-5
+  EXPECT_EQ(r.metrics.rejoins, 3u);  // depot-2 (cont), depot-0 (restart), robot-5 (cont)
+  // No delivery reaches depot-1 after its death; one dropped load where the carrier died.
+  bool dead1 = false, fault_drop = false;
+  for (const auto& line : r.event_lines) {
+    if (line.find(" death depot-1 ") != std::string::npos) dead1 = true;
+    if (dead1 && line.find(" delivery ") != std::string::npos) EXPECT_EQ(line.find("depot-1"), std::string::npos) << line;
+    if (line.find(" fault_drop ") != std::string::npos) fault_drop = true;
+  }
+  EXPECT_TRUE(dead1);
+  EXPECT_TRUE(fault_drop);
+  const auto j = orchestrator::summary_json(r);
+  EXPECT_EQ(j["resources_lost"], 0);
+  EXPECT_EQ(j["faults"].size(), 8u);
+  EXPECT_TRUE(j.contains("max_reroute_s"));
+}
+
+TEST(EngineFaults, SameFaultsSameSeedSameHistory) {
+  const Scenario s = ch5_with_faults();
+  const auto a = orchestrator::run_in_process(s), b = orchestrator::run_in_process(s);
+  EXPECT_EQ(a.metrics.event_log_sha256, b.metrics.event_log_sha256);
+  Scenario none = s;
+  none.clear_faults();
+  EXPECT_NE(orchestrator::run_in_process(none).metrics.event_log_sha256, a.metrics.event_log_sha256);
+}
+
+TEST(EngineFaults, NetworkAndWorldFaultsNeedALaunch) {
+  Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-small.yaml");
+  *s.add_faults() = parse_fault_flag("netem:loss=10%:all@1");
+  *s.add_faults() = parse_fault_flag("stop:world@2");
+  try {
+    orchestrator::run_in_process(s);
+    ADD_FAILURE() << "ran";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("netem"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("stop:world@2"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace swarm
