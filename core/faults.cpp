@@ -52,6 +52,18 @@ std::string Netem::tc_args() const {
   return o.str();
 }
 
+std::string Netem::flag() const {
+  std::ostringstream o;
+  auto item = [&](const char* key, double v, const char* unit) {
+    if (v > 0) o << (o.tellp() > 0 ? "," : "") << key << "=" << v << unit;
+  };
+  item("delay", delay_ms, "ms");
+  item("jitter", jitter_ms, "ms");
+  item("loss", loss_pct, "%");
+  item("duplicate", duplicate_pct, "%");
+  return o.str();
+}
+
 std::optional<Netem> parse_netem(const std::string& s, std::string& error) {
   Netem n;
   std::stringstream in(s);
@@ -117,7 +129,7 @@ std::string FaultEvent::describe() const {
   char at[32];
   std::snprintf(at, sizeof at, "%g", at_s);
   std::string params;
-  if (action == FaultAction::kNetem) params = ":" + netem.tc_args();
+  if (action == FaultAction::kNetem) params = ":" + netem.flag();
   return std::string(fault_action_name(action)) + params + ":" + target.name() + "@" + at;
 }
 

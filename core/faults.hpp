@@ -23,6 +23,7 @@ struct Netem {
   double delay_ms = 0, jitter_ms = 0, loss_pct = 0, duplicate_pct = 0;
   bool empty() const { return delay_ms == 0 && jitter_ms == 0 && loss_pct == 0 && duplicate_pct == 0; }
   std::string tc_args() const;  // "delay 50ms 5ms loss 10% duplicate 1%"
+  std::string flag() const;     // "delay=50ms,jitter=5ms,loss=10%,duplicate=1%"
 };
 // "loss=10%,delay=50ms,jitter=5ms,duplicate=1%"; nullopt and `error` set when malformed.
 std::optional<Netem> parse_netem(const std::string& s, std::string& error);

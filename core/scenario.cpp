@@ -48,7 +48,11 @@ class YamlToProto {
     const pb::Descriptor* desc = msg->GetDescriptor();
     const pb::Reflection* refl = msg->GetReflection();
     for (const auto& kv : node) {
-      const std::string name = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) {  // found by fuzz/scenario_fuzz: `{[a]: 1}`
+        fail(kv.first, path.empty() ? "(top level)" : path, "a field name must be plain text");
+        continue;
+      }
+      const std::string name = kv.first.Scalar();
       const std::string field_path = path.empty() ? name : path + "." + name;
       const pb::FieldDescriptor* f = desc->FindFieldByName(name);
       if (f == nullptr) {
@@ -111,7 +115,10 @@ class YamlToProto {
         char* end = nullptr;
         errno = 0;
         const double d = std::strtod(text.c_str(), &end);
-        if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(d)) {
+        // Subnormals are refused whichever way they are written (0x1p-1074 parses without ERANGE,
+        // but its decimal form 5e-324 does not): what to_yaml writes must parse again.
+        if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(d) ||
+            std::fpclassify(d) == FP_SUBNORMAL) {
           fail(v, path, "expected a finite number, got '" + text + "'");
           return;
         }
@@ -589,7 +596,7 @@ std::vector<std::string> validate(const Scenario& s) {
   const double fits = std::floor(std::max(0.0, usable - zones) / area_per_resource(res.radius_m()));
   need(res.count() <= fits, "resources.count",
        std::to_string(res.count()) + " resources do not fit the forage area (at most about " +
-           std::to_string(static_cast<long long>(fits)) + ")");
+           shortest(fits) + ")");
   const bool clustered = res.distribution() == scenario::PARTIALLY_CLUSTERED ||
                          res.distribution() == scenario::CLUSTERED ||
                          res.distribution() == scenario::CORNERS;

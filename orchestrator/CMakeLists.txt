@@ -7,7 +7,7 @@ add_library(swarm_engine STATIC engine.cpp batch.cpp report.cpp evolve.cpp stats
 target_link_libraries(swarm_engine PUBLIC swarm_checker swarm_world swarm_agent swarm_depot swarm_transport
                       nlohmann_json::nlohmann_json Threads::Threads)
 
-add_library(swarm_launch STATIC launch.cpp interop.cpp)
+add_library(swarm_launch STATIC launch.cpp interop.cpp compose.cpp netns.cpp)
 target_link_libraries(swarm_launch PUBLIC swarm_checker swarm_world swarm_dds nlohmann_json::nlohmann_json)
 
 add_executable(swarm swarm_main.cpp)

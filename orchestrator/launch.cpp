@@ -3,6 +3,7 @@
 #include "orchestrator/launch.hpp"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/stat.h>
@@ -25,6 +26,7 @@
 #include "core/faults.hpp"
 #include "core/messages.hpp"
 #include "orchestrator/checker.hpp"
+#include "orchestrator/netns.hpp"
 #include "transport/dds/config.hpp"
 #include "world/layout.hpp"
 
@@ -47,6 +49,7 @@ struct Child {
   bool faulted = false;           // killed by the fault schedule: its death is no crash
   bool stopped = false;           // SIGSTOPped by the fault schedule
   int restarts = 0;
+  int host = -1;                  // --netns: the host (namespace) it runs in
 };
 
 // The world's clock as its --clock-fd lines tell it: the tick, and which robots carry.
@@ -114,7 +117,9 @@ std::string describe(int status) {
 
 // fork + exec into the launch's process group, dying with the launcher (no orphans even if the
 // launcher is killed), output to a log file in the run folder.
-pid_t spawn(const std::vector<std::string>& argv, pid_t group, const std::string& log, int clock_fd = -1) {
+// `ns_fd` >= 0: the child joins that network namespace; `env`: NAME=VALUE set in the child.
+pid_t spawn(const std::vector<std::string>& argv, pid_t group, const std::string& log, int clock_fd = -1,
+            int ns_fd = -1, const std::vector<std::string>& env = {}) {
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -129,6 +134,8 @@ pid_t spawn(const std::vector<std::string>& argv, pid_t group, const std::string
     FILE* f = std::freopen(log.c_str(), "a", stdout);
     if (f != nullptr) dup2(fileno(stdout), fileno(stderr));
     if (clock_fd >= 0) dup2(clock_fd, 3);  // the world's clock pipe (dup2 clears close-on-exec)
+    if (ns_fd >= 0 && setns(ns_fd, CLONE_NEWNET) != 0) _exit(126);
+    for (const auto& e : env) putenv(const_cast<char*>(e.c_str()));
     execv(args[0], args.data());
     _exit(127);
   }
@@ -156,9 +163,11 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   {
     std::vector<std::string> problems;
     for (const auto& f : faults) {
-      if (!is_process_fault(f.action))
+      if (!is_process_fault(f.action) && o.netns_hosts == 0)
         problems.push_back("--fault " + f.describe() + ": network faults need swarm launch --netns");
-      else if (o.mode == "lockstep" && f.action != FaultAction::kKill)
+      else if (f.target.kind == FaultTarget::kWorld && !is_process_fault(f.action))
+        problems.push_back("--fault " + f.describe() + ": name the host by a body on it, or all");
+      else if (o.mode == "lockstep" && is_process_fault(f.action) && f.action != FaultAction::kKill)
         problems.push_back("--fault " + f.describe() + ": stop, cont and restart need --mode realtime (in "
                            "lock-step a body that comes back cannot catch up with the tick it missed)");
     }
@@ -170,6 +179,8 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   net.participants_per_host = static_cast<int>(layout.robots.size() + layout.depots.size() + 8);
   net.multicast_data = o.vendor == "cyclone" && o.multicast_data;
   const int processes = static_cast<int>(layout.robots.size() + layout.depots.size() + 1);
+  if (o.netns_hosts == 1 || o.netns_hosts < 0 || o.netns_hosts > 200)
+    throw ScenarioError({"--netns-hosts: between 2 and 200, got " + std::to_string(o.netns_hosts)});
   if (processes > transport::dds::max_participants(net))
     throw ScenarioError({"robots.count: " + std::to_string(processes) + " processes exceed the " +
                          std::to_string(transport::dds::max_participants(net)) +
@@ -185,7 +196,36 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     std::ofstream out(dir + "/scenario.yaml");
     out << to_yaml(scenario);
   }
-  transport::dds::export_config(transport::dds::write_config_files(dir, net));
+  // Hosts: loopback, or network namespaces each with its own address and DDS configuration.
+  std::unique_ptr<Netns> hosts;
+  std::vector<std::vector<std::string>> host_env;
+  auto host_of = [&](std::size_t k) { return o.netns_hosts > 0 ? static_cast<int>(k % o.netns_hosts) : -1; };
+  if (o.netns_hosts > 0) {
+    try {
+      hosts = std::make_unique<Netns>(o.netns_hosts, std::to_string(getpid()) + "x" + std::to_string(domain),
+                                      scenario.seed());
+    } catch (...) {
+      fs::remove_all(dir);
+      throw;
+    }
+    std::vector<std::string> peers;
+    for (int h = 0; h < o.netns_hosts; ++h) peers.push_back(hosts->address(h));
+    for (int h = 0; h < o.netns_hosts; ++h) {
+      transport::dds::NetworkConfig cfg = net;
+      cfg.interface_address = hosts->address(h);
+      cfg.multicast = false;
+      cfg.multicast_data = false;
+      cfg.unicast_peers = peers;
+      cfg.participants_per_host = processes / o.netns_hosts + 8;
+      const std::string sub = dir + "/dds-h" + std::to_string(h);
+      fs::create_directories(sub);
+      const auto files = transport::dds::write_config_files(sub, cfg);
+      host_env.push_back({"FASTRTPS_DEFAULT_PROFILES_FILE=" + files.fast_profile,
+                          "CYCLONEDDS_URI=file://" + files.cyclone_config});
+    }
+  } else {
+    transport::dds::export_config(transport::dds::write_config_files(dir, net));
+  }
   const auto shm_before = shm_files();
 
   std::vector<Child> children;
@@ -210,7 +250,10 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     c.vendor = vendor;
     c.running = true;
     c.argv = argv;
-    c.pid = spawn(argv, group, dir + "/" + name + ".log", name == "world" ? clock_pipe[1] : -1);
+    const int h = name == "world" ? host_of(0) : host_of(children.size());
+    c.host = h;
+    c.pid = spawn(argv, group, dir + "/" + name + ".log", name == "world" ? clock_pipe[1] : -1,
+                  h >= 0 ? hosts->fd(h) : -1, h >= 0 ? host_env[h] : std::vector<std::string>{});
     children.push_back(c);
     return c.pid;
   };
@@ -284,7 +327,14 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     Child* c = child(name);
     Applied a{f, name, static_cast<std::uint32_t>(sim_tick()),
               std::chrono::duration<double>(SteadyClock::now() - t0).count(), c ? c->pid : -1, ""};
-    if (c == nullptr || !c->running) {
+    if (!is_process_fault(f.action)) {
+      // Between hosts: the host that runs the target, or all of them.
+      const int h = f.target.kind == FaultTarget::kAll ? -1 : (c != nullptr ? c->host : -1);
+      if (f.action == FaultAction::kNetem) hosts->set_netem(h, f.netem);
+      if (f.action == FaultAction::kPartition) hosts->set_partition(h, true);
+      if (f.action == FaultAction::kHeal) hosts->set_partition(h, false);
+      a.note = h < 0 ? "all hosts" : hosts->name(h);
+    } else if (c == nullptr || !c->running) {
       a.note = "target not running";
     } else {
       switch (f.action) {
@@ -308,7 +358,8 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
           ++c->restarts;
           c->stopped = false;
           c->faulted = false;
-          c->pid = spawn(c->argv, group, dir + "/" + c->name + ".log");
+          c->pid = spawn(c->argv, group, dir + "/" + c->name + ".log", -1, c->host >= 0 ? hosts->fd(c->host) : -1,
+                         c->host >= 0 ? host_env[c->host] : std::vector<std::string>{});
           a.note = "new pid " + std::to_string(c->pid);
           break;
         }
@@ -516,6 +567,11 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
                           {"body_max", body_max},
                           {"total", world_mib + body_sum}};
   result["orphans"] = orphans;
+  if (hosts) {
+    nlohmann::json placement;
+    for (const auto& c : children) placement[c.name] = hosts->name(c.host);
+    result["netns"] = {{"hosts", o.netns_hosts}, {"router", hosts->stats()}, {"placement", placement}};
+  }
   result["shm_leftovers"] = shm_left;
   if (o.keep) result["run_folder"] = dir;
   else fs::remove_all(dir);

@@ -26,6 +26,9 @@ struct LaunchOptions {
   // A hostile participant (swarm-rogue) of this vendor joins once the run has started: "" none.
   std::string rogue_vendor;
   double rogue_seconds = 20;
+  // Hosts emulated by network namespaces (0: all on loopback). The world is on host 0, bodies
+  // round-robin; DDS discovers by unicast; network faults (netem, partition, heal) act between them.
+  int netns_hosts = 0;
 };
 
 // Runs one scenario (its seed) as processes, with its fault schedule (docs/faults.md); returns

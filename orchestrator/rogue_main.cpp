@@ -51,7 +51,10 @@ int main(int argc, char** argv) {
     for (std::uint32_t j = 0; j < depots; ++j) spec.sense_writers.push_back(depot_key(j));
     spec.write_commands = spec.write_visits = spec.write_replies = true;
     spec.write_depot_status = spec.write_clock = true;
-    spec.read_clock = true;  // to stamp forgeries with the swarm's current tick
+    spec.read_clock = spec.read_pose = true;
+    // The shortest lease matches every reader's requested one (an offered lease longer than the
+    // requested is incompatible QoS, and the rogue would never be heard).
+    spec.liveliness_lease = std::chrono::milliseconds(100);  // to stamp forgeries with the swarm's current tick
     auto port = dds::make_port(spec);
     dds::Arrivals in;
     std::uint32_t tick = 0;
@@ -63,6 +66,7 @@ int main(int argc, char** argv) {
     while (!g_stop && std::chrono::steady_clock::now() < end) {
       port->drain(in);
       for (const auto& c : in.clocks) tick = std::max(tick, c.tick);
+      for (const auto& p : in.poses) tick = std::max(tick, p.tick);
       in.clear();
       const BodyKey robot = robot_key(static_cast<std::uint32_t>(round % robots));
       const BodyKey depot = depot_key(static_cast<std::uint32_t>(round % depots));

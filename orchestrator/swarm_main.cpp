@@ -12,6 +12,7 @@
 #include "core/faults.hpp"
 #include "core/scenario.hpp"
 #include "orchestrator/batch.hpp"
+#include "orchestrator/compose.hpp"
 #include "orchestrator/evolve.hpp"
 #include "orchestrator/experiment.hpp"
 #include "orchestrator/interop.hpp"
@@ -330,6 +331,9 @@ int main(int argc, char** argv) {
                   "invalid messages (the rejections are counted in the result)");
   lch->add_option("--rogue-seconds", launch_flags.options.rogue_seconds, "how long the rogue sends")
       ->capture_default_str();
+  bool netns = false;
+  lch->add_flag("--netns", netns, "run the processes on 3 emulated hosts (network namespaces, unicast discovery)");
+  lch->add_option("--netns-hosts", launch_flags.options.netns_hosts, "with --netns: this many hosts");
   lch->add_flag("--json", launch_flags.run.json, "one JSON object per run on stdout");
   lch->add_option("--out", launch_flags.run.out_dir, "append each run's JSON to DIR/launches.jsonl");
 
@@ -380,6 +384,21 @@ int main(int argc, char** argv) {
   exq->add_option("--scenarios", exp_flags.scenarios, "folder of the scenario files")->capture_default_str();
   exq->add_flag("--quiet", exp_flags.quiet, "no progress bar");
 
+  RunFlags compose_flags;
+  orchestrator::ComposeOptions compose_options;
+  auto* cmp = app.add_subcommand(
+      "compose", "write a docker-compose.yml: one container per robot, depot and the world (docker/compose.md)");
+  add_override_flags(cmp, compose_flags);
+  cmp->add_option("--out", compose_flags.out_dir, "folder for docker-compose.yml and run/")->required();
+  cmp->add_option("--vendor", compose_options.vendor, "fast | cyclone | mixed")->capture_default_str();
+  cmp->add_option("--mode", compose_options.mode, "lockstep | realtime")->capture_default_str();
+  cmp->add_option("--subnet", compose_options.subnet, "the compose network (a /24)")->capture_default_str();
+  cmp->add_option("--image", compose_options.image, "image with the binaries (docker/build-image.sh)")
+      ->capture_default_str();
+  cmp->add_option("--domain", compose_options.domain, "DDS domain id")->capture_default_str();
+  cmp->add_option("--ready-timeout", compose_options.ready_timeout_s, "discovery limit, seconds")
+      ->capture_default_str();
+
   std::string check_path;
   auto* chk = app.add_subcommand("check", "validate a scenario and print it with every default");
   chk->add_option("SCENARIO", check_path, "scenario file (YAML)")->required();
@@ -394,6 +413,7 @@ int main(int argc, char** argv) {
     app.exit(e);
     return kExitInvalid;
   }
+  if (netns && launch_flags.options.netns_hosts == 0) launch_flags.options.netns_hosts = 3;
   try {
     if (*run) return cmd_run(run_flags);
     if (*lch) return cmd_launch(launch_flags);
@@ -401,6 +421,13 @@ int main(int argc, char** argv) {
     if (*peer)
       return orchestrator::interop_peer(peer_vendor, peer_type, peer_domain, peer_incompatible, peer_seconds);
     if (*chk) return cmd_check(check_path);
+    if (*cmp) {
+      const Scenario s = load(compose_flags);
+      const std::string file = orchestrator::write_compose(s, compose_options, compose_flags.out_dir);
+      std::printf("written: %s (%d services)\nrun it:  docker-compose -f %s up\n", file.c_str(),
+                  1 + s.robots().count() + s.depots().count(), file.c_str());
+      return 0;
+    }
     if (*evo) return cmd_evolve(evolve_flags);
     if (*exq) return cmd_experiment(exp_flags);
   } catch (const ScenarioError& e) {

@@ -33,6 +33,17 @@ set_tests_properties(launch_lockstep_equals_run PROPERTIES TIMEOUT 900 RUN_SERIA
 add_test(NAME launch_faults
          COMMAND ${CMAKE_SOURCE_DIR}/tests/fault_launch_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR} 30)
 set_tests_properties(launch_faults PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS dds)
+add_test(NAME launch_rogue
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/rogue_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR} 34)
+set_tests_properties(launch_rogue PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS dds)
+add_test(NAME launch_netns
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/netns_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR} 38)
+set_tests_properties(launch_netns PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS dds SKIP_RETURN_CODE 77)
+# docker-compose: an offline image, a small swarm, a depot container killed mid-run. Skipped (77)
+# where no Docker daemon can run.
+add_test(NAME docker_compose COMMAND ${CMAKE_SOURCE_DIR}/tests/docker_test.sh)
+set_tests_properties(docker_compose PROPERTIES TIMEOUT 1800 RUN_SERIAL TRUE LABELS docker SKIP_RETURN_CODE 77
+                     ENVIRONMENT "SWARM_COMPOSE_FLAGS=--mode realtime --duration 60 --vendor mixed")
 add_test(NAME dds_interop COMMAND swarm interop --junit ${CMAKE_BINARY_DIR}/interop.xml --domain 20)
 set_tests_properties(dds_interop PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS dds)
 

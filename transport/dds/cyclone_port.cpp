@@ -365,7 +365,10 @@ class CyclonePort final : public Port {
     dds_qos_t* q = dds_create_qos();
     const bool reliable = !best_effort && !(writer && spec_.best_effort_writers);
     dds_qset_reliability(q, reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT, DDS_SECS(1));
-    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, depth);
+    // Lock-step readers keep all, so that a flood under a body's key (a rogue's) cannot push the
+    // body's own sample out of the instance's history before it is taken.
+    if (!writer && !spec_.realtime && depth > 1) dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
+    else dds_qset_history(q, DDS_HISTORY_KEEP_LAST, depth);
     dds_qset_durability(q, transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
     dds_qset_resource_limits(q, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
     const dds_data_representation_id_t xcdr1[] = {DDS_DATA_REPRESENTATION_XCDR1};

@@ -520,12 +520,16 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     if (!spec_.realtime) return;
     q.reliability().kind = fd::BEST_EFFORT_RELIABILITY_QOS;
     q.durability().kind = fd::VOLATILE_DURABILITY_QOS;
+    q.history().kind = fd::KEEP_LAST_HISTORY_QOS;
     q.history().depth = 1;
   }
   fd::DataWriterQos qos_volatile() const {
     fd::DataWriterQos q = fd::DATAWRITER_QOS_DEFAULT;
     common(q);
     reliability(q);
+    // A lost sample is repaired after the next heartbeat: Fast DDS's 3 s default would stall a
+    // lock-step tick that long on a lossy link (Cyclone's is 100 ms).
+    q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0.1);
     q.history().kind = fd::KEEP_LAST_HISTORY_QOS;
     q.history().depth = 8;
     return q;
@@ -534,7 +538,9 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     fd::DataReaderQos q = fd::DATAREADER_QOS_DEFAULT;
     common(q);
     q.reliability().kind = fd::RELIABLE_RELIABILITY_QOS;
-    q.history().kind = fd::KEEP_LAST_HISTORY_QOS;
+    // Lock-step needs every sample: keep all, so that a flood under a body's key (a rogue's)
+    // cannot push the body's own sample out of the instance's history before it is taken.
+    q.history().kind = spec_.realtime ? fd::KEEP_LAST_HISTORY_QOS : fd::KEEP_ALL_HISTORY_QOS;
     q.history().depth = 8;
     return q;
   }
@@ -588,6 +594,7 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
   fd::DataReaderQos rqos_pose() const {
     fd::DataReaderQos q = rqos_volatile();
     q.reliability().kind = fd::BEST_EFFORT_RELIABILITY_QOS;
+    q.history().kind = fd::KEEP_LAST_HISTORY_QOS;
     q.history().depth = 1;
     return q;
   }
@@ -600,6 +607,7 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
   fd::DataReaderQos rqos_clock() const {
     fd::DataReaderQos q = rqos_sense();
     q.durability().kind = fd::TRANSIENT_LOCAL_DURABILITY_QOS;
+    q.history().kind = fd::KEEP_LAST_HISTORY_QOS;
     q.history().depth = 1;
     return q;
   }

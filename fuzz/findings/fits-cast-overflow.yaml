@@ -1,0 +1,1 @@
+arena: {width_m: 1e20}

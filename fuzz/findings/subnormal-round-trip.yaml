@@ -1,0 +1,1 @@
+arena: {width_m: 0x1p-1074}

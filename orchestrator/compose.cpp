@@ -1,0 +1,104 @@
+#include "orchestrator/compose.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "core/messages.hpp"
+#include "orchestrator/launch.hpp"
+#include "transport/dds/config.hpp"
+#include "world/layout.hpp"
+
+namespace swarm::orchestrator {
+namespace fs = std::filesystem;
+
+std::string write_compose(const Scenario& scenario, const ComposeOptions& o, const std::string& dir) {
+  check(scenario);
+  std::vector<std::string> problems;
+  if (o.vendor != "fast" && o.vendor != "cyclone" && o.vendor != "mixed")
+    problems.push_back("--vendor: '" + o.vendor + "' is not fast, cyclone or mixed");
+  if (o.mode != "lockstep" && o.mode != "realtime")
+    problems.push_back("--mode: '" + o.mode + "' is not lockstep or realtime");
+  const auto slash = o.subnet.find('/');
+  const std::string net = o.subnet.substr(0, slash);
+  const auto last_dot = net.rfind('.');
+  if (slash == std::string::npos || o.subnet.substr(slash) != "/24" || last_dot == std::string::npos ||
+      net.substr(last_dot) != ".0")
+    problems.push_back("--subnet: '" + o.subnet + "' is not an a.b.c.0/24 network");
+  if (scenario.faults_size() > 0)
+    problems.push_back("faults: a compose run has no fault schedule; use docker kill/stop (or swarm launch)");
+  const world::Layout layout = world::make_layout(scenario);
+  if (layout.robots.size() > 150 || layout.depots.size() > 80)
+    problems.push_back("robots.count / depots.count: a /24 network holds at most 150 robots and 80 depots");
+  if (!problems.empty()) throw ScenarioError(problems);
+  const std::string prefix = net.substr(0, last_dot + 1);
+
+  struct Service {
+    std::string name, exe, ip, vendor;
+    std::vector<std::string> extra;
+  };
+  std::vector<Service> services;
+  std::size_t k = 0;
+  services.push_back({"world", "swarm-world", prefix + "10", vendor_of(o.vendor, k++),
+                      {"--result", "/run/swarm/result.json", "--events", "/run/swarm/events.log", "--ready-timeout",
+                       std::to_string(o.ready_timeout_s)}});
+  for (std::uint32_t i = 0; i < layout.robots.size(); ++i)
+    services.push_back({body_name(robot_key(i)), "swarm-agent", prefix + std::to_string(100 + i),
+                        vendor_of(o.vendor, k++),
+                        {"--index", std::to_string(i), "--ready-timeout", std::to_string(o.ready_timeout_s + 30)}});
+  for (std::uint32_t j = 0; j < layout.depots.size(); ++j)
+    services.push_back({body_name(depot_key(j)), "swarm-depot", prefix + std::to_string(20 + j),
+                        vendor_of(o.vendor, k++),
+                        {"--index", std::to_string(j), "--ready-timeout", std::to_string(o.ready_timeout_s + 30)}});
+
+  const fs::path run = fs::path(dir) / "run";
+  fs::create_directories(run);
+  std::ofstream(run / "scenario.yaml") << to_yaml(with_effective_parameters(scenario));
+  std::vector<std::string> peers;
+  for (const auto& s : services) peers.push_back(s.ip);
+  for (const auto& s : services) {
+    // Each container has one address and one participant; multicast does not cross a compose
+    // network reliably, so discovery is unicast to every service's address.
+    transport::dds::NetworkConfig cfg;
+    cfg.interface_address = s.ip;
+    cfg.multicast = false;
+    cfg.unicast_peers = peers;
+    cfg.participants_per_host = 4;
+    fs::create_directories(run / "dds" / s.name);
+    transport::dds::write_config_files((run / "dds" / s.name).string(), cfg);
+  }
+
+  std::ostringstream y;
+  y << "# Written by `swarm compose` for scenario '" << scenario.name() << "' (" << services.size()
+    << " services, vendor " << o.vendor << ", " << o.mode << ").\n"
+    << "# Build the image first (docker/build-image.sh), then: docker-compose -f docker-compose.yml up\n"
+    << "# The world writes run/result.json and run/events.log; docker/compose.md explains the layout.\n"
+    << "version: \"2.4\"\n"
+    << "networks:\n  swarm:\n    driver: bridge\n    ipam:\n      config:\n        - subnet: " << o.subnet << "\n"
+    << "services:\n";
+  for (const auto& s : services) {
+    y << "  " << s.name << ":\n"
+      << "    image: " << o.image << "\n"
+      << "    hostname: " << s.name << "\n"
+      << "    command: [\"" << s.exe << "\", \"--scenario\", \"/run/swarm/scenario.yaml\", \"--vendor\", \"" << s.vendor
+      << "\", \"--domain\", \"" << o.domain << "\", \"--mode\", \"" << o.mode << "\"";
+    for (const auto& a : s.extra) y << ", \"" << a << "\"";
+    y << "]\n"
+      << "    environment:\n"
+      << "      FASTRTPS_DEFAULT_PROFILES_FILE: /run/swarm/dds/" << s.name << "/fastdds.xml\n"
+      << "      CYCLONEDDS_URI: file:///run/swarm/dds/" << s.name << "/cyclonedds.xml\n"
+      << "    volumes: [\"./run:/run/swarm\"]\n"
+      << "    networks:\n      swarm:\n        ipv4_address: " << s.ip << "\n"
+      << "    init: true\n"
+      << "    stop_grace_period: 5s\n"
+      << "    restart: \"no\"\n";
+  }
+  const fs::path file = fs::path(dir) / "docker-compose.yml";
+  std::ofstream out(file);
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+  out << y.str();
+  return file.string();
+}
+
+}  // namespace swarm::orchestrator

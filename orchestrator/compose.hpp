@@ -1,0 +1,25 @@
+// `swarm compose`: a docker-compose.yml for a scenario (one service per robot, depot and the
+// world, a vendor per service, unicast discovery between fixed addresses on one bridge).
+#pragma once
+
+#include <string>
+
+#include "core/scenario.hpp"
+
+namespace swarm::orchestrator {
+
+struct ComposeOptions {
+  std::string vendor = "cyclone";       // fast | cyclone | mixed
+  std::string mode = "realtime";        // lockstep | realtime
+  std::string subnet = "172.28.0.0/24";  // a /24 of the compose network: world .10, depots .20+, robots .100+
+  std::string image = "swarm-emulator:latest";
+  int domain = 0;
+  int ready_timeout_s = 90;  // must cover the time `docker-compose up` takes to start every container
+};
+
+// Writes `dir`/docker-compose.yml and `dir`/run/ (scenario.yaml, dds/<service>/ configs; the
+// world's result.json and events.log appear there). Returns the compose file's path.
+// Throws ScenarioError for options or sizes that cannot work.
+std::string write_compose(const Scenario& s, const ComposeOptions& o, const std::string& dir);
+
+}  // namespace swarm::orchestrator

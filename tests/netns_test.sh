@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Three emulated hosts (network namespaces joined by swarm's own router, which applies netem:
+# these kernels have no sch_netem), 10% loss and 50 ms delay between them, unicast discovery.
+#  1. lock-step, mixed vendors: the run's event log equals the in-process engine's;
+#  2. real time: the run completes with nothing lost or duplicated, with a depot killed and a
+#     host partitioned and healed on the way.
+# Skipped (77) where namespaces or TUN devices cannot be made. No namespace may be left.
+set -u
+SWARM="$1"; SRC="$2"; DOMAIN="${3:-38}"
+SCEN="$SRC/scenarios/ch5-small.yaml"
+if [ "$(id -u)" -ne 0 ] || [ ! -c /dev/net/tun ] || ! command -v ip > /dev/null; then
+  echo "skipped: --netns needs root, /dev/net/tun and iproute2"; exit 77
+fi
+before=$(ip netns list | grep -c '^swarm-' || true)
+fail=0
+want=$("$SWARM" run "$SCEN" --duration 10 --json --quiet | python3 -c 'import json,sys; print(json.load(sys.stdin)["event_log_sha256"])')
+out=$(timeout 600 "$SWARM" launch "$SCEN" --duration 10 --vendor mixed --mode lockstep --netns --domain "$DOMAIN" \
+      --fault netem:loss=10%,delay=50ms:all@0 --timeout 500 --json)
+rc=$?
+python3 - "$out" "$want" "$rc" <<'PY' || fail=1
+import json, sys
+out, want, rc = sys.argv[1], sys.argv[2], int(sys.argv[3])
+try:
+    j = json.loads(out)
+except Exception:
+    print("FAIL lock-step: launch exit %d, no result" % rc); sys.exit(1)
+r = j["netns"]["router"]
+print("lock-step over %d hosts: %.1f ticks/s, packets sent %d, lost %d; sha %s (in process %s)" %
+      (j["netns"]["hosts"], j["ticks_per_s"], sum(h["sent"] for h in r), sum(h["lost"] for h in r),
+       j["event_log_sha256"][:12], want[:12]))
+ok = rc == 0 and j["event_log_sha256"] == want and sum(h["lost"] for h in r) > 0 and not j["dead"]
+print("ok   lock-step equals the engine under loss" if ok else "FAIL lock-step")
+sys.exit(0 if ok else 1)
+PY
+DOMAIN=$((DOMAIN + 1))
+out=$(timeout 600 "$SWARM" launch "$SCEN" --duration 60 --vendor mixed --mode realtime --netns --domain "$DOMAIN" \
+      --fault netem:loss=10%,delay=50ms:all@0 --fault kill:depot-1@20 --fault partition:robot-1@30 \
+      --fault heal:all@40 --timeout 500 --json)
+rc=$?
+python3 - "$out" "$rc" <<'PY' || fail=1
+import json, sys
+out, rc = sys.argv[1], int(sys.argv[2])
+try:
+    j = json.loads(out)
+except Exception:
+    print("FAIL real time: launch exit %d, no result" % rc); sys.exit(1)
+r = j["netns"]["router"]
+print("real time: collected %d, lost %d, duplicated %d, packets lost %d, partitioned %d, deaths %d, rejoins %d" %
+      (j["resources_collected"], j["resources_lost"], j["resources_duplicated"], sum(h["lost"] for h in r),
+       sum(h["partitioned"] for h in r), j["deaths"], j["rejoins"]))
+ok = (rc == 0 and j["checker"]["ok"] and j["resources_lost"] == 0 and j["resources_duplicated"] == 0
+      and sum(h["partitioned"] for h in r) > 0)
+print("ok   real time under loss, a kill and a partition" if ok else "FAIL real time")
+sys.exit(0 if ok else 1)
+PY
+after=$(ip netns list | grep -c '^swarm-' || true)
+if [ "$after" -gt "$before" ]; then echo "FAIL namespaces left: $(ip netns list | grep '^swarm-')"; fail=1; fi
+[ "$fail" -eq 0 ] && echo PASS
+exit $fail
