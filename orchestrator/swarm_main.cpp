@@ -175,6 +175,8 @@ int cmd_launch(const LaunchFlags& f) {
         o.history_path = (fs::path(f.run.out_dir) / ("history-s" + std::to_string(r.seed()) + ".log")).string();
       }
       j = orchestrator::launch(r, o);
+    } catch (const ScenarioError&) {
+      throw;  // bad flags or scenario: exit 2, nothing ran
     } catch (const std::exception& e) {
       std::cerr << "swarm launch: seed " << r.seed() << ": " << e.what() << "\n";
       ++failures;

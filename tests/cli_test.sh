@@ -44,6 +44,26 @@ check malformed 2 "malformed YAML" -- "$SWARM" run "$TMP/broken.yaml"
 check bad-algorithm 2 "unknown algorithm 'antz'" -- "$SWARM" run "$SRC/scenarios/ch5-set1.yaml" --algorithm antz
 check bad-flag-value 2 "" -- "$SWARM" run "$SRC/scenarios/ch5-set1.yaml" --robots many
 check check-ok 0 "probability_of_switching_to_search" -- "$SWARM" check "$SRC/scenarios/ch5-set1.yaml"
+printf '{[a]: 1}\n' > "$TMP/key.yaml"
+check non-scalar-key 2 "a field name must be plain text" -- "$SWARM" run "$TMP/key.yaml"
+check bad-fault 2 "faults[0].target: 'depot-7' does not exist" -- "$SWARM" run "$SRC/scenarios/ch5-small.yaml" --fault kill:depot-7@3
+check bad-fault-flag 2 "--fault 'kill:depot-1'" -- "$SWARM" run "$SRC/scenarios/ch5-small.yaml" --fault kill:depot-1
+check netem-needs-netns 2 "network faults need swarm launch --netns" -- "$SWARM" launch "$SRC/scenarios/ch5-small.yaml" --fault netem:loss=5%:all@1
+check stop-needs-realtime 2 "need --mode realtime" -- "$SWARM" launch "$SRC/scenarios/ch5-small.yaml" --fault stop:depot-1@1
+check faults-in-process 0 "" -- "$SWARM" run "$SRC/scenarios/ch5-small.yaml" --duration 30 --quiet --fault kill:depot-1@5 --fault kill:robot-carrying@6
+check compose-bad-subnet 2 "--subnet" -- "$SWARM" compose "$SRC/scenarios/ch5-small.yaml" --out "$TMP/c0" --subnet 10.0.0.0/16
+
+# swarm compose: a service per body and the world, each with its own address and DDS files.
+if "$SWARM" compose "$SRC/scenarios/ch5-small.yaml" --out "$TMP/compose" --vendor mixed > /dev/null &&
+   [ "$(grep -c 'image: swarm-emulator:latest' "$TMP/compose/docker-compose.yml")" -eq 11 ] &&
+   [ "$(grep -c 'ipv4_address: 172.28.0.' "$TMP/compose/docker-compose.yml")" -eq 11 ] &&
+   [ -f "$TMP/compose/run/dds/depot-1/cyclonedds.xml" ] && [ -f "$TMP/compose/run/scenario.yaml" ] &&
+   grep -q '"swarm-agent", "--scenario"' "$TMP/compose/docker-compose.yml" &&
+   grep -q '<Peer address="172.28.0.21"/>' "$TMP/compose/run/dds/robot-0/cyclonedds.xml"; then
+  echo "ok   compose"
+else
+  echo "FAIL compose"; fail=1
+fi
 
 # --json: one object per run, in seed order, with the documented keys.
 "$SWARM" run "$SRC/scenarios/ch5-set1.yaml" --duration 20 --replicates 3 --threads 2 --json --quiet > "$TMP/runs.jsonl"

@@ -143,3 +143,21 @@ TEST(Scenario, YamlRoundTrip) {
 
 }  // namespace
 }  // namespace swarm
+
+namespace swarm {
+namespace {
+
+// Inputs fuzz/scenario_fuzz found (fuzz/findings/): each is a clear error, never a crash, an
+// escaping exception of another type or undefined behaviour.
+TEST(ScenarioFuzzFindings, NonScalarKeysHugeAreasAndSubnormalsAreErrors) {
+  EXPECT_THROW(parse_scenario_yaml("{[a]: 1}\n", "key.yaml"), ScenarioError);
+  EXPECT_THROW(parse_scenario_yaml("robots: {? {x: 1} : 2}\n", "key.yaml"), ScenarioError);
+  // 1e20 m: the "at most about N resources" message must not convert an out-of-range double.
+  const Scenario wide = parse_scenario_yaml("arena: {width_m: 1e20, height_m: 1e20}\n", "wide.yaml");
+  EXPECT_NO_THROW(validate(wide));
+  // 0x1p-1074 parses without ERANGE, but what to_yaml writes for it (5e-324) would not parse.
+  EXPECT_THROW(parse_scenario_yaml("arena: {width_m: 0x1p-1074}\n", "tiny.yaml"), ScenarioError);
+}
+
+}  // namespace
+}  // namespace swarm
