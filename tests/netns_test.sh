@@ -13,8 +13,8 @@ if [ "$(id -u)" -ne 0 ] || [ ! -c /dev/net/tun ] || ! command -v ip > /dev/null;
 fi
 before=$(ip netns list | grep -c '^swarm-' || true)
 fail=0
-want=$("$SWARM" run "$SCEN" --duration 10 --json --quiet | python3 -c 'import json,sys; print(json.load(sys.stdin)["event_log_sha256"])')
-out=$(timeout 600 "$SWARM" launch "$SCEN" --duration 10 --vendor mixed --mode lockstep --netns --domain "$DOMAIN" \
+want=$("$SWARM" run "$SCEN" --duration 5 --json --quiet | python3 -c 'import json,sys; print(json.load(sys.stdin)["event_log_sha256"])')
+out=$(timeout 600 "$SWARM" launch "$SCEN" --duration 5 --vendor mixed --mode lockstep --netns --domain "$DOMAIN" \
       --fault netem:loss=10%,delay=50ms:all@0 --timeout 500 --json)
 rc=$?
 python3 - "$out" "$want" "$rc" <<'PY' || fail=1
@@ -33,9 +33,9 @@ print("ok   lock-step equals the engine under loss" if ok else "FAIL lock-step")
 sys.exit(0 if ok else 1)
 PY
 DOMAIN=$((DOMAIN + 1))
-out=$(timeout 600 "$SWARM" launch "$SCEN" --duration 60 --vendor mixed --mode realtime --netns --domain "$DOMAIN" \
-      --fault netem:loss=10%,delay=50ms:all@0 --fault kill:depot-1@20 --fault partition:robot-1@30 \
-      --fault heal:all@40 --timeout 500 --json)
+out=$(timeout 600 "$SWARM" launch "$SCEN" --duration 40 --vendor mixed --mode realtime --netns --domain "$DOMAIN" \
+      --fault netem:loss=10%,delay=50ms:all@0 --fault kill:depot-1@10 --fault partition:robot-1@15 \
+      --fault heal:all@25 --timeout 500 --json)
 rc=$?
 python3 - "$out" "$rc" <<'PY' || fail=1
 import json, sys

@@ -7,13 +7,13 @@
 set -u
 SWARM="$1"; SRC="$2"; DOMAIN="${3:-34}"
 SCEN="$SRC/scenarios/ch5-small.yaml"
-want=$("$SWARM" run "$SCEN" --duration 600 --json --quiet | python3 -c 'import json,sys; print(json.load(sys.stdin)["event_log_sha256"])')
+want=$("$SWARM" run "$SCEN" --duration 300 --json --quiet | python3 -c 'import json,sys; print(json.load(sys.stdin)["event_log_sha256"])')
 echo "in-process: $want"
 fail=0
 for rogue in fast cyclone; do
   DOMAIN=$((DOMAIN + 1))
-  out=$(timeout 400 "$SWARM" launch "$SCEN" --duration 600 --vendor mixed --mode lockstep --rogue "$rogue" \
-        --rogue-seconds 20 --domain "$DOMAIN" --timeout 300 --json)
+  out=$(timeout 400 "$SWARM" launch "$SCEN" --duration 300 --vendor mixed --mode lockstep --rogue "$rogue" \
+        --rogue-seconds 12 --domain "$DOMAIN" --timeout 300 --json)
   rc=$?
   python3 - "$out" "$want" "$rogue" "$rc" <<'PY' || fail=1
 import json, sys

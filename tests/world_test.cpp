@@ -136,7 +136,7 @@ TEST(Placement, TooCrowdedIsAClearError) {
 }
 
 TEST(Physics, OverlappingRobotsArePushedApartAndWallsHold) {
-  Physics ph(Rect::centred(4, 4));
+  Physics ph(Rect::centred(4, 4), 8);
   std::vector<Vec2> p = {{0, 0}, {0.1, 0}, {1.99, 0}};
   for (const auto& q : p) ph.add_disc(q, 0.085, true);
   ph.add_disc({0.05, 0}, 0.25, false);  // a zone: never pushes

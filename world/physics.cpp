@@ -4,6 +4,7 @@
 #include <btBulletCollisionCommon.h>
 #include <LinearMath/btQuickprof.h>
 
+#include <algorithm>
 #include <mutex>
 
 namespace swarm::world {
@@ -26,13 +27,26 @@ void disable_bullet_profiler() {
   });
 }
 
+// Sweep and prune over the arena's bounds: bodies move a little every tick, so its incremental
+// update is linear in the bodies, where the dynamic tree's is N log N (it showed in the
+// per-robot cost of thousands of robots). No ray casts here: no raycast accelerator.
+std::unique_ptr<btBroadphaseInterface> make_broadphase(const Rect& arena, std::size_t bodies) {
+  const double m = 1.0 + 0.05 * std::max(arena.width(), arena.height());
+  const btVector3 lo(arena.min_x - m, arena.min_y - m, -2), hi(arena.max_x + m, arena.max_y + m, 2);
+  const std::size_t handles = bodies + 64;
+  if (handles < 30000)
+    return std::make_unique<btAxisSweep3>(lo, hi, static_cast<unsigned short>(handles), nullptr, true);
+  return std::make_unique<bt32BitAxisSweep3>(lo, hi, static_cast<unsigned int>(handles), nullptr, true);
+}
+
 }  // namespace
 
 struct Physics::Impl {
+  Impl(const Rect& arena, std::size_t bodies) : broadphase(make_broadphase(arena, bodies)) {}
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
-  btDbvtBroadphase broadphase;
-  btCollisionWorld world{&dispatcher, &broadphase, &config};
+  std::unique_ptr<btBroadphaseInterface> broadphase;
+  btCollisionWorld world{&dispatcher, broadphase.get(), &config};
   std::vector<std::unique_ptr<btCollisionObject>> walls;
   std::vector<std::unique_ptr<btSphereShape>> shapes;
   std::vector<std::unique_ptr<btCollisionObject>> bodies;
@@ -42,7 +56,7 @@ struct Physics::Impl {
   std::vector<std::unique_ptr<btBoxShape>> box_shapes;
 };
 
-Physics::Physics(const Rect& arena) : impl_(std::make_unique<Impl>()) {
+Physics::Physics(const Rect& arena, std::size_t bodies) : impl_(std::make_unique<Impl>(arena, bodies)) {
   disable_bullet_profiler();
   const double t = 0.05;  // wall half-thickness
   const double w = arena.width(), h = arena.height();

@@ -16,7 +16,8 @@ namespace swarm::world {
 // is a cylinder, and Bullet's sphere-sphere and sphere-box tests are exact and cheap.
 class Physics {
  public:
-  explicit Physics(const Rect& arena);
+  // `bodies`: how many discs and boxes will be added (the broadphase is sized for them).
+  Physics(const Rect& arena, std::size_t bodies);
   ~Physics();
   Physics(const Physics&) = delete;
   Physics& operator=(const Physics&) = delete;

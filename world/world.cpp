@@ -84,7 +84,7 @@ World::World(const Scenario& s, const Layout& layout, WorldOptions options)
       field_(layout.arena, std::max({s.robots().density_radius_m(),
                                      s.robots().resource_sensing_radius_m(),
                                      2 * s.resources().radius_m()})),
-      physics_(layout.arena),
+      physics_(layout.arena, layout.robots.size() + layout.depots.size() + layout.obstacles.size()),
       robot_grid_(layout.arena, std::max(s.robots().collision_sensing_radius_m(), 0.05)),
       replenish_rng_(s.seed(), Stream::kReplenish, 0),
       resource_area_(resource_area(s, layout)),
@@ -663,9 +663,9 @@ Vec2 World::depot_position(std::uint32_t j) const { return depots_[j].position; 
 
 std::uint32_t World::depot_load(std::uint32_t j) const { return depots_[j].load; }
 
-Vec2 World::grid_point(std::uint32_t j) const {
-  return j < robots_.size() ? robots_[j].position : depots_[solid_depots_[j - robots_.size()]].position;
-}
+// Where the robot grid put body j: a compact copy of the positions (16 bytes each rather than a
+// whole Robot), which the neighbour queries of thousands of robots read at random.
+Vec2 World::grid_point(std::uint32_t j) const { return grid_points_[j]; }
 
 void World::rebuild_robot_grid() {
   grid_points_.assign(positions_.begin(), positions_.begin() + robots_.size());
