@@ -283,7 +283,9 @@ TEST(EngineFaults, DeadDepotsLoseNothingAndRobotsReRouteWithinALease) {
   bool dead1 = false, fault_drop = false;
   for (const auto& line : r.event_lines) {
     if (line.find(" death depot-1 ") != std::string::npos) dead1 = true;
-    if (dead1 && line.find(" delivery ") != std::string::npos) EXPECT_EQ(line.find("depot-1"), std::string::npos) << line;
+    if (dead1 && line.find(" delivery ") != std::string::npos) {
+      EXPECT_EQ(line.find("depot-1"), std::string::npos) << line;
+    }
     if (line.find(" fault_drop ") != std::string::npos) fault_drop = true;
   }
   EXPECT_TRUE(dead1);
