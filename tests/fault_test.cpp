@@ -11,6 +11,7 @@
 #include "orchestrator/engine.hpp"
 #include "orchestrator/report.hpp"
 #include "world/world.hpp"
+#include "tests/drive.hpp"
 
 namespace swarm {
 namespace {
@@ -167,18 +168,8 @@ TEST(WorldFaults, ADeadDepotTakesNoDeliveryAndTheRobotKeepsItsLoad) {
   w2.step(cmds);
   ASSERT_TRUE(w2.carrying(0));
   // Drive it into zone 0, kill depot 0, drop.
-  for (int k = 0; k < 20000; ++k) {
-    Sense se;
-    w2.sense(0, se);
-    const Vec2 d = zone - se.radio_position;
-    if (d.norm() < 0.05) break;
-    Command go;
-    const double err = wrap_angle(std::atan2(d.y(), d.x()) - se.heading);
-    go.angular_speed = std::clamp(err * 32, -1.33, 1.33);
-    go.linear_speed = std::abs(err) < 0.1 ? 0.16 : 0.0;
-    cmds[0] = &go;
-    w2.step(cmds);
-  }
+  Command go;
+  world::testing::drive_robot0(w2, zone, go, 20000);
   w2.set_alive(depot0, false, "killed");
   Command drop;
   drop.drop = true;

@@ -7,6 +7,7 @@
 #include "world/physics.hpp"
 #include "world/placement.hpp"
 #include "world/world.hpp"
+#include "tests/drive.hpp"
 
 namespace swarm::world {
 namespace {
@@ -317,24 +318,7 @@ TEST(World, RunsConserveResourcesAndStopOnTime) {
 namespace swarm::world {
 namespace {
 
-// Drives robot 0 (true frame) towards `target`, a tick at a time; returns its Sense there.
-Sense drive_robot0(World& w, const Vec2& target, Command& c, int max_ticks = 4000) {
-  std::vector<const Command*> cmds(w.bodies().size(), nullptr);
-  cmds[0] = &c;
-  Sense se;
-  for (int t = 0; t < max_ticks; ++t) {
-    w.sense(0, se);
-    const Vec2 to = target - se.radio_position;
-    if (to.norm() < 0.03) break;
-    const double err = wrap_angle(std::atan2(to.y(), to.x()) - se.heading);
-    c.angular_speed = std::clamp(err * 32, -1.33, 1.33);
-    c.linear_speed = std::abs(err) < 0.1 ? std::min(0.16, to.norm() * 32) : 0;
-    c.activity = Activity::kDeparting;
-    w.step(cmds);
-  }
-  w.sense(0, se);
-  return se;
-}
+using testing::drive_robot0;
 
 TEST(World, OdometryErrorDrawnInsideAZoneLastsUntilTheRobotComesBack) {
   Scenario s = small_scenario();

@@ -1,0 +1,32 @@
+// Test helper: steers robot 0 of a world (true frame) a tick at a time, as a controller would.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "world/world.hpp"
+
+namespace swarm::world::testing {
+
+// Drives robot 0 towards `target` with command `c` (its other fields kept, speeds set each
+// tick) until it is within 3 cm or `max_ticks` pass; returns its Sense there.
+inline Sense drive_robot0(World& w, const Vec2& target, Command& c, int max_ticks = 4000) {
+  std::vector<const Command*> cmds(w.bodies().size(), nullptr);
+  cmds[0] = &c;
+  Sense se;
+  for (int t = 0; t < max_ticks; ++t) {
+    w.sense(0, se);
+    const Vec2 to = target - se.radio_position;
+    if (to.norm() < 0.03) break;
+    const double err = wrap_angle(std::atan2(to.y(), to.x()) - se.heading);
+    c.angular_speed = std::clamp(err * 32, -1.33, 1.33);
+    c.linear_speed = std::abs(err) < 0.1 ? std::min(0.16, to.norm() * 32) : 0;
+    c.activity = Activity::kDeparting;
+    w.step(cmds);
+  }
+  w.sense(0, se);
+  return se;
+}
+
+}  // namespace swarm::world::testing
