@@ -11,7 +11,7 @@
 #include "orchestrator/engine.hpp"
 #include "orchestrator/report.hpp"
 #include "world/world.hpp"
-#include "tests/drive.hpp"
+#include "tests/world_helpers.hpp"
 
 namespace swarm {
 namespace {
@@ -101,18 +101,10 @@ TEST(LiveDepots, TheNearestLiveBeaconWinsAndAllDeadFallsBackToTheNearest) {
 
 // --- the world's accounting -------------------------------------------------------------------
 
-Scenario two_robots() {
-  Scenario s = default_scenario();
-  s.set_algorithm(scenario::MPFA_STATIC);
-  s.mutable_robots()->set_count(2);
-  s.mutable_resources()->set_distribution(scenario::RANDOM);
-  s.mutable_resources()->set_count(50);
-  s.mutable_stop()->set_duration_s(100);
-  return s;
-}
+using world::testing::small_scenario;
 
 TEST(WorldFaults, AKilledRobotDropsWhatItCarriesWhereItStands) {
-  const Scenario s = two_robots();
+  const Scenario s = small_scenario();
   world::Layout l = world::make_layout(s);
   world::World probe(s, l);
   const Vec2 r0 = probe.resources()[0].position;
@@ -151,7 +143,7 @@ TEST(WorldFaults, AKilledRobotDropsWhatItCarriesWhereItStands) {
 }
 
 TEST(WorldFaults, ADeadDepotTakesNoDeliveryAndTheRobotKeepsItsLoad) {
-  Scenario s = two_robots();
+  Scenario s = small_scenario();
   world::Layout l = world::make_layout(s);
   world::World probe(s, l);
   // Robot 0 starts beside resource 0, picks it up and drives into zone 0.

@@ -7,20 +7,12 @@
 #include "world/physics.hpp"
 #include "world/placement.hpp"
 #include "world/world.hpp"
-#include "tests/drive.hpp"
+#include "tests/world_helpers.hpp"
 
 namespace swarm::world {
 namespace {
 
-Scenario small_scenario() {
-  Scenario s = default_scenario();
-  s.set_algorithm(scenario::MPFA_STATIC);
-  s.mutable_robots()->set_count(2);
-  s.mutable_resources()->set_distribution(scenario::RANDOM);
-  s.mutable_resources()->set_count(50);
-  s.mutable_stop()->set_duration_s(100);
-  return s;
-}
+using testing::small_scenario;
 
 TEST(Layout, FourUniformZonesAreQuadrantCentres) {
   const auto p = uniform_positions(4, Rect::centred(10, 10));

@@ -1,4 +1,4 @@
-// Test helper: steers robot 0 of a world (true frame) a tick at a time, as a controller would.
+// Test helpers for worlds: a small scenario, and steering robot 0 a tick at a time.
 #pragma once
 
 #include <algorithm>
@@ -8,6 +8,17 @@
 #include "world/world.hpp"
 
 namespace swarm::world::testing {
+
+// Static MPFA, 2 robots, 50 random resources, 100 s: small enough to drive by hand.
+inline Scenario small_scenario() {
+  Scenario s = default_scenario();
+  s.set_algorithm(scenario::MPFA_STATIC);
+  s.mutable_robots()->set_count(2);
+  s.mutable_resources()->set_distribution(scenario::RANDOM);
+  s.mutable_resources()->set_count(50);
+  s.mutable_stop()->set_duration_s(100);
+  return s;
+}
 
 // Drives robot 0 towards `target` with command `c` (its other fields kept, speeds set each
 // tick) until it is within 3 cm or `max_ticks` pass; returns its Sense there.
