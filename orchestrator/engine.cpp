@@ -70,7 +70,6 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
   const double total_ticks = s.stop().duration_s() * s.timing().tick_rate_hz();
   const auto lease_ticks = static_cast<std::uint32_t>(
       std::max(1.0, std::round(s.radio().liveliness_lease_s() * s.timing().tick_rate_hz())));
-  std::vector<bool> alive(keys.size(), true);
   std::vector<std::uint32_t> epoch(keys.size(), 0);  // deaths so far: a late notice for an earlier death is void
   std::size_t next_fault = 0;
   // Applies what is due at tick t; the schedule grows as deaths schedule their notices.
@@ -83,7 +82,7 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
       if (target.kind == FaultTarget::kRobot && target.index == FaultTarget::kCarrying) {
         std::optional<std::uint32_t> carrier;
         for (std::uint32_t i = 0; i < robots.size() && !carrier; ++i)
-          if (alive[i] && w.carrying(i)) carrier = i;
+          if (w.alive(i) && w.carrying(i)) carrier = i;
         if (!carrier) {  // nobody carries yet: try again next tick
           schedule.push_back({t + 1, e.what, e.fault, e.epoch});
           continue;
@@ -93,15 +92,14 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
       const bool depot = target.kind == FaultTarget::kDepot;
       const std::size_t k = depot ? robots.size() + target.index : target.index;
       if (e.what == Scheduled::kDepotDownHeard) {
-        if (!alive[k] && epoch[k] == e.epoch) bus.set_depot_down(target.index, true);
+        if (!w.alive(k) && epoch[k] == e.epoch) bus.set_depot_down(target.index, true);
         continue;
       }
       if (e.what == Scheduled::kRestartDone) {
-        if (alive[k] || epoch[k] != e.epoch) continue;
+        if (w.alive(k) || epoch[k] != e.epoch) continue;
         // A new process: fresh logic, the world's truth for its body.
         if (depot) depots[target.index] = depot::DepotLogic(s, target.index, depot::site_info(layout, target.index));
         else robots[target.index] = agent::RobotLogic(s, target.index, agent::site_info(layout, target.index));
-        alive[k] = true;
         w.set_alive(k, true, "restarted");
         if (depot) bus.set_depot_down(target.index, false);
         continue;
@@ -111,8 +109,7 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
         case FaultAction::kKill:
         case FaultAction::kStop:
         case FaultAction::kRestart: {
-          if (!alive[k]) break;
-          alive[k] = false;
+          if (!w.alive(k)) break;
           ++epoch[k];
           w.set_alive(k, false, e.fault.action == FaultAction::kStop ? "stopped" : "killed");
           if (depot) schedule.push_back({t + lease_ticks, Scheduled::kDepotDownHeard, e.fault, epoch[k]});
@@ -121,8 +118,7 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
           break;
         }
         case FaultAction::kCont:
-          if (alive[k]) break;
-          alive[k] = true;
+          if (w.alive(k)) break;
           w.set_alive(k, true, "continued");
           if (depot) bus.set_depot_down(target.index, false);
           break;
@@ -142,7 +138,7 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
       world_link.publish(sense);
     }
     for (std::size_t i = 0; i < keys.size(); ++i) {
-      if (alive[i]) {
+      if (w.alive(i)) {
         if (i < robots.size()) transport::step_body(*links[i], robots[i], t, inbox, outbox);
         else transport::step_body(*links[i], depots[i - robots.size()], t, inbox, outbox);
       } else {
