@@ -72,7 +72,8 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
       std::max(1.0, std::round(s.radio().liveliness_lease_s() * s.timing().tick_rate_hz())));
   std::vector<std::uint32_t> epoch(keys.size(), 0);  // deaths so far: a late notice for an earlier death is void
   std::size_t next_fault = 0;
-  // Applies what is due at tick t; the schedule grows as deaths schedule their notices.
+  // Applies what is due at tick t; the schedule grows as deaths schedule their notices, always
+  // for later ticks, so one sort per call keeps the due part in order.
   auto apply_due = [&](std::uint32_t t) {
     std::stable_sort(schedule.begin() + next_fault, schedule.end(),
                      [](const Scheduled& a, const Scheduled& b) { return a.tick < b.tick; });
@@ -124,8 +125,6 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
           break;
         default: break;
       }
-      std::stable_sort(schedule.begin() + next_fault, schedule.end(),
-                       [](const Scheduled& a, const Scheduled& b) { return a.tick < b.tick; });
     }
   };
   const auto loop_start = std::chrono::steady_clock::now();

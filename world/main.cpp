@@ -81,14 +81,12 @@ int main(int argc, char** argv) {
     const double discovery_s = seconds_since(discovery_start);
     link.announce({0, 0.0, RunPhase::kRunning});
 
-    std::vector<bool> alive(keys.size(), true);
     std::vector<std::uint32_t> died_at(keys.size(), 0);
     std::vector<const Command*> commands(keys.size(), nullptr);
     Sense sense;
     Loop loop;
     auto mark_dead = [&](std::size_t i, const char* why) {
-      if (!alive[i]) return;
-      alive[i] = false;
+      if (!w.alive(i)) return;
       died_at[i] = w.tick();
       w.set_alive(i, false, why);
       link.release(keys[i]);  // its restarted process will command under a new writer
@@ -98,7 +96,6 @@ int main(int argc, char** argv) {
     // Real time: a body whose Commands answer Senses newer than its death is back (continued
     // after a stop, or restarted); it rejoins with whatever the world still holds for it.
     auto rejoin = [&](std::size_t i) {
-      alive[i] = true;
       w.set_alive(i, true, "rejoined");
       std::cerr << "swarm-world: " << body_name(keys[i]) << " rejoined at tick " << w.tick() << "\n";
     };
@@ -106,7 +103,7 @@ int main(int argc, char** argv) {
       if (clock_fd < 0 || t % 4 != 0) return;
       std::string line = "tick " + std::to_string(t) + " carrying";
       for (std::uint32_t i = 0; i < w.robot_count(); ++i)
-        if (alive[i] && w.carrying(i)) line += " " + std::to_string(i);
+        if (w.alive(i) && w.carrying(i)) line += " " + std::to_string(i);
       line += "\n";
       if (write(clock_fd, line.data(), line.size()) < 0 && errno == EPIPE) clock_fd = -1;
     };
@@ -119,7 +116,7 @@ int main(int argc, char** argv) {
     std::uint32_t awaited = 0;
     auto complete = [&](std::uint32_t t) {
       for (std::size_t i = 0; i < keys.size(); ++i)
-        if (alive[i] && link.command(keys[i], t) == nullptr) return false;
+        if (w.alive(i) && link.command(keys[i], t) == nullptr) return false;
       return true;
     };
     dds::Reactor reactor([&] {  // wakes the main thread when the awaited tick is complete
@@ -149,7 +146,7 @@ int main(int argc, char** argv) {
         std::lock_guard<std::mutex> lock(reactor.work_mutex());
         awaited = t;
         for (std::size_t i = 0; i < keys.size(); ++i) {
-          if (!alive[i] && mode == dds::Mode::kLockstep) continue;  // real time: the dead may come back
+          if (!w.alive(i) && mode == dds::Mode::kLockstep) continue;  // real time: the dead may come back
           w.sense(i, sense);
           link.publish(sense);
         }
@@ -165,7 +162,7 @@ int main(int argc, char** argv) {
             if (complete(t) || dds::stop_requested()) break;
             if (seconds_since(tick_start) > stall_timeout) {
               for (std::size_t i = 0; i < keys.size(); ++i)
-                if (alive[i] && link.command(keys[i], t) == nullptr) mark_dead(i, "sent no command");
+                if (w.alive(i) && link.command(keys[i], t) == nullptr) mark_dead(i, "sent no command");
               break;
             }
           }
@@ -182,14 +179,14 @@ int main(int argc, char** argv) {
       lost.clear();
       for (std::size_t i = 0; i < keys.size(); ++i) {
         if (mode == dds::Mode::kLockstep) {
-          commands[i] = alive[i] ? link.command(keys[i], t) : nullptr;
+          commands[i] = w.alive(i) ? link.command(keys[i], t) : nullptr;
         } else {
           // The newest command of each body; one older than this tick is late, and the body
           // keeps doing what it said last.
           const Command* newest = link.latest(keys[i]);
-          if (!alive[i] && newest != nullptr && newest->tick > died_at[i]) rejoin(i);
-          commands[i] = alive[i] ? newest : nullptr;
-          if (alive[i] && (commands[i] == nullptr || commands[i]->tick != t)) ++loop.late;
+          if (!w.alive(i) && newest != nullptr && newest->tick > died_at[i]) rejoin(i);
+          commands[i] = w.alive(i) ? newest : nullptr;
+          if (w.alive(i) && (commands[i] == nullptr || commands[i]->tick != t)) ++loop.late;
         }
         loop.commands += commands[i] != nullptr;
       }
