@@ -19,6 +19,9 @@ fi
 SRC="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="$1"
 shift
+# Absolute, because the tests run inside BUILD and the log paths must not depend on the cwd.
+mkdir -p "$BUILD"
+BUILD="$(cd "$BUILD" && pwd)"
 TARGETS=("$@")
 [ ${#TARGETS[@]} -eq 0 ] && TARGETS=(swarm_tests)
 JOBS="${JOBS:-2}"
