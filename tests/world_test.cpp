@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "world/layout.hpp"
 #include "world/physics.hpp"
@@ -129,7 +130,7 @@ TEST(Placement, TooCrowdedIsAClearError) {
 }
 
 TEST(Physics, OverlappingRobotsArePushedApartAndWallsHold) {
-  Physics ph(Rect::centred(4, 4), 8);
+  Physics ph(Rect::centred(4, 4));
   std::vector<Vec2> p = {{0, 0}, {0.1, 0}, {1.99, 0}};
   for (const auto& q : p) ph.add_disc(q, 0.085, true);
   ph.add_disc({0.05, 0}, 0.25, false);  // a zone: never pushes
@@ -139,6 +140,44 @@ TEST(Physics, OverlappingRobotsArePushedApartAndWallsHold) {
   EXPECT_NEAR(p[0].x() + p[1].x(), 0.1, 1e-9);  // pushed symmetrically
   EXPECT_LE(p[2].x(), 2 - 0.085 + 1e-3);         // out of the wall
   EXPECT_EQ(p[3], Vec2(0.05, 0));
+}
+
+// The grid broadphase must find every overlapping pair, whatever the mix of sizes, and forget
+// pairs that came apart: brute force over all pairs is the reference.
+TEST(Physics, GridBroadphaseFindsExactlyTheOverlapsBruteForceFinds) {
+  const Rect arena = Rect::centred(30, 30);
+  Physics ph(arena);
+  std::mt19937 gen(7);
+  auto coord = [&] { return -14.0 + 28.0 * (gen() / 4294967296.0); };
+  std::vector<Vec2> p;
+  std::vector<double> radius;
+  for (int i = 0; i < 3000; ++i) {
+    p.emplace_back(coord(), coord());
+    radius.push_back(i % 10 == 0 ? 0.25 : 0.085);  // robots and solid delivery depots
+    ph.add_disc(p.back(), radius.back(), true);
+  }
+  ph.add_disc({0, 0}, 0.25, false);  // a zone: in the world, never in a contact
+  auto brute = [&] {
+    int n = 0;
+    for (std::size_t a = 0; a < p.size(); ++a)
+      for (std::size_t b = a + 1; b < p.size(); ++b)
+        if (distance_sq(p[a], p[b]) < (radius[a] + radius[b]) * (radius[a] + radius[b])) ++n;
+    return n;
+  };
+  std::vector<Vec2> q = p;
+  q.emplace_back(0, 0);
+  const int expected = brute();
+  ASSERT_GT(expected, 50);  // the test means something only with many contacts
+  EXPECT_EQ(ph.resolve(q), expected);
+  // Crowd them (many new pairs), then spread them again (most pairs come apart).
+  for (auto& v : p) v = Vec2(v.x() * 0.3, v.y() * 0.3);
+  q = p;
+  q.emplace_back(0, 0);
+  EXPECT_EQ(ph.resolve(q), brute());
+  for (auto& v : p) v = Vec2(v.x() * 3.3, v.y() * 3.3);
+  q = p;
+  q.emplace_back(0, 0);
+  EXPECT_EQ(ph.resolve(q), brute());
 }
 
 struct TwoRobots {

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <mutex>
 
+#include "world/grid_broadphase.hpp"
+
 namespace swarm::world {
 namespace {
 
@@ -14,6 +16,7 @@ constexpr int kSolidGroup = 1 << 6;
 constexpr int kWallGroup = 1 << 7;
 constexpr int kInertGroup = 1 << 8;
 constexpr int kWallHandle = -1;
+constexpr double kWideBody = 2.0;  // m: wider bodies (walls, obstacles) stay out of the grid
 
 void no_profile_enter(const char*) {}
 void no_profile_leave() {}
@@ -27,22 +30,18 @@ void disable_bullet_profiler() {
   });
 }
 
-// Sweep and prune over the arena's bounds: bodies move a little every tick, so its incremental
-// update is linear in the bodies, where the dynamic tree's is N log N (it showed in the
-// per-robot cost of thousands of robots). No ray casts here: no raycast accelerator.
-std::unique_ptr<btBroadphaseInterface> make_broadphase(const Rect& arena, std::size_t bodies) {
+// A uniform grid over the arena's bounds: linear in the bodies at the ch. 6 density, where sweep
+// and prune pays for the bodies per metre of an axis (sqrt N) and the dynamic tree log N.
+std::unique_ptr<btBroadphaseInterface> make_broadphase(const Rect& arena) {
   const double m = 1.0 + 0.05 * std::max(arena.width(), arena.height());
   const btVector3 lo(arena.min_x - m, arena.min_y - m, -2), hi(arena.max_x + m, arena.max_y + m, 2);
-  const std::size_t handles = bodies + 64;
-  if (handles < 30000)
-    return std::make_unique<btAxisSweep3>(lo, hi, static_cast<unsigned short>(handles), nullptr, true);
-  return std::make_unique<bt32BitAxisSweep3>(lo, hi, static_cast<unsigned int>(handles), nullptr, true);
+  return std::make_unique<GridBroadphase>(lo, hi, kWideBody);
 }
 
 }  // namespace
 
 struct Physics::Impl {
-  Impl(const Rect& arena, std::size_t bodies) : broadphase(make_broadphase(arena, bodies)) {}
+  Impl(const Rect& arena) : broadphase(make_broadphase(arena)) {}
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
   std::unique_ptr<btBroadphaseInterface> broadphase;
@@ -56,7 +55,7 @@ struct Physics::Impl {
   std::vector<std::unique_ptr<btBoxShape>> box_shapes;
 };
 
-Physics::Physics(const Rect& arena, std::size_t bodies) : impl_(std::make_unique<Impl>(arena, bodies)) {
+Physics::Physics(const Rect& arena) : impl_(std::make_unique<Impl>(arena)) {
   disable_bullet_profiler();
   const double t = 0.05;  // wall half-thickness
   const double w = arena.width(), h = arena.height();

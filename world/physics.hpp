@@ -1,5 +1,5 @@
-// Bodies in the plane (Bullet): robots and depots as discs, walls as boxes; the only file that
-// sees Bullet types is physics.cpp.
+// Bodies in the plane (Bullet): robots and depots as discs, walls as boxes; only physics.cpp and
+// grid_broadphase.cpp see Bullet types.
 #pragma once
 
 #include <cstddef>
@@ -16,8 +16,7 @@ namespace swarm::world {
 // is a cylinder, and Bullet's sphere-sphere and sphere-box tests are exact and cheap.
 class Physics {
  public:
-  // `bodies`: how many discs and boxes will be added (the broadphase is sized for them).
-  Physics(const Rect& arena, std::size_t bodies);
+  explicit Physics(const Rect& arena);
   ~Physics();
   Physics(const Physics&) = delete;
   Physics& operator=(const Physics&) = delete;

@@ -84,7 +84,7 @@ World::World(const Scenario& s, const Layout& layout, WorldOptions options)
       field_(layout.arena, std::max({s.robots().density_radius_m(),
                                      s.robots().resource_sensing_radius_m(),
                                      2 * s.resources().radius_m()})),
-      physics_(layout.arena, layout.robots.size() + layout.depots.size() + layout.obstacles.size()),
+      physics_(layout.arena),
       robot_grid_(layout.arena, std::max(s.robots().collision_sensing_radius_m(), 0.05)),
       replenish_rng_(s.seed(), Stream::kReplenish, 0),
       resource_area_(resource_area(s, layout)),

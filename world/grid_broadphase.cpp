@@ -1,0 +1,156 @@
+// Uniform-grid broadphase: a counting sort of the bodies into cells each tick, then AABB tests
+// against the 3 x 3 cells around each body.
+#include "world/grid_broadphase.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace swarm::world {
+
+struct GridBroadphase::Proxy : btBroadphaseProxy {
+  using btBroadphaseProxy::btBroadphaseProxy;
+};
+
+namespace {
+
+bool overlap(const btBroadphaseProxy* a, const btBroadphaseProxy* b) {
+  return TestAabbAgainstAabb2(a->m_aabbMin, a->m_aabbMax, b->m_aabbMin, b->m_aabbMax);
+}
+
+double extent(const btBroadphaseProxy* p) {
+  return std::max(p->m_aabbMax.x() - p->m_aabbMin.x(), p->m_aabbMax.y() - p->m_aabbMin.y());
+}
+
+// Removes the pairs whose boxes no longer overlap.
+struct StalePairs final : btOverlapCallback {
+  bool processOverlap(btBroadphasePair& pair) override { return !overlap(pair.m_pProxy0, pair.m_pProxy1); }
+};
+
+}  // namespace
+
+GridBroadphase::GridBroadphase(const btVector3& world_min, const btVector3& world_max, double wide)
+    : pairs_(std::make_unique<btHashedOverlappingPairCache>()),
+      min_(world_min),
+      max_(world_max),
+      wide_limit_(wide) {}
+
+GridBroadphase::~GridBroadphase() = default;
+
+btBroadphaseProxy* GridBroadphase::createProxy(const btVector3& aabb_min, const btVector3& aabb_max, int,
+                                               void* user, int group, int mask, btDispatcher*) {
+  auto p = std::make_unique<Proxy>(aabb_min, aabb_max, user, group, mask);
+  p->m_uniqueId = next_uid_++;
+  proxies_.push_back(std::move(p));
+  return proxies_.back().get();
+}
+
+void GridBroadphase::destroyProxy(btBroadphaseProxy* proxy, btDispatcher* dispatcher) {
+  pairs_->removeOverlappingPairsContainingProxy(proxy, dispatcher);
+  const auto it = std::find_if(proxies_.begin(), proxies_.end(), [&](const auto& p) { return p.get() == proxy; });
+  if (it != proxies_.end()) proxies_.erase(it);
+}
+
+void GridBroadphase::setAabb(btBroadphaseProxy* proxy, const btVector3& aabb_min, const btVector3& aabb_max,
+                             btDispatcher*) {
+  proxy->m_aabbMin = aabb_min;
+  proxy->m_aabbMax = aabb_max;
+}
+
+void GridBroadphase::getAabb(btBroadphaseProxy* proxy, btVector3& aabb_min, btVector3& aabb_max) const {
+  aabb_min = proxy->m_aabbMin;
+  aabb_max = proxy->m_aabbMax;
+}
+
+void GridBroadphase::rayTest(const btVector3&, const btVector3&, btBroadphaseRayCallback& callback,
+                             const btVector3&, const btVector3&) {
+  for (const auto& p : proxies_) callback.process(p.get());  // every body is a candidate
+}
+
+void GridBroadphase::aabbTest(const btVector3& aabb_min, const btVector3& aabb_max,
+                              btBroadphaseAabbCallback& callback) {
+  for (const auto& p : proxies_)
+    if (TestAabbAgainstAabb2(aabb_min, aabb_max, p->m_aabbMin, p->m_aabbMax)) callback.process(p.get());
+}
+
+void GridBroadphase::getBroadphaseAabb(btVector3& aabb_min, btVector3& aabb_max) const {
+  aabb_min = min_;
+  aabb_max = max_;
+}
+
+int GridBroadphase::cell_of(const btVector3& centre, int axis) const {
+  const int n = axis == 0 ? nx_ : ny_;
+  const int c = static_cast<int>(std::floor((centre[axis] - min_[axis]) / cell_));
+  return std::clamp(c, 0, n - 1);
+}
+
+void GridBroadphase::calculateOverlappingPairs(btDispatcher* dispatcher) {
+  StalePairs stale;
+  pairs_->processAllOverlappingPairs(&stale, dispatcher);
+
+  // A body that may pair with nothing (mask 0) stays out; wide ones are tested against all.
+  grid_.clear();
+  wide_.clear();
+  double widest = 0;
+  for (const auto& p : proxies_) {
+    if (p->m_collisionFilterMask == 0) continue;
+    const double e = extent(p.get());
+    if (e > wide_limit_) {
+      wide_.push_back(p.get());
+    } else {
+      grid_.push_back(p.get());
+      widest = std::max(widest, e);
+    }
+  }
+  // Cells at least as wide as the widest grid body, so overlapping bodies have their centres in
+  // neighbouring cells; and about four per body, so a sparse world does not pay for empty cells.
+  const double w = max_.x() - min_.x(), h = max_.y() - min_.y();
+  cell_ = std::max({widest, std::sqrt(w * h / (4.0 * (grid_.size() + 1))), 1e-3});
+  nx_ = std::max(1, static_cast<int>(std::ceil(w / cell_)));
+  ny_ = std::max(1, static_cast<int>(std::ceil(h / cell_)));
+
+  // Counting sort into cells; the boxes are copied in cell order so the pair tests read memory
+  // in sequence, and each body looks at the 3 x 3 cells around its own.
+  const std::size_t cells = static_cast<std::size_t>(nx_) * ny_;
+  cell_start_.assign(cells + 1, 0);
+  cell_index_.resize(grid_.size());
+  for (std::size_t k = 0; k < grid_.size(); ++k) {
+    const btVector3 c = (grid_[k]->m_aabbMin + grid_[k]->m_aabbMax) * 0.5;
+    cell_index_[k] = cell_of(c, 0) + nx_ * cell_of(c, 1);
+    ++cell_start_[cell_index_[k] + 1];
+  }
+  for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  boxes_.resize(grid_.size());
+  for (std::size_t k = 0; k < grid_.size(); ++k) {
+    const Proxy* p = grid_[k];
+    boxes_[cursor_[cell_index_[k]]++] = {p->m_aabbMin.x(), p->m_aabbMin.y(), p->m_aabbMax.x(), p->m_aabbMax.y(),
+                                         static_cast<std::uint32_t>(k)};
+  }
+  for (std::size_t i = 0; i < boxes_.size(); ++i) {
+    const Box& a = boxes_[i];
+    const int cell = cell_index_[a.k];
+    const int cx = cell % nx_, cy = cell / nx_;
+    for (int y = std::max(0, cy - 1); y <= std::min(ny_ - 1, cy + 1); ++y) {
+      // Cells of one row are contiguous in boxes_: one range per row.
+      const int from = cell_start_[std::max(0, cx - 1) + nx_ * y];
+      const int to = cell_start_[std::min(nx_ - 1, cx + 1) + nx_ * y + 1];
+      for (int j = from; j < to; ++j) {
+        const Box& b = boxes_[j];
+        if (b.k <= a.k || a.max_x < b.min_x || b.max_x < a.min_x || a.max_y < b.min_y || b.max_y < a.min_y)
+          continue;
+        Proxy* pa = grid_[a.k];
+        Proxy* pb = grid_[b.k];
+        if (overlap(pa, pb)) pairs_->addOverlappingPair(pa, pb);
+      }
+    }
+  }
+  for (std::size_t a = 0; a < wide_.size(); ++a) {
+    for (Proxy* g : grid_)
+      if (overlap(wide_[a], g)) pairs_->addOverlappingPair(wide_[a], g);
+    for (std::size_t b = a + 1; b < wide_.size(); ++b)
+      if (overlap(wide_[a], wide_[b])) pairs_->addOverlappingPair(wide_[a], wide_[b]);
+  }
+}
+
+}  // namespace swarm::world

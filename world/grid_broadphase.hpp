@@ -1,0 +1,58 @@
+// A uniform-grid broadphase for Bullet: linear in the bodies at a constant density, where sweep
+// and prune grows with the bodies per unit length of an axis and the dynamic tree with log N.
+// Only physics.cpp includes this header (it carries Bullet types).
+#pragma once
+
+#include <btBulletCollisionCommon.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace swarm::world {
+
+// Bodies no wider than `wide` (m) go into the grid, rebuilt every tick by counting sort over the
+// cells of their centres; wider ones (walls, obstacles) are tested against every grid body.
+// Pairs live in Bullet's hashed pair cache, added and removed in a fixed order (deterministic).
+class GridBroadphase final : public btBroadphaseInterface {
+ public:
+  GridBroadphase(const btVector3& world_min, const btVector3& world_max, double wide);
+  ~GridBroadphase() override;
+
+  btBroadphaseProxy* createProxy(const btVector3& aabb_min, const btVector3& aabb_max, int shape_type,
+                                 void* user, int group, int mask, btDispatcher* dispatcher) override;
+  void destroyProxy(btBroadphaseProxy* proxy, btDispatcher* dispatcher) override;
+  void setAabb(btBroadphaseProxy* proxy, const btVector3& aabb_min, const btVector3& aabb_max,
+               btDispatcher* dispatcher) override;
+  void getAabb(btBroadphaseProxy* proxy, btVector3& aabb_min, btVector3& aabb_max) const override;
+  void rayTest(const btVector3& from, const btVector3& to, btBroadphaseRayCallback& callback,
+               const btVector3& aabb_min, const btVector3& aabb_max) override;
+  void aabbTest(const btVector3& aabb_min, const btVector3& aabb_max, btBroadphaseAabbCallback& callback) override;
+  void calculateOverlappingPairs(btDispatcher* dispatcher) override;
+  btOverlappingPairCache* getOverlappingPairCache() override { return pairs_.get(); }
+  const btOverlappingPairCache* getOverlappingPairCache() const override { return pairs_.get(); }
+  void getBroadphaseAabb(btVector3& aabb_min, btVector3& aabb_max) const override;
+  void printStats() override {}
+
+ private:
+  struct Proxy;
+  int cell_of(const btVector3& centre, int axis) const;
+
+  std::unique_ptr<btHashedOverlappingPairCache> pairs_;
+  btVector3 min_, max_;
+  double wide_limit_;
+  double cell_ = 1;
+  int nx_ = 1, ny_ = 1;
+  int next_uid_ = 2;
+  std::vector<std::unique_ptr<Proxy>> proxies_;  // in creation order
+  // Per tick: the grid bodies sorted by cell (counting sort), and the wide ones.
+  struct Box {
+    double min_x, min_y, max_x, max_y;
+    std::uint32_t k;  // index in grid_
+  };
+  std::vector<int> cell_start_, cursor_, cell_index_;
+  std::vector<Box> boxes_;  // grid bodies' boxes in cell order
+  std::vector<Proxy*> grid_, wide_;
+};
+
+}  // namespace swarm::world
