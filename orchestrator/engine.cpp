@@ -132,11 +132,11 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
   while (!w.finished()) {
     const std::uint32_t t = w.tick();
     if (next_fault < schedule.size()) apply_due(t);
+    // Sense and step in one pass, so each body's Sense is used while in cache: nothing a body
+    // sends is delivered before end_tick, so the order within the tick cannot matter.
     for (std::size_t i = 0; i < keys.size(); ++i) {
       w.sense(i, sense);
       world_link.publish(sense);
-    }
-    for (std::size_t i = 0; i < keys.size(); ++i) {
       if (w.alive(i)) {
         if (i < robots.size()) transport::step_body(*links[i], robots[i], t, inbox, outbox);
         else transport::step_body(*links[i], depots[i - robots.size()], t, inbox, outbox);
