@@ -343,7 +343,7 @@ std::string run_experiment(const Experiment& e, const ExperimentOptions& o) {
     if (m.size() < per.size()) m.resize(per.size(), 0);
     for (std::size_t k = 0; k < per.size(); ++k) m[k] += double(per[k]) / o.replicates;
     csv << e.name << "," << c.label << "," << c.group << "," << c.series << "," << c.x << "," << v << ","
-        << csv_row(r);
+        << csv_row(r) << std::flush;  // a long experiment stopped half-way keeps its runs
   });
 
   std::vector<std::string> groups, series;

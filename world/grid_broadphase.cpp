@@ -80,8 +80,10 @@ void GridBroadphase::getBroadphaseAabb(btVector3& aabb_min, btVector3& aabb_max)
 
 int GridBroadphase::cell_of(const btVector3& centre, int axis) const {
   const int n = axis == 0 ? nx_ : ny_;
-  const int c = static_cast<int>(std::floor((centre[axis] - min_[axis]) / cell_));
-  return std::clamp(c, 0, n - 1);
+  // Clamped before the cast: a body far outside the bounds (or not a number) still gets a cell.
+  const double c = std::floor((centre[axis] - min_[axis]) / cell_);
+  if (!(c > 0)) return 0;
+  return c >= n - 1 ? n - 1 : static_cast<int>(c);
 }
 
 void GridBroadphase::calculateOverlappingPairs(btDispatcher* dispatcher) {
