@@ -75,23 +75,33 @@ void run_batch(const std::vector<Scenario>& runs, const BatchOptions& options,
   std::vector<std::thread> pool;
   for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
 
-  const bool bar = options.progress_bar && isatty(STDERR_FILENO);
-  if (bar) {
+  // A terminal gets a bar redrawn in place; a log file (nohup, CI) a line every 30 s.
+  const bool tty = isatty(STDERR_FILENO);
+  if (options.progress_bar) {
+    const auto start = std::chrono::steady_clock::now();
+    auto last_line = start;
     std::unique_lock<std::mutex> lock(mu);
     while (finished.load() < n && !error) {
       cv.wait_for(lock, std::chrono::milliseconds(250));
       double sum = 0;
       for (auto& p : progress) sum += std::min(1.0, p.load());
       const double frac = n ? sum / n : 1.0;
-      const int width = 30, fill = static_cast<int>(frac * width);
-      std::fprintf(stderr, "\r[%.*s%*s] %3d%%  %zu/%zu runs", fill,
-                   "##############################", width - fill, "",
-                   static_cast<int>(frac * 100), finished.load(), n);
+      const auto now = std::chrono::steady_clock::now();
+      if (tty) {
+        const int width = 30, fill = static_cast<int>(frac * width);
+        std::fprintf(stderr, "\r[%.*s%*s] %3d%%  %zu/%zu runs", fill,
+                     "##############################", width - fill, "",
+                     static_cast<int>(frac * 100), finished.load(), n);
+      } else if (now - last_line >= std::chrono::seconds(30)) {
+        last_line = now;
+        std::fprintf(stderr, "%3d%%  %zu/%zu runs  %.0f s\n", static_cast<int>(frac * 100), finished.load(), n,
+                     std::chrono::duration<double>(now - start).count());
+      }
       std::fflush(stderr);
     }
   }
   for (auto& t : pool) t.join();
-  if (bar) std::fprintf(stderr, "\r%*s\r", 60, "");
+  if (options.progress_bar && tty) std::fprintf(stderr, "\r%*s\r", 60, "");
   if (error) std::rethrow_exception(error);
 }
 

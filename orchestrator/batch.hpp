@@ -11,7 +11,7 @@ namespace swarm::orchestrator {
 struct BatchOptions {
   unsigned threads = 1;
   RunOptions run;           // progress is managed by the batch
-  bool progress_bar = false;  // on stderr
+  bool progress_bar = false;  // on stderr: a bar on a terminal, else a line every 30 s
 };
 
 // Runs every scenario; `on_result(index, result)` is called in index order as soon as a run and
