@@ -389,23 +389,34 @@ std::string run_experiment(const Experiment& e, const ExperimentOptions& o) {
     std::map<std::string, std::vector<std::pair<double, double>>> pts;
     std::map<std::string, Fit> fits;
     std::ostringstream slopes;
-    slopes << "series,slope,intercept,r2,n\n";
-    report << "\n| series | log-log slope vs " << e.x_name << " | r^2 | runs |\n|---|---|---|---|\n";
+    slopes << "series,slope,intercept,r2,n,left_out\n";
+    report << "\n| series | log-log slope vs " << e.x_name
+           << " | r^2 | runs | left out (collected 0) |\n|---|---|---|---|---|\n";
     for (const auto& sname : series) {
       std::vector<double> xs, ys;
+      std::size_t left_out = 0;
+      std::string left_cells;
       for (const auto& c : e.cells) {
         if (c.series != sname) continue;
+        std::size_t zeros = 0;
         for (double v : values[c.label]) {
-          if (v <= 0 || c.x <= 0) continue;  // log of 0: a run that collected nothing is left out
+          if (v <= 0 || c.x <= 0) {  // log of 0: a run that collected nothing is left out, and said so
+            ++zeros;
+            continue;
+          }
           xs.push_back(std::log2(c.x));
           ys.push_back(std::log2(v));
           pts[sname].push_back({xs.back(), ys.back()});
         }
+        if (zeros) left_cells += (left_cells.empty() ? " (" : ", ") + std::to_string(zeros) + " of " + c.group;
+        left_out += zeros;
       }
+      if (!left_cells.empty()) left_cells += ")";
       const Fit f = least_squares(xs, ys);
       fits[sname] = f;
-      slopes << sname << "," << f.slope << "," << f.intercept << "," << f.r2 << "," << f.n << "\n";
-      report << "| " << sname << " | " << fmt(f.slope, 3) << " | " << fmt(f.r2, 3) << " | " << f.n << " |\n";
+      slopes << sname << "," << f.slope << "," << f.intercept << "," << f.r2 << "," << f.n << "," << left_out << "\n";
+      report << "| " << sname << " | " << fmt(f.slope, 3) << " | " << fmt(f.r2, 3) << " | " << f.n << " | " << left_out
+             << left_cells << " |\n";
     }
     std::ofstream(fs::path(o.out_dir) / "slopes.csv") << slopes.str();
     std::ofstream(fs::path(o.out_dir) / "loglog.svg") << loglog_svg(e, pts, fits);

@@ -84,5 +84,36 @@ TEST(Experiment, WritesRunsStatisticsTestsAndPlots) {
   std::filesystem::remove_all(o.out_dir);
 }
 
+// A run that collects nothing has no logarithm: the slope leaves it out and the report says so.
+TEST(Experiment, SlopesSayWhichRunsCollectedNothing) {
+  Experiment e = make_experiment("ch6-set3", SWARM_SOURCE_DIR "/scenarios");
+  std::vector<Cell> cells;
+  for (auto& c : e.cells) {
+    if (c.series != "MPFA_T*") continue;
+    if (c.group == "r4") c.scenario.mutable_stop()->set_duration_s(120);
+    else if (c.group == "r16") c.scenario.mutable_stop()->set_duration_s(600);  // loads reach the centre
+    else if (c.group == "r64") c.scenario.mutable_stop()->set_duration_s(1);  // nothing reaches the centre
+    else continue;
+    cells.push_back(c);
+  }
+  ASSERT_EQ(cells.size(), 3u);
+  e.cells = cells;
+  e.comparisons.clear();
+  ExperimentOptions o;
+  o.replicates = 2;
+  o.threads = 2;
+  o.progress = false;
+  o.out_dir = (std::filesystem::temp_directory_path() / "swarm-experiment-zeros").string();
+  const std::string report = run_experiment(e, o);
+  EXPECT_NE(report.find("| 4 | 2 (2 of r64) |"), std::string::npos) << report;
+  std::ifstream slopes(std::filesystem::path(o.out_dir) / "slopes.csv");
+  std::string header, row;
+  std::getline(slopes, header);
+  std::getline(slopes, row);
+  EXPECT_EQ(header, "series,slope,intercept,r2,n,left_out");
+  EXPECT_EQ(row.substr(row.rfind(',') + 1), "2");
+  std::filesystem::remove_all(o.out_dir);
+}
+
 }  // namespace
 }  // namespace swarm::orchestrator
