@@ -72,6 +72,30 @@ void ch6_cells(Experiment& e, const std::string& dir, int set, const std::vector
 
 }  // namespace
 
+Experiment only_series(Experiment e, const std::vector<std::string>& series) {
+  std::vector<std::string> known;
+  for (const auto& c : e.cells)
+    if (std::find(known.begin(), known.end(), c.series) == known.end()) known.push_back(c.series);
+  for (const auto& s : series)
+    if (std::find(known.begin(), known.end(), s) == known.end()) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw std::invalid_argument("--series: " + e.name + " has no series '" + s + "' (it has " + list + ")");
+    }
+  std::vector<Cell> cells;
+  for (auto& c : e.cells)
+    if (std::find(series.begin(), series.end(), c.series) != series.end()) cells.push_back(std::move(c));
+  e.cells = std::move(cells);
+  auto kept = [&](const std::string& label) {
+    return std::any_of(e.cells.begin(), e.cells.end(), [&](const Cell& c) { return c.label == label; });
+  };
+  std::vector<Comparison> cmp;
+  for (const auto& c : e.comparisons)
+    if (kept(c.a) && kept(c.b)) cmp.push_back(c);
+  e.comparisons = std::move(cmp);
+  return e;
+}
+
 const std::vector<ExperimentInfo>& experiments() {
   static const std::vector<ExperimentInfo> list{
       {"ch3", "Table 3.1: CPFA and MPFA with 2, 4, 8 nests, 3 distributions, resources in 12 min"},

@@ -38,6 +38,9 @@ struct ExperimentInfo {
 const std::vector<ExperimentInfo>& experiments();
 // Throws std::invalid_argument for an unknown name; scenarios are read from `scenarios_dir`.
 Experiment make_experiment(const std::string& name, const std::string& scenarios_dir);
+// Keeps only the cells of the named series (and the comparisons between kept cells); an unknown
+// series is std::invalid_argument naming the ones there are.
+Experiment only_series(Experiment e, const std::vector<std::string>& series);
 
 struct ExperimentOptions {
   std::uint32_t replicates = 30;

@@ -268,6 +268,7 @@ struct ExperimentFlags {
   bool list = false;
   std::string scenarios = "scenarios";
   orchestrator::ExperimentOptions options;
+  std::vector<std::string> series;
   bool quiet = false;
 };
 
@@ -276,7 +277,8 @@ int cmd_experiment(ExperimentFlags& f) {
     for (const auto& e : orchestrator::experiments()) std::printf("%-16s %s\n", e.name.c_str(), e.description.c_str());
     return f.list ? 0 : kExitInvalid;
   }
-  const auto e = orchestrator::make_experiment(f.name, f.scenarios);
+  auto e = orchestrator::make_experiment(f.name, f.scenarios);
+  if (!f.series.empty()) e = orchestrator::only_series(std::move(e), f.series);
   if (f.options.out_dir.empty()) f.options.out_dir = "experiment-" + f.name;
   f.options.progress = !f.quiet;
   std::fprintf(stderr, "swarm experiment %s: %zu cells x %u replicates on %u threads -> %s\n", e.name.c_str(),
@@ -384,6 +386,8 @@ int main(int argc, char** argv) {
   exq->add_option("--threads", exp_flags.options.threads, "runs in parallel")->check(CLI::PositiveNumber);
   exq->add_option("--out", exp_flags.options.out_dir, "output folder (default experiment-NAME)");
   exq->add_option("--scenarios", exp_flags.scenarios, "folder of the scenario files")->capture_default_str();
+  exq->add_option("--series", exp_flags.series, "only these series, e.g. 'MPFA*,MPFA_T*' (the ideal ch. 6 variants)")
+      ->delimiter(',');
   exq->add_flag("--quiet", exp_flags.quiet, "no progress bar");
 
   RunFlags compose_flags;

@@ -84,6 +84,21 @@ TEST(Experiment, WritesRunsStatisticsTestsAndPlots) {
   std::filesystem::remove_all(o.out_dir);
 }
 
+TEST(Experiment, OnlySeriesKeepsThoseCellsAndTheirComparisons) {
+  const Experiment all = make_experiment("ch6-set2", SWARM_SOURCE_DIR "/scenarios");
+  const Experiment ideal = only_series(all, {"MPFA*", "MPFA_T*"});
+  ASSERT_EQ(ideal.cells.size(), all.cells.size() / 2);
+  for (const auto& c : ideal.cells) EXPECT_TRUE(c.series == "MPFA*" || c.series == "MPFA_T*") << c.label;
+  ASSERT_FALSE(ideal.comparisons.empty());
+  for (const auto& c : ideal.comparisons) EXPECT_NE(c.a.find('*'), std::string::npos) << c.a;
+  try {
+    only_series(all, {"MPFA**"});
+    ADD_FAILURE() << "an unknown series must be refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("MPFA**"), std::string::npos) << e.what();
+  }
+}
+
 // A run that collects nothing has no logarithm: the slope leaves it out and the report says so.
 TEST(Experiment, SlopesSayWhichRunsCollectedNothing) {
   Experiment e = make_experiment("ch6-set3", SWARM_SOURCE_DIR "/scenarios");
