@@ -70,12 +70,18 @@ void ch6_cells(Experiment& e, const std::string& dir, int set, const std::vector
   }
 }
 
+// Distinct values of a cell field, in the order the cells first use them.
+template <class Field>
+std::vector<std::string> distinct(const Experiment& e, Field field) {
+  std::vector<std::string> out;
+  for (const auto& c : e.cells)
+    if (std::find(out.begin(), out.end(), c.*field) == out.end()) out.push_back(c.*field);
+  return out;
+}
 }  // namespace
 
 Experiment only_series(Experiment e, const std::vector<std::string>& series) {
-  std::vector<std::string> known;
-  for (const auto& c : e.cells)
-    if (std::find(known.begin(), known.end(), c.series) == known.end()) known.push_back(c.series);
+  const std::vector<std::string> known = distinct(e, &Cell::series);
   for (const auto& s : series)
     if (std::find(known.begin(), known.end(), s) == known.end()) {
       std::string list;
@@ -370,11 +376,7 @@ std::string run_experiment(const Experiment& e, const ExperimentOptions& o) {
         << csv_row(r) << std::flush;  // a long experiment stopped half-way keeps its runs
   });
 
-  std::vector<std::string> groups, series;
-  for (const auto& c : e.cells) {
-    if (std::find(groups.begin(), groups.end(), c.group) == groups.end()) groups.push_back(c.group);
-    if (std::find(series.begin(), series.end(), c.series) == series.end()) series.push_back(c.series);
-  }
+  const std::vector<std::string> groups = distinct(e, &Cell::group), series = distinct(e, &Cell::series);
   std::map<std::string, BoxStats> box;
   std::ostringstream summary, report;
   summary << "cell,group,series,x,n,median,q1,q3,notch_low,notch_high,mean,min,max\n";

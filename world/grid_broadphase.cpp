@@ -143,7 +143,9 @@ void GridBroadphase::calculateOverlappingPairs(btDispatcher* dispatcher) {
           continue;
         Proxy* pa = grid_[a.k];
         Proxy* pb = grid_[b.k];
-        if (overlap(pa, pb)) pairs_->addOverlappingPair(pa, pb);
+        // x and y overlap (tested above); the planar bodies' z ranges decide the rest.
+        if (pa->m_aabbMin.z() <= pb->m_aabbMax.z() && pb->m_aabbMin.z() <= pa->m_aabbMax.z())
+          pairs_->addOverlappingPair(pa, pb);
       }
     }
   }
