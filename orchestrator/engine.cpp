@@ -136,7 +136,7 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
     // sends is delivered before end_tick, so the order within the tick cannot matter.
     for (std::size_t i = 0; i < keys.size(); ++i) {
       w.sense(i, sense);
-      world_link.publish(sense);
+      bus.lend(sense);
       if (w.alive(i)) {
         if (i < robots.size()) transport::step_body(*links[i], robots[i], t, inbox, outbox);
         else transport::step_body(*links[i], depots[i - robots.size()], t, inbox, outbox);

@@ -18,7 +18,8 @@ class BodyLink {
   // this body (or broadcast) and passed its range filter, in (sender, seq) order. Returns false
   // while the set is incomplete: the body must not act on part of its inputs.
   virtual bool inbox(const Sense& sense, Inbox& inbox) = 0;
-  // Stamps and publishes this tick's radio messages, then the command (with their counts).
+  // Stamps and publishes this tick's radio messages, then the command (with their counts);
+  // `out` and `cmd` may be left moved-from.
   virtual void send(const Sense& sense, Outbox& out, Command& cmd) = 0;
 };
 

@@ -9,12 +9,16 @@ namespace swarm::transport {
 struct InprocBus::Slot {
   BodyKey key = 0;
   std::size_t index = 0;
-  Sense sense;
+  // What end_tick's range checks need of the body's Sense, kept beside the rest of the hot state.
   bool has_sense = false;
+  std::uint32_t sense_tick = 0;
+  Vec2 radio_position{0, 0};
+  const Sense* lent = nullptr;  // lend(): the caller's Sense, read in place until the body sends
   Command command;
   bool has_command = false;
-  Inbox delivered;  // stamped sense.tick - 1
+  Inbox delivered;  // stamped sense_tick - 1
   std::uint32_t seq = 0;
+  Sense sense;  // publish(): a copy
 };
 
 class InprocBus::Body final : public BodyLink {
@@ -22,7 +26,10 @@ class InprocBus::Body final : public BodyLink {
   Body(InprocBus& bus, Slot& slot) : bus_(bus), slot_(slot) {}
   BodyKey key() const override { return slot_.key; }
   const Sense* sense(std::uint32_t tick) override {
-    return slot_.has_sense && slot_.sense.tick == tick ? &slot_.sense : nullptr;
+    if (!slot_.has_sense || slot_.sense_tick != tick) return nullptr;
+    // A lent buffer may since hold another body's Sense (a dead body does not send).
+    if (slot_.lent) return slot_.lent->body == slot_.key && slot_.lent->tick == tick ? slot_.lent : nullptr;
+    return &slot_.sense;
   }
   bool inbox(const Sense&, Inbox& inbox) override {
     std::swap(inbox, slot_.delivered);
@@ -49,8 +56,9 @@ class InprocBus::Body final : public BodyLink {
     bus_.stats_.pheromones += out.pheromones.size();
     bus_.stats_.depot_status += out.depot_status.size();
     ++bus_.stats_.commands;
-    slot_.command = cmd;
+    slot_.command = std::move(cmd);
     slot_.has_command = true;
+    slot_.lent = nullptr;
   }
 
  private:
@@ -64,8 +72,8 @@ class InprocBus::World final : public WorldLink {
   void publish(const Sense& sense) override {
     Slot& s = bus_.slot(sense.body);
     s.sense = sense;
-    s.has_sense = true;
-    ++bus_.stats_.senses;
+    s.lent = nullptr;
+    bus_.note_sense(s, sense);
   }
   const Command* command(BodyKey body, std::uint32_t tick) override {
     Slot& s = bus_.slot(body);
@@ -92,6 +100,19 @@ InprocBus::InprocBus(std::vector<BodyKey> bodies, double communication_radius, c
 
 InprocBus::~InprocBus() = default;
 
+void InprocBus::note_sense(Slot& s, const Sense& sense) {
+  s.has_sense = true;
+  s.sense_tick = sense.tick;
+  s.radio_position = sense.radio_position;
+  ++stats_.senses;
+}
+
+void InprocBus::lend(const Sense& sense) {
+  Slot& s = slot(sense.body);
+  s.lent = &sense;
+  note_sense(s, sense);
+}
+
 InprocBus::Slot& InprocBus::slot(BodyKey key) {
   // Keys are dense per kind (robots 0.., depots kDepotKeyBase..): index them directly.
   const std::size_t i = is_depot(key) ? robots_ + (key - kDepotKeyBase) : key;
@@ -115,7 +136,7 @@ void InprocBus::end_tick(std::uint32_t tick) {
   // Addressed messages reach one receiver; broadcasts every body in range. Senders ran in key
   // order, so each receiver's list is already in (sender, seq) order.
   auto in_range = [this](const Slot& receiver, const Vec2& from) {
-    return receiver.has_sense && within_range(receiver.sense.radio_position, from, radius_);
+    return receiver.has_sense && within_range(receiver.radio_position, from, radius_);
   };
   for (auto& p : pending_pheromones_) {
     if (p.tick != tick) continue;
@@ -141,7 +162,7 @@ void InprocBus::end_tick(std::uint32_t tick) {
     // Only robots receive DepotStatus: index them by position once, then visit only those near
     // each sender (the exact test below decides).
     receiver_positions_.resize(robots_);
-    for (std::size_t i = 0; i < robots_; ++i) receiver_positions_[i] = slots_[i]->sense.radio_position;
+    for (std::size_t i = 0; i < robots_; ++i) receiver_positions_[i] = slots_[i]->radio_position;
     receivers_.rebuild(receiver_positions_);
     for (const auto& d : pending_status_) {
       if (d.tick != tick) continue;

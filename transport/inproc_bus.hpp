@@ -21,6 +21,9 @@ class InprocBus {
 
   BodyLink& body(BodyKey key);
   WorldLink& world();
+  // publish() without the copy: the body reads `sense` in place, so it must outlive the body's
+  // send of that tick. The engine senses and steps each body in turn, into one hot buffer.
+  void lend(const Sense& sense);
   // Delivers everything stamped `tick`; call after every body has sent at `tick`.
   void end_tick(std::uint32_t tick);
   // What the DDS liveliness of a depot tells every body: in process, the engine says it.
@@ -37,6 +40,7 @@ class InprocBus {
   class World;
   struct Slot;
   Slot& slot(BodyKey key);
+  void note_sense(Slot& s, const Sense& sense);
 
   std::vector<std::unique_ptr<Slot>> slots_;  // key order
   std::size_t robots_ = 0;                    // keys 0..robots_-1 are robots, dense

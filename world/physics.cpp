@@ -5,6 +5,7 @@
 #include <LinearMath/btQuickprof.h>
 
 #include <algorithm>
+#include <map>
 #include <mutex>
 
 #include "world/grid_broadphase.hpp"
@@ -14,7 +15,6 @@ namespace {
 
 constexpr int kSolidGroup = 1 << 6;
 constexpr int kWallGroup = 1 << 7;
-constexpr int kInertGroup = 1 << 8;
 constexpr int kWallHandle = -1;
 constexpr double kWideBody = 2.0;  // m: wider bodies (walls, obstacles) stay out of the grid
 
@@ -47,7 +47,7 @@ struct Physics::Impl {
   std::unique_ptr<btBroadphaseInterface> broadphase;
   btCollisionWorld world{&dispatcher, broadphase.get(), &config};
   std::vector<std::unique_ptr<btCollisionObject>> walls;
-  std::vector<std::unique_ptr<btSphereShape>> shapes;
+  std::map<double, std::unique_ptr<btSphereShape>> shapes;  // by radius
   std::vector<std::unique_ptr<btCollisionObject>> bodies;
   std::vector<bool> solid;
   std::vector<Vec2> correction;
@@ -79,7 +79,8 @@ Physics::Physics(const Rect& arena) : impl_(std::make_unique<Impl>(arena)) {
 }
 
 Physics::~Physics() {
-  for (auto& b : impl_->bodies) impl_->world.removeCollisionObject(b.get());
+  for (auto& b : impl_->bodies)
+    if (b) impl_->world.removeCollisionObject(b.get());
   for (auto& w : impl_->walls) impl_->world.removeCollisionObject(w.get());
 }
 
@@ -101,31 +102,33 @@ void Physics::add_box(const Rect& box) {
 std::size_t Physics::size() const { return impl_->bodies.size(); }
 
 std::size_t Physics::add_disc(const Vec2& p, double radius, bool solid) {
-  auto shape = std::make_unique<btSphereShape>(radius);
+  const std::size_t handle = impl_->bodies.size();
+  impl_->solid.push_back(solid);
+  impl_->correction.emplace_back(0, 0);
+  // A body that touches nothing stays out of Bullet: it would only be moved and bounded each tick.
+  if (!solid) {
+    impl_->bodies.push_back(nullptr);
+    return handle;
+  }
+  // One shape per radius, shared: a tick reads each body's shape, so fewer of them stay cached.
+  auto& shape = impl_->shapes[radius];
+  if (!shape) shape = std::make_unique<btSphereShape>(radius);
   auto o = std::make_unique<btCollisionObject>();
   o->setCollisionShape(shape.get());
   btTransform tr;
   tr.setIdentity();
   tr.setOrigin(btVector3(p.x(), p.y(), 0));
   o->setWorldTransform(tr);
-  const std::size_t handle = impl_->bodies.size();
   o->setUserIndex(static_cast<int>(handle));
-  if (solid) {
-    impl_->world.addCollisionObject(o.get(), kSolidGroup, kSolidGroup | kWallGroup);
-  } else {
-    o->setCollisionFlags(btCollisionObject::CF_NO_CONTACT_RESPONSE);
-    impl_->world.addCollisionObject(o.get(), kInertGroup, 0);
-  }
-  impl_->shapes.push_back(std::move(shape));
+  impl_->world.addCollisionObject(o.get(), kSolidGroup, kSolidGroup | kWallGroup);
   impl_->bodies.push_back(std::move(o));
-  impl_->solid.push_back(solid);
-  impl_->correction.emplace_back(0, 0);
   return handle;
 }
 
 int Physics::resolve(std::vector<Vec2>& positions) {
   auto& I = *impl_;
   for (std::size_t i = 0; i < I.bodies.size(); ++i) {
+    if (!I.bodies[i]) continue;
     btTransform tr;
     tr.setIdentity();
     tr.setOrigin(btVector3(positions[i].x(), positions[i].y(), 0));

@@ -22,7 +22,7 @@ class Physics {
   Physics& operator=(const Physics&) = delete;
 
   // Handles are dense and in insertion order; solid bodies collide with walls and each other,
-  // others are present (queries, pictures) but never touch anything.
+  // others keep a handle but never touch anything (Bullet does not hold them).
   std::size_t add_disc(const Vec2& p, double radius, bool solid);
   // A static box, like a wall: solid bodies are pushed out of it (ch. 7 obstacles).
   void add_box(const Rect& box);

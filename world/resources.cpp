@@ -7,45 +7,44 @@
 namespace swarm::world {
 
 std::uint32_t ResourceField::add(const Vec2& p) {
-  const auto id = static_cast<std::uint32_t>(items_.size());
-  items_.push_back({p, ResourceState::kOnGround, 0});
+  const auto id = static_cast<std::uint32_t>(states_.size());
+  places_.push_back({p, 0});
+  states_.push_back(ResourceState::kOnGround);
   grid_.insert(id, p);
   return id;
 }
 
 void ResourceField::pick_up(std::uint32_t id, std::uint32_t robot) {
-  Resource& r = items_.at(id);
-  if (r.state != ResourceState::kOnGround)
+  Place& r = places_.at(id);
+  if (states_[id] != ResourceState::kOnGround)
     throw std::logic_error("resource " + std::to_string(id) + " picked up but not on the ground");
   grid_.remove(id, r.position);
-  r.state = ResourceState::kCarried;
+  states_[id] = ResourceState::kCarried;
   r.holder = robot;
 }
 
 void ResourceField::put_down(std::uint32_t id, const Vec2& p) {
-  Resource& r = items_.at(id);
-  r.state = ResourceState::kOnGround;
+  Place& r = places_.at(id);
+  states_[id] = ResourceState::kOnGround;
   r.position = p;
   r.holder = 0;
   grid_.insert(id, p);
 }
 
 void ResourceField::deliver(std::uint32_t id, std::uint32_t depot) {
-  Resource& r = items_.at(id);
-  r.state = ResourceState::kDelivered;
+  Place& r = places_.at(id);
+  states_[id] = ResourceState::kDelivered;
   r.holder = depot;
 }
 
 ResourceCounts ResourceField::recount() const {
+  std::uint64_t n[4] = {0, 0, 0, 0};
+  for (ResourceState st : states_) ++n[static_cast<std::uint8_t>(st) & 3];
   ResourceCounts c;
-  for (const auto& r : items_) {
-    switch (r.state) {
-      case ResourceState::kOnGround: ++c.on_ground; break;
-      case ResourceState::kCarried: ++c.carried; break;
-      case ResourceState::kHeld: ++c.held; break;
-      case ResourceState::kDelivered: ++c.delivered; break;
-    }
-  }
+  c.on_ground = n[static_cast<int>(ResourceState::kOnGround)];
+  c.carried = n[static_cast<int>(ResourceState::kCarried)];
+  c.held = n[static_cast<int>(ResourceState::kHeld)];
+  c.delivered = n[static_cast<int>(ResourceState::kDelivered)];
   return c;
 }
 

@@ -31,8 +31,10 @@ class ResourceField {
   void put_down(std::uint32_t id, const Vec2& p);
   void deliver(std::uint32_t id, std::uint32_t depot);
 
-  const Resource& operator[](std::uint32_t id) const { return items_[id]; }
-  std::uint32_t size() const { return static_cast<std::uint32_t>(items_.size()); }
+  Resource operator[](std::uint32_t id) const {
+    return {places_[id].position, states_[id], places_[id].holder};
+  }
+  std::uint32_t size() const { return static_cast<std::uint32_t>(states_.size()); }
   // Recounted from the items themselves: the conservation invariant's primary data.
   ResourceCounts recount() const;
 
@@ -41,7 +43,7 @@ class ResourceField {
   void for_each_within(const Vec2& centre, double r, F&& f) const {
     const double r2 = r * r;
     grid_.for_each_near(centre, r, [&](std::uint32_t id) {
-      const double d2 = distance_sq(items_[id].position, centre);
+      const double d2 = distance_sq(places_[id].position, centre);
       if (d2 <= r2) f(id, d2);
     });
   }
@@ -49,7 +51,13 @@ class ResourceField {
   bool any_within(const Vec2& centre, double r) const;
 
  private:
-  std::vector<Resource> items_;
+  struct Place {
+    Vec2 position;
+    std::uint32_t holder;
+  };
+  std::vector<Place> places_;
+  // Apart from the places: the per-tick recount reads one byte per resource ever placed.
+  std::vector<ResourceState> states_;
   CellGrid grid_;
 };
 

@@ -583,7 +583,7 @@ void World::check_conservation() {
     const Robot& r = robots_[i];
     if (!r.carrying) continue;
     ++carried_by_robots;
-    const Resource& res = field_[r.resource];
+    const Resource res = field_[r.resource];
     if (res.state != ResourceState::kCarried || res.holder != i)
       throw InvariantViolation("tick " + std::to_string(tick_) + ": robot-" + std::to_string(i) +
                                " carries r" + std::to_string(r.resource) +
