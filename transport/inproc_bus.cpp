@@ -2,6 +2,7 @@
 #include "transport/inproc_bus.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <stdexcept>
 
 namespace swarm::transport {
@@ -18,23 +19,28 @@ struct InprocBus::Slot {
   bool has_command = false;
   Inbox delivered;  // stamped sense_tick - 1
   std::uint32_t seq = 0;
-  Sense sense;  // publish(): a copy
+  std::unique_ptr<Sense> copy;  // publish(): allocated on first use, apart from the hot state
 };
 
+// A body's link is its slot: one contiguous array of them, visited in key order every tick.
 class InprocBus::Body final : public BodyLink {
  public:
-  Body(InprocBus& bus, Slot& slot) : bus_(bus), slot_(slot) {}
+  Body(InprocBus& bus, BodyKey key, std::size_t index) : bus_(&bus) {
+    slot_.key = key;
+    slot_.index = index;
+  }
+  Slot& slot() { return slot_; }
   BodyKey key() const override { return slot_.key; }
   const Sense* sense(std::uint32_t tick) override {
     if (!slot_.has_sense || slot_.sense_tick != tick) return nullptr;
     // A lent buffer may since hold another body's Sense (a dead body does not send).
     if (slot_.lent) return slot_.lent->body == slot_.key && slot_.lent->tick == tick ? slot_.lent : nullptr;
-    return &slot_.sense;
+    return slot_.copy.get();
   }
   bool inbox(const Sense&, Inbox& inbox) override {
     std::swap(inbox, slot_.delivered);
     slot_.delivered.clear();
-    inbox.depots_down = bus_.depots_down_;
+    inbox.depots_down = bus_->depots_down_;
     return true;
   }
   void send(const Sense& sense, Outbox& out, Command& cmd) override {
@@ -44,26 +50,26 @@ class InprocBus::Body final : public BodyLink {
       p.sender = slot_.key;
       p.seq = slot_.seq++;
       p.sender_position = sense.radio_position;
-      bus_.pending_pheromones_.push_back(std::move(p));
+      bus_->pending_pheromones_.push_back(std::move(p));
     }
     for (auto& d : out.depot_status) {
       d.tick = sense.tick;
       d.depot = slot_.key;
       d.seq = slot_.seq++;
       d.sender_position = sense.radio_position;
-      bus_.pending_status_.push_back(d);
+      bus_->pending_status_.push_back(d);
     }
-    bus_.stats_.pheromones += out.pheromones.size();
-    bus_.stats_.depot_status += out.depot_status.size();
-    ++bus_.stats_.commands;
+    bus_->stats_.pheromones += out.pheromones.size();
+    bus_->stats_.depot_status += out.depot_status.size();
+    ++bus_->stats_.commands;
     slot_.command = std::move(cmd);
     slot_.has_command = true;
     slot_.lent = nullptr;
   }
 
  private:
-  InprocBus& bus_;
-  Slot& slot_;
+  InprocBus* bus_;
+  Slot slot_;
 };
 
 class InprocBus::World final : public WorldLink {
@@ -71,7 +77,8 @@ class InprocBus::World final : public WorldLink {
   explicit World(InprocBus& bus) : bus_(bus) {}
   void publish(const Sense& sense) override {
     Slot& s = bus_.slot(sense.body);
-    s.sense = sense;
+    if (!s.copy) s.copy = std::make_unique<Sense>();
+    *s.copy = sense;
     s.lent = nullptr;
     bus_.note_sense(s, sense);
   }
@@ -88,12 +95,10 @@ InprocBus::InprocBus(std::vector<BodyKey> bodies, double communication_radius, c
     : radius_(communication_radius), receivers_(area, communication_radius) {
   if (!std::is_sorted(bodies.begin(), bodies.end()))
     throw std::invalid_argument("InprocBus: bodies must be in key order");
+  bodies_.reserve(bodies.size());
   for (BodyKey k : bodies) {
     if (!is_depot(k)) ++robots_;
-    slots_.push_back(std::make_unique<Slot>());
-    slots_.back()->key = k;
-    slots_.back()->index = slots_.size() - 1;
-    body_links_.push_back(std::make_unique<Body>(*this, *slots_.back()));
+    bodies_.emplace_back(*this, k, bodies_.size());
   }
   world_link_ = std::make_unique<World>(*this);
 }
@@ -116,9 +121,9 @@ void InprocBus::lend(const Sense& sense) {
 InprocBus::Slot& InprocBus::slot(BodyKey key) {
   // Keys are dense per kind (robots 0.., depots kDepotKeyBase..): index them directly.
   const std::size_t i = is_depot(key) ? robots_ + (key - kDepotKeyBase) : key;
-  if (i >= slots_.size() || slots_[i]->key != key)
+  if (i >= bodies_.size() || bodies_[i].key() != key)
     throw std::out_of_range("InprocBus: unknown body " + body_name(key));
-  return *slots_[i];
+  return bodies_[i].slot();
 }
 
 void InprocBus::set_depot_down(std::uint32_t depot, bool down) {
@@ -128,7 +133,7 @@ void InprocBus::set_depot_down(std::uint32_t depot, bool down) {
   if (!down && listed) depots_down_.erase(it);
 }
 
-BodyLink& InprocBus::body(BodyKey key) { return *body_links_[slot(key).index]; }
+BodyLink& InprocBus::body(BodyKey key) { return bodies_[slot(key).index]; }
 
 WorldLink& InprocBus::world() { return *world_link_; }
 
@@ -150,10 +155,11 @@ void InprocBus::end_tick(std::uint32_t tick) {
       }
       continue;
     }
-    for (auto& r : slots_) {
-      if (r->key == p.sender || !receives(r->key, Topic::kPheromone)) continue;
-      if (in_range(*r, p.sender_position)) {
-        r->delivered.pheromones.push_back(p);
+    for (auto& b : bodies_) {
+      Slot& r = b.slot();
+      if (r.key == p.sender || !receives(r.key, Topic::kPheromone)) continue;
+      if (in_range(r, p.sender_position)) {
+        r.delivered.pheromones.push_back(p);
         ++stats_.radio_deliveries;
       }
     }
@@ -162,12 +168,12 @@ void InprocBus::end_tick(std::uint32_t tick) {
     // Only robots receive DepotStatus: index them by position once, then visit only those near
     // each sender (the exact test below decides).
     receiver_positions_.resize(robots_);
-    for (std::size_t i = 0; i < robots_; ++i) receiver_positions_[i] = slots_[i]->radio_position;
+    for (std::size_t i = 0; i < robots_; ++i) receiver_positions_[i] = bodies_[i].slot().radio_position;
     receivers_.rebuild(receiver_positions_);
     for (const auto& d : pending_status_) {
       if (d.tick != tick) continue;
       receivers_.for_each_near(d.sender_position, radius_, [&](std::uint32_t i) {
-        Slot& r = *slots_[i];
+        Slot& r = bodies_[i].slot();
         if (in_range(r, d.sender_position)) {
           r.delivered.depot_status.push_back(d);
           ++stats_.radio_deliveries;

@@ -42,9 +42,8 @@ class InprocBus {
   Slot& slot(BodyKey key);
   void note_sense(Slot& s, const Sense& sense);
 
-  std::vector<std::unique_ptr<Slot>> slots_;  // key order
-  std::size_t robots_ = 0;                    // keys 0..robots_-1 are robots, dense
-  std::vector<std::unique_ptr<Body>> body_links_;
+  std::vector<Body> bodies_;  // key order; never resized after construction
+  std::size_t robots_ = 0;    // keys 0..robots_-1 are robots, dense
   std::unique_ptr<World> world_link_;
   double radius_;
   std::vector<Pheromone> pending_pheromones_;
