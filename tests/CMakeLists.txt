@@ -8,6 +8,7 @@ add_executable(swarm_tests
   world_test.cpp
   engine_test.cpp
   manifest_test.cpp
+  bus_test.cpp
   kmeans_test.cpp
   transport_network_test.cpp
   evolve_test.cpp
