@@ -10,6 +10,7 @@ namespace swarm::world {
 
 struct GridBroadphase::Proxy : btBroadphaseProxy {
   using btBroadphaseProxy::btBroadphaseProxy;
+  bool moved = true;  // its box changed since the last calculateOverlappingPairs
 };
 
 namespace {
@@ -53,6 +54,11 @@ void GridBroadphase::destroyProxy(btBroadphaseProxy* proxy, btDispatcher* dispat
 
 void GridBroadphase::setAabb(btBroadphaseProxy* proxy, const btVector3& aabb_min, const btVector3& aabb_max,
                              btDispatcher*) {
+  const auto differs = [](const btVector3& a, const btVector3& b) {
+    return a.x() != b.x() || a.y() != b.y() || a.z() != b.z();
+  };
+  if (differs(proxy->m_aabbMin, aabb_min) || differs(proxy->m_aabbMax, aabb_max))
+    static_cast<Proxy*>(proxy)->moved = true;
   proxy->m_aabbMin = aabb_min;
   proxy->m_aabbMax = aabb_max;
 }
@@ -124,22 +130,35 @@ void GridBroadphase::calculateOverlappingPairs(btDispatcher* dispatcher) {
   for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
   cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
   boxes_.resize(grid_.size());
+  cell_moved_.assign(cells, 0);
   for (std::size_t k = 0; k < grid_.size(); ++k) {
     const Proxy* p = grid_[k];
     boxes_[cursor_[cell_index_[k]]++] = {p->m_aabbMin.x(), p->m_aabbMin.y(), p->m_aabbMax.x(), p->m_aabbMax.y(),
-                                         static_cast<std::uint32_t>(k)};
+                                         static_cast<std::uint32_t>(k), p->moved};
+    if (p->moved) cell_moved_[cell_index_[k]] = 1;
   }
+  // Two bodies whose boxes did not change overlap as they did, and their pair is in the cache
+  // already: only pairs with a moved body are tested, in the same order as a full pass, so the
+  // cache changes exactly as it would (a later contact pass moves few bodies).
+  const auto moved_near = [&](int cx, int cy) {
+    for (int y = std::max(0, cy - 1); y <= std::min(ny_ - 1, cy + 1); ++y)
+      for (int x = std::max(0, cx - 1); x <= std::min(nx_ - 1, cx + 1); ++x)
+        if (cell_moved_[static_cast<std::size_t>(x) + nx_ * y]) return true;
+    return false;
+  };
   for (std::size_t i = 0; i < boxes_.size(); ++i) {
     const Box& a = boxes_[i];
     const int cell = cell_index_[a.k];
     const int cx = cell % nx_, cy = cell / nx_;
+    if (!a.moved && !moved_near(cx, cy)) continue;
     for (int y = std::max(0, cy - 1); y <= std::min(ny_ - 1, cy + 1); ++y) {
       // Cells of one row are contiguous in boxes_: one range per row.
       const int from = cell_start_[std::max(0, cx - 1) + nx_ * y];
       const int to = cell_start_[std::min(nx_ - 1, cx + 1) + nx_ * y + 1];
       for (int j = from; j < to; ++j) {
         const Box& b = boxes_[j];
-        if (b.k <= a.k || a.max_x < b.min_x || b.max_x < a.min_x || a.max_y < b.min_y || b.max_y < a.min_y)
+        if (b.k <= a.k || !(a.moved || b.moved) || a.max_x < b.min_x || b.max_x < a.min_x ||
+            a.max_y < b.min_y || b.max_y < a.min_y)
           continue;
         Proxy* pa = grid_[a.k];
         Proxy* pb = grid_[b.k];
@@ -149,12 +168,25 @@ void GridBroadphase::calculateOverlappingPairs(btDispatcher* dispatcher) {
       }
     }
   }
+  // A wide body against the grid bodies in the cells its box covers (a grid body that overlaps
+  // it has its centre within one cell of the box), added in grid order as a scan of all would.
   for (std::size_t a = 0; a < wide_.size(); ++a) {
-    for (Proxy* g : grid_)
-      if (overlap(wide_[a], g)) pairs_->addOverlappingPair(wide_[a], g);
+    const bool am = wide_[a]->moved;
+    const btVector3 margin(cell_, cell_, 0);
+    const btVector3 lo = wide_[a]->m_aabbMin - margin, hi = wide_[a]->m_aabbMax + margin;
+    hits_.clear();
+    for (int y = cell_of(lo, 1); y <= cell_of(hi, 1); ++y) {
+      const int from = cell_start_[cell_of(lo, 0) + nx_ * y];
+      const int to = cell_start_[cell_of(hi, 0) + nx_ * y + 1];
+      for (int j = from; j < to; ++j)
+        if ((am || boxes_[j].moved) && overlap(wide_[a], grid_[boxes_[j].k])) hits_.push_back(boxes_[j].k);
+    }
+    std::sort(hits_.begin(), hits_.end());
+    for (std::uint32_t k : hits_) pairs_->addOverlappingPair(wide_[a], grid_[k]);
     for (std::size_t b = a + 1; b < wide_.size(); ++b)
-      if (overlap(wide_[a], wide_[b])) pairs_->addOverlappingPair(wide_[a], wide_[b]);
+      if ((am || wide_[b]->moved) && overlap(wide_[a], wide_[b])) pairs_->addOverlappingPair(wide_[a], wide_[b]);
   }
+  for (const auto& p : proxies_) p->moved = false;
 }
 
 }  // namespace swarm::world

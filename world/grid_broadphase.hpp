@@ -49,10 +49,13 @@ class GridBroadphase final : public btBroadphaseInterface {
   struct Box {
     double min_x, min_y, max_x, max_y;
     std::uint32_t k;  // index in grid_
+    bool moved;
   };
   std::vector<int> cell_start_, cursor_, cell_index_;
+  std::vector<std::uint8_t> cell_moved_;  // a moved body has its centre here
   std::vector<Box> boxes_;  // grid bodies' boxes in cell order
   std::vector<Proxy*> grid_, wide_;
+  std::vector<std::uint32_t> hits_;  // grid bodies overlapping one wide body
 };
 
 }  // namespace swarm::world

@@ -5,6 +5,7 @@
 #include <LinearMath/btQuickprof.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <mutex>
 
@@ -51,12 +52,14 @@ struct Physics::Impl {
   std::vector<std::unique_ptr<btCollisionObject>> bodies;
   std::vector<bool> solid;
   std::vector<Vec2> correction;
+  std::vector<Vec2> placed;  // where Bullet holds each body now (NaN: never placed by resolve)
   std::unique_ptr<btBoxShape> shape_x, shape_y;  // walls along x (top, bottom) and along y
   std::vector<std::unique_ptr<btBoxShape>> box_shapes;
 };
 
 Physics::Physics(const Rect& arena) : impl_(std::make_unique<Impl>(arena)) {
   disable_bullet_profiler();
+  impl_->world.setForceUpdateAllAabbs(false);  // only active (moved) bodies get new boxes
   const double t = 0.05;  // wall half-thickness
   const double w = arena.width(), h = arena.height();
   impl_->shape_x = std::make_unique<btBoxShape>(btVector3(w / 2 + 2 * t, t, 0.5));
@@ -105,6 +108,7 @@ std::size_t Physics::add_disc(const Vec2& p, double radius, bool solid) {
   const std::size_t handle = impl_->bodies.size();
   impl_->solid.push_back(solid);
   impl_->correction.emplace_back(0, 0);
+  impl_->placed.emplace_back(std::nan(""), std::nan(""));
   // A body that touches nothing stays out of Bullet: it would only be moved and bounded each tick.
   if (!solid) {
     impl_->bodies.push_back(nullptr);
@@ -127,13 +131,22 @@ std::size_t Physics::add_disc(const Vec2& p, double radius, bool solid) {
 
 int Physics::resolve(std::vector<Vec2>& positions) {
   auto& I = *impl_;
+  // A body that has not moved since the last pass sleeps: Bullet keeps its box and skips the
+  // narrowphase of pairs where both sleep, whose contacts are the ones it already holds. Exact,
+  // and the later contact passes then pay mostly for the bodies they moved.
   for (std::size_t i = 0; i < I.bodies.size(); ++i) {
+    I.correction[i] = Vec2(0, 0);
     if (!I.bodies[i]) continue;
+    if (positions[i] == I.placed[i]) {
+      I.bodies[i]->forceActivationState(ISLAND_SLEEPING);
+      continue;
+    }
     btTransform tr;
     tr.setIdentity();
     tr.setOrigin(btVector3(positions[i].x(), positions[i].y(), 0));
     I.bodies[i]->setWorldTransform(tr);
-    I.correction[i] = Vec2(0, 0);
+    I.bodies[i]->forceActivationState(ACTIVE_TAG);
+    I.placed[i] = positions[i];
   }
   I.world.performDiscreteCollisionDetection();
   int contacts = 0;
