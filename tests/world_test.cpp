@@ -142,8 +142,8 @@ TEST(Physics, OverlappingRobotsArePushedApartAndWallsHold) {
   EXPECT_EQ(p[3], Vec2(0.05, 0));
 }
 
-// The grid broadphase must find every overlapping pair, whatever the mix of sizes, and forget
-// pairs that came apart: brute force over all pairs is the reference.
+// The grid broadphase must find every overlapping pair, whatever the mix of sizes, forget pairs
+// that came apart, and keep those of bodies that did not move: brute force is the reference.
 TEST(Physics, GridBroadphaseFindsExactlyTheOverlapsBruteForceFinds) {
   const Rect arena = Rect::centred(30, 30);
   Physics ph(arena);
@@ -178,6 +178,17 @@ TEST(Physics, GridBroadphaseFindsExactlyTheOverlapsBruteForceFinds) {
   q = p;
   q.emplace_back(0, 0);
   EXPECT_EQ(ph.resolve(q), brute());
+  // Move one body in seven (the others keep their boxes and sleep), then none: the unmoved
+  // pairs' contacts are the ones Bullet holds, the moved bodies' are new.
+  for (std::size_t i = 0; i < p.size(); i += 7) p[i] = Vec2(p[i].x() * 0.3, p[i].y() * 0.3);
+  q = p;
+  q.emplace_back(0, 0);
+  const int partly = brute();
+  ASSERT_GT(partly, 50);
+  EXPECT_EQ(ph.resolve(q), partly);
+  q = p;
+  q.emplace_back(0, 0);
+  EXPECT_EQ(ph.resolve(q), partly);
 }
 
 struct TwoRobots {
