@@ -9,7 +9,6 @@ namespace swarm::transport {
 
 struct InprocBus::Slot {
   BodyKey key = 0;
-  std::size_t index = 0;
   // What end_tick's range checks need of the body's Sense, kept beside the rest of the hot state.
   bool has_sense = false;
   std::uint32_t sense_tick = 0;
@@ -25,10 +24,7 @@ struct InprocBus::Slot {
 // A body's link is its slot: one contiguous array of them, visited in key order every tick.
 class InprocBus::Body final : public BodyLink {
  public:
-  Body(InprocBus& bus, BodyKey key, std::size_t index) : bus_(&bus) {
-    slot_.key = key;
-    slot_.index = index;
-  }
+  Body(InprocBus& bus, BodyKey key) : bus_(&bus) { slot_.key = key; }
   Slot& slot() { return slot_; }
   BodyKey key() const override { return slot_.key; }
   const Sense* sense(std::uint32_t tick) override {
@@ -98,7 +94,7 @@ InprocBus::InprocBus(std::vector<BodyKey> bodies, double communication_radius, c
   bodies_.reserve(bodies.size());
   for (BodyKey k : bodies) {
     if (!is_depot(k)) ++robots_;
-    bodies_.emplace_back(*this, k, bodies_.size());
+    bodies_.emplace_back(*this, k);
   }
   world_link_ = std::make_unique<World>(*this);
 }
@@ -118,13 +114,15 @@ void InprocBus::lend(const Sense& sense) {
   note_sense(s, sense);
 }
 
-InprocBus::Slot& InprocBus::slot(BodyKey key) {
+InprocBus::Body& InprocBus::at(BodyKey key) {
   // Keys are dense per kind (robots 0.., depots kDepotKeyBase..): index them directly.
   const std::size_t i = is_depot(key) ? robots_ + (key - kDepotKeyBase) : key;
   if (i >= bodies_.size() || bodies_[i].key() != key)
     throw std::out_of_range("InprocBus: unknown body " + body_name(key));
-  return bodies_[i].slot();
+  return bodies_[i];
 }
+
+InprocBus::Slot& InprocBus::slot(BodyKey key) { return at(key).slot(); }
 
 void InprocBus::set_depot_down(std::uint32_t depot, bool down) {
   auto it = std::lower_bound(depots_down_.begin(), depots_down_.end(), depot);
@@ -133,7 +131,7 @@ void InprocBus::set_depot_down(std::uint32_t depot, bool down) {
   if (!down && listed) depots_down_.erase(it);
 }
 
-BodyLink& InprocBus::body(BodyKey key) { return bodies_[slot(key).index]; }
+BodyLink& InprocBus::body(BodyKey key) { return at(key); }
 
 WorldLink& InprocBus::world() { return *world_link_; }
 

@@ -39,6 +39,7 @@ class InprocBus {
   class Body;
   class World;
   struct Slot;
+  Body& at(BodyKey key);
   Slot& slot(BodyKey key);
   void note_sense(Slot& s, const Sense& sense);
 

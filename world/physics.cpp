@@ -49,8 +49,7 @@ struct Physics::Impl {
   btCollisionWorld world{&dispatcher, broadphase.get(), &config};
   std::vector<std::unique_ptr<btCollisionObject>> walls;
   std::map<double, std::unique_ptr<btSphereShape>> shapes;  // by radius
-  std::vector<std::unique_ptr<btCollisionObject>> bodies;
-  std::vector<bool> solid;
+  std::vector<std::unique_ptr<btCollisionObject>> bodies;  // by handle; null: not solid
   std::vector<Vec2> correction;
   std::vector<Vec2> placed;  // where Bullet holds each body now (NaN: never placed by resolve)
   std::unique_ptr<btBoxShape> shape_x, shape_y;  // walls along x (top, bottom) and along y
@@ -106,7 +105,6 @@ std::size_t Physics::size() const { return impl_->bodies.size(); }
 
 std::size_t Physics::add_disc(const Vec2& p, double radius, bool solid) {
   const std::size_t handle = impl_->bodies.size();
-  impl_->solid.push_back(solid);
   impl_->correction.emplace_back(0, 0);
   impl_->placed.emplace_back(std::nan(""), std::nan(""));
   // A body that touches nothing stays out of Bullet: it would only be moved and bounded each tick.
@@ -169,7 +167,7 @@ int Physics::resolve(std::vector<Vec2>& positions) {
     }
   }
   for (std::size_t i = 0; i < I.bodies.size(); ++i)
-    if (I.solid[i]) positions[i] += I.correction[i];
+    if (I.bodies[i]) positions[i] += I.correction[i];  // only solid bodies are in Bullet
   return contacts;
 }
 
