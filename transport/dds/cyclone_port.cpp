@@ -218,8 +218,8 @@ class CyclonePort final : public Port {
       sense_writers_[b] = writer(topic(&swarmdds_Sense_desc, sense_topic(b)), rt ? 1 : 8, false, rt, !rt);
     for (BodyKey b : spec.sense_readers)
       sense_readers_.push_back(reader(topic(&swarmdds_Sense_desc, sense_topic(b)), rt ? 1 : 8, false, rt, !rt));
-    if (spec.write_commands) command_writer_ = writer(topic(&swarmdds_Command_desc, kCommandTopic), rt ? 1 : 8, kByMode, rt);
-    if (spec.read_commands) command_reader_ = reader(topic(&swarmdds_Command_desc, kCommandTopic), rt ? 1 : 8, kByMode, rt);
+    if (spec.write_commands) command_writer_ = writer(topic(&swarmdds_Command_desc, kCommandTopic), rt ? 1 : 8, kManual, rt);
+    if (spec.read_commands) command_reader_ = reader(topic(&swarmdds_Command_desc, kCommandTopic), rt ? 1 : 8, kManual, rt);
     if (spec.write_visits) visit_writer_ = writer(topic(&swarmdds_Pheromone_desc, kVisitTopic), 64, false, false, true);
     if (spec.read_visits)
       visit_reader_ = reader(filtered(&swarmdds_Pheromone_desc, kVisitTopic, &pheromone_filter), 64, false, false, true);
@@ -260,6 +260,7 @@ class CyclonePort final : public Port {
   void write(const Clock& x) override { auto c = to_c(x); dds_write(clock_writer_, &c); }
   void assert_liveliness() override {
     if (status_writer_) dds_assert_liveliness(status_writer_);
+    if (command_writer_ && !spec_.realtime) dds_assert_liveliness(command_writer_);
   }
 
   void drain(Arrivals& out) override {
@@ -358,9 +359,9 @@ class CyclonePort final : public Port {
     return t;
   }
 
-  // Liveliness: none; the Commands' (manual in real time, automatic in lock-step); manual by
-  // topic (DepotStatus: robots watch each depot, asserted by the depot).
-  enum Liveliness { kNone = 0, kByMode = 1, kManual = 2 };
+  // Liveliness: none, or manual by topic (Command: the world watches each body; DepotStatus:
+  // robots watch each depot).
+  enum Liveliness { kNone = 0, kManual = 1 };
   dds_qos_t* qos(int depth, int liveliness, bool best_effort, bool transient_local, bool writer) const {
     dds_qos_t* q = dds_create_qos();
     const bool reliable = !best_effort && !(writer && spec_.best_effort_writers);
@@ -373,13 +374,10 @@ class CyclonePort final : public Port {
     dds_qset_resource_limits(q, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
     const dds_data_representation_id_t xcdr1[] = {DDS_DATA_REPRESENTATION_XCDR1};
     dds_qset_data_representation(q, 1, xcdr1);
-    // Real time: asserted by the Commands themselves, 32 a second (automatic liveliness adds a
-    // participant message to every peer every period). Lock-step: automatic, because a world
-    // waiting for one body stops every other body's Commands.
+    // Asserted by the samples and by the owner every quarter lease (Port::assert_liveliness):
+    // automatic liveliness would send a participant message to every peer, N^2 in all.
     if (liveliness != kNone)
-      dds_qset_liveliness(q, spec_.realtime || liveliness == kManual ? DDS_LIVELINESS_MANUAL_BY_TOPIC
-                                                                     : DDS_LIVELINESS_AUTOMATIC,
-                          DDS_MSECS(spec_.liveliness_lease.count()));
+      dds_qset_liveliness(q, DDS_LIVELINESS_MANUAL_BY_TOPIC, DDS_MSECS(spec_.liveliness_lease.count()));
     return q;
   }
   dds_entity_t writer(dds_entity_t topic, int depth, int liveliness = kNone, bool best_effort = false,

@@ -413,6 +413,7 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
 
   void assert_liveliness() override {
     if (status_writer_) status_writer_->assert_liveliness();
+    if (command_writer_ && !spec_.realtime) command_writer_->assert_liveliness();
   }
 
   void set_filter(const Vec2& c, double half) override {
@@ -530,6 +531,13 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     // A lost sample is repaired after the next heartbeat: Fast DDS's 3 s default would stall a
     // lock-step tick that long on a lossy link (Cyclone's is 100 ms).
     q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0.1);
+    // No heartbeat with the data once samples leave the history unacknowledged (at hundreds of
+    // ticks a second, every sample after the 8th in a heartbeat period): each one asks every
+    // reader for an ACKNACK. The periodic heartbeat still repairs losses.
+    q.reliable_writer_qos().disable_heartbeat_piggyback = true;
+    // A sent sample stays "underway" (NACKs for it ignored) for 50 ms: the default 0 wakes the
+    // event thread for every sample to every reliable reader.
+    q.reliable_writer_qos().times.nackSupressionDuration = eprosima::fastrtps::Duration_t(0.05);
     q.history().kind = fd::KEEP_LAST_HISTORY_QOS;
     q.history().depth = 8;
     return q;
@@ -546,10 +554,10 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
   }
   fd::DataWriterQos qos_command() const {
     fd::DataWriterQos q = qos_volatile();
-    // Real time: asserted by the Commands themselves, 32 a second (automatic liveliness adds a
-    // participant message to every peer every period). Lock-step: automatic, because a world
-    // waiting for one body stops every other body's Commands.
-    q.liveliness().kind = spec_.realtime ? fd::MANUAL_BY_TOPIC_LIVELINESS_QOS : fd::AUTOMATIC_LIVELINESS_QOS;
+    // Manual by topic: asserted by the Commands and, in lock-step, by the body every quarter
+    // lease while it waits. Automatic liveliness would send a participant message to every peer
+    // (not only the world) every quarter lease: with N processes, N^2 messages.
+    q.liveliness().kind = fd::MANUAL_BY_TOPIC_LIVELINESS_QOS;
     q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 1000.0);
     q.liveliness().announcement_period =
         eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 4000.0);
@@ -557,7 +565,7 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
   }
   fd::DataReaderQos rqos_command() const {
     fd::DataReaderQos q = rqos_volatile();
-    q.liveliness().kind = spec_.realtime ? fd::MANUAL_BY_TOPIC_LIVELINESS_QOS : fd::AUTOMATIC_LIVELINESS_QOS;
+    q.liveliness().kind = fd::MANUAL_BY_TOPIC_LIVELINESS_QOS;
     q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 1000.0);
     return q;
   }

@@ -180,8 +180,8 @@ void DdsBodyLink::absorb(Arrivals& a) {
 
 void DdsBodyLink::probe() {
   const auto now = Clock_::now();
-  if (is_depot(self_) && now - last_assert_ >= config_.liveliness_lease / 4) {
-    port_->assert_liveliness();  // robots take a depot for dead once this stops
+  if (now - last_assert_ >= config_.liveliness_lease / 4) {
+    port_->assert_liveliness();  // the world (and robots, of a depot) take us for dead once this stops
     last_assert_ = now;
   }
   if (phase_ != RunPhase::kHello) {

@@ -111,8 +111,9 @@ class Port {
   // Moves the radio readers' DDS filter box (Fast DDS: content filter parameters, evaluated on
   // the writer side when the writer knows the filter; Cyclone: a reader-side filter function).
   virtual void set_filter(const Vec2& centre, double half_extent) = 0;
-  // A depot: asserts the liveliness of its DepotStatus writer (manual by topic, so a stopped
-  // or killed depot lapses within the lease whatever it publishes).
+  // Asserts the liveliness of the manual-by-topic writers: DepotStatus (a depot), and Command
+  // in lock-step, where a body may wait longer than the lease for its next Sense. A stopped or
+  // killed process lapses within the lease. (Real time: the Commands themselves assert it.)
   virtual void assert_liveliness() = 0;
   virtual PortStatus status() = 0;
 };
