@@ -25,8 +25,10 @@ struct LinkConfig {
   Mode mode = Mode::kLockstep;
   double communication_radius = 2.0;
   // The DDS filter box is the radius plus this slack; it moves when its owner has moved half
-  // the slack, so the box always contains the exact disc of any tick in flight.
-  double filter_slack = 1.0;
+  // the slack, so the box always contains the exact disc of any tick in flight. Each move
+  // re-announces the reader to every participant (Fast DDS: its filter parameters travel by
+  // discovery), so it is wide: with 1 m, those announcements were a fifth of all datagrams.
+  double filter_slack = 4.0;
   std::uint32_t pose_period_ticks = 32;  // Pose telemetry, 0: never
   std::chrono::milliseconds liveliness_lease{2000};
   // Robots act on depots' lost liveliness (always in real time; in lock-step only when faults are
