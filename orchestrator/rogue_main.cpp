@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
     for (std::uint32_t i = 0; i < robots; ++i) spec.sense_writers.push_back(robot_key(i));
     for (std::uint32_t j = 0; j < depots; ++j) spec.sense_writers.push_back(depot_key(j));
     spec.write_commands = spec.write_visits = spec.write_replies = true;
-    spec.write_depot_status = spec.write_clock = true;
+    spec.write_depot_status = spec.write_clock = spec.write_alive = true;
     spec.read_clock = spec.read_pose = true;
     // The shortest lease matches every reader's requested one (an offered lease longer than the
     // requested is incompatible QoS, and the rogue would never be heard).
@@ -143,7 +143,14 @@ int main(int argc, char** argv) {
       port->write(s);
       Clock k{tick, 1e9, round % 2 ? RunPhase::kFinished : static_cast<RunPhase>(9)};
       port->write(k);
-      sent += 6;
+      // Liveliness tokens in a robot's name and an unknown one's: the rogue's lapse must kill nobody.
+      Pose token;
+      token.tick = tick;
+      token.body = robot;
+      port->write_alive(token);
+      token.body = robot_key(robots + 3);
+      port->write_alive(token);
+      sent += 8;
       // A flood now and then: 200 forged commands at once.
       if (round % 50 == 49) {
         c.tick = tick + 1;

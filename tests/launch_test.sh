@@ -45,6 +45,24 @@ for spec in "mpfa_dynamic ch5-small mixed" "mpfa_global_dynamic ch5-small fast" 
   if [ -n "$(left_over $d)" ]; then echo "FAIL $alg: processes left"; fail=1; fi
 done
 
+# Killed in lock-step: the world learns of each death only from the lapsed lease of the body's
+# liveliness tokens (a killed process sends no goodbye), stops waiting for it, and loses nothing.
+d=$((d + 1))
+out=$(timeout 300 "$SWARM" launch "$SCEN" --vendor mixed --mode lockstep --domain $d --json --timeout 240 \
+        --duration 60 --fault kill:depot-1@20 --fault kill:robot-carrying@30)
+rc=$?
+got=$(python3 -c '
+import json, sys
+d = json.loads(sys.argv[1])
+print(sum("lost liveliness" in x for x in d["dead"]), d["resources_lost"], d["resources_duplicated"], d["stopped"])' "$out" 2>/dev/null)
+set -- $got
+if [ "$rc" -ne 0 ] || [ "${1:-}" != 2 ] || [ "${2:-}" != 0 ] || [ "${3:-}" != 0 ]; then
+  echo "FAIL lock-step kill: rc=$rc dead-by-liveliness lost duplicated stopped = ${got:-none}"; fail=1
+else
+  echo "ok   lock-step kill: 2 deaths noticed by liveliness, nothing lost"
+fi
+if [ -n "$(left_over $d)" ]; then echo "FAIL lock-step kill: processes left"; fail=1; fi
+
 # A child that crashes mid-run: the launcher reports it, exits 1, and leaves nothing behind.
 d=$((d + 1))
 shm_before=$(ls /dev/shm | wc -l)

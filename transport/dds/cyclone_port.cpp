@@ -218,8 +218,8 @@ class CyclonePort final : public Port {
       sense_writers_[b] = writer(topic(&swarmdds_Sense_desc, sense_topic(b)), rt ? 1 : 8, false, rt, !rt);
     for (BodyKey b : spec.sense_readers)
       sense_readers_.push_back(reader(topic(&swarmdds_Sense_desc, sense_topic(b)), rt ? 1 : 8, false, rt, !rt));
-    if (spec.write_commands) command_writer_ = writer(topic(&swarmdds_Command_desc, kCommandTopic), rt ? 1 : 8, kManual, rt);
-    if (spec.read_commands) command_reader_ = reader(topic(&swarmdds_Command_desc, kCommandTopic), rt ? 1 : 8, kManual, rt);
+    if (spec.write_commands) command_writer_ = writer(topic(&swarmdds_Command_desc, kCommandTopic), rt ? 1 : 8, kNone, rt);
+    if (spec.read_commands) command_reader_ = reader(topic(&swarmdds_Command_desc, kCommandTopic), rt ? 1 : 8, kNone, rt);
     if (spec.write_visits) visit_writer_ = writer(topic(&swarmdds_Pheromone_desc, kVisitTopic), 64, false, false, true);
     if (spec.read_visits)
       visit_reader_ = reader(filtered(&swarmdds_Pheromone_desc, kVisitTopic, &pheromone_filter), 64, false, false, true);
@@ -235,6 +235,8 @@ class CyclonePort final : public Port {
     if (spec.read_pose) pose_reader_ = reader(topic(&swarmdds_Pose_desc, kPoseTopic), 1, false, true);
     if (spec.write_clock) clock_writer_ = writer(topic(&swarmdds_Clock_desc, kClockTopic), 1, false, false, true);
     if (spec.read_clock) clock_reader_ = reader(topic(&swarmdds_Clock_desc, kClockTopic), 1, false, false, true);
+    if (spec.write_alive) alive_writer_ = writer(topic(&swarmdds_Pose_desc, kAliveTopic), 1, kManual);
+    if (spec.read_alive) alive_reader_ = reader(topic(&swarmdds_Pose_desc, kAliveTopic), 1, kManual);
   }
 
   ~CyclonePort() override {
@@ -258,16 +260,20 @@ class CyclonePort final : public Port {
   void write(const DepotStatus& x) override { auto c = to_c(x); dds_write(status_writer_, &c); }
   void write(const Pose& x) override { auto c = to_c(x); dds_write(pose_writer_, &c); }
   void write(const Clock& x) override { auto c = to_c(x); dds_write(clock_writer_, &c); }
+  void write_alive(const Pose& x) override {
+    if (alive_writer_ == 0) throw std::logic_error("no liveliness-token writer");
+    auto c = to_c(x);
+    dds_write(alive_writer_, &c);
+  }
   void assert_liveliness() override {
     if (status_writer_) dds_assert_liveliness(status_writer_);
-    if (command_writer_ && !spec_.realtime) dds_assert_liveliness(command_writer_);
   }
 
   void drain(Arrivals& out) override {
     {
       std::lock_guard<std::mutex> lock(mu_);
       pending_ = false;
-      for (auto h : lost_handles_) out.command_writers_lost.push_back(h);
+      for (auto h : lost_handles_) out.alive_writers_lost.push_back(h);
       lost_handles_.clear();
       for (const auto& [h, alive] : status_changes_) out.status_writer_changes.emplace_back(h, alive);
       status_changes_.clear();
@@ -279,6 +285,7 @@ class CyclonePort final : public Port {
     if (status_reader_) take<swarmdds_DepotStatus>(status_reader_, out.depot_status, &out.status_from);
     if (pose_reader_) take<swarmdds_Pose>(pose_reader_, out.poses, nullptr);
     if (clock_reader_) take<swarmdds_Clock>(clock_reader_, out.clocks, &out.clock_from);
+    if (alive_reader_) take<swarmdds_Pose>(alive_reader_, out.alive, &out.alive_from);
   }
 
   void set_data_callback(std::function<void()> callback) override {
@@ -311,7 +318,7 @@ class CyclonePort final : public Port {
   static void on_data(dds_entity_t, void* arg) { static_cast<CyclonePort*>(arg)->notify(); }
   static void on_liveliness(dds_entity_t reader, const dds_liveliness_changed_status_t st, void* arg) {
     auto* self = static_cast<CyclonePort*>(arg);
-    if (reader == self->command_reader_ && st.not_alive_count_change > 0) {
+    if (reader == self->alive_reader_ && st.not_alive_count_change > 0) {
       std::lock_guard<std::mutex> lock(self->mu_);
       self->lost_handles_.push_back(st.last_publication_handle);
     }
@@ -359,8 +366,8 @@ class CyclonePort final : public Port {
     return t;
   }
 
-  // Liveliness: none, or manual by topic (Command: the world watches each body; DepotStatus:
-  // robots watch each depot).
+  // Liveliness: none, or manual by topic (liveliness tokens: the world watches each body;
+  // DepotStatus: robots watch each depot).
   enum Liveliness { kNone = 0, kManual = 1 };
   dds_qos_t* qos(int depth, int liveliness, bool best_effort, bool transient_local, bool writer) const {
     dds_qos_t* q = dds_create_qos();
@@ -374,8 +381,9 @@ class CyclonePort final : public Port {
     dds_qset_resource_limits(q, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
     const dds_data_representation_id_t xcdr1[] = {DDS_DATA_REPRESENTATION_XCDR1};
     dds_qset_data_representation(q, 1, xcdr1);
-    // Asserted by the samples and by the owner every quarter lease (Port::assert_liveliness):
-    // automatic liveliness would send a participant message to every peer, N^2 in all.
+    // Asserted by the samples (a liveliness token every quarter lease) or by the owner
+    // (Port::assert_liveliness): automatic liveliness would send a participant message to every
+    // peer, N^2 in all.
     if (liveliness != kNone)
       dds_qset_liveliness(q, DDS_LIVELINESS_MANUAL_BY_TOPIC, DDS_MSECS(spec_.liveliness_lease.count()));
     return q;
@@ -423,9 +431,9 @@ class CyclonePort final : public Port {
   std::map<BodyKey, dds_entity_t> sense_writers_;
   std::vector<dds_entity_t> sense_readers_;
   dds_entity_t command_writer_ = 0, visit_writer_ = 0, reply_writer_ = 0, status_writer_ = 0, pose_writer_ = 0,
-               clock_writer_ = 0;
+               clock_writer_ = 0, alive_writer_ = 0;
   dds_entity_t command_reader_ = 0, visit_reader_ = 0, reply_reader_ = 0, status_reader_ = 0, pose_reader_ = 0,
-               clock_reader_ = 0;
+               clock_reader_ = 0, alive_reader_ = 0;
   std::vector<dds_entity_t> writers_, readers_;
 
   std::mutex mu_;

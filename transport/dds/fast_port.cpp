@@ -359,6 +359,8 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     if (spec.read_pose) pose_reader_ = make_reader(topic(kPoseTopic, "swarmdds::Pose"), rqos_pose());
     if (spec.write_clock) clock_writer_ = make_writer(topic(kClockTopic, "swarmdds::Clock"), qos_clock());
     if (spec.read_clock) clock_reader_ = make_reader(topic(kClockTopic, "swarmdds::Clock"), rqos_clock());
+    if (spec.write_alive) alive_writer_ = make_writer(topic(kAliveTopic, "swarmdds::Pose"), qos_alive());
+    if (spec.read_alive) alive_reader_ = make_reader(topic(kAliveTopic, "swarmdds::Pose"), rqos_alive());
   }
 
   ~FastPort() override {
@@ -382,12 +384,17 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
   void write(const DepotStatus& d) override { auto x = to_fast(d); status_writer_->write(&x); }
   void write(const Pose& p) override { auto x = to_fast(p); pose_writer_->write(&x); }
   void write(const Clock& c) override { auto x = to_fast(c); clock_writer_->write(&x); }
+  void write_alive(const Pose& p) override {
+    if (alive_writer_ == nullptr) throw std::logic_error("no liveliness-token writer");
+    auto x = to_fast(p);
+    alive_writer_->write(&x);
+  }
 
   void drain(Arrivals& out) override {
     {
       std::lock_guard<std::mutex> lock(mu_);
       pending_ = false;
-      for (const auto& h : lost_handles_) out.command_writers_lost.push_back(writer_id(h));
+      for (const auto& h : lost_handles_) out.alive_writers_lost.push_back(writer_id(h));
       lost_handles_.clear();
       for (const auto& [h, alive] : status_changes_) out.status_writer_changes.emplace_back(writer_id(h), alive);
       status_changes_.clear();
@@ -399,6 +406,7 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     if (status_reader_) take<::swarmdds::DepotStatus>(status_reader_, out.depot_status, &out.status_from);
     if (pose_reader_) take<::swarmdds::Pose>(pose_reader_, out.poses, nullptr);
     if (clock_reader_) take<::swarmdds::Clock>(clock_reader_, out.clocks, &out.clock_from);
+    if (alive_reader_) take<::swarmdds::Pose>(alive_reader_, out.alive, &out.alive_from);
   }
 
   void set_data_callback(std::function<void()> callback) override {
@@ -413,7 +421,6 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
 
   void assert_liveliness() override {
     if (status_writer_) status_writer_->assert_liveliness();
-    if (command_writer_ && !spec_.realtime) command_writer_->assert_liveliness();
   }
 
   void set_filter(const Vec2& c, double half) override {
@@ -441,7 +448,7 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
   // Listener callbacks, on Fast DDS's threads.
   void on_data_available(fd::DataReader*) override { notify(); }
   void on_liveliness_changed(fd::DataReader* reader, const fd::LivelinessChangedStatus& st) override {
-    if (reader == command_reader_ && st.not_alive_count_change > 0) {
+    if (reader == alive_reader_ && st.not_alive_count_change > 0) {
       std::lock_guard<std::mutex> lock(mu_);
       lost_handles_.push_back(st.last_publication_handle);
     }
@@ -552,19 +559,23 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     q.history().depth = 8;
     return q;
   }
-  fd::DataWriterQos qos_command() const {
+  fd::DataWriterQos qos_command() const { return qos_volatile(); }  // liveliness: the token's
+  fd::DataReaderQos rqos_command() const { return rqos_volatile(); }
+  // Liveliness tokens: manual by topic, asserted by each token (every quarter lease). Automatic
+  // liveliness would send a participant message to every peer, not only the world: N^2.
+  fd::DataWriterQos qos_alive() const {
     fd::DataWriterQos q = qos_volatile();
-    // Manual by topic: asserted by the Commands and, in lock-step, by the body every quarter
-    // lease while it waits. Automatic liveliness would send a participant message to every peer
-    // (not only the world) every quarter lease: with N processes, N^2 messages.
+    q.history().depth = 1;
     q.liveliness().kind = fd::MANUAL_BY_TOPIC_LIVELINESS_QOS;
     q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 1000.0);
     q.liveliness().announcement_period =
         eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 4000.0);
     return q;
   }
-  fd::DataReaderQos rqos_command() const {
+  fd::DataReaderQos rqos_alive() const {
     fd::DataReaderQos q = rqos_volatile();
+    q.history().kind = fd::KEEP_LAST_HISTORY_QOS;
+    q.history().depth = 1;
     q.liveliness().kind = fd::MANUAL_BY_TOPIC_LIVELINESS_QOS;
     q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 1000.0);
     return q;
@@ -676,10 +687,10 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
   std::vector<fd::DataReader*> sense_readers_;
   fd::DataWriter *command_writer_ = nullptr, *visit_writer_ = nullptr, *reply_writer_ = nullptr,
                  *status_writer_ = nullptr,
-                 *pose_writer_ = nullptr, *clock_writer_ = nullptr;
+                 *pose_writer_ = nullptr, *clock_writer_ = nullptr, *alive_writer_ = nullptr;
   fd::DataReader *command_reader_ = nullptr, *visit_reader_ = nullptr, *reply_reader_ = nullptr,
                  *status_reader_ = nullptr,
-                 *pose_reader_ = nullptr, *clock_reader_ = nullptr;
+                 *pose_reader_ = nullptr, *clock_reader_ = nullptr, *alive_reader_ = nullptr;
   std::vector<fd::DataWriter*> writers_;
   std::vector<fd::DataReader*> readers_;
   RadioFilter filter_;

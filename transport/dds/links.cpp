@@ -79,6 +79,7 @@ DdsBodyLink::DdsBodyLink(BodyKey self, const LinkConfig& config, std::vector<Bod
   spec.name = body_name(self);
   spec.sense_readers = {self};
   spec.write_commands = true;
+  spec.write_alive = true;
   spec.write_visits = spec.read_replies = !is_depot(self);
   spec.read_visits = spec.write_replies = is_depot(self);
   spec.write_depot_status = is_depot(self);
@@ -181,7 +182,11 @@ void DdsBodyLink::absorb(Arrivals& a) {
 void DdsBodyLink::probe() {
   const auto now = Clock_::now();
   if (now - last_assert_ >= config_.liveliness_lease / 4) {
-    port_->assert_liveliness();  // the world (and robots, of a depot) take us for dead once this stops
+    port_->assert_liveliness();  // a depot: robots take it for dead once this stops
+    Pose token;
+    token.tick = newest_tick_;
+    token.body = self_;
+    port_->write_alive(token);  // the world takes me for dead once these stop
     last_assert_ = now;
   }
   if (phase_ != RunPhase::kHello) {
@@ -335,6 +340,7 @@ DdsWorldLink::DdsWorldLink(const LinkConfig& config, std::vector<BodyKey> bodies
   spec.name = "world";
   spec.sense_writers = bodies_;
   spec.read_commands = true;
+  spec.read_alive = true;
   spec.write_clock = true;
   spec.read_pose = config.pose_period_ticks > 0;
   spec.liveliness_lease = config.liveliness_lease;
@@ -396,9 +402,16 @@ std::vector<BodyKey> DdsWorldLink::poll() {
     if (it == latest_.end() || it->second.tick <= c.tick) latest_[c.body] = std::move(c);
   }
   stats_.poses += scratch_.poses.size();
+  // Liveliness tokens: the first writer to speak for a body is bound to it (again after a
+  // release); a token under a bound body's id from another writer is forged.
+  for (std::size_t k = 0; k < scratch_.alive.size(); ++k) {
+    const BodyKey body = scratch_.alive[k].body;
+    if (!known_.count(body)) ++bad.unknown;
+    else if (!alive_.accept(body, scratch_.alive_from[k], false, false)) ++bad.forged;
+  }
   std::vector<BodyKey> lost;
-  for (WriterId w : scratch_.command_writers_lost)
-    if (auto body = commanders_.key_of(w)) lost.push_back(*body);  // a rogue's lapse kills nobody
+  for (WriterId w : scratch_.alive_writers_lost)
+    if (auto body = alive_.key_of(w)) lost.push_back(*body);  // a rogue's lapse kills nobody
   scratch_.clear();
   return lost;
 }

@@ -148,8 +148,12 @@ class DdsWorldLink final : public WorldLink {
   const Command* latest(BodyKey body) const;
   // The tick the world is at: Commands stamped far from it are refused.
   void set_tick(std::uint32_t tick) { tick_ = tick; }
-  // `body` is dead: the next writer to command under its id (its restarted process) is bound.
-  void release(BodyKey body) { commanders_.release(body); }
+  // `body` is dead: the next writer to command, or to send a liveliness token, under its id
+  // (its restarted or continued process) is bound.
+  void release(BodyKey body) {
+    commanders_.release(body);
+    alive_.release(body);
+  }
   const LinkStats& stats() const { return stats_; }
   PortStatus port_status() { return port_->status(); }
 
@@ -160,7 +164,7 @@ class DdsWorldLink final : public WorldLink {
   std::set<BodyKey> ready_;
   std::map<BodyKey, Command> latest_;
   std::set<BodyKey> known_;
-  WriterBindings commanders_;
+  WriterBindings commanders_, alive_;  // Command and liveliness-token writers, as bound
   std::uint32_t tick_ = 0;
   Arrivals scratch_;
   LinkStats stats_;

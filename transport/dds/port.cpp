@@ -30,18 +30,21 @@ void Arrivals::clear() {
   depot_status.clear();
   poses.clear();
   clocks.clear();
+  alive.clear();
   sense_from.clear();
   command_from.clear();
   pheromone_from.clear();
   status_from.clear();
   clock_from.clear();
-  command_writers_lost.clear();
+  alive_from.clear();
+  alive_writers_lost.clear();
   status_writer_changes.clear();
 }
 
 bool Arrivals::empty() const {
   return senses.empty() && commands.empty() && pheromones.empty() && depot_status.empty() &&
-         poses.empty() && clocks.empty() && command_writers_lost.empty() && status_writer_changes.empty();
+         poses.empty() && clocks.empty() && alive.empty() && alive_writers_lost.empty() &&
+         status_writer_changes.empty();
 }
 
 std::unique_ptr<Port> make_port(const PortSpec& spec) {

@@ -29,6 +29,10 @@ inline constexpr const char* kReplyTopic = "swarm_pheromone_reply";
 inline constexpr const char* kDepotStatusTopic = "swarm_depot_status";
 inline constexpr const char* kPoseTopic = "swarm_pose";
 inline constexpr const char* kClockTopic = "swarm_clock";
+// A body's liveliness token (type Pose: its key), written every quarter lease: the world takes
+// a body for dead when its lease lapses. Commands carry no liveliness, because a writer or
+// reader with a finite lease re-arms a timer at every sample (Fast DDS: an event-thread wake).
+inline constexpr const char* kAliveTopic = "swarm_alive";
 
 // Which endpoints a participant has. The world writes every body's Sense and reads Commands;
 // a body reads its own Sense and writes its Command, and takes part in the radio topics.
@@ -44,6 +48,7 @@ struct PortSpec {
   bool write_depot_status = false, read_depot_status = false;
   bool write_pose = false, read_pose = false;
   bool write_clock = false, read_clock = false;
+  bool write_alive = false, read_alive = false;
   // Radio readers filter in DDS (a coarse box; the exact disc test is the link's) to this key's
   // address and a box set by set_filter (initially everything).
   BodyKey radio_self = kBroadcast;
@@ -77,8 +82,9 @@ struct Arrivals {
   std::vector<DepotStatus> depot_status;
   std::vector<Pose> poses;
   std::vector<Clock> clocks;
-  std::vector<WriterId> sense_from, command_from, pheromone_from, status_from, clock_from;
-  std::vector<WriterId> command_writers_lost;  // Command writers whose liveliness lapsed
+  std::vector<Pose> alive;  // liveliness tokens
+  std::vector<WriterId> sense_from, command_from, pheromone_from, status_from, clock_from, alive_from;
+  std::vector<WriterId> alive_writers_lost;  // liveliness-token writers whose lease lapsed
   // DepotStatus writers whose liveliness lapsed (false) or came back (true): how robots learn
   // that a depot died, only through DDS.
   std::vector<std::pair<WriterId, bool>> status_writer_changes;
@@ -101,6 +107,8 @@ class Port {
   virtual void write(const DepotStatus& d) = 0;
   virtual void write(const Pose& p) = 0;
   virtual void write(const Clock& c) = 0;
+  // A liveliness token on kAliveTopic (needs write_alive).
+  virtual void write_alive(const Pose& token) = 0;
   // Moves every sample that arrived into `out` (appending).
   virtual void drain(Arrivals& out) = 0;
   // Blocks until a sample may be available or `timeout` passes.
@@ -111,9 +119,8 @@ class Port {
   // Moves the radio readers' DDS filter box (Fast DDS: content filter parameters, evaluated on
   // the writer side when the writer knows the filter; Cyclone: a reader-side filter function).
   virtual void set_filter(const Vec2& centre, double half_extent) = 0;
-  // Asserts the liveliness of the manual-by-topic writers: DepotStatus (a depot), and Command
-  // in lock-step, where a body may wait longer than the lease for its next Sense. A stopped or
-  // killed process lapses within the lease. (Real time: the Commands themselves assert it.)
+  // A depot: asserts the liveliness of its DepotStatus writer (manual by topic, so a stopped
+  // or killed depot lapses within the lease whatever it publishes).
   virtual void assert_liveliness() = 0;
   virtual PortStatus status() = 0;
 };
