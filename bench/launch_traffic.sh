@@ -7,7 +7,7 @@
 # otherwise quiet machine. Usage: bench/launch_traffic.sh [T_SECONDS] [VENDOR...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-T="${1:-10}"; shift || true
+T="${1:-30}"; shift || true
 VENDORS=("$@"); [ ${#VENDORS[@]} -gt 0 ] || VENDORS=(cyclone fast mixed)
 datagrams() { awk '/^Udp:/ { if (++n == 2) print $2 }' /proc/net/snmp; }
 switches() { awk '/^ctxt/ { print $2 }' /proc/stat; }
