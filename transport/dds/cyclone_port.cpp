@@ -235,9 +235,9 @@ class CyclonePort final : public Port {
     if (spec.read_pose) pose_reader_ = reader(topic(&swarmdds_Pose_desc, kPoseTopic), 1, false, true);
     if (spec.write_clock) clock_writer_ = writer(topic(&swarmdds_Clock_desc, kClockTopic), 1, false, false, true);
     if (spec.read_clock) clock_reader_ = reader(topic(&swarmdds_Clock_desc, kClockTopic), 1, false, false, true);
-    // Liveliness tokens, best effort: a lost one is made good by the next (every quarter lease).
-    if (spec.write_alive) alive_writer_ = writer(topic(&swarmdds_Pose_desc, kAliveTopic), 1, kManual, true);
-    if (spec.read_alive) alive_reader_ = reader(topic(&swarmdds_Pose_desc, kAliveTopic), 1, kManual, true);
+    // Liveliness tokens, reliable: best-effort ones lapsed under 10% loss, killing live bodies.
+    if (spec.write_alive) alive_writer_ = writer(topic(&swarmdds_Pose_desc, kAliveTopic), 1, kManual);
+    if (spec.read_alive) alive_reader_ = reader(topic(&swarmdds_Pose_desc, kAliveTopic), 1, kManual);
   }
 
   ~CyclonePort() override {

@@ -559,14 +559,14 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     q.history().depth = 8;
     return q;
   }
-  fd::DataWriterQos qos_command() const { return qos_volatile(); }  // liveliness: the token's
+  // Commands carry no liveliness: the body's tokens on kAliveTopic do.
+  fd::DataWriterQos qos_command() const { return qos_volatile(); }
   fd::DataReaderQos rqos_command() const { return rqos_volatile(); }
   // Liveliness tokens: manual by topic, asserted by each token (every quarter lease). Automatic
-  // liveliness would send a participant message to every peer, not only the world: N^2. Best
-  // effort: a lost token is made good by the next; reliability would add heartbeats and ACKNACKs.
+  // liveliness would send a participant message to every peer, not only the world: N^2.
+  // Reliable: best-effort tokens lapsed under 10% loss (netns test), killing live bodies.
   fd::DataWriterQos qos_alive() const {
     fd::DataWriterQos q = qos_volatile();
-    q.reliability().kind = fd::BEST_EFFORT_RELIABILITY_QOS;
     q.history().depth = 1;
     q.liveliness().kind = fd::MANUAL_BY_TOPIC_LIVELINESS_QOS;
     q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 1000.0);
@@ -576,7 +576,6 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
   }
   fd::DataReaderQos rqos_alive() const {
     fd::DataReaderQos q = rqos_volatile();
-    q.reliability().kind = fd::BEST_EFFORT_RELIABILITY_QOS;
     q.history().kind = fd::KEEP_LAST_HISTORY_QOS;
     q.history().depth = 1;
     q.liveliness().kind = fd::MANUAL_BY_TOPIC_LIVELINESS_QOS;
