@@ -347,33 +347,120 @@ std::string per_minute_svg(const Experiment& e, const std::map<std::string, std:
 
 }  // namespace
 
+namespace {
+
+std::vector<std::string> split(const std::string& line, char sep) {
+  std::vector<std::string> out;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, sep)) out.push_back(field);
+  if (!line.empty() && line.back() == sep) out.emplace_back();
+  return out;
+}
+
+// What an earlier runs.csv of the same experiment already holds: its lines, and for each
+// (cell, seed) found there the metric and the per-minute counts.
+struct Earlier {
+  std::vector<std::string> lines;  // every data line, kept verbatim: resuming loses nothing
+  struct Run {
+    double value = 0;
+    std::vector<double> per_minute;
+  };
+  std::map<std::pair<std::string, std::uint64_t>, Run> runs;
+};
+
+Earlier read_earlier(const fs::path& path, const std::string& header, const std::string& experiment) {
+  Earlier out;
+  std::ifstream in(path);
+  if (!in) return out;  // nothing to resume: every run is new
+  std::string first;
+  std::getline(in, first);
+  if (first + "\n" != header)
+    throw std::invalid_argument(path.string() + " has other columns than this version writes; move it away, "
+                                "or run without --resume");
+  const auto names = split(header.substr(0, header.size() - 1), ',');
+  const auto seed_col = std::find(names.begin(), names.end(), "seed") - names.begin();
+  std::size_t n = 1;
+  for (std::string line; std::getline(in, line);) {
+    ++n;
+    if (line.empty()) continue;
+    const auto f = split(line, ',');
+    if (!f.empty() && f[0] != experiment)
+      throw std::invalid_argument(path.string() + " line " + std::to_string(n) + " is a run of " + f[0] + ", not of " +
+                                  experiment + "; resume into that experiment's own folder");
+    try {
+      if (f.size() != names.size()) throw std::invalid_argument("columns");
+      Earlier::Run r;
+      r.value = std::stod(f[5]);
+      for (const auto& m : split(f[6], ' '))
+        if (!m.empty()) r.per_minute.push_back(std::stod(m));
+      out.runs.emplace(std::make_pair(f[1], std::stoull(f[seed_col])), std::move(r));
+    } catch (const std::exception&) {
+      throw std::invalid_argument(path.string() + " line " + std::to_string(n) + " is not a run row (" +
+                                  std::to_string(f.size()) + " of " + std::to_string(names.size()) + " columns)");
+    }
+    out.lines.push_back(line);
+  }
+  return out;
+}
+
+std::string exact(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", v);  // read back bit for bit by --resume
+  return b;
+}
+
+}  // namespace
+
 std::string run_experiment(const Experiment& e, const ExperimentOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   fs::create_directories(o.out_dir);
+  const fs::path csv_path = fs::path(o.out_dir) / "runs.csv";
+  const std::string header = "experiment,cell,group,series,x,metric,collected_per_minute," + csv_header();
+  const Earlier earlier = o.resume ? read_earlier(csv_path, header, e.name) : Earlier{};
+
+  std::map<std::string, std::vector<double>> values, minutes;
+  auto count = [&](const Cell& c, double v, const std::vector<double>& per) {
+    values[c.label].push_back(v);
+    auto& m = minutes[c.label];
+    if (m.size() < per.size()) m.resize(per.size(), 0);
+    for (std::size_t k = 0; k < per.size(); ++k) m[k] += per[k] / o.replicates;
+  };
   std::vector<Scenario> runs;
+  std::vector<const Cell*> cell_of;
+  std::size_t resumed = 0;
   for (const auto& c : e.cells) {
     Scenario s = c.scenario;
     s.set_seed(o.seed);
     s.set_replicates(o.replicates);
     check(s);
-    for (auto& r : replicate(s)) runs.push_back(std::move(r));
+    for (auto& r : replicate(s)) {
+      const auto found = earlier.runs.find({c.label, r.seed()});
+      if (found != earlier.runs.end()) {
+        count(c, found->second.value, found->second.per_minute);
+        ++resumed;
+        continue;
+      }
+      runs.push_back(std::move(r));
+      cell_of.push_back(&c);
+    }
   }
-  std::map<std::string, std::vector<double>> values, minutes;
-  std::ofstream csv(fs::path(o.out_dir) / "runs.csv");
-  csv << "experiment,cell,group,series,x,metric," << csv_header();
+  std::ofstream csv(csv_path);
+  csv << header;
+  for (const auto& line : earlier.lines) csv << line << "\n";
+  csv << std::flush;
   BatchOptions bo;
   bo.threads = std::max(1u, o.threads);
   bo.progress_bar = o.progress;
   run_batch(runs, bo, [&](std::size_t i, RunResult& r) {
-    const Cell& c = e.cells[i / o.replicates];
+    const Cell& c = *cell_of[i];
     const double v = metric_of(e.metric, r);
-    values[c.label].push_back(v);
-    auto& m = minutes[c.label];
-    const auto& per = r.metrics.collected_per_minute;
-    if (m.size() < per.size()) m.resize(per.size(), 0);
-    for (std::size_t k = 0; k < per.size(); ++k) m[k] += double(per[k]) / o.replicates;
-    csv << e.name << "," << c.label << "," << c.group << "," << c.series << "," << c.x << "," << v << ","
-        << csv_row(r) << std::flush;  // a long experiment stopped half-way keeps its runs
+    std::vector<double> per(r.metrics.collected_per_minute.begin(), r.metrics.collected_per_minute.end());
+    count(c, v, per);
+    std::string per_text;
+    for (double m : per) per_text += (per_text.empty() ? "" : " ") + exact(m);
+    csv << e.name << "," << c.label << "," << c.group << "," << c.series << "," << c.x << "," << exact(v) << ","
+        << per_text << "," << csv_row(r) << std::flush;  // a long experiment stopped half-way keeps its runs
   });
 
   const std::vector<std::string> groups = distinct(e, &Cell::group), series = distinct(e, &Cell::series);
@@ -448,8 +535,9 @@ std::string run_experiment(const Experiment& e, const ExperimentOptions& o) {
     std::ofstream(fs::path(o.out_dir) / "loglog.svg") << loglog_svg(e, pts, fits);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  report << "\n" << runs.size() << " runs in " << fmt(wall, 3) << " s wall on " << bo.threads
-         << " threads. Files: runs.csv, summary.csv, tests.csv" << (e.x_name.empty() ? "" : ", slopes.csv, loglog.svg")
+  report << "\n" << runs.size() << " runs in " << fmt(wall, 3) << " s wall on " << bo.threads << " threads"
+         << (resumed ? ", " + std::to_string(resumed) + " more read from an earlier runs.csv" : std::string())
+         << ". Files: runs.csv, summary.csv, tests.csv" << (e.x_name.empty() ? "" : ", slopes.csv, loglog.svg")
          << ", boxplot.svg, per_minute.svg.\n";
   std::ofstream(fs::path(o.out_dir) / "report.md") << report.str();
   return report.str();

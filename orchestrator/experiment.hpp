@@ -48,11 +48,15 @@ struct ExperimentOptions {
   unsigned threads = 1;
   bool progress = true;
   std::string out_dir;
+  // Runs already in out_dir/runs.csv (same cell and seed) are read, not run again: an
+  // interrupted experiment continues, and one of 10 replicates grows to 30 by 20 new runs.
+  bool resume = false;
 };
 
 // Runs every cell's replicates and writes into out_dir: runs.csv, summary.csv, tests.csv,
 // slopes.csv (scaling sets), boxplot.svg, loglog.svg (scaling sets), per_minute.svg, and
-// report.md; returns the report's text.
+// report.md; returns the report's text. With `resume`, a runs.csv of other columns or of
+// another experiment is std::invalid_argument naming the file, and is left as it was.
 std::string run_experiment(const Experiment& e, const ExperimentOptions& o);
 
 }  // namespace swarm::orchestrator

@@ -389,6 +389,9 @@ int main(int argc, char** argv) {
   exq->add_option("--series", exp_flags.series, "only these series, e.g. 'MPFA*,MPFA_T*' (the ideal ch. 6 variants)")
       ->delimiter(',');
   exq->add_flag("--quiet", exp_flags.quiet, "no progress bar");
+  exq->add_flag("--resume", exp_flags.options.resume,
+                "keep the runs already in the output folder's runs.csv and run only the missing ones "
+                "(continue a stopped experiment, or add replicates)");
 
   RunFlags compose_flags;
   orchestrator::ComposeOptions compose_options;

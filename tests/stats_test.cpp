@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "orchestrator/experiment.hpp"
 #include "orchestrator/stats.hpp"
@@ -97,6 +98,91 @@ TEST(Experiment, OnlySeriesKeepsThoseCellsAndTheirComparisons) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("MPFA**"), std::string::npos) << e.what();
   }
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Two 2-minute cells of Set III, for the --resume tests.
+Experiment two_small_cells() {
+  Experiment e = make_experiment("ch6-set3", SWARM_SOURCE_DIR "/scenarios");
+  std::vector<Cell> cells;
+  for (auto& c : e.cells)
+    if (c.group == "r4" && (c.series == "MPFA" || c.series == "MPFA_T*")) {
+      c.scenario.mutable_stop()->set_duration_s(120);
+      cells.push_back(c);
+    }
+  e.cells = cells;
+  e.comparisons = {{"r4/MPFA", "r4/MPFA_T*"}};
+  return e;
+}
+
+// Growing 2 replicates to 3 with --resume runs only the third and gives the statistics, tests and
+// plots of 3 replicates run at once.
+TEST(Experiment, ResumeRunsOnlyTheMissingReplicates) {
+  const Experiment e = two_small_cells();
+  const auto tmp = std::filesystem::temp_directory_path();
+  ExperimentOptions o;
+  o.threads = 2;
+  o.progress = false;
+  o.replicates = 3;
+  o.out_dir = (tmp / "swarm-resume-once").string();
+  run_experiment(e, o);
+  o.replicates = 2;
+  o.out_dir = (tmp / "swarm-resume-grown").string();
+  run_experiment(e, o);
+  o.replicates = 3;
+  o.resume = true;
+  const std::string report = run_experiment(e, o);
+  EXPECT_NE(report.find("2 runs in"), std::string::npos) << report;
+  EXPECT_NE(report.find("4 more read from an earlier runs.csv"), std::string::npos) << report;
+  for (const char* f : {"summary.csv", "tests.csv", "slopes.csv", "per_minute.svg", "boxplot.svg"})
+    EXPECT_EQ(slurp(tmp / "swarm-resume-once" / f), slurp(tmp / "swarm-resume-grown" / f)) << f;
+  std::ifstream runs(tmp / "swarm-resume-grown" / "runs.csv");
+  std::size_t lines = 0;
+  for (std::string l; std::getline(runs, l);) ++lines;
+  EXPECT_EQ(lines, 1u + 2 * 3);
+  std::filesystem::remove_all(tmp / "swarm-resume-once");
+  std::filesystem::remove_all(tmp / "swarm-resume-grown");
+}
+
+// The resumed figures are the file's: a row changed by hand shows in the statistics, and a file of
+// other columns is refused, named, and left as it was.
+TEST(Experiment, ResumeReadsTheFileAndRefusesAForeignOne) {
+  const Experiment e = two_small_cells();
+  const auto dir = std::filesystem::temp_directory_path() / "swarm-resume-read";
+  ExperimentOptions o;
+  o.threads = 2;
+  o.progress = false;
+  o.replicates = 1;
+  o.out_dir = dir.string();
+  run_experiment(e, o);
+  std::string csv = slurp(dir / "runs.csv");
+  const auto row = csv.find("\nch6-set3,r4/MPFA,");
+  ASSERT_NE(row, std::string::npos) << csv;
+  // Replace the metric (6th column) of the r4/MPFA row with 12345.
+  std::size_t at = row + 1;
+  for (int k = 0; k < 5; ++k) at = csv.find(',', at) + 1;
+  csv.replace(at, csv.find(',', at) - at, "12345");
+  std::ofstream(dir / "runs.csv") << csv;
+  o.resume = true;
+  const std::string report = run_experiment(e, o);
+  EXPECT_NE(report.find("0 runs in"), std::string::npos) << report;
+  EXPECT_NE(slurp(dir / "summary.csv").find("r4/MPFA,r4,MPFA,100,1,12345,"), std::string::npos)
+      << slurp(dir / "summary.csv");
+
+  const std::string foreign = "cell,seed,collected\nr4/MPFA,1,400\n";
+  std::ofstream(dir / "runs.csv") << foreign;
+  try {
+    run_experiment(e, o);
+    ADD_FAILURE() << "a runs.csv of other columns must be refused";
+  } catch (const std::invalid_argument& err) {
+    EXPECT_NE(std::string(err.what()).find((dir / "runs.csv").string()), std::string::npos) << err.what();
+  }
+  EXPECT_EQ(slurp(dir / "runs.csv"), foreign);
+  std::filesystem::remove_all(dir);
 }
 
 // A run that collects nothing has no logarithm: the slope leaves it out and the report says so.
