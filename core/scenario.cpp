@@ -315,6 +315,7 @@ Scenario default_scenario() {
   tr->set_patience_s(0);
   tr->set_lane_offset_m(0.12);
   tr->set_depot_radius_m(0.085);
+  tr->set_traffic_rules(false);
   s.mutable_physics()->set_contact_passes(1);
   return s;
 }
@@ -435,6 +436,7 @@ void apply_overrides(Scenario& s, const Overrides& o) {
   if (o.seed) s.set_seed(*o.seed);
   if (o.replicates) s.set_replicates(*o.replicates);
   if (o.ideal_transport) s.mutable_transport()->set_ideal(true);
+  if (o.traffic_rules) s.mutable_transport()->set_traffic_rules(true);
   if (!problems.empty()) throw ScenarioError(problems);
 }
 
@@ -659,6 +661,8 @@ std::vector<std::string> validate(const Scenario& s) {
     positive(t.depot_radius_m(), "transport.depot_radius_m");
     need(t.lane_offset_m() >= t.depot_radius_m(), "transport.lane_offset_m",
          "must be at least transport.depot_radius_m, so that the two directions pass");
+    need(!(t.traffic_rules() && t.ideal()), "transport.traffic_rules",
+         "applies to solid delivery depots; with transport.ideal they pass through everything");
     need(r.count() >= t.regions(), "robots.count", "must be at least one robot per region");
     const double region = a.width_m() / std::sqrt(static_cast<double>(t.regions()));
     need(2 * d.radius_m() < region / 2, "depots.radius_m", "zones do not fit their regions");

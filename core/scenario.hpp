@@ -42,6 +42,7 @@ struct Overrides {
   std::optional<std::uint64_t> seed;
   std::optional<std::uint32_t> replicates;
   bool ideal_transport = false;  // MPFA*, MPFA_T*: delivery depots pass through everything
+  bool traffic_rules = false;    // solid delivery depots start on their lanes and queue in them
 };
 // Throws ScenarioError for an unknown algorithm or distribution name.
 void apply_overrides(Scenario& s, const Overrides& o);

@@ -34,13 +34,36 @@ TransportDepot::TransportDepot(std::uint32_t /*index: its route says all it need
   dock_destination_ = config.destination - config.dock_distance * u;
 }
 
+bool TransportDepot::blocked_ahead(const Sense& s) const {
+  // Along the route from the source: the return lane runs from the destination's dock down to
+  // the source's. Near the destination, where the routes of a zone converge, nobody queues.
+  const Vec2 u(-normal_.y(), normal_.x());
+  const double me = (s.position - config_.source).dot(u);
+  const double lane_start = (dock_destination_ - config_.source).dot(u);
+  const double lane_end = (dock_source_ - config_.source).dot(u);
+  if (me > lane_start - std::min(config_.free_zone, 0.5 * (lane_start - lane_end))) return false;
+  // Ahead: within the following distance and a cone around the way down the lane (bodies pushed
+  // a little off the lane still count, or the queue behind them presses on).
+  const double cos_cone = std::cos(config_.follow_cone);
+  for (const auto& n : s.neighbors) {
+    const double d = n.offset.norm();
+    if (d < 1e-9 || d > config_.follow_distance) continue;
+    if (-n.offset.dot(u) >= cos_cone * d) return true;
+  }
+  return false;
+}
+
 Vec2 TransportDepot::load_point() const { return dock_source_ - config_.lane_offset * normal_; }
 Vec2 TransportDepot::unload_point() const { return dock_destination_ + config_.lane_offset * normal_; }
 
 Command TransportDepot::step(const Sense& s, const Inbox&, Outbox&) {
+  // Crossed over: on the far side of the route's centre line, whatever pushed it along.
+  const double lateral = (s.position - config_.source).dot(normal_);
   if (!started_) {
     started_ = true;
     waiting_since_ = s.tick;
+    // Traffic rules start a depot on a lane: it drives that lane's way (an outbound one empty).
+    if (config_.traffic) haul_ = lateral > 0 ? Haul::kDelivering : Haul::kReturning;
   }
   const double tol2 = config_.arrival_tolerance * config_.arrival_tolerance;
   auto there = [&](const Vec2& p) { return distance_sq(s.position, p) <= tol2; };
@@ -49,8 +72,6 @@ Command TransportDepot::step(const Sense& s, const Inbox&, Outbox&) {
   auto docked = [&](const Vec2& dock) {
     return distance_sq(s.position, dock) <= std::pow(config_.lane_offset + config_.arrival_tolerance, 2);
   };
-  // Crossed over: on the far side of the route's centre line, whatever pushed it along.
-  const double lateral = (s.position - config_.source).dot(normal_);
   // Each phase ends on arrival (or a full load); a changed phase is handled in the same tick.
   for (int pass = 0; pass < 3; ++pass) {
     switch (haul_) {
@@ -128,6 +149,26 @@ Command TransportDepot::step(const Sense& s, const Inbox&, Outbox&) {
       break;
   }
   if (distance_sq(s.position, cmd.goal) < 1e-18) cmd.linear_speed = 0;
+  queued_ = false;
+  // Only the return lane queues: there a route's surplus depots wait for loads. Elsewhere a stop
+  // would jam the zones where many routes meet (the explosion network's centre); bodies push.
+  const bool driving = haul_ == Haul::kReturning && cmd.linear_speed > 0;
+  if (config_.traffic && driving) {
+    if (pushing_ticks_ > 0) {
+      --pushing_ticks_;
+    } else if (blocked_ahead(s)) {
+      queued_ = true;
+      cmd.linear_speed = 0;
+      if (++blocked_ticks_ >= config_.deadlock_ticks) {
+        blocked_ticks_ = 0;
+        pushing_ticks_ = config_.push_ticks;
+      }
+    } else {
+      blocked_ticks_ = 0;
+    }
+  } else {
+    blocked_ticks_ = pushing_ticks_ = 0;
+  }
   return cmd;
 }
 

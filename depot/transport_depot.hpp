@@ -20,6 +20,17 @@ struct TransportConfig {
   double arrival_tolerance = 0.03;  // pushed by others, a depot counts as there this close
   // A depot holding resources leaves after waiting this many ticks for a full load.
   std::uint32_t patience_ticks = 0;
+  // Traffic rules (transport.traffic_rules): the depot starts on a lane, in the phase of that
+  // lane, and on the return lane stops while a body in that lane lies ahead of it within
+  // `follow_distance`, except within `free_zone` of the destination's dock (at most half the
+  // lane). Stopped for `deadlock_ticks` it drives on for `push_ticks` whatever lies ahead: two
+  // depots stopped for each other must not wait for ever.
+  bool traffic = false;
+  double follow_distance = 0.25;
+  double free_zone = 2.0;
+  double follow_cone = 0.5;  // rad
+  std::uint32_t deadlock_ticks = 320;
+  std::uint32_t push_ticks = 16;
 };
 
 // Lanes: out along S + off n -> D + off n, back along D - off n -> S - off n (n the outbound
@@ -34,16 +45,22 @@ class TransportDepot {
   Command step(const Sense& s, const Inbox& in, Outbox& out);
 
   Haul haul() const { return haul_; }
+  // Traffic rules: this tick it waits behind a body ahead.
+  bool queued() const { return queued_; }
   // The lane ends: where the depot loads (source side) and unloads (destination side).
   Vec2 load_point() const;
   Vec2 unload_point() const;
   const PheromoneStore& pheromones() const { return none_; }  // it holds no waypoints
 
  private:
+  bool blocked_ahead(const Sense& s) const;
+
   TransportConfig config_;
   Haul haul_ = Haul::kLoading;
   std::uint32_t waiting_since_ = 0;
   bool started_ = false;
+  bool queued_ = false;
+  std::uint32_t blocked_ticks_ = 0, pushing_ticks_ = 0;
   Vec2 normal_{0, 0};
   Vec2 dock_source_{0, 0}, dock_destination_{0, 0};
   PheromoneStore none_{0};

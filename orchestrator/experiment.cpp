@@ -102,6 +102,17 @@ Experiment only_series(Experiment e, const std::vector<std::string>& series) {
   return e;
 }
 
+Experiment with_traffic_rules(Experiment e) {
+  e.name += "-traffic";
+  e.description += "; solid delivery depots under traffic rules";
+  for (auto& c : e.cells) {
+    const auto alg = c.scenario.algorithm();
+    if ((alg == scenario::MPFA_T || alg == scenario::MPFA_EXPLOSION) && !c.scenario.transport().ideal())
+      c.scenario.mutable_transport()->set_traffic_rules(true);
+  }
+  return e;
+}
+
 const std::vector<ExperimentInfo>& experiments() {
   static const std::vector<ExperimentInfo> list{
       {"ch3", "Table 3.1: CPFA and MPFA with 2, 4, 8 nests, 3 distributions, resources in 12 min"},

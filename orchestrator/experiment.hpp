@@ -41,6 +41,9 @@ Experiment make_experiment(const std::string& name, const std::string& scenarios
 // Keeps only the cells of the named series (and the comparisons between kept cells); an unknown
 // series is std::invalid_argument naming the ones there are.
 Experiment only_series(Experiment e, const std::vector<std::string>& series);
+// The same experiment with transport.traffic_rules on every solid delivery depot (ch. 6), named
+// NAME-traffic so that --resume never mixes its runs with the plain ones.
+Experiment with_traffic_rules(Experiment e);
 
 struct ExperimentOptions {
   std::uint32_t replicates = 30;

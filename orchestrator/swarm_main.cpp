@@ -55,6 +55,9 @@ void add_override_flags(CLI::App* cmd, RunFlags& f) {
   cmd->add_option("--duration", f.overrides.duration_s, "simulated seconds (upper bound)");
   cmd->add_flag("--ideal-transport", f.overrides.ideal_transport,
                 "mpfa_explosion / mpfa_t: delivery depots pass through everything (MPFA*, MPFA_T*)");
+  cmd->add_flag("--traffic-rules", f.overrides.traffic_rules,
+                "mpfa_explosion / mpfa_t: solid delivery depots start on their lanes and queue behind "
+                "a body ahead (transport.traffic_rules)");
 }
 
 void add_fault_flag(CLI::App* cmd, RunFlags& f) {
@@ -270,6 +273,7 @@ struct ExperimentFlags {
   orchestrator::ExperimentOptions options;
   std::vector<std::string> series;
   bool quiet = false;
+  bool traffic_rules = false;
 };
 
 int cmd_experiment(ExperimentFlags& f) {
@@ -279,7 +283,8 @@ int cmd_experiment(ExperimentFlags& f) {
   }
   auto e = orchestrator::make_experiment(f.name, f.scenarios);
   if (!f.series.empty()) e = orchestrator::only_series(std::move(e), f.series);
-  if (f.options.out_dir.empty()) f.options.out_dir = "experiment-" + f.name;
+  if (f.traffic_rules) e = orchestrator::with_traffic_rules(std::move(e));
+  if (f.options.out_dir.empty()) f.options.out_dir = "experiment-" + e.name;
   f.options.progress = !f.quiet;
   std::fprintf(stderr, "swarm experiment %s: %zu cells x %u replicates on %u threads -> %s\n", e.name.c_str(),
                e.cells.size(), f.options.replicates, f.options.threads, f.options.out_dir.c_str());
@@ -389,6 +394,9 @@ int main(int argc, char** argv) {
   exq->add_option("--series", exp_flags.series, "only these series, e.g. 'MPFA*,MPFA_T*' (the ideal ch. 6 variants)")
       ->delimiter(',');
   exq->add_flag("--quiet", exp_flags.quiet, "no progress bar");
+  exq->add_flag("--traffic-rules", exp_flags.traffic_rules,
+                "ch. 6 sets: solid delivery depots start on their lanes and queue (transport.traffic_rules); "
+                "the experiment is named NAME-traffic");
   exq->add_flag("--resume", exp_flags.options.resume,
                 "keep the runs already in the output folder's runs.csv and run only the missing ones "
                 "(continue a stopped experiment, or add replicates)");

@@ -232,5 +232,80 @@ TEST(TransportDepot, LoadsCarriesOnTheRightLaneUnloadsAndReturnsOnTheOther) {
   EXPECT_EQ(d.haul(), Haul::kCrossingOut);
 }
 
+// Traffic rules: a depot starts in the phase of the lane it stands on, and on the return lane it
+// waits behind a body ahead in that lane, but not behind one on the outbound lane, nor near the
+// destination where routes converge, nor for ever.
+TEST(TransportDepot, TrafficRulesQueueOnTheReturnLaneOnly) {
+  TransportConfig t;
+  t.source = Vec2(0, 0);
+  t.destination = Vec2(8, 0);  // return lane y = +0.12 from x = 7.7 down to 0.3
+  t.capacity = 4;
+  t.lane_offset = 0.12;
+  t.dock_distance = 0.3;
+  t.patience_ticks = 100;
+  t.traffic = true;
+  t.follow_distance = 0.25;
+  t.free_zone = 2;
+  t.deadlock_ticks = 10;
+  t.push_ticks = 3;
+  Inbox in;
+  Outbox out;
+  {
+    TransportDepot d(0, t);
+    Sense s;
+    s.position = Vec2(3, -0.12);  // on the outbound lane: drive it, empty
+    d.step(s, in, out);
+    EXPECT_EQ(d.haul(), Haul::kDelivering);
+  }
+  TransportDepot d(0, t);
+  Sense s;
+  s.position = Vec2(3, 0.12);
+  Command c = d.step(s, in, out);
+  EXPECT_EQ(d.haul(), Haul::kReturning);
+  EXPECT_GT(c.linear_speed, 0);
+  s.neighbors.push_back({Vec2(-0.2, 0.02)});  // ahead in the lane, pushed a little off it
+  c = d.step(s, in, out);
+  EXPECT_EQ(c.linear_speed, 0);
+  EXPECT_TRUE(d.queued());
+  s.neighbors.clear();
+  s.neighbors.push_back({Vec2(0.2, 0)});   // behind
+  s.neighbors.push_back({Vec2(-0.1, -0.24)});  // beside, on the outbound lane
+  c = d.step(s, in, out);
+  EXPECT_GT(c.linear_speed, 0);
+  EXPECT_FALSE(d.queued());
+  // Within the free zone of the destination (x > 5.7) nobody queues.
+  s.position = Vec2(6.5, 0.12);
+  s.neighbors.clear();
+  s.neighbors.push_back({Vec2(-0.2, 0)});
+  c = d.step(s, in, out);
+  EXPECT_GT(c.linear_speed, 0);
+  // Stopped for deadlock_ticks, it drives on for push_ticks, then waits again.
+  s.position = Vec2(3, 0.12);
+  int stopped = 0;
+  for (; stopped < 20 && d.step(s, in, out).linear_speed == 0; ++stopped) {
+  }
+  EXPECT_EQ(stopped, 10);
+  for (int k = 1; k < 3; ++k) EXPECT_GT(d.step(s, in, out).linear_speed, 0) << k;
+  EXPECT_EQ(d.step(s, in, out).linear_speed, 0);
+}
+
+TEST(TransportDepot, WithoutTrafficRulesItStartsLoadingAndNeverQueues) {
+  TransportConfig t;
+  t.source = Vec2(0, 0);
+  t.destination = Vec2(8, 0);
+  t.capacity = 4;
+  t.patience_ticks = 100;
+  TransportDepot d(0, t);
+  Sense s;
+  s.position = Vec2(3, 0.12);
+  s.neighbors.push_back({Vec2(-0.2, 0)});
+  Inbox in;
+  Outbox out;
+  const Command c = d.step(s, in, out);
+  EXPECT_EQ(d.haul(), Haul::kLoading);
+  EXPECT_GT(c.linear_speed, 0);
+  EXPECT_FALSE(d.queued());
+}
+
 }  // namespace
 }  // namespace swarm::depot

@@ -28,19 +28,19 @@ done
 # The other algorithms as processes: moving depots (sightings, oracle, central trips), the ch. 6
 # delivery network and the DDSA give the in-process log too.
 for spec in "mpfa_dynamic ch5-small mixed" "mpfa_global_dynamic ch5-small fast" "mpfa_central ch5-small cyclone" \
-            "mpfa_t ch6-small mixed" "ddsa ch5-small mixed"; do
+            "mpfa_t ch6-small mixed" "mpfa_t ch6-small cyclone --traffic-rules" "ddsa ch5-small mixed"; do
   set -- $spec
-  alg=$1; file="$SRC/scenarios/$2.yaml"; v=$3
+  alg=$1; file="$SRC/scenarios/$2.yaml"; v=$3; extra=${4:-}  # traffic rules: depots sense neighbours
   d=$((d + 1))
-  want=$("$SWARM" run "$file" --algorithm "$alg" --json --quiet | python3 -c 'import json,sys; print(json.load(sys.stdin)["event_log_sha256"])')
-  out=$(timeout 300 "$SWARM" launch "$file" --algorithm "$alg" --vendor "$v" --mode lockstep --domain $d --json --timeout 240)
+  want=$("$SWARM" run "$file" --algorithm "$alg" $extra --json --quiet | python3 -c 'import json,sys; print(json.load(sys.stdin)["event_log_sha256"])')
+  out=$(timeout 300 "$SWARM" launch "$file" --algorithm "$alg" $extra --vendor "$v" --mode lockstep --domain $d --json --timeout 240)
   rc=$?
   got=$(python3 -c 'import json,sys; d=json.loads(sys.argv[1]); print(d["event_log_sha256"], d["orphans"], len(d["shm_leftovers"]), d["processes"])' "$out" 2>/dev/null)
   set -- $got
   if [ "$rc" -ne 0 ] || [ "${1:-}" != "$want" ] || [ "${2:-}" != False ] || [ "${3:-}" != 0 ]; then
-    echo "FAIL launch $alg $v: rc=$rc got=${1:-none} want=$want"; fail=1
+    echo "FAIL launch $alg $v $extra: rc=$rc got=${1:-none} want=$want"; fail=1
   else
-    echo "ok   launch $alg $v (${4:-?} processes, the engine's log)"
+    echo "ok   launch $alg $v $extra (${4:-?} processes, the engine's log)"
   fi
   if [ -n "$(left_over $d)" ]; then echo "FAIL $alg: processes left"; fail=1; fi
 done

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
+#include <map>
 #include <random>
 
 #include "world/layout.hpp"
@@ -352,6 +354,64 @@ TEST(World, RunsConserveResourcesAndStopOnTime) {
   EXPECT_EQ(w.metrics().resources_lost, 0u);
   EXPECT_EQ(w.metrics().resources_duplicated, 0u);
   EXPECT_EQ(w.metrics().event_log_sha256.size(), 64u);
+}
+
+// Traffic rules: each route's delivery depots start on its return lane, a following distance or
+// more apart, the overflow on the outbound lane; and solid delivery depots sense what is near.
+TEST(Layout, TrafficRulesStartDeliveryDepotsAlongTheirLanes) {
+  Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch6-set1-r64.yaml");
+  s.set_algorithm(scenario::MPFA_T);
+  s.mutable_transport()->set_traffic_rules(true);
+  const Layout l = make_layout(s);
+  const double lane = s.transport().lane_offset_m();
+  struct Route {
+    std::int32_t destination = -1;
+    std::vector<Vec2> starts;
+  };
+  std::map<std::int32_t, Route> routes;
+  for (const auto& d : l.depots)
+    if (d.role == DepotRole::kDelivery) {
+      routes[d.source].destination = d.destination;
+      routes[d.source].starts.push_back(d.position);
+    }
+  ASSERT_EQ(routes.size(), 84u);  // every zone but the centre has a route to its parent
+  std::size_t outbound = 0, total = 0;
+  for (const auto& [src, route] : routes) {
+    const Vec2 a = l.depots[static_cast<std::size_t>(src)].position;
+    const Vec2 b = l.depots[static_cast<std::size_t>(route.destination)].position;
+    const Vec2 u = (b - a) / (b - a).norm(), right(u.y(), -u.x());
+    for (const Vec2& p : route.starts) {
+      const double along = (p - a).dot(u), lateral = (p - a).dot(right);
+      EXPECT_GT(along, 0);
+      EXPECT_LT(along, (b - a).norm());
+      EXPECT_NEAR(std::abs(lateral), lane, 1e-9);  // on a lane: return (left) or outbound (right)
+      if (lateral > 0) ++outbound;
+      ++total;
+    }
+  }
+  // The hubs' 22 m routes to the centre cannot queue their ~128 depots 0.3 m apart: some start
+  // outbound. The leaves' routes can.
+  EXPECT_GT(outbound, 0u);
+  EXPECT_LT(outbound, total / 2);
+
+  s.mutable_transport()->set_traffic_rules(false);
+  const Layout plain = make_layout(s);
+  World w(s, plain);
+  s.mutable_transport()->set_traffic_rules(true);
+  World t(s, l);
+  const std::size_t first = std::find_if(l.depots.begin(), l.depots.end(),
+                                         [](const DepotSite& d) { return d.role == DepotRole::kDelivery; }) -
+                            l.depots.begin();
+  std::size_t sensed_plain = 0, sensed = 0;
+  for (std::size_t j = first; j < l.depots.size(); ++j) {
+    Sense a, b;
+    w.sense(plain.robots.size() + j, a);
+    t.sense(l.robots.size() + j, b);
+    sensed_plain += a.neighbors.size();
+    sensed += b.neighbors.size();
+  }
+  EXPECT_EQ(sensed_plain, 0u);
+  EXPECT_GT(sensed, 0u);
 }
 
 }  // namespace

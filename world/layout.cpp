@@ -52,6 +52,23 @@ bool moving_depots(const Scenario& s) {
 
 namespace {
 
+// Traffic rules (ch. 6): a route's delivery depots start evenly spread along its return lane,
+// queued for their source zone (the lanes and docks of depot/transport_depot.hpp). What the lane
+// cannot hold at a following distance apart starts evenly on the outbound lane, empty.
+Vec2 lane_slot(const Scenario& s, const Vec2& source, const Vec2& destination, std::uint32_t k, std::uint32_t n) {
+  const Vec2 route = destination - source;
+  const double d = route.norm();
+  if (d < 1e-9) return source;
+  const Vec2 u = route / d, right(u.y(), -u.x());
+  const double dock = transport_dock_distance(s), lane = s.transport().lane_offset_m();
+  const double length = std::max(d - 2 * dock, 0.0);
+  const double apart = std::max(2.5 * s.transport().depot_radius_m(), s.robots().collision_sensing_radius_m() + 0.05);
+  const auto room = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(length / apart));
+  const std::uint32_t back = std::min(n, room);
+  if (k < back) return source + dock * u - lane * right + (k + 0.5) * length / back * u;
+  return source + dock * u + lane * right + (k - back + 0.5) * length / (n - back) * u;
+}
+
 // Bodies on rings around a centre, `spacing` apart, starting just outside `inner`.
 Vec2 ring_slot(const Vec2& centre, double inner, double spacing, std::uint32_t j, double& angle) {
   double ring_r = inner;
@@ -104,7 +121,9 @@ void transport_layout(const Scenario& s, Layout& l) {
       DepotSite d;
       double angle = 0;
       d.position = l.forage_area.clamp(
-          ring_slot(z.position, inner, spacing, (z.index >= leaves ? per_region : 0) + k, angle));
+          t.traffic_rules()
+              ? lane_slot(s, z.position, l.depots[static_cast<std::size_t>(z.parent)].position, k, z.depots)
+              : ring_slot(z.position, inner, spacing, (z.index >= leaves ? per_region : 0) + k, angle));
       d.radius = r_depot;
       d.role = DepotRole::kDelivery;
       d.final = false;

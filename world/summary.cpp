@@ -43,6 +43,7 @@ nlohmann::json run_summary(const Scenario& s, const Layout& layout, const WorldM
     j["delivered_to_zones"] = to_zones;  // by searching robots; collected counts the centre only
     j["delivery_trips"] = m.delivery_trips;
     j["ideal_transport"] = s.transport().ideal();
+    j["traffic_rules"] = s.transport().traffic_rules();
   }
   if (s.algorithm() == scenario::MPFA_CENTRAL) {
     j["central_deliveries"] = m.central_deliveries;

@@ -124,6 +124,8 @@ World::World(const Scenario& s, const Layout& layout, WorldOptions options)
   for (const Vec2& p : place_resources(s, layout, placement)) field_.add(p);
   const auto alg = s.algorithm();
   global_ = alg == scenario::MPFA_GLOBAL_STATIC || alg == scenario::MPFA_GLOBAL_DYNAMIC;
+  traffic_rules_ = (alg == scenario::MPFA_T || alg == scenario::MPFA_EXPLOSION) && s.transport().traffic_rules() &&
+                   !s.transport().ideal();
   if (global_) {
     // Global information (only these two algorithms): k-means++ then Lloyd on the true
     // positions; the static variant's zones start there, the dynamic one's move there.
@@ -203,6 +205,7 @@ void World::sense(std::size_t index, Sense& out) const {
     out.load = d.load;
     out.has_oracle_goal = global_ && index - robots_.size() < oracle_goals_.size();
     out.oracle_goal = out.has_oracle_goal ? oracle_goals_[index - robots_.size()] : Vec2(0, 0);
+    if (traffic_rules_ && d.role == DepotRole::kDelivery) add_neighbors(index - robots_.size(), out);
     return;
   }
   const Robot& r = robots_[index];
@@ -264,6 +267,22 @@ void World::sense(std::size_t index, Sense& out) const {
       out.beacons.push_back({n.id, d.position + r.odometry_error, d.radius, d.open});
     }
   }
+}
+
+void World::add_neighbors(std::uint32_t depot, Sense& out) const {
+  // Traffic rules: a solid delivery depot senses robots and the other solid depots like a robot.
+  const auto slot = std::lower_bound(solid_depots_.begin(), solid_depots_.end(), depot);
+  if (slot == solid_depots_.end() || *slot != depot) return;
+  const auto self = static_cast<std::uint32_t>(robots_.size() + (slot - solid_depots_.begin()));
+  const Vec2 p = depots_[depot].position;
+  const double rc = scenario_.robots().collision_sensing_radius_m();
+  NearestK<decltype(out.neighbors)::capacity()> near;
+  robot_grid_.for_each_near(p, rc, [&](std::uint32_t j) {
+    if (j == self) return;
+    const double d2 = distance_sq(grid_point(j), p);
+    if (d2 <= rc * rc) near.offer({d2, j});
+  });
+  for (const auto& n : near) out.neighbors.push_back({grid_point(n.id) - p});
 }
 
 void World::refresh_beacon_candidates(const Robot& r) const {

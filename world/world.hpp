@@ -127,6 +127,7 @@ class World {
   void update_oracle();
   void add_manifest(std::size_t index, Sense& out) const;
   void refresh_beacon_candidates(const Robot& r) const;
+  void add_neighbors(std::uint32_t depot, Sense& out) const;
   void replenish();
   void check_conservation();
   void record_delivery(std::uint32_t depot);
@@ -152,6 +153,7 @@ class World {
   bool moving_ = false;  // this algorithm's zones move
   std::uint32_t contact_passes_ = 1;
   bool global_ = false;  // mpfa_global_*: the world tells depots the k-means centroids
+  bool traffic_rules_ = false;  // ch. 6: solid delivery depots sense the bodies around them
   std::vector<Vec2> oracle_goals_;
   std::vector<std::uint32_t> zone_ids_;      // depots robots deliver to (role kZone)
   std::vector<std::uint32_t> solid_depots_;  // delivery depots that collide (ch. 6)
