@@ -21,7 +21,7 @@ std::variant<StaticDepot, MovingDepot, TransportDepot> make(const Scenario& s, s
                                   ? s.transport().patience_s()
                                   : 2 * std::sqrt(distance_sq(t.source, t.destination)) / t.speed;
     t.patience_ticks = static_cast<std::uint32_t>(std::lround(patience_s * s.timing().tick_rate_hz()));
-    t.traffic = s.transport().traffic_rules() && !s.transport().ideal();
+    t.traffic = s.transport().traffic_rules();  // never with ideal transport (validate())
     t.follow_distance = s.robots().collision_sensing_radius_m();
     t.deadlock_ticks = static_cast<std::uint32_t>(std::lround(10 * s.timing().tick_rate_hz()));
     t.push_ticks = static_cast<std::uint32_t>(std::lround(0.5 * s.timing().tick_rate_hz()));

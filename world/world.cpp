@@ -124,8 +124,8 @@ World::World(const Scenario& s, const Layout& layout, WorldOptions options)
   for (const Vec2& p : place_resources(s, layout, placement)) field_.add(p);
   const auto alg = s.algorithm();
   global_ = alg == scenario::MPFA_GLOBAL_STATIC || alg == scenario::MPFA_GLOBAL_DYNAMIC;
-  traffic_rules_ = (alg == scenario::MPFA_T || alg == scenario::MPFA_EXPLOSION) && s.transport().traffic_rules() &&
-                   !s.transport().ideal();
+  // validate() refuses traffic rules with ideal transport: only solid depots obey them.
+  traffic_rules_ = (alg == scenario::MPFA_T || alg == scenario::MPFA_EXPLOSION) && s.transport().traffic_rules();
   if (global_) {
     // Global information (only these two algorithms): k-means++ then Lloyd on the true
     // positions; the static variant's zones start there, the dynamic one's move there.
@@ -229,12 +229,9 @@ void World::sense(std::size_t index, Sense& out) const {
   {
     NearestK<decltype(out.neighbors)::capacity()> near;
     const double rc = cfg.collision_sensing_radius_m();
-    // The grid holds robots, then solid delivery depots (ch. 6), which robots avoid alike.
-    robot_grid_.for_each_near(r.position, rc, [&](std::uint32_t j) {
-      if (j == index) return;
-      const double d2 = distance_sq(grid_point(j), r.position);
-      if (d2 <= rc * rc) near.offer({d2, j});
-    });
+    // Robots and solid delivery depots (ch. 6), which robots avoid alike.
+    for_each_solid_within(r.position, static_cast<std::uint32_t>(index),
+                          [&](double d2, std::uint32_t j) { near.offer({d2, j}); });
     // Obstacles are sensed like robots, at their nearest point (ch. 7 configuration 2).
     for (std::uint32_t k = 0; k < layout_.obstacles.size(); ++k) {
       const Vec2 q = layout_.obstacles[k].clamp(r.position);
@@ -275,14 +272,19 @@ void World::add_neighbors(std::uint32_t depot, Sense& out) const {
   if (slot == solid_depots_.end() || *slot != depot) return;
   const auto self = static_cast<std::uint32_t>(robots_.size() + (slot - solid_depots_.begin()));
   const Vec2 p = depots_[depot].position;
-  const double rc = scenario_.robots().collision_sensing_radius_m();
   NearestK<decltype(out.neighbors)::capacity()> near;
+  for_each_solid_within(p, self, [&](double d2, std::uint32_t j) { near.offer({d2, j}); });
+  for (const auto& n : near) out.neighbors.push_back({grid_point(n.id) - p});
+}
+
+template <class Offer>
+void World::for_each_solid_within(const Vec2& p, std::uint32_t self, Offer&& offer) const {
+  const double rc = scenario_.robots().collision_sensing_radius_m();
   robot_grid_.for_each_near(p, rc, [&](std::uint32_t j) {
     if (j == self) return;
     const double d2 = distance_sq(grid_point(j), p);
-    if (d2 <= rc * rc) near.offer({d2, j});
+    if (d2 <= rc * rc) offer(d2, j);
   });
-  for (const auto& n : near) out.neighbors.push_back({grid_point(n.id) - p});
 }
 
 void World::refresh_beacon_candidates(const Robot& r) const {

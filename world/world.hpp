@@ -128,6 +128,10 @@ class World {
   void add_manifest(std::size_t index, Sense& out) const;
   void refresh_beacon_candidates(const Robot& r) const;
   void add_neighbors(std::uint32_t depot, Sense& out) const;
+  // Calls offer(d2, j) for each solid body j (robots, then solid depots) within the collision
+  // sensing radius of p, except `self`.
+  template <class Offer>
+  void for_each_solid_within(const Vec2& p, std::uint32_t self, Offer&& offer) const;
   void replenish();
   void check_conservation();
   void record_delivery(std::uint32_t depot);
