@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # ch. 6 scaling (Table 6.2): resources collected at the centre in 30 minutes against arena area
 # for MPFA, MPFA_T, MPFA* and MPFA_T*, with the log-log slopes (Fig. 6.3). Long: Set III with
-# 10 replicates, estimated from per-run times, about 1.5 hours on 2 cores (30: about 5). Resumable: runs already in
-# the output folder's runs.csv are kept (swarm experiment --resume), so a stopped run continues.
-# Usage:
+# 10 replicates, estimated from per-run times, about 1.5 hours on 2 cores (30: about 5).
+# Resumable: runs already in the output folder's runs.csv are kept (swarm experiment --resume),
+# so a stopped run continues. Usage:
 #   bench/ch6_scaling.sh [SET] [REPLICATES] [THREADS] [swarm experiment flags...]
 #   e.g. bench/ch6_scaling.sh 3 10 2
 #        bench/ch6_scaling.sh 1 5 2 --traffic-rules --series MPFA,MPFA_T
