@@ -179,6 +179,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   net.participants_per_host = static_cast<int>(layout.robots.size() + layout.depots.size() + 8);
   net.multicast_data = o.vendor == "cyclone" && o.multicast_data;
   const int processes = static_cast<int>(layout.robots.size() + layout.depots.size() + 1);
+  net.participants = processes;
   if (o.netns_hosts == 1 || o.netns_hosts < 0 || o.netns_hosts > 200)
     throw ScenarioError({"--netns-hosts: between 2 and 200, got " + std::to_string(o.netns_hosts)});
   if (processes > transport::dds::max_participants(net))

@@ -26,6 +26,11 @@ target_compile_definitions(directions_test PRIVATE SWARM_SOURCE_DIR="${CMAKE_SOU
 add_test(NAME directions COMMAND directions_test)
 set_tests_properties(directions PROPERTIES TIMEOUT 900 LABELS directions RUN_SERIAL TRUE)
 
+# The generated DDS configuration, loaded by real participants of both vendors.
+add_executable(dds_config_test dds_config_test.cpp)
+target_link_libraries(dds_config_test PRIVATE swarm_dds GTest::gtest GTest::gtest_main)
+gtest_discover_tests(dds_config_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE LABELS dds)
+
 # Distributed runs (real DDS processes): lock-step equals the engine for every vendor mix,
 # crashes and Ctrl-C tear down; the interop matrix (JUnit XML in the build folder).
 add_test(NAME launch_lockstep_equals_run

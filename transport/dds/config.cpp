@@ -97,7 +97,13 @@ std::string cyclone_config_xml(const NetworkConfig& net) {
   }
   x << R"(    </Discovery>
     <Internal>
-      <SocketReceiveBufferSize min="default" max=")" << net.socket_buffer_bytes << R"(B"/>
+)";
+  // Every reliable built-in writer heartbeats each peer until it acks. At 100 ms (the default),
+  // with a hundred participants starting on two cores, those heartbeats and their ACKNACKs were
+  // 98% of all RTPS submessages: receive buffers overflowed and discovery never ended.
+  if (net.participants > kSlowHeartbeatParticipants)
+    x << "      <HeartbeatInterval min=\"20 ms\" minsched=\"50 ms\" max=\"8 s\">1 s</HeartbeatInterval>\n";
+  x << R"(      <SocketReceiveBufferSize min="default" max=")" << net.socket_buffer_bytes << R"(B"/>
       <SocketSendBufferSize min="default" max=")" << net.socket_buffer_bytes << R"(B"/>
     </Internal>
   </Domain>

@@ -7,6 +7,8 @@
 
 namespace swarm::transport::dds {
 
+inline constexpr int kSlowHeartbeatParticipants = 64;
+
 struct NetworkConfig {
   std::string interface_address = "127.0.0.1";  // the only interface DDS may use
   bool multicast = true;                        // discovery by multicast on that interface
@@ -17,6 +19,11 @@ struct NetworkConfig {
   bool multicast_data = false;
   std::vector<std::string> unicast_peers;       // with multicast off: where to look for peers
   int participants_per_host = 64;               // unicast: port range probed per peer
+  // Participants in the whole swarm. Beyond kSlowHeartbeatParticipants, Cyclone's writers
+  // heartbeat every second instead of every 100 ms: discovery of a hundred participants otherwise
+  // drowns in heartbeats, at the cost of slower repair of a lost sample (liveliness leases under
+  // emulated loss need 2 s or more in such swarms).
+  int participants = 0;
   // Socket buffers: discovery of hundreds of participants arrives in bursts that overflow the
   // kernel's 208 KiB default and then retransmit for minutes (capped by net.core.rmem_max).
   int socket_buffer_bytes = 4 << 20;
