@@ -65,6 +65,7 @@ std::string write_compose(const Scenario& scenario, const ComposeOptions& o, con
     cfg.multicast = false;
     cfg.unicast_peers = peers;
     cfg.participants_per_host = 4;
+    cfg.participants = static_cast<int>(services.size());
     fs::create_directories(run / "dds" / s.name);
     transport::dds::write_config_files((run / "dds" / s.name).string(), cfg);
   }
