@@ -7,8 +7,9 @@ namespace swarm::depot {
 namespace {
 
 std::variant<StaticDepot, MovingDepot, TransportDepot> make(const Scenario& s, std::uint32_t index,
-                                                            const DepotSiteInfo& site) {
-  const DepotConfig zone = depot_config(s, site.radius);
+                                                            const DepotSiteInfo& site, bool realtime) {
+  DepotConfig zone = depot_config(s, site.radius);
+  zone.staggered_status = realtime;
   if (site.delivery) {
     TransportConfig t;
     t.source = site.source;
@@ -46,7 +47,7 @@ std::variant<StaticDepot, MovingDepot, TransportDepot> make(const Scenario& s, s
 
 }  // namespace
 
-DepotLogic::DepotLogic(const Scenario& s, std::uint32_t index, const DepotSiteInfo& site)
-    : logic_(make(s, index, site)) {}
+DepotLogic::DepotLogic(const Scenario& s, std::uint32_t index, const DepotSiteInfo& site, bool realtime)
+    : logic_(make(s, index, site, realtime)) {}
 
 }  // namespace swarm::depot

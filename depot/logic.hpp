@@ -48,7 +48,8 @@ DepotSiteInfo site_info(const Layout& l, std::uint32_t j) {
 
 class DepotLogic {
  public:
-  DepotLogic(const Scenario& s, std::uint32_t index, const DepotSiteInfo& site);
+  // `realtime`: statuses staggered over the period (DepotConfig::staggered_status).
+  DepotLogic(const Scenario& s, std::uint32_t index, const DepotSiteInfo& site, bool realtime = false);
 
   Command step(const Sense& s, const Inbox& in, Outbox& out) {
     return std::visit([&](auto& d) { return d.step(s, in, out); }, logic_);

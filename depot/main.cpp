@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
     std::vector<BodyKey> robots;
     for (std::uint32_t i = 0; i < layout.robots.size(); ++i) robots.push_back(robot_key(i));
     dds::DdsBodyLink link(depot_key(index), dds::link_config(s, vendor, domain, mode), robots, {});
-    depot::DepotLogic logic(s, index, depot::site_info(layout, index));
+    depot::DepotLogic logic(s, index, depot::site_info(layout, index), mode == dds::Mode::kRealtime);
     return static_cast<int>(dds::run_body(link, logic, mode, std::chrono::seconds(ready_timeout)));
   } catch (const std::exception& e) {
     std::cerr << "swarm-depot depot-" << index << ": " << e.what() << "\n";

@@ -19,7 +19,18 @@ DepotConfig depot_config(const Scenario& s, double radius) {
 }
 
 StaticDepot::StaticDepot(std::uint32_t index, const DepotConfig& config)
-    : index_(index), config_(config), store_(config.decay_rate) {}
+    : index_(index), config_(config), store_(config.decay_rate) {
+  // 13 is odd, so consecutive depots take distinct phases of any power-of-two period.
+  if (config_.staggered_status) next_status_ = (index * 13) % config_.status_period_ticks;
+}
+
+bool StaticDepot::status_due(std::uint32_t tick) {
+  const std::uint32_t period = config_.status_period_ticks;
+  if (!config_.staggered_status) return tick % period == 0;
+  if (tick < next_status_) return false;
+  next_status_ += (tick - next_status_) / period * period + period;  // same phase, after `tick`
+  return true;
+}
 
 Command StaticDepot::step(const Sense& s, const Inbox& in, Outbox& out) {
   const double now = s.tick / config_.tick_rate_hz;
@@ -41,7 +52,7 @@ Command StaticDepot::step(const Sense& s, const Inbox& in, Outbox& out) {
     out.pheromones.push_back(std::move(reply));
     ++replies_;
   }
-  if (s.tick % config_.status_period_ticks == 0) {
+  if (status_due(s.tick)) {
     DepotStatus st;
     st.position = s.position;
     st.radius = config_.radius;

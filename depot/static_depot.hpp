@@ -15,6 +15,10 @@ struct DepotConfig {
   double decay_rate = 0.02451;              // lambda_pd
   std::uint32_t status_period_ticks = 32;   // DepotStatus heartbeat
   double radius = 0.25;
+  // Real time: each depot sends its status at its own phase of the period, and on the first tick
+  // it acts on at or after it (it may skip ticks). Otherwise every depot at tick % period == 0,
+  // which in real time made all depots' statuses and their acknowledgements one burst.
+  bool staggered_status = false;
 };
 DepotConfig depot_config(const Scenario& s, double radius);
 
@@ -30,10 +34,13 @@ class StaticDepot {
   std::uint64_t replies() const { return replies_; }
 
  private:
+  bool status_due(std::uint32_t tick);
+
   std::uint32_t index_;
   DepotConfig config_;
   PheromoneStore store_;
   std::uint64_t deposits_ = 0, replies_ = 0;
+  std::uint32_t next_status_ = 0;  // staggered_status: the first tick due
   std::vector<Waypoint> scratch_;
 };
 

@@ -272,7 +272,8 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     std::size_t k = 0;
     group = start("swarm-world", "world",
                   {"--result", dir + "/result.json", "--ready-timeout", std::to_string(o.ready_timeout_s),
-                   "--events", dir + "/events.log", "--clock-fd", "3"},
+                   "--events", dir + "/events.log", "--clock-fd", "3", "--realtime-priority",
+                   std::to_string(o.world_fifo_priority)},
                   vendor_of(o.vendor, k++), 0);
     close(clock_pipe[1]);
     clock_pipe[1] = -1;

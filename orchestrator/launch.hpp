@@ -20,6 +20,9 @@ struct LaunchOptions {
   // Processes started per second after the world: hundreds of participants discovering each
   // other at once starve the CPU (every endpoint is announced to every participant).
   double start_rate = 25;
+  // Real-time mode: from tick 0 the world runs SCHED_FIFO at this priority where it may (root,
+  // CAP_SYS_NICE; 0: never), so its Senses go out on time however many bodies compete.
+  int world_fifo_priority = 10;
   bool multicast_data = false;  // Cyclone-only swarms: data and endpoint discovery by multicast
   std::string run_root = "/tmp";
   std::string history_path;  // also write the merged history (events and faults) here

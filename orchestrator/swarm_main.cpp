@@ -335,6 +335,11 @@ int main(int argc, char** argv) {
                 "Cyclone-only swarms: multicast for data and endpoint discovery too");
   lch->add_option("--start-rate", launch_flags.options.start_rate,
                   "body processes started per second (discovery of hundreds is paced)");
+  lch->add_option("--world-priority", launch_flags.options.world_fifo_priority,
+                  "real-time mode: SCHED_FIFO priority of the world process where permitted (root or CAP_SYS_NICE), 0: normal "
+                  "scheduling; the result's world_scheduling says which it got")
+      ->check(CLI::Range(0, 99))
+      ->capture_default_str();
   lch->add_option("--rogue", launch_flags.options.rogue_vendor,
                   "fast | cyclone: a hostile participant joins once the run has started and sends forged and "
                   "invalid messages (the rejections are counted in the result)");

@@ -11,12 +11,14 @@
 namespace swarm::transport::dds {
 namespace {
 
-TEST(DdsConfig, CycloneHeartbeatsSlowOnlyInLargeSwarms) {
+TEST(DdsConfig, CycloneHeartbeatsAndAnnouncementsSlowOnlyInLargeSwarms) {
   NetworkConfig net;
   net.participants = kSlowHeartbeatParticipants;
   EXPECT_EQ(cyclone_config_xml(net).find("HeartbeatInterval"), std::string::npos);
+  EXPECT_NE(cyclone_config_xml(net).find("<SPDPInterval>20 s</SPDPInterval>"), std::string::npos);
   net.participants = kSlowHeartbeatParticipants + 1;
   EXPECT_NE(cyclone_config_xml(net).find("HeartbeatInterval"), std::string::npos);
+  EXPECT_NE(cyclone_config_xml(net).find("<SPDPInterval>60 s</SPDPInterval>"), std::string::npos);
 }
 
 // Cyclone creates a participant only if it parses the whole file (it refuses unknown or malformed

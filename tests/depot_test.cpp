@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "depot/pheromone_store.hpp"
 #include "depot/dynamic_depot.hpp"
@@ -85,6 +86,35 @@ TEST(StaticDepot, HeartbeatOnItsPeriodOnly) {
     }
   }
   EXPECT_EQ(beats, 10);
+}
+
+// Real time: depots send their statuses at distinct phases of the period (all at tick % 32 == 0
+// was one burst of statuses and acknowledgements), and a tick skipped does not skip a status.
+TEST(StaticDepot, StaggeredStatusKeepsItsPeriodAtItsOwnPhase) {
+  DepotConfig cfg;
+  cfg.status_period_ticks = 32;
+  cfg.staggered_status = true;
+  std::set<std::uint32_t> phases;
+  for (std::uint32_t j = 0; j < 16; ++j) {
+    StaticDepot depot(j, cfg);
+    Inbox in;
+    Outbox out;
+    Sense s;
+    s.body = depot_key(j);
+    std::vector<std::uint32_t> sent;
+    for (std::uint32_t t = 0; t < 320; ++t) {
+      if (j == 3 && t % 32 == (3 * 13) % 32) continue;  // depot 3 skips every tick of its phase
+      s.tick = t;
+      out.clear();
+      depot.step(s, in, out);
+      if (!out.depot_status.empty()) sent.push_back(t);
+    }
+    ASSERT_EQ(sent.size(), 10u) << "depot " << j;
+    phases.insert(j == 3 ? sent[0] % 32 - 1 : sent[0] % 32);  // depot 3: its phase, one tick late
+    for (std::size_t k = 1; k < sent.size(); ++k) EXPECT_EQ(sent[k] - sent[k - 1], 32u) << "depot " << j;
+    if (j == 3) EXPECT_EQ(sent[0], (3 * 13) % 32 + 1u);  // the next tick it acts on
+  }
+  EXPECT_EQ(phases.size(), 16u);  // no two depots share a phase
 }
 
 TEST(MovingDepot, WeightedCentroidOfKnownSightings) {

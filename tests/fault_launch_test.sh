@@ -35,6 +35,13 @@ if len(j["fault_history"]) != 5: problems.append("%d faults applied" % len(j["fa
 if "fault_drop" not in kinds: problems.append("the killed robot carried nothing")
 if j["deaths"] < 4 or j["rejoins"] < 1: problems.append("deaths %d rejoins %d" % (j["deaths"], j["rejoins"]))
 if j["orphans"] or j["shm_leftovers"]: problems.append("left behind: orphans %s shm %s" % (j["orphans"], j["shm_leftovers"]))
+# Where the ticks' time went: every Command's delay measured, every late one attributed.
+t = j["timing_ms"]
+if not (0 < t["command_delay"]["p50"] <= t["command_delay"]["p99"] <= t["command_delay"]["max"]):
+    problems.append("command delays: %s" % t["command_delay"])
+if j["late_commands_of"]["robots"] + j["late_commands_of"]["depots"] != j["late_commands"]:
+    problems.append("late commands %s of %d" % (j["late_commands_of"], j["late_commands"]))
+if j["world_scheduling"] not in ("fifo", "other"): problems.append("world_scheduling %s" % j["world_scheduling"])
 for p in problems: print("FAIL", p)
 sys.exit(1 if problems else 0)
 PY

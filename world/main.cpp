@@ -3,13 +3,16 @@
 #include <CLI/CLI.hpp>
 
 #include <fcntl.h>
+#include <sched.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <thread>
@@ -28,8 +31,24 @@ double seconds_since(SteadyClock::time_point t) {
   return std::chrono::duration<double>(SteadyClock::now() - t).count();
 }
 
+double ms_since(SteadyClock::time_point t) { return 1000.0 * seconds_since(t); }
+
+// Every thread of this process (the DDS stack's receive threads too) to SCHED_FIFO at
+// `priority`; false, and nothing changed, where that is not permitted.
+bool run_fifo(int priority) {
+  sched_param p{};
+  p.sched_priority = priority;
+  if (sched_setscheduler(0, SCHED_FIFO, &p) != 0) return false;
+  for (const auto& task : std::filesystem::directory_iterator("/proc/self/task")) {
+    const pid_t tid = static_cast<pid_t>(std::stol(task.path().filename().string()));
+    sched_setscheduler(tid, SCHED_FIFO, &p);  // a thread that ended meanwhile: nothing to do
+  }
+  return true;
+}
+
 struct Loop {
-  std::uint64_t overruns = 0, late = 0, commands = 0, pauses = 0;
+  std::uint64_t overruns = 0, late = 0, late_robot = 0, late_depot = 0, commands = 0, pauses = 0;
+  DurationHistogram start_delay, publish, step;
   std::vector<std::string> dead;
 };
 
@@ -38,7 +57,7 @@ struct Loop {
 int main(int argc, char** argv) {
   CLI::App app{"swarm-world: the world server of a distributed swarm run"};
   std::string scenario_path, vendor_name = "cyclone", mode_name = "lockstep", result_path, events_path;
-  int domain = 0, ready_timeout = 120, clock_fd = -1;
+  int domain = 0, ready_timeout = 120, clock_fd = -1, realtime_priority = 0;
   double stall_timeout = 20;
   app.add_option("--scenario", scenario_path, "scenario file as run (written by swarm launch)")->required();
   app.add_option("--vendor", vendor_name, "fast | cyclone");
@@ -49,6 +68,8 @@ int main(int argc, char** argv) {
   app.add_option("--events", events_path, "write the event log here at the end");
   app.add_option("--clock-fd", clock_fd,
                  "write 'tick T carrying I J ...' lines to this file descriptor (the launcher's fault clock)");
+  app.add_option("--realtime-priority", realtime_priority,
+                 "real-time mode: from tick 0 on, run SCHED_FIFO at this priority where permitted (0: never)");
   app.add_option("--stall-timeout", stall_timeout,
                  "lock-step: seconds without a live body's Command before it is declared dead");
   CLI11_PARSE(app, argc, argv);
@@ -79,6 +100,8 @@ int main(int argc, char** argv) {
       return 4;
     }
     const double discovery_s = seconds_since(discovery_start);
+    // After discovery, which a FIFO world would slow down by starving the bodies' discovery.
+    const bool fifo = mode == dds::Mode::kRealtime && realtime_priority > 0 && run_fifo(realtime_priority);
     link.announce({0, 0.0, RunPhase::kRunning});
 
     std::vector<std::uint32_t> died_at(keys.size(), 0);
@@ -142,6 +165,8 @@ int main(int argc, char** argv) {
       }
       if (mode == dds::Mode::kRealtime && SteadyClock::now() - scheduled > period)
         ++loop.overruns;  // this tick started more than one period late
+      if (mode == dds::Mode::kRealtime) loop.start_delay.add(ms_since(scheduled));
+      const auto publish_start = SteadyClock::now();
       {
         std::lock_guard<std::mutex> lock(reactor.work_mutex());
         awaited = t;
@@ -151,6 +176,7 @@ int main(int argc, char** argv) {
           link.publish(sense);
         }
       }
+      loop.publish.add(ms_since(publish_start));
       if (mode == dds::Mode::kLockstep) {
         const auto tick_start = SteadyClock::now();
         while (true) {
@@ -186,11 +212,16 @@ int main(int argc, char** argv) {
           const Command* newest = link.latest(keys[i]);
           if (!w.alive(i) && newest != nullptr && newest->tick > died_at[i]) rejoin(i);
           commands[i] = w.alive(i) ? newest : nullptr;
-          if (w.alive(i) && (commands[i] == nullptr || commands[i]->tick != t)) ++loop.late;
+          if (w.alive(i) && (commands[i] == nullptr || commands[i]->tick != t)) {
+            ++loop.late;
+            ++(is_depot(keys[i]) ? loop.late_depot : loop.late_robot);
+          }
         }
         loop.commands += commands[i] != nullptr;
       }
+      const auto step_start = SteadyClock::now();
       w.step(commands);
+      loop.step.add(ms_since(step_start));
     }
     reactor.close();
     link.on_data(nullptr);
@@ -209,10 +240,22 @@ int main(int argc, char** argv) {
     j["loop_wall_s"] = loop_s;
     j["ticks_per_s"] = loop_s > 0 ? w.metrics().ticks / loop_s : 0.0;
     j["robot_ticks_per_s"] = loop_s > 0 ? layout.robots.size() * double(w.metrics().ticks) / loop_s : 0.0;
+    j["world_scheduling"] = fifo ? "fifo" : "other";
     j["world_overruns"] = loop.overruns;
     j["world_pauses"] = loop.pauses;
     j["late_commands"] = loop.late;
+    j["late_commands_of"] = {{"robots", loop.late_robot}, {"depots", loop.late_depot}};
     j["commands"] = loop.commands;
+    auto summary = [](const DurationHistogram& h) {
+      auto r = [](double ms) { return std::round(ms * 100) / 100; };
+      return nlohmann::json{{"p50", r(h.quantile_ms(0.5))}, {"p99", r(h.quantile_ms(0.99))}, {"max", r(h.max_ms())}};
+    };
+    // Where a tick's time goes: the world's wake-up delay (real time), sending every Sense,
+    // stepping the physics, and each Command's arrival after its tick began.
+    j["timing_ms"] = {{"start_delay", summary(loop.start_delay)},
+                      {"publish_senses", summary(loop.publish)},
+                      {"step", summary(loop.step)},
+                      {"command_delay", summary(link.command_delay())}};
     j["messages"] = {{"sense", st.senses},
                      {"command", st.commands},
                      {"pheromone", st.pheromones},

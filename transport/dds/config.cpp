@@ -74,9 +74,11 @@ std::string cyclone_config_xml(const NetworkConfig& net) {
     </General>
     <Discovery>
       <!-- Hundreds of participants starting at once starve for CPU: a 10 s lease (the default)
-           expires before renewals get through, and their endpoints are dropped. -->
+           expires before renewals get through, and their endpoints are dropped. Each SPDP
+           announcement goes to every peer by unicast as well as to the group (N^2 datagrams per
+           interval): 60 s between them in swarms of more than 64. -->
       <LeaseDuration>120 s</LeaseDuration>
-      <SPDPInterval>20 s</SPDPInterval>
+      <SPDPInterval>)" << (net.participants > kSlowHeartbeatParticipants ? 60 : 20) << R"( s</SPDPInterval>
       <ParticipantIndex>auto</ParticipantIndex>
       <MaxAutoParticipantIndex>)"
     << std::min(max_participants(net) - 1, std::max(net.participants_per_host, 64)) << R"(</MaxAutoParticipantIndex>

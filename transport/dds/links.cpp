@@ -394,6 +394,10 @@ std::vector<BodyKey> DdsWorldLink::poll() {
       continue;
     }
     ++stats_.commands;
+    if (c.tick <= tick_ && c.tick + tick_started_.size() > tick_)
+      command_delay_.add(std::chrono::duration<double, std::milli>(
+                             Clock_::now() - tick_started_[c.tick % tick_started_.size()])
+                             .count());
     for (const auto& s : c.sends) {
       stats_.pheromones += s.counts[0];
       stats_.depot_status += s.counts[1];

@@ -2,6 +2,7 @@
 // data and each tick's radio messages proven complete against the world's manifest.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <map>
@@ -10,6 +11,7 @@
 #include <set>
 #include <vector>
 
+#include "core/histogram.hpp"
 #include "transport/bus.hpp"
 #include "transport/dds/port.hpp"
 
@@ -147,7 +149,12 @@ class DdsWorldLink final : public WorldLink {
   // The newest command of `body`, whatever its tick (real-time mode).
   const Command* latest(BodyKey body) const;
   // The tick the world is at: Commands stamped far from it are refused.
-  void set_tick(std::uint32_t tick) { tick_ = tick; }
+  void set_tick(std::uint32_t tick) {
+    tick_ = tick;
+    tick_started_[tick % tick_started_.size()] = std::chrono::steady_clock::now();
+  }
+  // How long after set_tick(t) each Command(t) reached poll() (late ones included).
+  const DurationHistogram& command_delay() const { return command_delay_; }
   // `body` is dead: the next writer to command, or to send a liveliness token, under its id
   // (its restarted or continued process) is bound.
   void release(BodyKey body) {
@@ -166,6 +173,8 @@ class DdsWorldLink final : public WorldLink {
   std::set<BodyKey> known_;
   WriterBindings commanders_, alive_;  // Command and liveliness-token writers, as bound
   std::uint32_t tick_ = 0;
+  std::array<std::chrono::steady_clock::time_point, 64> tick_started_{};  // by tick % 64
+  DurationHistogram command_delay_;
   Arrivals scratch_;
   LinkStats stats_;
 };
