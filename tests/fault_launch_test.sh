@@ -16,7 +16,7 @@ timeout 400 "$SWARM" launch "$SRC/scenarios/ch5-set1.yaml" --vendor mixed --mode
 rc=$?
 echo "swarm launch exit $rc"
 python3 - "$OUT/result.json" "$OUT" <<'PY'
-import glob, json, sys
+import glob, json, os, sys
 j = json.loads(open(sys.argv[1]).read())
 c = j["checker"]
 hist = open(glob.glob(sys.argv[2] + "/history-s*.log")[0]).read().splitlines()
@@ -41,7 +41,15 @@ if not (0 < t["command_delay"]["p50"] <= t["command_delay"]["p99"] <= t["command
     problems.append("command delays: %s" % t["command_delay"])
 if j["late_commands_of"]["robots"] + j["late_commands_of"]["depots"] != j["late_commands"]:
     problems.append("late commands %s of %d" % (j["late_commands_of"], j["late_commands"]))
-if j["world_scheduling"] not in ("fifo", "other"): problems.append("world_scheduling %s" % j["world_scheduling"])
+# The real-time world runs SCHED_FIFO exactly where it is permitted (as it is to this process).
+try:
+    os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(1))
+    os.sched_setscheduler(0, os.SCHED_OTHER, os.sched_param(0))
+    may_fifo = True
+except PermissionError:
+    may_fifo = False
+if j["world_scheduling"] != ("fifo" if may_fifo else "other"):
+    problems.append("world_scheduling %s, FIFO %spermitted" % (j["world_scheduling"], "" if may_fifo else "not "))
 for p in problems: print("FAIL", p)
 sys.exit(1 if problems else 0)
 PY

@@ -47,7 +47,7 @@ bool run_fifo(int priority) {
 }
 
 struct Loop {
-  std::uint64_t overruns = 0, late = 0, late_robot = 0, late_depot = 0, commands = 0, pauses = 0;
+  std::uint64_t overruns = 0, late_robot = 0, late_depot = 0, commands = 0, pauses = 0;
   DurationHistogram start_delay, publish, step;
   std::vector<std::string> dead;
 };
@@ -212,10 +212,8 @@ int main(int argc, char** argv) {
           const Command* newest = link.latest(keys[i]);
           if (!w.alive(i) && newest != nullptr && newest->tick > died_at[i]) rejoin(i);
           commands[i] = w.alive(i) ? newest : nullptr;
-          if (w.alive(i) && (commands[i] == nullptr || commands[i]->tick != t)) {
-            ++loop.late;
+          if (w.alive(i) && (commands[i] == nullptr || commands[i]->tick != t))
             ++(is_depot(keys[i]) ? loop.late_depot : loop.late_robot);
-          }
         }
         loop.commands += commands[i] != nullptr;
       }
@@ -243,7 +241,7 @@ int main(int argc, char** argv) {
     j["world_scheduling"] = fifo ? "fifo" : "other";
     j["world_overruns"] = loop.overruns;
     j["world_pauses"] = loop.pauses;
-    j["late_commands"] = loop.late;
+    j["late_commands"] = loop.late_robot + loop.late_depot;
     j["late_commands_of"] = {{"robots", loop.late_robot}, {"depots", loop.late_depot}};
     j["commands"] = loop.commands;
     auto summary = [](const DurationHistogram& h) {
@@ -252,10 +250,10 @@ int main(int argc, char** argv) {
     };
     // Where a tick's time goes: the world's wake-up delay (real time), sending every Sense,
     // stepping the physics, and each Command's arrival after its tick began.
-    j["timing_ms"] = {{"start_delay", summary(loop.start_delay)},
-                      {"publish_senses", summary(loop.publish)},
+    j["timing_ms"] = {{"publish_senses", summary(loop.publish)},
                       {"step", summary(loop.step)},
                       {"command_delay", summary(link.command_delay())}};
+    if (mode == dds::Mode::kRealtime) j["timing_ms"]["start_delay"] = summary(loop.start_delay);
     j["messages"] = {{"sense", st.senses},
                      {"command", st.commands},
                      {"pheromone", st.pheromones},
