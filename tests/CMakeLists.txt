@@ -31,6 +31,17 @@ add_executable(dds_config_test dds_config_test.cpp)
 target_link_libraries(dds_config_test PRIVATE swarm_dds GTest::gtest GTest::gtest_main)
 gtest_discover_tests(dds_config_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE LABELS dds)
 
+# The two system-call shortcuts every DDS executable carries (transport/dds/fast_syscalls.cpp).
+add_executable(syscall_shortcuts_test syscall_shortcuts_test.cpp $<TARGET_OBJECTS:swarm_fast_syscalls>)
+target_link_libraries(syscall_shortcuts_test PRIVATE ${CMAKE_DL_LIBS} GTest::gtest GTest::gtest_main)
+gtest_discover_tests(syscall_shortcuts_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
+# ... and every executable that links DDS exports them, so its libraries call them.
+add_test(NAME dds_executables_carry_syscall_shortcuts
+         COMMAND sh -c "for b in \"$@\"; do for f in syscall setsockopt; do nm -D --defined-only \"$b\" | grep -qw \"$f\" || { echo \"$b does not export $f\"; exit 1; }; done; done" sh
+                 $<TARGET_FILE:swarm> $<TARGET_FILE:swarm-world> $<TARGET_FILE:swarm-agent>
+                 $<TARGET_FILE:swarm-depot> $<TARGET_FILE:swarm-rogue>)
+set_tests_properties(dds_executables_carry_syscall_shortcuts PROPERTIES TIMEOUT 60)
+
 # Distributed runs (real DDS processes): lock-step equals the engine for every vendor mix,
 # crashes and Ctrl-C tear down; the interop matrix (JUnit XML in the build folder).
 add_test(NAME launch_lockstep_equals_run

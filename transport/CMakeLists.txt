@@ -32,3 +32,10 @@ target_link_libraries(swarm_dds_cyclone PRIVATE swarm_core swarm_cyclone_types C
 
 add_library(swarm_dds STATIC dds/port.cpp dds/links.cpp dds/config.cpp)
 target_link_libraries(swarm_dds PUBLIC swarm_transport PRIVATE swarm_dds_fast swarm_dds_cyclone)
+
+# Shortcuts for two no-op system calls Debian's Fast DDS makes per sample (see the file). They
+# must be in each executable to interpose on libc, so every target linking swarm_dds gets the
+# object itself, not an archive member nothing references.
+add_library(swarm_fast_syscalls OBJECT dds/fast_syscalls.cpp)
+target_sources(swarm_dds INTERFACE $<TARGET_OBJECTS:swarm_fast_syscalls>)
+target_link_libraries(swarm_dds PUBLIC ${CMAKE_DL_LIBS})
