@@ -1,20 +1,32 @@
 #!/usr/bin/env bash
 # Lock-step ticks per second of ch. 5 set 1 as processes (24 robots + 4 depots + the world) for
-# each vendor mix, with discovery time and memory per process. Usage: bench/launch_bench.sh
-# [SIM_SECONDS]   (run from the repository; needs ./setup)
+# each vendor mix, with the CPU all processes spent per tick (discovery included: steadier than
+# ticks per second on a shared VM), discovery time and memory per process. Usage:
+#   bench/launch_bench.sh [SIM_SECONDS] [REPEATS]   (run from the repository; needs ./setup)
+# SWARM_SYSCALL_SHORTCUTS=off in the environment runs without transport/dds/fast_syscalls.cpp.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-SECONDS_SIM="${1:-60}"
-printf "%-8s %9s %12s %12s %14s %12s  %s\n" vendor ticks/s discovery_s world_MiB body_MiB_med body_MiB_max sha256
-d=30
-for v in cyclone fast mixed; do
-  d=$((d + 1))
-  build/bin/swarm launch scenarios/ch5-set1.yaml --vendor "$v" --mode lockstep --duration "$SECONDS_SIM" \
-      --domain $d --json | python3 -c '
-import json, sys
-r = json.loads(sys.stdin.read()); m = r["memory_mib"]
-print("%-8s %9.0f %12.2f %12.1f %14.1f %12.1f  %s" % (sys.argv[1], r["ticks_per_s"], r["discovery_s"],
-      m["world"], m["body_median"], m["body_max"], r["event_log_sha256"][:16]))' "$v"
-done
-echo "in-process: $(build/bin/swarm run scenarios/ch5-set1.yaml --duration "$SECONDS_SIM" --json --quiet |
-  python3 -c 'import json,sys; print(json.loads(sys.stdin.read())["event_log_sha256"][:16])')"
+python3 - "${1:-60}" "${2:-1}" <<'PY'
+import json, resource, subprocess, sys
+seconds, repeats = sys.argv[1], int(sys.argv[2])
+print("%-8s %9s %12s %12s %12s %14s %12s  %s" % ("vendor", "ticks/s", "cpu_ms/tick", "discovery_s",
+      "world_MiB", "body_MiB_med", "body_MiB_max", "sha256"))
+d = 30
+for _ in range(repeats):
+    for v in ("cyclone", "fast", "mixed"):
+        d += 1
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        out = subprocess.run(["build/bin/swarm", "launch", "scenarios/ch5-set1.yaml", "--vendor", v,
+                              "--mode", "lockstep", "--duration", seconds, "--domain", str(d), "--json"],
+                             capture_output=True, text=True, timeout=1200)
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        if out.returncode != 0:
+            print("%-8s failed: %s" % (v, out.stderr.strip()[-300:])); continue
+        r = json.loads(out.stdout); m = r["memory_mib"]
+        cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+        print("%-8s %9.0f %12.2f %12.2f %12.1f %14.1f %12.1f  %s" % (v, r["ticks_per_s"], 1000 * cpu / r["ticks"],
+              r["discovery_s"], m["world"], m["body_median"], m["body_max"], r["event_log_sha256"][:16]), flush=True)
+run = subprocess.run(["build/bin/swarm", "run", "scenarios/ch5-set1.yaml", "--duration", seconds, "--json", "--quiet"],
+                     capture_output=True, text=True, check=True)
+print("in-process: " + json.loads(run.stdout)["event_log_sha256"][:16])
+PY
