@@ -11,9 +11,9 @@
 //    usually a day away: tv_usec then holds the whole duration, and the kernel returns EDOM. We
 //    return EDOM exactly as the kernel would; valid timeouts still reach it.
 //
-// On this VM a system call costs about 1 us; these two were about a fifth of the CPU of a
-// lock-step Fast DDS swarm (docs/distributed.md). SWARM_SYSCALL_SHORTCUTS=off turns both off,
-// for comparisons.
+// On this VM a system call costs about 1 us; these two were about a quarter of the CPU per tick
+// of a lock-step Fast DDS swarm, 610 of its 780 system calls (docs/distributed.md).
+// SWARM_SYSCALL_SHORTCUTS=off turns both off, for comparisons.
 #include <dlfcn.h>
 #include <errno.h>
 #include <pthread.h>
