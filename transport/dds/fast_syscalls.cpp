@@ -37,22 +37,18 @@ using SetsockoptFn = int (*)(int, int, int, const void*, socklen_t);
 std::atomic<SyscallFn> real_syscall{nullptr};
 std::atomic<SetsockoptFn> real_setsockopt{nullptr};
 
-SyscallFn next_syscall() {
-  SyscallFn f = real_syscall.load(std::memory_order_relaxed);
+// The definition behind ours (libc's, or a sanitizer's interceptor), looked up once.
+template <class Fn>
+Fn next(std::atomic<Fn>& slot, const char* name) {
+  Fn f = slot.load(std::memory_order_relaxed);
   if (f == nullptr) {
-    f = reinterpret_cast<SyscallFn>(dlsym(RTLD_NEXT, "syscall"));
-    real_syscall.store(f, std::memory_order_relaxed);
+    f = reinterpret_cast<Fn>(dlsym(RTLD_NEXT, name));
+    slot.store(f, std::memory_order_relaxed);
   }
   return f;
 }
-SetsockoptFn next_setsockopt() {
-  SetsockoptFn f = real_setsockopt.load(std::memory_order_relaxed);
-  if (f == nullptr) {
-    f = reinterpret_cast<SetsockoptFn>(dlsym(RTLD_NEXT, "setsockopt"));
-    real_setsockopt.store(f, std::memory_order_relaxed);
-  }
-  return f;
-}
+SyscallFn next_syscall() { return next(real_syscall, "syscall"); }
+SetsockoptFn next_setsockopt() { return next(real_setsockopt, "setsockopt"); }
 
 // Off (zero-initialized) until static initialization reads the environment: before that, every
 // call goes to libc unchanged.
