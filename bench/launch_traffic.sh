@@ -13,10 +13,11 @@ T="${1:-30}"; shift || true
 VENDORS=("$@"); [ ${#VENDORS[@]} -gt 0 ] || VENDORS=(cyclone fast mixed)
 datagrams() { awk '/^Udp:/ { if (++n == 2) print $2 }' /proc/net/snmp; }
 switches() { awk '/^ctxt/ { print $2 }' /proc/stat; }
+PERF_OUT="${TMPDIR:-/tmp}/launch_traffic.$$.perf"
+trap 'rm -f "$PERF_OUT"' EXIT
 PERF=(); perf stat -e raw_syscalls:sys_enter -a -x, -o /dev/null true 2>/dev/null &&
-  PERF=(perf stat -e raw_syscalls:sys_enter -a -x, -o "${TMPDIR:-/tmp}/launch_traffic.$$.perf")
-syscalls() { if [ ${#PERF[@]} -gt 0 ]; then awk -F, '/raw_syscalls/ { print $1 }' "${PERF[7]}"; else echo 0; fi; }
-trap 'rm -f "${TMPDIR:-/tmp}/launch_traffic.$$.perf"' EXIT
+  PERF=(perf stat -e raw_syscalls:sys_enter -a -x, -o "$PERF_OUT")
+syscalls() { if [ ${#PERF[@]} -gt 0 ]; then awk -F, '/raw_syscalls/ { print $1 }' "$PERF_OUT"; else echo 0; fi; }
 printf "%-8s %16s %18s %14s %12s\n" vendor datagrams/tick ctx_switches/tick syscalls/tick ticks/s
 d=36
 for v in "${VENDORS[@]}"; do

@@ -2,7 +2,6 @@
 // of the process (Fast DDS among them) call them instead of libc's.
 #include <dlfcn.h>
 #include <errno.h>
-#include <linux/audit.h>
 #include <linux/filter.h>
 #include <linux/seccomp.h>
 #include <sys/prctl.h>
