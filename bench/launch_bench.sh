@@ -11,10 +11,10 @@ import json, resource, subprocess, sys
 seconds, repeats = sys.argv[1], int(sys.argv[2])
 print("%-8s %9s %12s %12s %12s %14s %12s  %s" % ("vendor", "ticks/s", "cpu_ms/tick", "discovery_s",
       "world_MiB", "body_MiB_med", "body_MiB_max", "sha256"))
-d = 30
+d = 0
 for _ in range(repeats):
     for v in ("cyclone", "fast", "mixed"):
-        d += 1
+        d = d % 24 + 1  # domains up to 24: their fixed ports stay below the ephemeral range
         before = resource.getrusage(resource.RUSAGE_CHILDREN)
         out = subprocess.run(["build/bin/swarm", "launch", "scenarios/ch5-set1.yaml", "--vendor", v,
                               "--mode", "lockstep", "--duration", seconds, "--domain", str(d), "--json"],

@@ -19,11 +19,11 @@ PERF=(); perf stat -e raw_syscalls:sys_enter -a -x, -o /dev/null true 2>/dev/nul
   PERF=(perf stat -e raw_syscalls:sys_enter -a -x, -o "$PERF_OUT")
 syscalls() { if [ ${#PERF[@]} -gt 0 ]; then awk -F, '/raw_syscalls/ { print $1 }' "$PERF_OUT"; else echo 0; fi; }
 printf "%-8s %16s %18s %14s %12s\n" vendor datagrams/tick ctx_switches/tick syscalls/tick ticks/s
-d=36
+d=20
 for v in "${VENDORS[@]}"; do
   rows=()
   for sim in "$T" "$((3 * T))"; do
-    d=$((d + 1))
+    d=$(( d % 24 + 1 ))  # domains up to 24: their fixed ports stay below the ephemeral range
     g0=$(datagrams); c0=$(switches)
     ticks=$("${PERF[@]}" build/bin/swarm launch scenarios/ch5-set1.yaml --vendor "$v" --mode lockstep --duration "$sim" \
               --domain $d --json | python3 -c 'import json,sys; r=json.loads(sys.stdin.read()); print(r["ticks"], r["ticks_per_s"])')

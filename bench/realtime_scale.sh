@@ -20,9 +20,9 @@ else
   echo "# DAMON: no monitor running"
 fi
 printf "%-8s %7s %10s %10s %10s %10s %12s %10s %16s\n" vendor robots processes ticks/s overrun% late% discovery_s MiB_total cmd_p50/p99_ms
-d=20
+d=0
 for n in "${SIZES[@]}"; do
-  d=$((d + 1))
+  d=$(( d % 24 + 1 ))  # domains up to 24: their fixed ports stay below the ephemeral range
   out=$(build/bin/swarm launch scenarios/bench-realtime.yaml --robots "$n" --vendor "$VENDOR" --mode realtime \
           --duration 30 --ready-timeout 400 --domain $d --json 2>&1) || { echo "$VENDOR $n: failed: ${out:0:200}"; continue; }
   python3 -c '

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -50,6 +51,7 @@ struct Child {
   bool stopped = false;           // SIGSTOPped by the fault schedule
   int restarts = 0;
   int host = -1;                  // --netns: the host (namespace) it runs in
+  std::vector<std::string> env;   // NAME=VALUE: its DDS configuration
 };
 
 // The world's clock as its --clock-fd lines tell it: the tick, and which robots carry.
@@ -186,7 +188,8 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     throw ScenarioError({"robots.count: " + std::to_string(processes) + " processes exceed the " +
                          std::to_string(transport::dds::max_participants(net)) +
                          " DDS participants one domain can host on one address"});
-  const int domain = o.domain >= 0 ? o.domain : 1 + static_cast<int>(getpid() % 50);
+  // Domains up to 24 keep every port below Linux's ephemeral range (32768 by default).
+  const int domain = o.domain >= 0 ? o.domain : 1 + static_cast<int>(getpid() % 24);
   if (domain > transport::dds::max_domain(net))
     throw ScenarioError({"--domain: at most " + std::to_string(transport::dds::max_domain(net))});
 
@@ -196,6 +199,20 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   {
     std::ofstream out(dir + "/scenario.yaml");
     out << to_yaml(scenario);
+  }
+  // Role-scoped discovery: one configuration per process (its participant index and probe range).
+  const bool scoped = o.netns_hosts == 0 && o.discovery == "roles" && !net.multicast_data;
+  std::map<std::string, std::vector<std::string>> scoped_env;
+  if (scoped) {
+    // Fixed ports cannot step aside: one that another socket took at random fails its process.
+    const int top = transport::dds::discovery_port(net, domain, processes) + 1;
+    int low = 32768, high = 60999;
+    std::ifstream("/proc/sys/net/ipv4/ip_local_port_range") >> low >> high;
+    if (top >= low)
+      std::fprintf(stderr,
+                   "swarm launch: warning: domain %d uses UDP ports up to %d, inside the ephemeral range "
+                   "(%d-%d): a process whose port another socket holds will fail; domains up to %d stay below\n",
+                   domain, top, low, high, (low - 7400 - 12 - 2 * processes) / net.domain_gain);
   }
   // Hosts: loopback, or network namespaces each with its own address and DDS configuration.
   std::unique_ptr<Netns> hosts;
@@ -224,6 +241,28 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
       host_env.push_back({"FASTRTPS_DEFAULT_PROFILES_FILE=" + files.fast_profile,
                           "CYCLONEDDS_URI=file://" + files.cyclone_config});
     }
+  } else if (scoped) {
+    // Participant indices: the world 0, depots 1..D, robots after them, a rogue last. Robots probe
+    // only 0..D; the others probe everyone. Two participants meet when either probes the other.
+    const int depots = static_cast<int>(layout.depots.size());
+    auto write = [&](const std::string& name, int index, bool robot) {
+      transport::dds::NetworkConfig cfg = net;
+      cfg.multicast = false;
+      cfg.participant_index = index;
+      cfg.domain = domain;
+      for (int i = 0; i <= (robot ? depots : processes); ++i)
+        if (i != index) cfg.peer_indices.push_back(i);
+      const std::string sub = dir + "/dds/" + name;
+      fs::create_directories(sub);
+      const auto files = transport::dds::write_config_files(sub, cfg);
+      scoped_env[name] = {"FASTRTPS_DEFAULT_PROFILES_FILE=" + files.fast_profile,
+                          "CYCLONEDDS_URI=file://" + files.cyclone_config};
+    };
+    write("world", 0, false);
+    for (int j = 0; j < depots; ++j) write(body_name(depot_key(j)), 1 + j, false);
+    for (std::size_t i = 0; i < layout.robots.size(); ++i)
+      write(body_name(robot_key(static_cast<std::uint32_t>(i))), 1 + depots + static_cast<int>(i), true);
+    write("rogue", processes, false);
   } else {
     transport::dds::export_config(transport::dds::write_config_files(dir, net));
   }
@@ -253,8 +292,9 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     c.argv = argv;
     const int h = name == "world" ? host_of(0) : host_of(children.size());
     c.host = h;
+    c.env = h >= 0 ? host_env[h] : scoped ? scoped_env.at(name) : std::vector<std::string>{};
     c.pid = spawn(argv, group, dir + "/" + name + ".log", name == "world" ? clock_pipe[1] : -1,
-                  h >= 0 ? hosts->fd(h) : -1, h >= 0 ? host_env[h] : std::vector<std::string>{});
+                  h >= 0 ? hosts->fd(h) : -1, c.env);
     children.push_back(c);
     return c.pid;
   };
@@ -361,7 +401,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
           c->stopped = false;
           c->faulted = false;
           c->pid = spawn(c->argv, group, dir + "/" + c->name + ".log", -1, c->host >= 0 ? hosts->fd(c->host) : -1,
-                         c->host >= 0 ? host_env[c->host] : std::vector<std::string>{});
+                         c->env);
           a.note = "new pid " + std::to_string(c->pid);
           break;
         }
@@ -560,6 +600,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   std::sort(bodies_mib.begin(), bodies_mib.end());
   result["processes"] = children.size();
   result["vendor_mix"] = o.vendor;
+  result["discovery"] = scoped ? "roles" : o.netns_hosts > 0 ? "unicast, all" : "multicast, all";
   result["processes_per_vendor"] = per_vendor;
   result["launch_wall_s"] = wall_s;
   result["wall_s"] = wall_s;

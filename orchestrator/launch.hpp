@@ -24,6 +24,10 @@ struct LaunchOptions {
   // CAP_SYS_NICE; 0: never), so its Senses go out on time however many bodies compete.
   int world_fifo_priority = 10;
   bool multicast_data = false;  // Cyclone-only swarms: data and endpoint discovery by multicast
+  // On loopback: "roles", each participant announces itself only to those it has topics with
+  // (robots to the world and the depots; they never talk to each other), by unicast at fixed
+  // participant indices; "all", everyone discovers everyone by multicast.
+  std::string discovery = "roles";
   std::string run_root = "/tmp";
   std::string history_path;  // also write the merged history (events and faults) here
   // A hostile participant (swarm-rogue) of this vendor joins once the run has started: "" none.

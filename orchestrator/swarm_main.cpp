@@ -333,6 +333,11 @@ int main(int argc, char** argv) {
   lch->add_flag("--keep", launch_flags.options.keep, "keep the run folder (logs, DDS configs, result)");
   lch->add_flag("--multicast-data", launch_flags.options.multicast_data,
                 "Cyclone-only swarms: multicast for data and endpoint discovery too");
+  lch->add_option("--discovery", launch_flags.options.discovery,
+                  "roles (each process discovers only the processes it has topics with: robots never meet robots) | "
+                  "all (everyone discovers everyone, by multicast); on loopback only")
+      ->check(CLI::IsMember({"roles", "all"}))
+      ->capture_default_str();
   lch->add_option("--start-rate", launch_flags.options.start_rate,
                   "body processes started per second (discovery of hundreds is paced)");
   lch->add_option("--world-priority", launch_flags.options.world_fifo_priority,

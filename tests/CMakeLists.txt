@@ -45,13 +45,13 @@ set_tests_properties(dds_executables_carry_syscall_shortcuts PROPERTIES TIMEOUT 
 # Distributed runs (real DDS processes): lock-step equals the engine for every vendor mix,
 # crashes and Ctrl-C tear down; the interop matrix (JUnit XML in the build folder).
 add_test(NAME launch_lockstep_equals_run
-         COMMAND ${CMAKE_SOURCE_DIR}/tests/launch_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR} 40)
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/launch_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR} 0)
 set_tests_properties(launch_lockstep_equals_run PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS dds)
 add_test(NAME launch_faults
-         COMMAND ${CMAKE_SOURCE_DIR}/tests/fault_launch_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR} 30)
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/fault_launch_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR} 14)
 set_tests_properties(launch_faults PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS dds)
 add_test(NAME launch_rogue
-         COMMAND ${CMAKE_SOURCE_DIR}/tests/rogue_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR} 34)
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/rogue_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR} 15)
 set_tests_properties(launch_rogue PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS dds)
 add_test(NAME launch_netns
          COMMAND ${CMAKE_SOURCE_DIR}/tests/netns_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR} 38)

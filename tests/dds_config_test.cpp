@@ -40,5 +40,43 @@ TEST(DdsConfig, CycloneAcceptsTheLargeSwarmConfiguration) {
   std::filesystem::remove_all(dir);
 }
 
+// Role-scoped discovery: a fixed participant index, announcements only to the named peers'
+// discovery ports. Cyclone takes fixed indices only below 120: a robot at index 140 gets index 0
+// on a moved port base, which must give the ports of index 140, and Cyclone must accept it.
+TEST(DdsConfig, FixedIndexAnnouncesOnlyToNamedPeers) {
+  NetworkConfig net;
+  net.multicast = false;
+  net.participant_index = 140;
+  net.domain = 3;
+  net.peer_indices = {0, 1, 16};
+  EXPECT_EQ(discovery_port(net, 3, 140), 7400 + 3000 + 10 + 280);
+  const std::string cyc = cyclone_config_xml(net);
+  EXPECT_NE(cyc.find("<ParticipantIndex>0</ParticipantIndex>"), std::string::npos);
+  EXPECT_NE(cyc.find("<Base>" + std::to_string(7400 + 280) + "</Base>"), std::string::npos);
+  EXPECT_NE(cyc.find("<AllowMulticast>false</AllowMulticast>"), std::string::npos);
+  for (int i : {0, 1, 16})
+    EXPECT_NE(cyc.find("<Peer address=\"127.0.0.1:" + std::to_string(discovery_port(net, 3, i)) + "\"/>"),
+              std::string::npos);
+  EXPECT_EQ(cyc.find(":" + std::to_string(discovery_port(net, 3, 2)) + "\""), std::string::npos);
+  const std::string fast = fast_profile_xml(net);
+  EXPECT_NE(fast.find("<participantID>140</participantID>"), std::string::npos);
+  EXPECT_NE(fast.find("<avoid_builtin_multicast>true</avoid_builtin_multicast>"), std::string::npos);
+  EXPECT_EQ(fast.find("maxInitialPeersRange"), std::string::npos);
+  for (int i : {0, 1, 16})
+    EXPECT_NE(fast.find("<port>" + std::to_string(discovery_port(net, 3, i)) + "</port>"), std::string::npos);
+
+  const auto dir = std::filesystem::temp_directory_path() / ("swarm-dds-fixed-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  net.domain = 24;  // no test launches there; its ports stay below the ephemeral range
+  export_config(write_config_files(dir.string(), net));
+  PortSpec spec;
+  spec.vendor = Vendor::kCyclone;
+  spec.domain = 24;
+  spec.name = "fixed-index-test";
+  spec.write_clock = true;
+  EXPECT_NO_THROW(make_port(spec));
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace swarm::transport::dds

@@ -16,14 +16,24 @@ for v in fast cyclone mixed; do
   d=$((d + 1))
   out=$(timeout 300 "$SWARM" launch "$SCEN" --vendor "$v" --mode lockstep --domain $d --json --timeout 240)
   rc=$?
-  got=$(python3 -c 'import json,sys; d=json.loads(sys.argv[1]); print(d["event_log_sha256"], d["processes"], d["orphans"], len(d["shm_leftovers"]), round(d["ticks_per_s"]))' "$out" 2>/dev/null)
+  got=$(python3 -c 'import json,sys; d=json.loads(sys.argv[1]); print(d["event_log_sha256"], d["processes"], d["orphans"], len(d["shm_leftovers"]), d["discovery"], round(d["ticks_per_s"]))' "$out" 2>/dev/null)
   echo "$v: rc=$rc $got"
   set -- $got
-  if [ "$rc" -ne 0 ] || [ "${1:-}" != "$expected" ] || [ "${2:-}" != 11 ] || [ "${3:-}" != False ] || [ "${4:-}" != 0 ]; then
+  # On loopback, each process discovers only those it has topics with (robots never meet robots).
+  if [ "$rc" -ne 0 ] || [ "${1:-}" != "$expected" ] || [ "${2:-}" != 11 ] || [ "${3:-}" != False ] || [ "${4:-}" != 0 ] ||
+     [ "${5:-}" != roles ]; then
     echo "FAIL launch $v"; fail=1
   fi
   if [ -n "$(left_over $d)" ]; then echo "FAIL $v: processes left"; fail=1; fi
 done
+
+# Everyone discovering everyone by multicast (--discovery all) gives the same log.
+d=$((d + 1))
+out=$(timeout 300 "$SWARM" launch "$SCEN" --vendor mixed --mode lockstep --discovery all --domain $d --json --timeout 240)
+got=$(python3 -c 'import json,sys; d=json.loads(sys.argv[1]); print(d["event_log_sha256"], d["discovery"])' "$out" 2>/dev/null)
+echo "mixed, discovery all: $got"
+if [ "$got" != "$expected multicast, all" ]; then echo "FAIL launch --discovery all"; fail=1; fi
+if [ -n "$(left_over $d)" ]; then echo "FAIL --discovery all: processes left"; fail=1; fi
 
 # The other algorithms as processes: moving depots (sightings, oracle, central trips), the ch. 6
 # delivery network and the DDSA give the in-process log too.

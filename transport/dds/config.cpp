@@ -23,7 +23,7 @@ std::string fast_profile_xml(const NetworkConfig& net) {
     << net.interface_address << R"(</address></interfaceWhiteList>
         <receiveBufferSize>)" << net.socket_buffer_bytes << R"(</receiveBufferSize>
         <sendBufferSize>)" << net.socket_buffer_bytes << "</sendBufferSize>\n";
-  if (!net.multicast)  // participant ids probed on each initial peer
+  if (!net.multicast && net.participant_index < 0)  // participant ids probed on each initial peer
     x << "        <maxInitialPeersRange>" << net.participants_per_host << "</maxInitialPeersRange>\n";
   x << R"(      </transport_descriptor>
     </transport_descriptors>
@@ -31,7 +31,9 @@ std::string fast_profile_xml(const NetworkConfig& net) {
       <rtps>
         <userTransports><transport_id>swarm_udp</transport_id></userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
-        <builtin>
+)";
+  if (net.participant_index >= 0) x << "        <participantID>" << net.participant_index << "</participantID>\n";
+  x << R"(        <builtin>
           <discovery_config>
             <leaseDuration><sec>20</sec></leaseDuration>
             <leaseAnnouncement><sec>3</sec></leaseAnnouncement>
@@ -40,8 +42,13 @@ std::string fast_profile_xml(const NetworkConfig& net) {
   if (!net.multicast) {
     x << "          <avoid_builtin_multicast>true</avoid_builtin_multicast>\n";
     x << "          <initialPeersList>\n";
-    for (const auto& p : net.unicast_peers)
-      x << "            <locator><udpv4><address>" << p << "</address></udpv4></locator>\n";
+    if (net.participant_index >= 0)
+      for (int i : net.peer_indices)
+        x << "            <locator><udpv4><address>" << net.interface_address << "</address><port>"
+          << discovery_port(net, net.domain, i) << "</port></udpv4></locator>\n";
+    else
+      for (const auto& p : net.unicast_peers)
+        x << "            <locator><udpv4><address>" << p << "</address></udpv4></locator>\n";
     x << "          </initialPeersList>\n";
   }
   x << R"(        </builtin>
@@ -79,11 +86,14 @@ std::string cyclone_config_xml(const NetworkConfig& net) {
            interval): 60 s between them in swarms of more than 64. -->
       <LeaseDuration>120 s</LeaseDuration>
       <SPDPInterval>)" << (net.participants > kSlowHeartbeatParticipants ? 60 : 20) << R"( s</SPDPInterval>
-      <ParticipantIndex>auto</ParticipantIndex>
+      <ParticipantIndex>)" << (net.participant_index >= 0 ? "0" : "auto") << R"(</ParticipantIndex>
       <MaxAutoParticipantIndex>)"
     << std::min(max_participants(net) - 1, std::max(net.participants_per_host, 64)) << R"(</MaxAutoParticipantIndex>
-      <Ports>
-        <Base>7400</Base>
+)";
+  // Cyclone takes a fixed index only below 120: index 0 on a base moved by the index gives the
+  // same ports (with multicast off, the base moves nothing else).
+  x << "      <Ports>\n        <Base>" << 7400 + (net.participant_index >= 0 ? 2 * net.participant_index : 0)
+    << R"(</Base>
         <DomainGain>)" << net.domain_gain << R"(</DomainGain>
         <ParticipantGain>2</ParticipantGain>
         <MulticastMetaOffset>0</MulticastMetaOffset>
@@ -94,7 +104,11 @@ std::string cyclone_config_xml(const NetworkConfig& net) {
 )";
   if (!net.multicast) {
     x << "      <Peers>\n";
-    for (const auto& p : net.unicast_peers) x << "        <Peer address=\"" << p << "\"/>\n";
+    if (net.participant_index >= 0)
+      for (int i : net.peer_indices)
+        x << "        <Peer address=\"" << net.interface_address << ":" << discovery_port(net, net.domain, i) << "\"/>\n";
+    else
+      for (const auto& p : net.unicast_peers) x << "        <Peer address=\"" << p << "\"/>\n";
     x << "      </Peers>\n";
   }
   x << R"(    </Discovery>
@@ -117,6 +131,10 @@ std::string cyclone_config_xml(const NetworkConfig& net) {
 int max_participants(const NetworkConfig& net) { return (net.domain_gain - 12) / 2; }
 
 int max_domain(const NetworkConfig& net) { return (65535 - 7400) / net.domain_gain - 1; }
+
+int discovery_port(const NetworkConfig& net, int domain, int participant_index) {
+  return 7400 + net.domain_gain * domain + 10 + 2 * participant_index;
+}
 
 ConfigFiles write_config_files(const std::string& dir, const NetworkConfig& net) {
   ConfigFiles f{dir + "/fastdds.xml", dir + "/cyclonedds.xml"};

@@ -19,6 +19,12 @@ struct NetworkConfig {
   bool multicast_data = false;
   std::vector<std::string> unicast_peers;       // with multicast off: where to look for peers
   int participants_per_host = 64;               // unicast: port range probed per peer
+  // >= 0: this participant's fixed index (its ports), and it announces itself by unicast only to
+  // `peer_indices` on interface_address (ports of `domain`): a participant then meets only the
+  // participants it or they name, not everyone.
+  int participant_index = -1;
+  int domain = 0;
+  std::vector<int> peer_indices;
   // Participants in the whole swarm. Beyond kSlowHeartbeatParticipants, Cyclone's writers
   // heartbeat every second instead of every 100 ms: discovery of a hundred participants otherwise
   // drowns in heartbeats, at the cost of slower repair of a lost sample (liveliness leases under
@@ -44,6 +50,8 @@ std::string fast_profile_xml(const NetworkConfig& net);
 int max_participants(const NetworkConfig& net);
 // The largest domain id whose ports stay below 65536.
 int max_domain(const NetworkConfig& net);
+// The unicast discovery (metatraffic) port of a participant index in a domain.
+int discovery_port(const NetworkConfig& net, int domain, int participant_index);
 std::string cyclone_config_xml(const NetworkConfig& net);
 
 // FASTRTPS_DEFAULT_PROFILES_FILE and CYCLONEDDS_URI, for this process and its children.

@@ -202,8 +202,15 @@ void DdsBodyLink::probe() {
     }
     return;
   }
-  if (now - last_probe_ < config_.probe_period) return;
+  // Both directions with the world carry data, and every peer was heard: ready, at once.
+  const bool ready = world_probed_ && heard_all_peers();
+  if (ready && !ready_sent_) send_ready();
+  if (now - last_probe_ < probe_interval_) return;
   last_probe_ = now;
+  // Backing off: the radio topics are transient local, so a probe also reaches the readers that
+  // match later, each with every earlier probe still in the history; repeats only cover losses.
+  // Hundreds of participants probing at a fixed period kept both cores busy and discovery starved.
+  probe_interval_ = std::clamp(2 * probe_interval_, config_.probe_period, 4 * config_.probe_period);
   Pheromone hello;
   hello.tick = kHelloTick;
   hello.sender = self_;
@@ -217,17 +224,19 @@ void DdsBodyLink::probe() {
     port_->write(st);
   }
   ++stats_.probes;
-  if (stats_.probes % 25 == 0)  // a slow discovery explains itself in the process's log
+  if (probe_interval_ == 4 * config_.probe_period)  // a slow discovery explains itself in the log
     std::fprintf(stderr, "%s: discovery: heard %zu/%zu radio peers, %zu/%zu depot beacons, world %s\n",
                  body_name(self_).c_str(), heard_radio_.size(), radio_peers_.size(), heard_status_.size(),
                  status_peers_.size(), world_probed_ ? "yes" : "not yet");
-  // Both directions with the world carry data, and every peer was heard: ready.
-  if (world_probed_ && heard_all_peers()) {
-    Command ready;
-    ready.tick = kHelloTick;
-    ready.body = self_;
-    port_->write(ready);
-  }
+  if (ready) send_ready();  // again, in case the world missed it
+}
+
+void DdsBodyLink::send_ready() {
+  Command ready;
+  ready.tick = kHelloTick;
+  ready.body = self_;
+  port_->write(ready);
+  ready_sent_ = true;
 }
 
 void DdsBodyLink::poll() {

@@ -100,6 +100,7 @@ class DdsBodyLink final : public BodyLink {
  private:
   void absorb(Arrivals& a);
   void probe();
+  void send_ready();
 
   BodyKey self_;
   LinkConfig config_;
@@ -109,6 +110,8 @@ class DdsBodyLink final : public BodyLink {
   bool world_probed_ = false;
   RunPhase phase_ = RunPhase::kHello;
   std::chrono::steady_clock::time_point last_probe_{};
+  std::chrono::milliseconds probe_interval_{0};  // the discovery probes' current spacing
+  bool ready_sent_ = false;
   std::chrono::steady_clock::time_point last_assert_{};
   int late_hellos_ = 0;
   std::set<std::uint32_t> depots_down_;  // depot indices whose liveliness DDS says lapsed
