@@ -24,20 +24,25 @@ TEST(DdsConfig, CycloneHeartbeatsAndAnnouncementsSlowOnlyInLargeSwarms) {
 // Cyclone creates a participant only if it parses the whole file (it refuses unknown or malformed
 // elements), so this checks the XML, not a string. The Fast DDS profile does not depend on the
 // swarm's size.
-TEST(DdsConfig, CycloneAcceptsTheLargeSwarmConfiguration) {
+// Creates a Cyclone participant on `domain` from the files written for `net`.
+void expect_cyclone_accepts(const NetworkConfig& net, int domain) {
   const auto dir = std::filesystem::temp_directory_path() / ("swarm-dds-config-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  NetworkConfig net;
-  net.participants = 200;
-  net.participants_per_host = 208;
   export_config(write_config_files(dir.string(), net));
   PortSpec spec;
   spec.vendor = Vendor::kCyclone;
-  spec.domain = 57;
+  spec.domain = domain;
   spec.name = "config-test";
   spec.write_clock = true;
   EXPECT_NO_THROW(make_port(spec));
   std::filesystem::remove_all(dir);
+}
+
+TEST(DdsConfig, CycloneAcceptsTheLargeSwarmConfiguration) {
+  NetworkConfig net;
+  net.participants = 200;
+  net.participants_per_host = 208;
+  expect_cyclone_accepts(net, 57);
 }
 
 // Role-scoped discovery: a fixed participant index, announcements only to the named peers'
@@ -65,17 +70,8 @@ TEST(DdsConfig, FixedIndexAnnouncesOnlyToNamedPeers) {
   for (int i : {0, 1, 16})
     EXPECT_NE(fast.find("<port>" + std::to_string(discovery_port(net, 3, i)) + "</port>"), std::string::npos);
 
-  const auto dir = std::filesystem::temp_directory_path() / ("swarm-dds-fixed-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
   net.domain = 24;  // no test launches there; its ports stay below the ephemeral range
-  export_config(write_config_files(dir.string(), net));
-  PortSpec spec;
-  spec.vendor = Vendor::kCyclone;
-  spec.domain = 24;
-  spec.name = "fixed-index-test";
-  spec.write_clock = true;
-  EXPECT_NO_THROW(make_port(spec));
-  std::filesystem::remove_all(dir);
+  expect_cyclone_accepts(net, 24);
 }
 
 }  // namespace
