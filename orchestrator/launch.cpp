@@ -200,7 +200,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     std::ofstream out(dir + "/scenario.yaml");
     out << to_yaml(scenario);
   }
-  // Role-scoped discovery: one configuration per process (its participant index and probe range).
+  // Role-scoped discovery: one configuration per process (its participant index and its peers).
   const bool scoped = o.netns_hosts == 0 && o.discovery == "roles" && !net.multicast_data;
   std::map<std::string, std::vector<std::string>> scoped_env;
   if (scoped) {
@@ -242,8 +242,8 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
                           "CYCLONEDDS_URI=file://" + files.cyclone_config});
     }
   } else if (scoped) {
-    // Participant indices: the world 0, depots 1..D, robots after them, a rogue last. Robots probe
-    // only 0..D; the others probe everyone. Two participants meet when either probes the other.
+    // Participant indices: the world 0, depots 1..D, robots after them, a rogue last. Robots announce
+    // themselves only to 0..D, the others to everyone: two participants meet when either does.
     const int depots = static_cast<int>(layout.depots.size());
     auto write = [&](const std::string& name, int index, bool robot) {
       transport::dds::NetworkConfig cfg = net;

@@ -209,8 +209,8 @@ void DdsBodyLink::probe() {
   last_probe_ = now;
   // Backing off: the radio topics are transient local, so a probe also reaches the readers that
   // match later, each with every earlier probe still in the history; repeats only cover losses.
-  // Hundreds of participants probing at a fixed period kept both cores busy and discovery starved.
-  probe_interval_ = std::clamp(2 * probe_interval_, config_.probe_period, 16 * config_.probe_period);
+  // At a fixed 1 s, 200 robots' 16 depots alone would send 6,400 a second (2 topics x 200 readers).
+  probe_interval_ = std::clamp(2 * probe_interval_, config_.probe_period, LinkConfig::kProbeBackoff * config_.probe_period);
   Pheromone hello;
   hello.tick = kHelloTick;
   hello.sender = self_;
@@ -224,7 +224,7 @@ void DdsBodyLink::probe() {
     port_->write(st);
   }
   ++stats_.probes;
-  if (probe_interval_ == 16 * config_.probe_period)  // a slow discovery explains itself in the log
+  if (probe_interval_ == LinkConfig::kProbeBackoff * config_.probe_period)  // a slow discovery explains itself
     std::fprintf(stderr, "%s: discovery: heard %zu/%zu radio peers, %zu/%zu depot beacons, world %s\n",
                  body_name(self_).c_str(), heard_radio_.size(), radio_peers_.size(), heard_status_.size(),
                  status_peers_.size(), world_probed_ ? "yes" : "not yet");

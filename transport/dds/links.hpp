@@ -37,6 +37,7 @@ struct LinkConfig {
   // scheduled, so that a starved process cannot make a fault-free run differ from the engine).
   bool watch_depot_liveliness = true;
   std::chrono::milliseconds probe_period{200};  // discovery probes while not all peers are heard
+  static constexpr int kProbeBackoff = 16;      // their spacing doubles up to this many periods
 };
 
 // What a link refused to use, by reason (docs/faults.md: bad input).
