@@ -212,7 +212,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
       std::fprintf(stderr,
                    "swarm launch: warning: domain %d uses UDP ports up to %d, inside the ephemeral range "
                    "(%d-%d): a process whose port another socket holds will fail; domains up to %d stay below\n",
-                   domain, top, low, high, (low - 7400 - 12 - 2 * processes) / net.domain_gain);
+                   domain, top, low, high, (low - 1 - (transport::dds::discovery_port(net, 0, processes) + 1)) / net.domain_gain);
   }
   // Hosts: loopback, or network namespaces each with its own address and DDS configuration.
   std::unique_ptr<Netns> hosts;
@@ -237,9 +237,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
       cfg.participants_per_host = processes / o.netns_hosts + 8;
       const std::string sub = dir + "/dds-h" + std::to_string(h);
       fs::create_directories(sub);
-      const auto files = transport::dds::write_config_files(sub, cfg);
-      host_env.push_back({"FASTRTPS_DEFAULT_PROFILES_FILE=" + files.fast_profile,
-                          "CYCLONEDDS_URI=file://" + files.cyclone_config});
+      host_env.push_back(transport::dds::config_env(transport::dds::write_config_files(sub, cfg)));
     }
   } else if (scoped) {
     // Participant indices: the world 0, depots 1..D, robots after them, a rogue last. Robots announce
@@ -254,9 +252,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
         if (i != index) cfg.peer_indices.push_back(i);
       const std::string sub = dir + "/dds/" + name;
       fs::create_directories(sub);
-      const auto files = transport::dds::write_config_files(sub, cfg);
-      scoped_env[name] = {"FASTRTPS_DEFAULT_PROFILES_FILE=" + files.fast_profile,
-                          "CYCLONEDDS_URI=file://" + files.cyclone_config};
+      scoped_env[name] = transport::dds::config_env(transport::dds::write_config_files(sub, cfg));
     };
     write("world", 0, false);
     for (int j = 0; j < depots; ++j) write(body_name(depot_key(j)), 1 + j, false);

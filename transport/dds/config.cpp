@@ -148,6 +148,10 @@ ConfigFiles write_config_files(const std::string& dir, const NetworkConfig& net)
   return f;
 }
 
+std::vector<std::string> config_env(const ConfigFiles& files) {
+  return {"FASTRTPS_DEFAULT_PROFILES_FILE=" + files.fast_profile, "CYCLONEDDS_URI=file://" + files.cyclone_config};
+}
+
 void export_config(const ConfigFiles& files) {
   setenv("FASTRTPS_DEFAULT_PROFILES_FILE", files.fast_profile.c_str(), 1);
   setenv("CYCLONEDDS_URI", ("file://" + files.cyclone_config).c_str(), 1);

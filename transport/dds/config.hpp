@@ -56,5 +56,7 @@ std::string cyclone_config_xml(const NetworkConfig& net);
 
 // FASTRTPS_DEFAULT_PROFILES_FILE and CYCLONEDDS_URI, for this process and its children.
 void export_config(const ConfigFiles& files);
+// The same two as NAME=VALUE, for one child's environment.
+std::vector<std::string> config_env(const ConfigFiles& files);
 
 }  // namespace swarm::transport::dds
