@@ -64,6 +64,11 @@ RobotConfig robot_config(const Scenario& s) {
   c.informed_clock_in_steps = s.timing().informed_decay_clock() == scenario::STEPS;
   c.reply_timeout_ticks = std::max<std::uint32_t>(
       1, static_cast<std::uint32_t>(std::lround(r.depot_reply_timeout_s() * c.tick_rate_hz)));
+  // Half the communication radius: a live depot's status, sent every period, surely reaches
+  // there; two periods: one may fall just before the robot came near.
+  c.depot_near_m = s.radio().communication_radius_m() / 2;
+  c.depot_silence_ticks = 2 * std::max<std::uint32_t>(
+      1, static_cast<std::uint32_t>(std::lround(s.radio().depot_status_period_s() * c.tick_rate_hz)));
   c.forage_area = Rect::centred(s.arena().width_m(), s.arena().height_m())
                       .inset(s.arena().forage_inset_m());
   for (const auto& o : s.obstacles()) {
@@ -78,6 +83,7 @@ CpfaController::CpfaController(std::uint32_t index, const ForagingParams& params
                                const RobotConfig& config, Rng rng, std::uint32_t home_depot)
     : index_(index), p_(params), config_(config), rng_(rng), home_depot_(home_depot) {
   return_depot_ = home_depot;
+  live_ = LiveDepots(config.depot_near_m, config.depot_silence_ticks);
 }
 
 CpfaController::Motion CpfaController::drive_to(const Vec2& target) const {
@@ -314,11 +320,13 @@ Command CpfaController::step(const Sense& s, const Inbox& in, Outbox& out) {
     }
   }
   carrying_ = s.carrying;
-  live_.update(in);
-  // Still holding what it dropped: the depot refused it (it is dead, though the robot has not
-  // heard yet). Take it to the nearest depot still believed alive.
-  if (carrying_ && (phase_ == Phase::kAtDepot || phase_ == Phase::kDeparting || phase_ == Phase::kSearching))
+  live_.update(tick_, pos_, s.beacons, in.depot_status);
+  // Still holding what it dropped: the depot refused it, so it is dead (though silent too briefly
+  // yet). Take it to the nearest depot still believed alive.
+  if (carrying_ && (phase_ == Phase::kAtDepot || phase_ == Phase::kDeparting || phase_ == Phase::kSearching)) {
+    if (phase_ == Phase::kAtDepot || phase_ == Phase::kDeparting) live_.refused(return_depot_);
     begin_return(s);
+  }
 
   Motion m;
   for (int dispatch = 0; dispatch < 4; ++dispatch) {

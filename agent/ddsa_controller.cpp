@@ -57,6 +57,7 @@ DdsaController::DdsaController(std::uint32_t index, std::uint32_t robot_count,
       home_depot_(home_depot),
       spiral_(index + 1, robot_count, gap_m, nest_centre, config.forage_area) {
   return_depot_ = home_depot;
+  live_ = LiveDepots(config.depot_near_m, config.depot_silence_ticks);
 }
 
 bool DdsaController::inside_home_zone(const Sense& s) const {
@@ -189,6 +190,7 @@ bool DdsaController::returning(const Sense& s, Command& cmd, Motion& m) {
 bool DdsaController::at_depot(const Sense& s) {
   // The tick after the drop: back to the find (Fig. 7.1b, State C -> A).
   if (carrying_) {
+    live_.refused(return_depot_);  // it still holds its load: the zone did not take it
     begin_return(s);
   } else if (has_find_) {
     depart_to_find();
@@ -217,7 +219,7 @@ Command DdsaController::step(const Sense& s, const Inbox& in, Outbox& /*out*/) {
     }
   }
   carrying_ = s.carrying;
-  live_.update(in);
+  live_.update(tick_, pos_, s.beacons, in.depot_status);
   if (carrying_ && (phase_ == DdsaPhase::kDeparting || phase_ == DdsaPhase::kSearching))
     begin_return(s);  // whatever it holds goes home first
 

@@ -24,6 +24,9 @@ struct RobotConfig {
   std::uint32_t probability_check_ticks = 160;  // p_s and p_r are sampled on these ticks
   bool informed_clock_in_steps = false;         // eq. 5.2's t: seconds (false) or search steps
   std::uint32_t reply_timeout_ticks = 32;
+  // A depot this near that has said nothing for this long is taken for dead (agent/live_depots.hpp).
+  double depot_near_m = 1.0;
+  std::uint32_t depot_silence_ticks = 64;
   Rect forage_area;
   // The arena's static obstacles, grown by the robot's radius: known a priori like the walls.
   std::vector<Rect> obstacles;

@@ -170,16 +170,14 @@ struct Pose {
   bool carrying = false;
 };
 
-// Radio messages a body holds for the coming tick, each list in (sender, seq) order, and the
-// depots its transport says are dead (DDS liveliness lost; in process, the engine's faults).
+// Radio messages a body holds for the coming tick, each list in (sender, seq) order. Nothing
+// else reaches a body: it learns of a depot's death by its silence (agent/live_depots.hpp).
 struct Inbox {
   std::vector<Pheromone> pheromones;
   std::vector<DepotStatus> depot_status;
-  std::vector<std::uint32_t> depots_down;  // depot indices, ascending
   void clear() {
     pheromones.clear();
     depot_status.clear();
-    depots_down.clear();
   }
 };
 

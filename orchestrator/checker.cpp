@@ -37,6 +37,7 @@ HistoryCheck check_history(const std::vector<std::string>& lines, double hz) {
   std::map<std::uint32_t, std::int64_t> depot_load;
   std::map<std::uint32_t, std::uint32_t> heading;  // robot -> depot it heads for
   std::set<std::uint32_t> dead_robots;
+  std::set<std::pair<std::uint32_t, std::uint32_t>> refused;  // (robot, depot) since it last rejoined
   struct Pending {
     double since_s;
     std::set<std::uint32_t> robots;
@@ -49,11 +50,10 @@ HistoryCheck check_history(const std::vector<std::string>& lines, double hz) {
     for (auto& [depot, p] : pending)
       if (p.robots.erase(robot)) c.max_reroute_s = std::max(c.max_reroute_s, t_s - p.since_s);
   };
-  auto close_pending = [&](std::uint32_t depot, double t_s) {
+  auto close_pending = [&](std::uint32_t depot) {
     auto it = pending.find(depot);
     if (it == pending.end()) return;
-    c.reroutes_unfinished += it->second.robots.size();
-    if (!it->second.robots.empty()) c.max_reroute_s = std::max(c.max_reroute_s, t_s - it->second.since_s);
+    c.reroutes_outlasted += it->second.robots.size();
     pending.erase(it);
   };
   std::optional<std::vector<std::string>> end;
@@ -148,9 +148,20 @@ HistoryCheck check_history(const std::vector<std::string>& lines, double hz) {
         dead_robots.insert(*r);
         for (auto& [d, p] : pending) p.robots.erase(*r);  // a dead robot turns nowhere
       }
+    } else if (kind == "refused") {
+      // "refused robot-N rK depot-M": a robot learns from one refusal, so a second one from the
+      // same dead depot means it did not.
+      const auto r = robot(2);
+      const auto d = depot(4);
+      if (!r || !d) continue;
+      ++c.refusals;
+      if (!refused.insert({*r, *d}).second) ++c.repeat_refusals;
     } else if (kind == "rejoin") {
       if (auto r = robot(2)) dead_robots.erase(*r);
-      if (auto d = depot(2)) close_pending(*d, t_s);
+      if (auto d = depot(2)) {
+        close_pending(*d);
+        for (auto it = refused.begin(); it != refused.end();) it = it->second == *d ? refused.erase(it) : std::next(it);
+      }
     } else if (kind == "end") {
       end = tok;
     }
@@ -191,6 +202,8 @@ nlohmann::json to_json(const HistoryCheck& c) {
           {"ended", c.ended},           {"agrees_with_world", c.agrees_with_world},
           {"faults", c.faults},         {"max_reroute_s", c.max_reroute_s},
           {"reroutes", c.reroutes},     {"reroutes_unfinished", c.reroutes_unfinished},
+          {"reroutes_outlasted", c.reroutes_outlasted}, {"refusals", c.refusals},
+          {"repeat_refusals", c.repeat_refusals},
           {"ok", c.ok()}};
 }
 

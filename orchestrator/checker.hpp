@@ -25,10 +25,14 @@ struct HistoryCheck {
   bool ended = false;            // the log has its end line
   bool agrees_with_world = false;  // the end line's counts equal the replay's
   std::uint64_t faults = 0;
-  // Re-routing: from a depot's kill or stop to the last robot heading for it turning away.
+  // Re-routing: from a depot's kill or stop to the last robot heading for it turning away. A
+  // robot hears of a death only near the depot (agent/live_depots.hpp), so this includes the trip.
   double max_reroute_s = 0;
-  std::uint64_t reroutes = 0;             // robots that were heading for a depot as it died
-  std::uint64_t reroutes_unfinished = 0;  // still heading for it when it rejoined or the run ended
+  std::uint64_t reroutes = 0;  // robots heading for a depot as it died, or choosing it while dead
+  std::uint64_t reroutes_unfinished = 0;  // still heading for a dead depot when the run ended
+  std::uint64_t reroutes_outlasted = 0;   // still heading for it when it rejoined: no turn needed
+  std::uint64_t refusals = 0;         // drops a dead depot refused
+  std::uint64_t repeat_refusals = 0;  // a robot refused again by the same dead depot
   bool ok() const { return ended && lost == 0 && duplicated == 0 && agrees_with_world; }
 };
 

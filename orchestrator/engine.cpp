@@ -18,9 +18,9 @@ namespace {
 // Process faults in simulated time: what happens at which tick, to whom.
 struct Scheduled {
   std::uint32_t tick;
-  enum What { kFault, kDepotDownHeard, kRestartDone } what;
+  enum What { kFault, kRestartDone } what;
   FaultEvent fault;
-  std::uint32_t epoch = 0;  // notices: the death they follow (a later rejoin voids them)
+  std::uint32_t epoch = 0;  // restarts: the death they follow (a rejoin before voids them)
 };
 
 std::vector<Scheduled> in_process_schedule(const Scenario& s) {
@@ -70,9 +70,9 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
   const double total_ticks = s.stop().duration_s() * s.timing().tick_rate_hz();
   const auto lease_ticks = static_cast<std::uint32_t>(
       std::max(1.0, std::round(s.radio().liveliness_lease_s() * s.timing().tick_rate_hz())));
-  std::vector<std::uint32_t> epoch(keys.size(), 0);  // deaths so far: a late notice for an earlier death is void
+  std::vector<std::uint32_t> epoch(keys.size(), 0);  // deaths so far: a restart due for an earlier death is void
   std::size_t next_fault = 0;
-  // Applies what is due at tick t; the schedule grows as deaths schedule their notices, always
+  // Applies what is due at tick t; the schedule grows as restarts schedule their return, always
   // for later ticks, so one sort per call keeps the due part in order.
   auto apply_due = [&](std::uint32_t t) {
     std::stable_sort(schedule.begin() + next_fault, schedule.end(),
@@ -92,17 +92,12 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
       }
       const bool depot = target.kind == FaultTarget::kDepot;
       const std::size_t k = depot ? robots.size() + target.index : target.index;
-      if (e.what == Scheduled::kDepotDownHeard) {
-        if (!w.alive(k) && epoch[k] == e.epoch) bus.set_depot_down(target.index, true);
-        continue;
-      }
       if (e.what == Scheduled::kRestartDone) {
         if (w.alive(k) || epoch[k] != e.epoch) continue;
         // A new process: fresh logic, the world's truth for its body.
         if (depot) depots[target.index] = depot::DepotLogic(s, target.index, depot::site_info(layout, target.index));
         else robots[target.index] = agent::RobotLogic(s, target.index, agent::site_info(layout, target.index));
         w.set_alive(k, true, "restarted");
-        if (depot) bus.set_depot_down(target.index, false);
         continue;
       }
       w.note("fault", std::string(fault_action_name(e.fault.action)) + " " + target.name());
@@ -113,7 +108,6 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
           if (!w.alive(k)) break;
           ++epoch[k];
           w.set_alive(k, false, e.fault.action == FaultAction::kStop ? "stopped" : "killed");
-          if (depot) schedule.push_back({t + lease_ticks, Scheduled::kDepotDownHeard, e.fault, epoch[k]});
           if (e.fault.action == FaultAction::kRestart)
             schedule.push_back({t + 2 * lease_ticks, Scheduled::kRestartDone, e.fault, epoch[k]});
           break;
@@ -121,7 +115,6 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
         case FaultAction::kCont:
           if (w.alive(k)) break;
           w.set_alive(k, true, "continued");
-          if (depot) bus.set_depot_down(target.index, false);
           break;
         default: break;
       }

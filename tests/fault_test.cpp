@@ -86,17 +86,57 @@ TEST(LiveDepots, TheNearestLiveBeaconWinsAndAllDeadFallsBackToTheNearest) {
   SmallVec<Beacon, 4> beacons;
   beacons.push_back({1, {1, 0}, 0.25, true});
   beacons.push_back({0, {3, 0}, 0.25, true});
-  agent::LiveDepots live;
-  Inbox in;
-  live.update(in);
+  agent::LiveDepots live(1.0, 64);
   EXPECT_EQ(live.nearest(beacons)->depot, 1u);
-  in.depots_down = {1};
-  live.update(in);
+  live.refused(1);
   EXPECT_TRUE(live.down(1));
   EXPECT_EQ(live.nearest(beacons)->depot, 0u);
-  in.depots_down = {0, 1};
-  live.update(in);
+  live.refused(0);
   EXPECT_EQ(live.nearest(beacons)->depot, 1u);
+}
+
+DepotStatus status_from(std::uint32_t depot) {
+  DepotStatus d;
+  d.depot = depot_key(depot);
+  return d;
+}
+
+TEST(LiveDepots, ADepotSilentForTwoPeriodsToARobotNearItIsDeadUntilHeardAgain) {
+  SmallVec<Beacon, 4> beacons;
+  beacons.push_back({2, {0.5, 0}, 0.25, true});  // 0.5 m away: near (1 m)
+  beacons.push_back({3, {5, 0}, 0.25, true});    // 5 m away: out of range, never judged
+  agent::LiveDepots live(1.0, 64);
+  const Vec2 me{0, 0};
+  const std::vector<DepotStatus> none, from2{status_from(2)};
+  live.update(100, me, beacons, none);  // near depot 2 since tick 100
+  live.update(163, me, beacons, none);
+  EXPECT_FALSE(live.down(2)) << "63 ticks of silence is less than two periods";
+  live.update(164, me, beacons, none);
+  EXPECT_TRUE(live.down(2));
+  EXPECT_FALSE(live.down(3)) << "a depot out of range says nothing by its silence";
+  live.update(10000, me, beacons, none);
+  EXPECT_FALSE(live.down(3));
+  live.update(10001, me, beacons, from2);  // heard again: alive, and its silence starts over
+  EXPECT_FALSE(live.down(2));
+  live.update(10064, me, beacons, none);
+  EXPECT_FALSE(live.down(2));
+  live.update(10065, me, beacons, none);
+  EXPECT_TRUE(live.down(2));
+}
+
+TEST(LiveDepots, LeavingTheDepotsRangeRestartsItsSilence) {
+  SmallVec<Beacon, 4> beacons;
+  beacons.push_back({2, {0.5, 0}, 0.25, true});
+  agent::LiveDepots live(1.0, 64);
+  const std::vector<DepotStatus> none;
+  live.update(0, {0, 0}, beacons, none);
+  live.update(50, {0, 0}, beacons, none);
+  live.update(51, {3, 0}, beacons, none);  // 2.5 m away: out of range
+  live.update(52, {0, 0}, beacons, none);  // back: silent since 52 only
+  live.update(115, {0, 0}, beacons, none);
+  EXPECT_FALSE(live.down(2));
+  live.update(116, {0, 0}, beacons, none);
+  EXPECT_TRUE(live.down(2));
 }
 
 // --- the world's accounting -------------------------------------------------------------------
@@ -235,6 +275,22 @@ TEST(Checker, ReRoutingRunsFromTheKillToTheLastRobotTurningAway) {
   EXPECT_DOUBLE_EQ(c.max_reroute_s, (96 - 32) / 32.0);
 }
 
+TEST(Checker, ARobotStillHeadingForADepotThatRejoinedOutlastedItsDeath) {
+  const auto c = orchestrator::check_history(lines("0 place r0 1 1\n"
+                                                   "10 heading robot-0 depot-1\n12 heading robot-1 depot-2\n"
+                                                   "32 fault stop depot-1\n33 fault kill depot-2\n"
+                                                   "40 refused robot-1 r0 depot-2\n50 refused robot-1 r0 depot-2\n"
+                                                   "64 rejoin depot-1 continued\n"
+                                                   "200 end collected=0 placed=1 on_ground=1 carried=0 held=0\n"),
+                                             32);
+  EXPECT_EQ(c.reroutes, 2u);
+  EXPECT_EQ(c.reroutes_outlasted, 1u);   // robot-0: depot-1 came back first
+  EXPECT_EQ(c.reroutes_unfinished, 1u);  // robot-1: depot-2 stayed dead
+  EXPECT_EQ(c.refusals, 2u);
+  EXPECT_EQ(c.repeat_refusals, 1u);  // robot-1 did not learn from the first
+  EXPECT_DOUBLE_EQ(c.max_reroute_s, (200 - 33) / 32.0);
+}
+
 // --- whole runs in process --------------------------------------------------------------------
 
 Scenario ch5_with_faults() {
@@ -246,7 +302,7 @@ Scenario ch5_with_faults() {
   return s;
 }
 
-TEST(EngineFaults, DeadDepotsLoseNothingAndRobotsReRouteWithinALease) {
+TEST(EngineFaults, DeadDepotsLoseNothingAndEveryRobotHeadingForOneTurnsAway) {
   const Scenario s = ch5_with_faults();
   const auto r = orchestrator::run_in_process(s, {.keep_event_lines = true});
   ASSERT_TRUE(r.check);
@@ -256,9 +312,11 @@ TEST(EngineFaults, DeadDepotsLoseNothingAndRobotsReRouteWithinALease) {
   EXPECT_EQ(c.duplicated, 0u);
   EXPECT_EQ(c.faults, 8u);
   EXPECT_GT(c.reroutes, 0u) << "no robot was heading for a killed depot: the test shows nothing";
-  EXPECT_EQ(c.reroutes_unfinished, 0u);
-  // Robots hear of a death one lease after it and turn on their next tick.
-  EXPECT_LE(c.max_reroute_s, s.radio().liveliness_lease_s() + 2.0 / 32);
+  EXPECT_EQ(c.reroutes_unfinished, 0u) << "a robot still heads for a dead depot at the end";
+  // depot-2 (stopped 80-95 s) and depot-0 (restarted at 120 s) came back before some robots
+  // heading for them came near: those needed no turn.
+  EXPECT_GT(c.reroutes_outlasted, 0u);
+  EXPECT_EQ(c.repeat_refusals, 0u) << "a robot refused by a dead depot went back to it";
   EXPECT_GT(r.metrics.resources_collected, 0u);
   EXPECT_EQ(r.metrics.deaths, 6u);   // depot-1, the carrier, depot-3, depot-2, depot-0, robot-5
   EXPECT_EQ(r.metrics.rejoins, 3u);  // depot-2 (cont), depot-0 (restart), robot-5 (cont)

@@ -36,7 +36,6 @@ class InprocBus::Body final : public BodyLink {
   bool inbox(const Sense&, Inbox& inbox) override {
     std::swap(inbox, slot_.delivered);
     slot_.delivered.clear();
-    inbox.depots_down = bus_->depots_down_;
     return true;
   }
   void send(const Sense& sense, Outbox& out, Command& cmd) override {
@@ -123,13 +122,6 @@ InprocBus::Body& InprocBus::at(BodyKey key) {
 }
 
 InprocBus::Slot& InprocBus::slot(BodyKey key) { return at(key).slot(); }
-
-void InprocBus::set_depot_down(std::uint32_t depot, bool down) {
-  auto it = std::lower_bound(depots_down_.begin(), depots_down_.end(), depot);
-  const bool listed = it != depots_down_.end() && *it == depot;
-  if (down && !listed) depots_down_.insert(it, depot);
-  if (!down && listed) depots_down_.erase(it);
-}
 
 BodyLink& InprocBus::body(BodyKey key) { return at(key); }
 

@@ -26,8 +26,6 @@ class InprocBus {
   void lend(const Sense& sense);
   // Delivers everything stamped `tick`; call after every body has sent at `tick`.
   void end_tick(std::uint32_t tick);
-  // What the DDS liveliness of a depot tells every body: in process, the engine says it.
-  void set_depot_down(std::uint32_t depot, bool down);
 
   struct Stats {
     std::uint64_t senses = 0, commands = 0, pheromones = 0, depot_status = 0;
@@ -49,7 +47,6 @@ class InprocBus {
   double radius_;
   std::vector<Pheromone> pending_pheromones_;
   std::vector<DepotStatus> pending_status_;
-  std::vector<std::uint32_t> depots_down_;  // ascending
   MovingGrid receivers_;               // robots by radio position, for broadcasts
   std::vector<Vec2> receiver_positions_;
   Stats stats_;

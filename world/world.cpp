@@ -369,11 +369,11 @@ void World::apply_robot(std::uint32_t i, const Command* cmd) {
   }
   if (cmd->drop && r.carrying) {
     std::optional<std::uint32_t> zone;
-    bool refused = false;
+    std::optional<std::uint32_t> refused;
     for (std::uint32_t j : zone_ids_) {
       if (depots_[j].open && within_range(r.position, depots_[j].position, depots_[j].radius)) {
         if (!depots_[j].alive) {
-          refused = true;  // a dead depot takes nothing; the robot keeps its load
+          refused = j;  // a dead depot takes nothing; the robot keeps its load
           continue;
         }
         zone = j;
@@ -382,6 +382,7 @@ void World::apply_robot(std::uint32_t i, const Command* cmd) {
     }
     if (refused && !zone) {
       ++metrics_.drops_refused;
+      events_.add(tick_, "refused", "robot-%u r%u depot-%u", i, r.resource, *refused);
     } else if (zone) {
       field_.deliver(r.resource, *zone);
       events_.add(tick_, "delivery", "robot-%u r%u depot-%u", i, r.resource, *zone);

@@ -212,7 +212,9 @@ class CyclonePort final : public Port {
     dds_lset_offered_incompatible_qos(listener_, &CyclonePort::on_offered_incompatible);
 
     // Sense and the radio topics keep their last samples for late joiners (transient local): a
-    // discovery probe written once reaches every reader that matches later.
+    // discovery probe written once reaches every reader that matches later. In real time Sense,
+    // Command and DepotStatus are best effort (a lost one is replaced by the next; reliable
+    // DepotStatus cost an ACKNACK from every robot for every status), and probes repeat.
     const bool rt = spec.realtime;
     for (BodyKey b : spec.sense_writers)
       sense_writers_[b] = writer(topic(&swarmdds_Sense_desc, sense_topic(b)), rt ? 1 : 8, false, rt, !rt);
@@ -227,10 +229,10 @@ class CyclonePort final : public Port {
     if (spec.read_replies)
       reply_reader_ = reader(filtered(&swarmdds_Pheromone_desc, kReplyTopic, &pheromone_filter), 64, false, false, true);
     if (spec.write_depot_status)
-      status_writer_ = writer(topic(&swarmdds_DepotStatus_desc, kDepotStatusTopic), 64, kManual, false, true);
+      status_writer_ = writer(topic(&swarmdds_DepotStatus_desc, kDepotStatusTopic), rt ? 1 : 64, kNone, rt, !rt);
     if (spec.read_depot_status)
       status_reader_ =
-          reader(filtered(&swarmdds_DepotStatus_desc, kDepotStatusTopic, &status_filter), 64, kManual, false, true);
+          reader(filtered(&swarmdds_DepotStatus_desc, kDepotStatusTopic, &status_filter), rt ? 1 : 64, kNone, rt, !rt);
     if (spec.write_pose) pose_writer_ = writer(topic(&swarmdds_Pose_desc, kPoseTopic), 1, false, true);
     if (spec.read_pose) pose_reader_ = reader(topic(&swarmdds_Pose_desc, kPoseTopic), 1, false, true);
     if (spec.write_clock) clock_writer_ = writer(topic(&swarmdds_Clock_desc, kClockTopic), 1, false, false, true);
@@ -266,9 +268,6 @@ class CyclonePort final : public Port {
     auto c = to_c(x);
     dds_write(alive_writer_, &c);
   }
-  void assert_liveliness() override {
-    if (status_writer_) dds_assert_liveliness(status_writer_);
-  }
 
   void drain(Arrivals& out) override {
     {
@@ -276,8 +275,6 @@ class CyclonePort final : public Port {
       pending_ = false;
       for (auto h : lost_handles_) out.alive_writers_lost.push_back(h);
       lost_handles_.clear();
-      for (const auto& [h, alive] : status_changes_) out.status_writer_changes.emplace_back(h, alive);
-      status_changes_.clear();
     }
     for (auto r : sense_readers_) take<swarmdds_Sense>(r, out.senses, &out.sense_from);
     if (command_reader_) take<swarmdds_Command>(command_reader_, out.commands, &out.command_from);
@@ -323,10 +320,6 @@ class CyclonePort final : public Port {
       std::lock_guard<std::mutex> lock(self->mu_);
       self->lost_handles_.push_back(st.last_publication_handle);
     }
-    if (reader == self->status_reader_ && (st.not_alive_count_change != 0 || st.alive_count_change != 0)) {
-      std::lock_guard<std::mutex> lock(self->mu_);
-      self->status_changes_.emplace_back(st.last_publication_handle, st.alive_count_change > 0);
-    }
     self->notify();
   }
   static void on_requested_incompatible(dds_entity_t, const dds_requested_incompatible_qos_status_t, void* arg) {
@@ -367,8 +360,9 @@ class CyclonePort final : public Port {
     return t;
   }
 
-  // Liveliness: none, or manual by topic (liveliness tokens: the world watches each body;
-  // DepotStatus: robots watch each depot).
+  // Liveliness: none, or manual by topic (liveliness tokens: the world watches each body).
+  // Robots watch no depot's liveliness: it would heartbeat every robot from every depot, in
+  // range or not, four times a lease (agent/live_depots.hpp says how they tell instead).
   enum Liveliness { kNone = 0, kManual = 1 };
   dds_qos_t* qos(int depth, int liveliness, bool best_effort, bool transient_local, bool writer) const {
     dds_qos_t* q = dds_create_qos();
@@ -382,9 +376,8 @@ class CyclonePort final : public Port {
     dds_qset_resource_limits(q, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
     const dds_data_representation_id_t xcdr1[] = {DDS_DATA_REPRESENTATION_XCDR1};
     dds_qset_data_representation(q, 1, xcdr1);
-    // Asserted by the samples (a liveliness token every quarter lease) or by the owner
-    // (Port::assert_liveliness): automatic liveliness would send a participant message to every
-    // peer, N^2 in all.
+    // Asserted by the samples (a liveliness token every quarter lease): automatic liveliness
+    // would send a participant message to every peer, N^2 in all.
     if (liveliness != kNone)
       dds_qset_liveliness(q, DDS_LIVELINESS_MANUAL_BY_TOPIC, DDS_MSECS(spec_.liveliness_lease.count()));
     return q;
@@ -442,7 +435,6 @@ class CyclonePort final : public Port {
   bool pending_ = false;
   std::function<void()> callback_;
   std::vector<dds_instance_handle_t> lost_handles_;
-  std::vector<std::pair<dds_instance_handle_t, bool>> status_changes_;  // (writer, alive)
   std::atomic<int> incompatible_{0};
 };
 

@@ -353,8 +353,12 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     if (spec.read_visits) visit_reader_ = make_reader(filtered(kVisitTopic, "swarmdds::Pheromone"), rqos_radio());
     if (spec.write_replies) reply_writer_ = make_writer(topic(kReplyTopic, "swarmdds::Pheromone"), qos_radio());
     if (spec.read_replies) reply_reader_ = make_reader(filtered(kReplyTopic, "swarmdds::Pheromone"), rqos_radio());
-    if (spec.write_depot_status) status_writer_ = make_writer(topic(kDepotStatusTopic, "swarmdds::DepotStatus"), qos_status());
-    if (spec.read_depot_status) status_reader_ = make_reader(filtered(kDepotStatusTopic, "swarmdds::DepotStatus"), rqos_status());
+    auto wq_status = qos_radio();
+    auto rq_status = rqos_radio();
+    realtime(wq_status);
+    realtime(rq_status);
+    if (spec.write_depot_status) status_writer_ = make_writer(topic(kDepotStatusTopic, "swarmdds::DepotStatus"), wq_status);
+    if (spec.read_depot_status) status_reader_ = make_reader(filtered(kDepotStatusTopic, "swarmdds::DepotStatus"), rq_status);
     if (spec.write_pose) pose_writer_ = make_writer(topic(kPoseTopic, "swarmdds::Pose"), qos_pose());
     if (spec.read_pose) pose_reader_ = make_reader(topic(kPoseTopic, "swarmdds::Pose"), rqos_pose());
     if (spec.write_clock) clock_writer_ = make_writer(topic(kClockTopic, "swarmdds::Clock"), qos_clock());
@@ -396,8 +400,6 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
       pending_ = false;
       for (const auto& h : lost_handles_) out.alive_writers_lost.push_back(writer_id(h));
       lost_handles_.clear();
-      for (const auto& [h, alive] : status_changes_) out.status_writer_changes.emplace_back(writer_id(h), alive);
-      status_changes_.clear();
     }
     for (auto* r : sense_readers_) take<::swarmdds::Sense>(r, out.senses, &out.sense_from);
     if (command_reader_) take<::swarmdds::Command>(command_reader_, out.commands, &out.command_from);
@@ -417,10 +419,6 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
   void wait(std::chrono::microseconds timeout) override {
     std::unique_lock<std::mutex> lock(mu_);
     cv_.wait_for(lock, timeout, [this] { return pending_; });
-  }
-
-  void assert_liveliness() override {
-    if (status_writer_) status_writer_->assert_liveliness();
   }
 
   void set_filter(const Vec2& c, double half) override {
@@ -451,10 +449,6 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     if (reader == alive_reader_ && st.not_alive_count_change > 0) {
       std::lock_guard<std::mutex> lock(mu_);
       lost_handles_.push_back(st.last_publication_handle);
-    }
-    if (reader == status_reader_ && (st.not_alive_count_change != 0 || st.alive_count_change != 0)) {
-      std::lock_guard<std::mutex> lock(mu_);
-      status_changes_.emplace_back(st.last_publication_handle, st.alive_count_change > 0);
     }
     notify();
   }
@@ -524,7 +518,7 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     return q;
   }
   template <class Q>
-  void realtime(Q& q) const {  // Sense and Command in real time: best effort, latest only
+  void realtime(Q& q) const {  // Sense, Command, DepotStatus in real time: best effort, latest only
     if (!spec_.realtime) return;
     q.reliability().kind = fd::BEST_EFFORT_RELIABILITY_QOS;
     q.durability().kind = fd::VOLATILE_DURABILITY_QOS;
@@ -590,20 +584,6 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
   fd::DataReaderQos rqos_radio() const {
     fd::DataReaderQos q = rqos_sense();
     q.history().depth = 64;
-    return q;
-  }
-  // DepotStatus: robots watch each depot's liveliness, asserted by the depot (manual by topic:
-  // a stopped process lapses as surely as a killed one).
-  fd::DataWriterQos qos_status() const {
-    fd::DataWriterQos q = qos_radio();
-    q.liveliness().kind = fd::MANUAL_BY_TOPIC_LIVELINESS_QOS;
-    q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 1000.0);
-    return q;
-  }
-  fd::DataReaderQos rqos_status() const {
-    fd::DataReaderQos q = rqos_radio();
-    q.liveliness().kind = fd::MANUAL_BY_TOPIC_LIVELINESS_QOS;
-    q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 1000.0);
     return q;
   }
   fd::DataWriterQos qos_pose() const {
@@ -702,7 +682,6 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
   bool pending_ = false;
   std::function<void()> callback_;
   std::vector<eprosima::fastrtps::rtps::InstanceHandle_t> lost_handles_;
-  std::vector<std::pair<eprosima::fastrtps::rtps::InstanceHandle_t, bool>> status_changes_;  // (writer, alive)
   std::atomic<int> incompatible_{0};
 };
 

@@ -160,7 +160,6 @@ void DdsBodyLink::absorb(Arrivals& a) {
     if (!radio_ok(d.depot, status_peers_.count(d.depot) > 0, invalid(d), d.tick, status_senders_,
                   a.status_from[k]))
       continue;
-    depots_down_.erase(body_index(d.depot));  // a sample proves it lives (again)
     if (d.tick == kHelloTick) {
       heard_status_.insert(d.depot);
       continue;
@@ -168,21 +167,12 @@ void DdsBodyLink::absorb(Arrivals& a) {
     ++stats_.depot_status;
     status_[d.tick].push_back(d);
   }
-  // Depot deaths, only as DDS tells them: its DepotStatus writer's liveliness lapsed, or came
-  // back. Writers that never spoke as a depot (a rogue) change nothing.
-  for (const auto& [writer, alive] : a.status_writer_changes) {
-    const auto depot = status_senders_.key_of(writer);
-    if (!depot) continue;
-    if (alive) depots_down_.erase(body_index(*depot));
-    else if (config_.watch_depot_liveliness) depots_down_.insert(body_index(*depot));
-  }
   a.clear();
 }
 
 void DdsBodyLink::probe() {
   const auto now = Clock_::now();
   if (now - last_assert_ >= config_.liveliness_lease / 4) {
-    port_->assert_liveliness();  // a depot: robots take it for dead once this stops
     Pose token;
     token.tick = newest_tick_;
     token.body = self_;
@@ -190,8 +180,8 @@ void DdsBodyLink::probe() {
     last_assert_ = now;
   }
   if (phase_ != RunPhase::kHello) {
-    // A depot joining a running swarm (restarted): a few beacon hellos let every robot, in range
-    // or not, hear that it lives again.
+    // A depot joining a running swarm (restarted): a few hellos, which pass every filter, bind
+    // its new writer at every robot (real time rebinds on a hello), so robots hear it again.
     if (is_depot(self_) && late_hellos_ < 10 && now - last_probe_ >= config_.probe_period) {
       last_probe_ = now;
       ++late_hellos_;
@@ -298,7 +288,6 @@ bool DdsBodyLink::inbox(const Sense& sense, Inbox& inbox) {
   }
   sort_by_sender(inbox.pheromones);
   sort_by_sender(inbox.depot_status);
-  inbox.depots_down.assign(depots_down_.begin(), depots_down_.end());
   senses_.erase(senses_.begin(), senses_.lower_bound(sense.tick));
   if (config_.mode == Mode::kLockstep) consumed_below_ = std::max(consumed_below_, sense.tick);
   radio_positions_.erase(radio_positions_.begin(),
@@ -317,6 +306,10 @@ void DdsBodyLink::send(const Sense& sense, Outbox& out, Command& cmd) {
     port_->set_filter(at, config_.communication_radius + slack);
   }
   cmd.sends = count_sends(out.pheromones, out.depot_status);
+  // In real time a late Command costs the tick and a late radio message nothing (receivers act
+  // at the next tick): the Command goes before a fan-out to hundreds of readers.
+  const bool command_first = config_.mode == Mode::kRealtime;
+  if (command_first) port_->write(cmd);
   for (auto& p : out.pheromones) {
     p.tick = sense.tick;
     p.sender = self_;
@@ -335,7 +328,7 @@ void DdsBodyLink::send(const Sense& sense, Outbox& out, Command& cmd) {
     Pose pose{sense.tick, self_, at, sense.heading, cmd.activity, sense.carrying};
     port_->write(pose);
   }
-  port_->write(cmd);
+  if (!command_first) port_->write(cmd);  // lock-step: after the radio messages it counts
   ++stats_.commands;
 }
 

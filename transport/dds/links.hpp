@@ -33,9 +33,6 @@ struct LinkConfig {
   double filter_slack = 4.0;
   std::uint32_t pose_period_ticks = 32;  // Pose telemetry, 0: never
   std::chrono::milliseconds liveliness_lease{2000};
-  // Robots act on depots' lost liveliness (always in real time; in lock-step only when faults are
-  // scheduled, so that a starved process cannot make a fault-free run differ from the engine).
-  bool watch_depot_liveliness = true;
   std::chrono::milliseconds probe_period{200};  // discovery probes while not all peers are heard
   static constexpr int kProbeBackoff = 16;      // their spacing doubles up to this many periods
 };
@@ -115,7 +112,6 @@ class DdsBodyLink final : public BodyLink {
   bool ready_sent_ = false;
   std::chrono::steady_clock::time_point last_assert_{};
   int late_hellos_ = 0;
-  std::set<std::uint32_t> depots_down_;  // depot indices whose liveliness DDS says lapsed
   // The world's writers (Sense, Clock) and the radio senders', as bound.
   WriterBindings world_sense_, world_clock_, radio_senders_, status_senders_;
   std::uint32_t newest_tick_ = 0;    // the newest Sense tick held

@@ -38,7 +38,6 @@ inline LinkConfig link_config(const Scenario& s, Vendor vendor, int domain, Mode
   c.mode = mode;
   c.communication_radius = s.radio().communication_radius_m();
   c.liveliness_lease = std::chrono::milliseconds(std::llround(1000 * s.radio().liveliness_lease_s()));
-  c.watch_depot_liveliness = mode == Mode::kRealtime || s.faults_size() > 0;
   const double hz = s.timing().tick_rate_hz();
   c.pose_period_ticks = static_cast<std::uint32_t>(std::max(1.0, std::round(hz)));  // 1 Hz telemetry
   // Discovery probes: the radio and Sense topics are transient local, so a probe reaches readers

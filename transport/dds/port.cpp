@@ -38,13 +38,11 @@ void Arrivals::clear() {
   clock_from.clear();
   alive_from.clear();
   alive_writers_lost.clear();
-  status_writer_changes.clear();
 }
 
 bool Arrivals::empty() const {
   return senses.empty() && commands.empty() && pheromones.empty() && depot_status.empty() &&
-         poses.empty() && clocks.empty() && alive.empty() && alive_writers_lost.empty() &&
-         status_writer_changes.empty();
+         poses.empty() && clocks.empty() && alive.empty() && alive_writers_lost.empty();
 }
 
 std::unique_ptr<Port> make_port(const PortSpec& spec) {

@@ -85,9 +85,6 @@ struct Arrivals {
   std::vector<Pose> alive;  // liveliness tokens
   std::vector<WriterId> sense_from, command_from, pheromone_from, status_from, clock_from, alive_from;
   std::vector<WriterId> alive_writers_lost;  // liveliness-token writers whose lease lapsed
-  // DepotStatus writers whose liveliness lapsed (false) or came back (true): how robots learn
-  // that a depot died, only through DDS.
-  std::vector<std::pair<WriterId, bool>> status_writer_changes;
   void clear();
   bool empty() const;
 };
@@ -119,9 +116,6 @@ class Port {
   // Moves the radio readers' DDS filter box (Fast DDS: content filter parameters, evaluated on
   // the writer side when the writer knows the filter; Cyclone: a reader-side filter function).
   virtual void set_filter(const Vec2& centre, double half_extent) = 0;
-  // A depot: asserts the liveliness of its DepotStatus writer (manual by topic, so a stopped
-  // or killed depot lapses within the lease whatever it publishes).
-  virtual void assert_liveliness() = 0;
   virtual PortStatus status() = 0;
 };
 
