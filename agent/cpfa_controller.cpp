@@ -321,8 +321,8 @@ Command CpfaController::step(const Sense& s, const Inbox& in, Outbox& out) {
   }
   carrying_ = s.carrying;
   live_.update(tick_, pos_, s.beacons, in.depot_status);
-  // Still holding what it dropped: the depot refused it, so it is dead (though silent too briefly
-  // yet). Take it to the nearest depot still believed alive.
+  // Still holding what it dropped: the depot refused it, so it is dead (though perhaps not yet
+  // silent for long). Take it to the nearest depot still believed alive.
   if (carrying_ && (phase_ == Phase::kAtDepot || phase_ == Phase::kDeparting || phase_ == Phase::kSearching)) {
     if (phase_ == Phase::kAtDepot || phase_ == Phase::kDeparting) live_.refused(return_depot_);
     begin_return(s);
