@@ -337,12 +337,8 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     register_type<::swarmdds::ClockPubSubType>();
     filter_.self = spec.radio_self;
 
-    auto wq_sense = qos_sense(), wq_command = qos_command();
-    auto rq_sense = rqos_sense(), rq_command = rqos_command();
-    realtime(wq_sense);
-    realtime(wq_command);
-    realtime(rq_sense);
-    realtime(rq_command);
+    const auto wq_sense = realtime(qos_sense()), wq_command = realtime(qos_command());
+    const auto rq_sense = realtime(rqos_sense()), rq_command = realtime(rqos_command());
     for (BodyKey b : spec.sense_writers)
       sense_writers_[b] = make_writer(topic(sense_topic(b), "swarmdds::Sense"), wq_sense);
     for (BodyKey b : spec.sense_readers)
@@ -353,12 +349,10 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     if (spec.read_visits) visit_reader_ = make_reader(filtered(kVisitTopic, "swarmdds::Pheromone"), rqos_radio());
     if (spec.write_replies) reply_writer_ = make_writer(topic(kReplyTopic, "swarmdds::Pheromone"), qos_radio());
     if (spec.read_replies) reply_reader_ = make_reader(filtered(kReplyTopic, "swarmdds::Pheromone"), rqos_radio());
-    auto wq_status = qos_radio();
-    auto rq_status = rqos_radio();
-    realtime(wq_status);
-    realtime(rq_status);
-    if (spec.write_depot_status) status_writer_ = make_writer(topic(kDepotStatusTopic, "swarmdds::DepotStatus"), wq_status);
-    if (spec.read_depot_status) status_reader_ = make_reader(filtered(kDepotStatusTopic, "swarmdds::DepotStatus"), rq_status);
+    if (spec.write_depot_status)
+      status_writer_ = make_writer(topic(kDepotStatusTopic, "swarmdds::DepotStatus"), realtime(qos_radio()));
+    if (spec.read_depot_status)
+      status_reader_ = make_reader(filtered(kDepotStatusTopic, "swarmdds::DepotStatus"), realtime(rqos_radio()));
     if (spec.write_pose) pose_writer_ = make_writer(topic(kPoseTopic, "swarmdds::Pose"), qos_pose());
     if (spec.read_pose) pose_reader_ = make_reader(topic(kPoseTopic, "swarmdds::Pose"), rqos_pose());
     if (spec.write_clock) clock_writer_ = make_writer(topic(kClockTopic, "swarmdds::Clock"), qos_clock());
@@ -518,12 +512,13 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     return q;
   }
   template <class Q>
-  void realtime(Q& q) const {  // Sense, Command, DepotStatus in real time: best effort, latest only
-    if (!spec_.realtime) return;
+  Q realtime(Q q) const {  // Sense, Command, DepotStatus in real time: best effort, latest only
+    if (!spec_.realtime) return q;
     q.reliability().kind = fd::BEST_EFFORT_RELIABILITY_QOS;
     q.durability().kind = fd::VOLATILE_DURABILITY_QOS;
     q.history().kind = fd::KEEP_LAST_HISTORY_QOS;
     q.history().depth = 1;
+    return q;
   }
   fd::DataWriterQos qos_volatile() const {
     fd::DataWriterQos q = fd::DATAWRITER_QOS_DEFAULT;
