@@ -21,6 +21,12 @@ int main(int argc, char** argv) {
   app.add_option("--domain", domain, "DDS domain id");
   app.add_option("--mode", mode_name, "lockstep | realtime");
   app.add_option("--ready-timeout", ready_timeout, "seconds to wait for the world");
+  int repair_ms = 100;
+  app.add_option("--repair-ms", repair_ms,
+                 "longest wait of a lost DDS sample for its repair, ms (Fast DDS heartbeat period; swarm launch "
+                 "passes 1000 on loopback, 100 across namespaces)")
+      ->check(CLI::Range(1, 60000))
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   dds::Vendor vendor;
   dds::Mode mode;
@@ -39,7 +45,7 @@ int main(int argc, char** argv) {
     dds::install_stop_handler();
     std::vector<BodyKey> robots;
     for (std::uint32_t i = 0; i < layout.robots.size(); ++i) robots.push_back(robot_key(i));
-    dds::DdsBodyLink link(depot_key(index), dds::link_config(s, vendor, domain, mode), robots, {});
+    dds::DdsBodyLink link(depot_key(index), dds::link_config(s, vendor, domain, mode, std::chrono::milliseconds(repair_ms)), robots, {});
     depot::DepotLogic logic(s, index, depot::site_info(layout, index), mode == dds::Mode::kRealtime);
     return static_cast<int>(dds::run_body(link, logic, mode, std::chrono::seconds(ready_timeout)));
   } catch (const std::exception& e) {

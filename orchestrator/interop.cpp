@@ -348,10 +348,10 @@ std::vector<InteropCase> run_interop(const InteropOptions& o) {
   for (const char* type : {"Sense", "Command", "Pheromone", "DepotStatus", "Pose", "Clock", "RangeFilter"})
     for (const auto& pub : o.vendors)
       for (const auto& sub : o.vendors)
-        cases.push_back({std::string(type) + " " + pub + "->" + sub, type, pub, sub});
+        cases.push_back(InteropCase{std::string(type) + " " + pub + "->" + sub, type, pub, sub, false, false, "", 0});
   for (const auto& pub : o.vendors)
     for (const auto& sub : o.vendors)
-      cases.push_back({"IncompatibleQos " + pub + "->" + sub, "DepotStatus", pub, sub, true});
+      cases.push_back(InteropCase{"IncompatibleQos " + pub + "->" + sub, "DepotStatus", pub, sub, true, false, "", 0});
   int domain = o.base_domain;
   for (auto& c : cases) run_case(c, domain++, o.case_timeout_s);
   std::filesystem::remove_all(dir);

@@ -182,6 +182,8 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   net.multicast_data = o.vendor == "cyclone" && o.multicast_data;
   const int processes = static_cast<int>(layout.robots.size() + layout.depots.size() + 1);
   net.participants = processes;
+  if (o.repair_ms < 0 || o.repair_ms > 60000)
+    throw ScenarioError({"--repair-ms: between 1 and 60000 (0: chosen by the network), got " + std::to_string(o.repair_ms)});
   if (o.netns_hosts == 1 || o.netns_hosts < 0 || o.netns_hosts > 200)
     throw ScenarioError({"--netns-hosts: between 2 and 200, got " + std::to_string(o.netns_hosts)});
   if (processes > transport::dds::max_participants(net))
@@ -271,9 +273,11 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   WorldClock clock;
   clock.fd = clock_pipe[0];
   fcntl(clock.fd, F_SETFL, fcntl(clock.fd, F_GETFL) | O_NONBLOCK);
+  const int repair_ms = o.repair_ms > 0 ? o.repair_ms : o.netns_hosts > 0 ? 100 : 1000;
   auto common = [&](const std::string& vendor) {
     return std::vector<std::string>{"--scenario", dir + "/scenario.yaml", "--vendor", vendor,
-                                    "--domain", std::to_string(domain), "--mode", o.mode};
+                                    "--domain", std::to_string(domain), "--mode", o.mode,
+                                    "--repair-ms", std::to_string(repair_ms)};
   };
   auto start = [&](const std::string& exe, const std::string& name, std::vector<std::string> extra,
                    const std::string& vendor, pid_t group) {
@@ -597,6 +601,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   result["processes"] = children.size();
   result["vendor_mix"] = o.vendor;
   result["discovery"] = scoped ? "roles" : o.netns_hosts > 0 ? "unicast, all" : "multicast, all";
+  result["repair_ms"] = repair_ms;
   result["processes_per_vendor"] = per_vendor;
   result["launch_wall_s"] = wall_s;
   result["wall_s"] = wall_s;

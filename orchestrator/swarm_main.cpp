@@ -338,6 +338,9 @@ int main(int argc, char** argv) {
                   "all (everyone discovers everyone, by multicast); on loopback only")
       ->check(CLI::IsMember({"roles", "all"}))
       ->capture_default_str();
+  lch->add_option("--repair-ms", launch_flags.options.repair_ms,
+                  "longest wait of a lost DDS sample for its repair, ms (Fast DDS writers heartbeat this often); "
+                  "0: 1000 on loopback, 100 with --netns");
   lch->add_option("--start-rate", launch_flags.options.start_rate,
                   "body processes started per second (discovery of hundreds is paced)");
   lch->add_option("--world-priority", launch_flags.options.world_fifo_priority,

@@ -31,6 +31,11 @@ add_executable(dds_config_test dds_config_test.cpp)
 target_link_libraries(dds_config_test PRIVATE swarm_dds GTest::gtest GTest::gtest_main)
 gtest_discover_tests(dds_config_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE LABELS dds)
 
+# The DDS links' pure decisions (no participants).
+add_executable(links_test links_test.cpp)
+target_link_libraries(links_test PRIVATE swarm_dds GTest::gtest GTest::gtest_main)
+gtest_discover_tests(links_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
+
 # The two system-call shortcuts every DDS executable carries (transport/dds/fast_syscalls.cpp).
 add_executable(syscall_shortcuts_test syscall_shortcuts_test.cpp $<TARGET_OBJECTS:swarm_fast_syscalls>)
 target_link_libraries(syscall_shortcuts_test PRIVATE ${CMAKE_DL_LIBS} GTest::gtest GTest::gtest_main)

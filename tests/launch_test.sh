@@ -16,12 +16,13 @@ for v in fast cyclone mixed; do
   d=$((d + 1))
   out=$(timeout 300 "$SWARM" launch "$SCEN" --vendor "$v" --mode lockstep --domain $d --json --timeout 240)
   rc=$?
-  got=$(python3 -c 'import json,sys; d=json.loads(sys.argv[1]); print(d["event_log_sha256"], d["processes"], d["orphans"], len(d["shm_leftovers"]), d["discovery"], round(d["ticks_per_s"]))' "$out" 2>/dev/null)
+  got=$(python3 -c 'import json,sys; d=json.loads(sys.argv[1]); print(d["event_log_sha256"], d["processes"], d["orphans"], len(d["shm_leftovers"]), d["discovery"], d["repair_ms"], round(d["ticks_per_s"]))' "$out" 2>/dev/null)
   echo "$v: rc=$rc $got"
   set -- $got
-  # On loopback, each process discovers only those it has topics with (robots never meet robots).
+  # On loopback, each process discovers only those it has topics with (robots never meet robots),
+  # and a lost sample may wait 1 s for its repair (loopback loses only on a buffer overflow).
   if [ "$rc" -ne 0 ] || [ "${1:-}" != "$expected" ] || [ "${2:-}" != 11 ] || [ "${3:-}" != False ] || [ "${4:-}" != 0 ] ||
-     [ "${5:-}" != roles ]; then
+     [ "${5:-}" != roles ] || [ "${6:-}" != 1000 ]; then
     echo "FAIL launch $v"; fail=1
   fi
   if [ -n "$(left_over $d)" ]; then echo "FAIL $v: processes left"; fail=1; fi

@@ -65,6 +65,12 @@ int main(int argc, char** argv) {
   app.add_option("--mode", mode_name, "lockstep | realtime");
   app.add_option("--result", result_path, "write the run's summary (JSON) here")->required();
   app.add_option("--ready-timeout", ready_timeout, "seconds to wait for every body to be discovered");
+  int repair_ms = 100;
+  app.add_option("--repair-ms", repair_ms,
+                 "longest wait of a lost DDS sample for its repair, ms (Fast DDS heartbeat period; swarm launch "
+                 "passes 1000 on loopback, 100 across namespaces)")
+      ->check(CLI::Range(1, 60000))
+      ->capture_default_str();
   app.add_option("--events", events_path, "write the event log here at the end");
   app.add_option("--clock-fd", clock_fd,
                  "write 'tick T carrying I J ...' lines to this file descriptor (the launcher's fault clock)");
@@ -91,7 +97,7 @@ int main(int argc, char** argv) {
     if (clock_fd >= 0) fcntl(clock_fd, F_SETFL, fcntl(clock_fd, F_GETFL) | O_NONBLOCK);
     world::World w(s, layout, wopt);
     const auto& keys = w.bodies();
-    dds::DdsWorldLink link(dds::link_config(s, vendor, domain, mode), keys);
+    dds::DdsWorldLink link(dds::link_config(s, vendor, domain, mode, std::chrono::milliseconds(repair_ms)), keys);
 
     const auto discovery_start = SteadyClock::now();
     if (!link.handshake(discovery_start + std::chrono::seconds(ready_timeout))) {

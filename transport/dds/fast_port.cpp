@@ -524,16 +524,19 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     fd::DataWriterQos q = fd::DATAWRITER_QOS_DEFAULT;
     common(q);
     reliability(q);
-    // A lost sample is repaired after the next heartbeat: Fast DDS's 3 s default would stall a
-    // lock-step tick that long on a lossy link (Cyclone's is 100 ms).
-    q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0.1);
+    // A lost sample is repaired after the next heartbeat (Fast DDS's default is 3 s, Cyclone's
+    // 100 ms). Each costs a datagram and an ACKNACK per reader, lost or not: on loopback, which
+    // loses a datagram only when a receive buffer overflows, the launcher asks for 1 s.
+    const double repair_s = spec_.repair_period.count() / 1000.0;
+    q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(repair_s);
     // No heartbeat with the data once samples leave the history unacknowledged (at hundreds of
     // ticks a second, every sample after the 8th in a heartbeat period): each one asks every
     // reader for an ACKNACK. The periodic heartbeat still repairs losses.
     q.reliable_writer_qos().disable_heartbeat_piggyback = true;
-    // A sent sample stays "underway" (NACKs for it ignored) for 50 ms: the default 0 wakes the
-    // event thread for every sample to every reliable reader.
-    q.reliable_writer_qos().times.nackSupressionDuration = eprosima::fastrtps::Duration_t(0.05);
+    // A sent sample stays "underway" (NACKs for it ignored) for half the repair period: the
+    // default 0 wakes the event thread for every sample to every reliable reader, and each
+    // expiry wakes it once per reader.
+    q.reliable_writer_qos().times.nackSupressionDuration = eprosima::fastrtps::Duration_t(repair_s / 2);
     q.history().kind = fd::KEEP_LAST_HISTORY_QOS;
     q.history().depth = 8;
     return q;

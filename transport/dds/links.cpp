@@ -88,6 +88,7 @@ DdsBodyLink::DdsBodyLink(BodyKey self, const LinkConfig& config, std::vector<Bod
   spec.read_clock = true;
   spec.radio_self = self;
   spec.liveliness_lease = config.liveliness_lease;
+  spec.repair_period = config.repair_period;
   spec.realtime = config.mode == Mode::kRealtime;
   port_ = make_port(spec);
 }
@@ -295,15 +296,26 @@ bool DdsBodyLink::inbox(const Sense& sense, Inbox& inbox) {
   return true;
 }
 
+std::optional<FilterBox> next_filter_box(const LinkConfig& config, const std::optional<FilterBox>& current,
+                                         const Vec2& at) {
+  const double slack = config.filter_slack, half = config.communication_radius + slack;
+  // A box on the arena's centre (the origin) that covers the arena is set once, there.
+  if (config.arena_half_extent > 0 && half >= config.arena_half_extent) {
+    if (current) return std::nullopt;
+    return FilterBox{{0, 0}, half};
+  }
+  // Otherwise the box follows me, moved when I have gone half the slack from its centre.
+  if (current && std::abs(at.x() - current->centre.x()) <= slack / 2 &&
+      std::abs(at.y() - current->centre.y()) <= slack / 2)
+    return std::nullopt;
+  return FilterBox{at, half};
+}
+
 void DdsBodyLink::send(const Sense& sense, Outbox& out, Command& cmd) {
-  // Keep the DDS filter box around me: moved when I have gone half the slack from its centre.
   const Vec2 at = sense.radio_position;
-  const double slack = config_.filter_slack;
-  if (!filter_set_ || std::abs(at.x() - filter_centre_.x()) > slack / 2 ||
-      std::abs(at.y() - filter_centre_.y()) > slack / 2) {
-    filter_centre_ = at;
-    filter_set_ = true;
-    port_->set_filter(at, config_.communication_radius + slack);
+  if (auto box = next_filter_box(config_, filter_box_, at)) {
+    filter_box_ = box;
+    port_->set_filter(box->centre, box->half);
   }
   cmd.sends = count_sends(out.pheromones, out.depot_status);
   // In real time a late Command costs the tick and a late radio message nothing (receivers act
@@ -346,6 +358,7 @@ DdsWorldLink::DdsWorldLink(const LinkConfig& config, std::vector<BodyKey> bodies
   spec.write_clock = true;
   spec.read_pose = config.pose_period_ticks > 0;
   spec.liveliness_lease = config.liveliness_lease;
+  spec.repair_period = config.repair_period;
   spec.realtime = config.mode == Mode::kRealtime;
   port_ = make_port(spec);
 }

@@ -31,11 +31,26 @@ struct LinkConfig {
   // re-announces the reader to every participant (Fast DDS: its filter parameters travel by
   // discovery), so it is wide: with 1 m, those announcements were a fifth of all datagrams.
   double filter_slack = 4.0;
+  // Half the arena's longer side (0: unknown). When the box centred on the arena's centre
+  // covers the arena, it is set there once and never moves: a move would re-announce the
+  // reader to filter out senders beyond the radius, which the exact test drops anyway.
+  double arena_half_extent = 0;
+  std::chrono::milliseconds repair_period{100};  // PortSpec::repair_period
   std::uint32_t pose_period_ticks = 32;  // Pose telemetry, 0: never
   std::chrono::milliseconds liveliness_lease{2000};
   std::chrono::milliseconds probe_period{200};  // discovery probes while not all peers are heard
   static constexpr int kProbeBackoff = 16;      // their spacing doubles up to this many periods
 };
+
+// The DDS filter box of a receiver at `at` whose box is now `current` (none before the first
+// tick): the box to set, or nothing when the current one still contains the exact disc of every
+// tick in flight.
+struct FilterBox {
+  Vec2 centre;
+  double half = 0;
+};
+std::optional<FilterBox> next_filter_box(const LinkConfig& config, const std::optional<FilterBox>& current,
+                                         const Vec2& at);
 
 // What a link refused to use, by reason (docs/faults.md: bad input).
 struct Rejections {
@@ -121,8 +136,7 @@ class DdsBodyLink final : public BodyLink {
   std::map<std::uint32_t, Vec2> radio_positions_;            // mine, by tick
   std::map<std::uint32_t, std::vector<Pheromone>> pheromones_;   // by stamped tick
   std::map<std::uint32_t, std::vector<DepotStatus>> status_;     // by stamped tick
-  Vec2 filter_centre_{0, 0};
-  bool filter_set_ = false;
+  std::optional<FilterBox> filter_box_;
   std::uint32_t seq_ = 0;
   Arrivals scratch_;
   LinkStats stats_;

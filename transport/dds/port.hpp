@@ -53,6 +53,10 @@ struct PortSpec {
   // address and a box set by set_filter (initially everything).
   BodyKey radio_self = kBroadcast;
   std::chrono::milliseconds liveliness_lease{2000};
+  // How long a lost sample may wait for its repair. Fast DDS: each reliable writer heartbeats
+  // every reader this often while samples are unacknowledged (in lock-step, always) and each
+  // reader answers with an ACKNACK, lost or not; a NACK is ignored for half of it after a send.
+  std::chrono::milliseconds repair_period{100};
   // Deliberately incompatible QoS, for the interop suite's negative case: best-effort writers
   // against reliable readers.
   bool best_effort_writers = false;
