@@ -71,6 +71,12 @@ RobotConfig robot_config(const Scenario& s) {
       1, static_cast<std::uint32_t>(std::lround(s.radio().depot_status_period_s() * c.tick_rate_hz)));
   c.forage_area = Rect::centred(s.arena().width_m(), s.arena().height_m())
                       .inset(s.arena().forage_inset_m());
+  if (s.algorithm() == scenario::MPFA_CENTRAL) {
+    // Twice the longest round trip a depot makes to the central depot, from the arena's corner.
+    const double corner = std::hypot(s.arena().width_m(), s.arena().height_m()) / 2;
+    c.closed_patience_ticks = static_cast<std::uint32_t>(
+        std::ceil(2 * (2 * corner / s.depots().transport_speed_mps()) * c.tick_rate_hz));
+  }
   for (const auto& o : s.obstacles()) {
     const double hw = o.width_m() / 2 + r.radius_m(), hh = o.height_m() / 2 + r.radius_m();
     c.obstacles.push_back({o.centre().x() - hw, o.centre().y() - hh, o.centre().x() + hw,
@@ -144,6 +150,7 @@ void CpfaController::next_search_step() {
 void CpfaController::begin_return(const Sense& s) {
   // The closest depot (the world lists beacons nearest first); the CPFA has only one.
   phase_ = Phase::kReturning;
+  closed_since_.reset();
   if (config_.home_only) {
     return_depot_ = home_depot_;  // ch. 6: a robot serves its own region's zone
     for (const auto& b : s.beacons)
@@ -246,11 +253,21 @@ bool CpfaController::returning(const Sense& s, Command& cmd, Outbox& out, Motion
   }
   for (const auto& b : s.beacons)
     if (b.depot == return_depot_) return_beacon_ = b;
-  // mpfa_central: while the depot carries its load to the centre, its foragers wait (ch. 5.7.5).
+  // mpfa_central: while the depot carries its load to the centre, its foragers wait (ch. 5.7.5),
+  // but not past the longest trip: one that died away stays closed and is taken for dead.
   if (!return_beacon_.open) {
+    if (!closed_since_) closed_since_ = tick_;
+    if (config_.closed_patience_ticks > 0 && tick_ - *closed_since_ >= config_.closed_patience_ticks &&
+        !config_.home_only) {
+      closed_since_.reset();
+      live_.refused(return_depot_);
+      begin_return(s);  // the nearest live depot, or this one again if none is left
+      return false;
+    }
     m = {};
     return true;
   }
+  closed_since_.reset();
   // Inside the zone (the research code's test); a hair inside so that the world, which checks
   // the same distance in true coordinates, agrees despite rounding.
   if (within_range(pos_, return_beacon_.position, return_beacon_.radius * (1 - 1e-9))) {

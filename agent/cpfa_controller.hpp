@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/geometry.hpp"
@@ -96,6 +97,7 @@ class CpfaController {
   std::uint32_t return_depot_ = 0;
   Beacon return_beacon_;
   std::uint32_t wait_since_ = 0;
+  std::optional<std::uint32_t> closed_since_;  // waiting for a closed depot since
 
   motion::Avoidance avoidance_;
   LiveDepots live_;

@@ -31,6 +31,9 @@ struct RobotConfig {
   // The arena's static obstacles, grown by the robot's radius: known a priori like the walls.
   std::vector<Rect> obstacles;
   bool home_only = false;  // ch. 6: deliver only to the home zone (the region's)
+  // mpfa_central: how long a robot waits for a closed depot (away at the central depot) before
+  // it takes it for dead, 0: as long as it takes. A depot that dies away stays closed.
+  std::uint32_t closed_patience_ticks = 0;
   bool blocked(const Vec2& p) const {
     if (!forage_area.contains(p)) return true;
     for (const auto& o : obstacles)

@@ -337,6 +337,33 @@ TEST(EngineFaults, DeadDepotsLoseNothingAndEveryRobotHeadingForOneTurnsAway) {
   EXPECT_TRUE(j.contains("max_reroute_s"));
 }
 
+// mpfa_central: depot-1 is away at the central depot (closed) from 126 s to 165 s; killed at
+// 130 s, its beacon stays closed. Its foragers wait for it, but not past the longest trip a depot
+// makes (RobotConfig::closed_patience_ticks, 177 s here): then they take it for dead and go to
+// the nearest other depot. Before that rule, 8 were still waiting at 400 s.
+TEST(EngineFaults, ForagersOfADepotThatDiesAwayAtTheCentreStopWaitingForIt) {
+  Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
+  s.set_algorithm(scenario::MPFA_CENTRAL);
+  s.mutable_stop()->set_duration_s(400);
+  *s.add_faults() = parse_fault_flag("kill:depot-1@130");
+  const auto r = orchestrator::run_in_process(s, {.keep_event_lines = true});
+  ASSERT_TRUE(r.check);
+  const auto& c = *r.check;
+  EXPECT_TRUE(c.ok()) << orchestrator::to_json(c).dump();
+  EXPECT_EQ(c.lost, 0u);
+  EXPECT_EQ(c.duplicated, 0u);
+  EXPECT_GT(c.reroutes, 0u) << "no robot was heading for the dead depot: the test shows nothing";
+  EXPECT_EQ(c.reroutes_unfinished, 0u) << "a forager still waits for the dead depot at the end";
+  // It died closed: no depot_open of depot-1 between its last depot_closed and its death.
+  bool closed = false, died_closed = false;
+  for (const auto& line : r.event_lines) {
+    if (line.find(" depot_closed depot-1 ") != std::string::npos) closed = true;
+    if (line.find(" depot_open depot-1 ") != std::string::npos) closed = false;
+    if (line.find(" death depot-1 ") != std::string::npos) died_closed = closed;
+  }
+  EXPECT_TRUE(died_closed) << "depot-1 was not away when it died: move the fault";
+}
+
 TEST(EngineFaults, SameFaultsSameSeedSameHistory) {
   const Scenario s = ch5_with_faults();
   const auto a = orchestrator::run_in_process(s), b = orchestrator::run_in_process(s);
