@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "depot/logic.hpp"
+#include "transport/dds/flags.hpp"
 #include "transport/dds/node.hpp"
 #include "world/layout.hpp"
 
@@ -22,11 +23,7 @@ int main(int argc, char** argv) {
   app.add_option("--mode", mode_name, "lockstep | realtime");
   app.add_option("--ready-timeout", ready_timeout, "seconds to wait for the world");
   int repair_ms = 100;
-  app.add_option("--repair-ms", repair_ms,
-                 "longest wait of a lost DDS sample for its repair, ms (Fast DDS heartbeat period; swarm launch "
-                 "passes 1000 on loopback, 100 across namespaces)")
-      ->check(CLI::Range(1, 60000))
-      ->capture_default_str();
+  dds::add_repair_flag(app, repair_ms);
   CLI11_PARSE(app, argc, argv);
   dds::Vendor vendor;
   dds::Mode mode;

@@ -293,6 +293,13 @@ TEST(Checker, ARobotStillHeadingForADepotThatRejoinedOutlastedItsDeath) {
 
 // --- whole runs in process --------------------------------------------------------------------
 
+// The checker agrees with the world, and nothing was lost or duplicated.
+void expect_conserved(const orchestrator::HistoryCheck& c) {
+  EXPECT_TRUE(c.ok()) << orchestrator::to_json(c).dump();
+  EXPECT_EQ(c.lost, 0u);
+  EXPECT_EQ(c.duplicated, 0u);
+}
+
 Scenario ch5_with_faults() {
   Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
   s.mutable_stop()->set_duration_s(240);
@@ -307,9 +314,7 @@ TEST(EngineFaults, DeadDepotsLoseNothingAndEveryRobotHeadingForOneTurnsAway) {
   const auto r = orchestrator::run_in_process(s, {.keep_event_lines = true});
   ASSERT_TRUE(r.check);
   const auto& c = *r.check;
-  EXPECT_TRUE(c.ok()) << orchestrator::to_json(c).dump();
-  EXPECT_EQ(c.lost, 0u);
-  EXPECT_EQ(c.duplicated, 0u);
+  expect_conserved(c);
   EXPECT_EQ(c.faults, 8u);
   EXPECT_GT(c.reroutes, 0u) << "no robot was heading for a killed depot: the test shows nothing";
   EXPECT_EQ(c.reroutes_unfinished, 0u) << "a robot still heads for a dead depot at the end";
@@ -349,9 +354,7 @@ TEST(EngineFaults, ForagersOfADepotThatDiesAwayAtTheCentreStopWaitingForIt) {
   const auto r = orchestrator::run_in_process(s, {.keep_event_lines = true});
   ASSERT_TRUE(r.check);
   const auto& c = *r.check;
-  EXPECT_TRUE(c.ok()) << orchestrator::to_json(c).dump();
-  EXPECT_EQ(c.lost, 0u);
-  EXPECT_EQ(c.duplicated, 0u);
+  expect_conserved(c);
   EXPECT_GT(c.reroutes, 0u) << "no robot was heading for the dead depot: the test shows nothing";
   EXPECT_EQ(c.reroutes_unfinished, 0u) << "a forager still waits for the dead depot at the end";
   // It died closed: no depot_open of depot-1 between its last depot_closed and its death.

@@ -17,6 +17,7 @@
 #include <iostream>
 #include <thread>
 
+#include "transport/dds/flags.hpp"
 #include "transport/dds/node.hpp"
 #include "world/summary.hpp"
 #include "world/world.hpp"
@@ -66,11 +67,7 @@ int main(int argc, char** argv) {
   app.add_option("--result", result_path, "write the run's summary (JSON) here")->required();
   app.add_option("--ready-timeout", ready_timeout, "seconds to wait for every body to be discovered");
   int repair_ms = 100;
-  app.add_option("--repair-ms", repair_ms,
-                 "longest wait of a lost DDS sample for its repair, ms (Fast DDS heartbeat period; swarm launch "
-                 "passes 1000 on loopback, 100 across namespaces)")
-      ->check(CLI::Range(1, 60000))
-      ->capture_default_str();
+  dds::add_repair_flag(app, repair_ms);
   app.add_option("--events", events_path, "write the event log here at the end");
   app.add_option("--clock-fd", clock_fd,
                  "write 'tick T carrying I J ...' lines to this file descriptor (the launcher's fault clock)");
