@@ -257,8 +257,7 @@ bool CpfaController::returning(const Sense& s, Command& cmd, Outbox& out, Motion
   // but not past the longest trip: one that died away stays closed and is taken for dead.
   if (!return_beacon_.open) {
     if (!closed_since_) closed_since_ = tick_;
-    if (config_.closed_patience_ticks > 0 && tick_ - *closed_since_ >= config_.closed_patience_ticks &&
-        !config_.home_only) {
+    if (config_.closed_patience_ticks > 0 && tick_ - *closed_since_ >= config_.closed_patience_ticks) {
       closed_since_.reset();
       live_.refused(return_depot_);
       begin_return(s);  // the nearest live depot, or this one again if none is left
