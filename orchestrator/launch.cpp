@@ -279,8 +279,11 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
                                     "--domain", std::to_string(domain), "--mode", o.mode,
                                     "--repair-ms", std::to_string(repair_ms)};
   };
+  // `slot`: the process's place in the order world, robots, depots, which fixes its vendor in a
+  // mixed swarm and its host with --netns, whatever order the processes start in.
   auto start = [&](const std::string& exe, const std::string& name, std::vector<std::string> extra,
-                   const std::string& vendor, pid_t group) {
+                   std::size_t slot, pid_t group) {
+    const std::string vendor = exe == "swarm-rogue" ? o.rogue_vendor : vendor_of(o.vendor, slot);
     std::vector<std::string> argv{bin + "/" + exe};
     if (exe != "swarm-rogue")
       for (auto& a : common(vendor)) argv.push_back(a);
@@ -290,7 +293,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     c.vendor = vendor;
     c.running = true;
     c.argv = argv;
-    const int h = name == "world" ? host_of(0) : host_of(children.size());
+    const int h = host_of(slot);
     c.host = h;
     c.env = h >= 0 ? host_env[h] : scoped ? scoped_env.at(name) : std::vector<std::string>{};
     c.pid = spawn(argv, group, dir + "/" + name + ".log", name == "world" ? clock_pipe[1] : -1,
@@ -309,12 +312,11 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   nlohmann::json result;
   pid_t group = 0;
   try {
-    std::size_t k = 0;
     group = start("swarm-world", "world",
                   {"--result", dir + "/result.json", "--ready-timeout", std::to_string(o.ready_timeout_s),
                    "--events", dir + "/events.log", "--clock-fd", "3", "--realtime-priority",
                    std::to_string(o.world_fifo_priority)},
-                  vendor_of(o.vendor, k++), 0);
+                  0, 0);
     close(clock_pipe[1]);
     clock_pipe[1] = -1;
     const auto gap = std::chrono::duration<double>(1.0 / std::max(1.0, o.start_rate));
@@ -322,14 +324,17 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
       next += std::chrono::duration_cast<SteadyClock::duration>(gap);
       std::this_thread::sleep_until(next);
     };
-    for (std::uint32_t i = 0; i < layout.robots.size(); ++i, pace())
-      start("swarm-agent", body_name(robot_key(i)),
-            {"--index", std::to_string(i), "--ready-timeout", std::to_string(o.ready_timeout_s + 30)},
-            vendor_of(o.vendor, k++), group);
+    // Depots before robots: the world and the depots discover everyone, so each robot that starts
+    // then adds its own few pairings to a settled swarm, instead of every depot meeting every robot
+    // at once when the depots come last.
     for (std::uint32_t j = 0; j < layout.depots.size(); ++j, pace())
       start("swarm-depot", body_name(depot_key(j)),
             {"--index", std::to_string(j), "--ready-timeout", std::to_string(o.ready_timeout_s + 30)},
-            vendor_of(o.vendor, k++), group);
+            1 + layout.robots.size() + j, group);
+    for (std::uint32_t i = 0; i < layout.robots.size(); ++i, pace())
+      start("swarm-agent", body_name(robot_key(i)),
+            {"--index", std::to_string(i), "--ready-timeout", std::to_string(o.ready_timeout_s + 30)},
+            1 + i, group);
   } catch (const std::exception& e) {
     failure = e.what();
   }
@@ -446,7 +451,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
             {"--vendor", o.rogue_vendor, "--domain", std::to_string(domain), "--robots",
              std::to_string(layout.robots.size()), "--depots", std::to_string(layout.depots.size()), "--seconds",
              std::to_string(o.rogue_seconds)},
-            "", group);
+            1 + layout.robots.size() + layout.depots.size(), group);
     }
     while (!world_done && next_fault < faults.size() && faults[next_fault].at_s * hz <= sim_tick() + 1e-9) {
       if (!apply_fault(faults[next_fault])) break;

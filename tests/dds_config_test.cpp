@@ -21,9 +21,21 @@ TEST(DdsConfig, CycloneHeartbeatsAndAnnouncementsSlowOnlyInLargeSwarms) {
   EXPECT_NE(cyclone_config_xml(net).find("<SPDPInterval>60 s</SPDPInterval>"), std::string::npos);
 }
 
+// Fast DDS announces each participant to every peer: every 3 s (its default) in small swarms,
+// every 20 s with a 120 s lease beyond kSlowHeartbeatParticipants. The two profiles differ only
+// in these numbers.
+TEST(DdsConfig, FastAnnouncementsSlowOnlyInLargeSwarms) {
+  NetworkConfig net;
+  net.participants = kSlowHeartbeatParticipants;
+  EXPECT_NE(fast_profile_xml(net).find("<leaseAnnouncement><sec>3</sec></leaseAnnouncement>"), std::string::npos);
+  EXPECT_NE(fast_profile_xml(net).find("<leaseDuration><sec>20</sec></leaseDuration>"), std::string::npos);
+  net.participants = kSlowHeartbeatParticipants + 1;
+  EXPECT_NE(fast_profile_xml(net).find("<leaseAnnouncement><sec>20</sec></leaseAnnouncement>"), std::string::npos);
+  EXPECT_NE(fast_profile_xml(net).find("<leaseDuration><sec>120</sec></leaseDuration>"), std::string::npos);
+}
+
 // Cyclone creates a participant only if it parses the whole file (it refuses unknown or malformed
-// elements), so this checks the XML, not a string. The Fast DDS profile does not depend on the
-// swarm's size.
+// elements), so this checks the XML, not a string.
 // Creates a Cyclone participant on `domain` from the files written for `net`.
 void expect_cyclone_accepts(const NetworkConfig& net, int domain) {
   const auto dir = std::filesystem::temp_directory_path() / ("swarm-dds-config-" + std::to_string(::getpid()));

@@ -112,7 +112,9 @@ TEST(StaticDepot, StaggeredStatusKeepsItsPeriodAtItsOwnPhase) {
     ASSERT_EQ(sent.size(), 10u) << "depot " << j;
     phases.insert(j == 3 ? sent[0] % 32 - 1 : sent[0] % 32);  // depot 3: its phase, one tick late
     for (std::size_t k = 1; k < sent.size(); ++k) EXPECT_EQ(sent[k] - sent[k - 1], 32u) << "depot " << j;
-    if (j == 3) EXPECT_EQ(sent[0], (3 * 13) % 32 + 1u);  // the next tick it acts on
+    if (j == 3) {
+      EXPECT_EQ(sent[0], (3 * 13) % 32 + 1u);  // the next tick it acts on
+    }
   }
   EXPECT_EQ(phases.size(), 16u);  // no two depots share a phase
 }
