@@ -33,8 +33,8 @@ std::string fast_profile_xml(const NetworkConfig& net) {
         <useBuiltinTransports>false</useBuiltinTransports>
 )";
   if (net.participant_index >= 0) x << "        <participantID>" << net.participant_index << "</participantID>\n";
-  // Each announcement goes to every peer (and again to its discovered locator): in swarms of more
-  // than 64, as for Cyclone, 20 s between them and a 120 s lease instead of Fast DDS's 3 s and 20 s.
+  // Each announcement goes to every peer (N^2 datagrams per interval): in swarms of more than 64,
+  // as for Cyclone, 20 s between them and a 120 s lease instead of Fast DDS's 3 s and 20 s.
   const bool large = net.participants > kSlowHeartbeatParticipants;
   x << "        <builtin>\n          <discovery_config>\n"
     << "            <leaseDuration><sec>" << (large ? 120 : 20) << "</sec></leaseDuration>\n"
