@@ -25,12 +25,14 @@ try:
 except Exception:
     print("FAIL lock-step: launch exit %d, no result" % rc); sys.exit(1)
 r = j["netns"]["router"]
-print("lock-step over %d hosts: %.1f ticks/s, packets sent %d, lost %d; sha %s (in process %s)" %
+print("lock-step over %d hosts: %.1f ticks/s, packets sent %d, lost %d, lapses survived %d; sha %s "
+      "(in process %s)" %
       (j["netns"]["hosts"], j["ticks_per_s"], sum(h["sent"] for h in r), sum(h["lost"] for h in r),
-       j["event_log_sha256"][:12], want[:12]))
+       j["lapses_survived"], j["event_log_sha256"][:12], want[:12]))
 # Across namespaces, where loss is emulated, a lost sample waits at most 100 ms for its repair.
 ok = rc == 0 and j["event_log_sha256"] == want and sum(h["lost"] for h in r) > 0 and not j["dead"] and j["repair_ms"] == 100
-print("ok   lock-step equals the engine under loss" if ok else "FAIL lock-step")
+print("ok   lock-step equals the engine under loss" if ok else
+      "FAIL lock-step: exit %d, dead %s, repair_ms %s" % (rc, j["dead"], j["repair_ms"]))
 sys.exit(0 if ok else 1)
 PY
 DOMAIN=$((DOMAIN + 1))
@@ -51,7 +53,8 @@ print("real time: collected %d, lost %d, duplicated %d, packets lost %d, partiti
        sum(h["partitioned"] for h in r), j["deaths"], j["rejoins"]))
 ok = (rc == 0 and j["checker"]["ok"] and j["resources_lost"] == 0 and j["resources_duplicated"] == 0
       and sum(h["partitioned"] for h in r) > 0)
-print("ok   real time under loss, a kill and a partition" if ok else "FAIL real time")
+print("ok   real time under loss, a kill and a partition" if ok else
+      "FAIL real time: exit %d, checker %s" % (rc, j["checker"]))
 sys.exit(0 if ok else 1)
 PY
 after=$(ip netns list | grep -c '^swarm-' || true)

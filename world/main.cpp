@@ -19,6 +19,7 @@
 
 #include "transport/dds/flags.hpp"
 #include "transport/dds/node.hpp"
+#include "world/lapses.hpp"
 #include "world/summary.hpp"
 #include "world/world.hpp"
 
@@ -136,6 +137,17 @@ int main(int argc, char** argv) {
     auto index_of = [&](BodyKey k) {
       return static_cast<std::size_t>(std::find(keys.begin(), keys.end(), k) - keys.begin());
     };
+    // A lapsed lease makes a body suspect, dead after a further lease unheard (world/lapses.hpp).
+    world::LapseJudge lapses(std::chrono::duration_cast<SteadyClock::duration>(
+        std::chrono::duration<double>(s.radio().liveliness_lease_s())));
+    auto lapsed = [&](std::vector<BodyKey>& now_lost) {
+      const auto now = SteadyClock::now();
+      for (BodyKey k : now_lost)
+        if (w.alive(index_of(k))) lapses.lapsed(index_of(k), link.tokens(k), now);
+      now_lost.clear();
+      for (std::size_t i : lapses.judge([&](std::size_t j) { return link.tokens(keys[j]); }, now))
+        mark_dead(i, "lost liveliness");
+    };
     // Commands are gathered on the DDS receive thread; the main thread is woken once a tick's
     // set is complete rather than once per command.
     std::vector<BodyKey> lost;
@@ -186,12 +198,14 @@ int main(int argc, char** argv) {
           {
             std::lock_guard<std::mutex> lock(reactor.work_mutex());
             for (BodyKey k : link.poll()) lost.push_back(k);
-            for (BodyKey k : lost) mark_dead(index_of(k), "lost liveliness");
-            lost.clear();
+            lapsed(lost);
             if (complete(t) || dds::stop_requested()) break;
             if (seconds_since(tick_start) > stall_timeout) {
               for (std::size_t i = 0; i < keys.size(); ++i)
-                if (w.alive(i) && link.command(keys[i], t) == nullptr) mark_dead(i, "sent no command");
+                if (w.alive(i) && link.command(keys[i], t) == nullptr) {
+                  mark_dead(i, "sent no command");
+                  lapses.forget(i);
+                }
               break;
             }
           }
@@ -204,8 +218,7 @@ int main(int argc, char** argv) {
       }
       std::lock_guard<std::mutex> lock(reactor.work_mutex());
       for (BodyKey k : link.poll()) lost.push_back(k);
-      for (BodyKey k : lost) mark_dead(index_of(k), "lost liveliness");
-      lost.clear();
+      lapsed(lost);
       for (std::size_t i = 0; i < keys.size(); ++i) {
         if (mode == dds::Mode::kLockstep) {
           commands[i] = w.alive(i) ? link.command(keys[i], t) : nullptr;
@@ -264,6 +277,7 @@ int main(int argc, char** argv) {
                      {"pose", st.poses},
                      {"discovery_probes", st.probes}};
     j["dead"] = loop.dead;
+    j["lapses_survived"] = lapses.survived();
     j["rejected"] = {{"forged", st.rejected.forged},
                      {"invalid", st.rejected.invalid},
                      {"unknown", st.rejected.unknown},

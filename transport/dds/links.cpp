@@ -173,7 +173,9 @@ void DdsBodyLink::absorb(Arrivals& a) {
 
 void DdsBodyLink::probe() {
   const auto now = Clock_::now();
-  if (now - last_assert_ >= config_.liveliness_lease / 4) {
+  // A fifth, not a quarter: polled every quarter lease, each poll then sends one (with a quarter,
+  // a poll a little early skipped it, and tokens went every half lease: lapses under loss).
+  if (now - last_assert_ >= config_.liveliness_lease / 5) {
     Pose token;
     token.tick = newest_tick_;
     token.body = self_;
@@ -427,6 +429,7 @@ std::vector<BodyKey> DdsWorldLink::poll() {
     const BodyKey body = scratch_.alive[k].body;
     if (!known_.count(body)) ++bad.unknown;
     else if (!alive_.accept(body, scratch_.alive_from[k], false, false)) ++bad.forged;
+    else ++tokens_[body];
   }
   std::vector<BodyKey> lost;
   for (WriterId w : scratch_.alive_writers_lost)

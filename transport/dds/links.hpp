@@ -106,6 +106,8 @@ class DdsBodyLink final : public BodyLink {
   void on_data(std::function<void()> callback) { port_->set_data_callback(std::move(callback)); }
   // The world's phase as last heard, and the newest Sense tick held (real-time mode).
   RunPhase phase() const { return phase_; }
+  // How often the main thread must poll so that a liveliness token goes out every quarter lease.
+  std::chrono::milliseconds token_period() const { return config_.liveliness_lease / 4; }
   std::optional<std::uint32_t> newest_sense() const;
   bool heard_all_peers() const;
   const LinkStats& stats() const { return stats_; }
@@ -175,6 +177,11 @@ class DdsWorldLink final : public WorldLink {
     commanders_.release(body);
     alive_.release(body);
   }
+  // Liveliness tokens accepted from `body` so far: one more after a lapse means it is alive.
+  std::uint64_t tokens(BodyKey body) const {
+    auto it = tokens_.find(body);
+    return it == tokens_.end() ? 0 : it->second;
+  }
   const LinkStats& stats() const { return stats_; }
   PortStatus port_status() { return port_->status(); }
 
@@ -186,6 +193,7 @@ class DdsWorldLink final : public WorldLink {
   std::map<BodyKey, Command> latest_;
   std::set<BodyKey> known_;
   WriterBindings commanders_, alive_;  // Command and liveliness-token writers, as bound
+  std::map<BodyKey, std::uint64_t> tokens_;
   std::uint32_t tick_ = 0;
   std::array<std::chrono::steady_clock::time_point, 64> tick_started_{};  // by tick % 64
   DurationHistogram command_delay_;

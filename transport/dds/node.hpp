@@ -149,7 +149,8 @@ NodeExit run_body(DdsBodyLink& link, Logic& logic, Mode mode, std::chrono::secon
     reactor->work();
     // Discovery needs the pump (probes); afterwards the DDS thread does the work and this
     // thread only watches for the end, so it wakes rarely.
-    reactor->wait(std::chrono::milliseconds(link.phase() == RunPhase::kHello ? 50 : 250));
+    const auto running_wait = std::min(std::chrono::milliseconds(250), link.token_period());
+    reactor->wait(link.phase() == RunPhase::kHello ? std::chrono::milliseconds(50) : running_wait);
   }
   reactor->close();
   link.on_data(nullptr);
