@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Three emulated hosts (network namespaces joined by swarm's own router, which applies netem:
 # these kernels have no sch_netem), 10% loss and 50 ms delay between them, unicast discovery.
-#  1. lock-step, mixed vendors: the run's event log equals the in-process engine's;
+#  1. lock-step, mixed vendors, a short liveliness lease: the event log equals the engine's;
 #  2. real time: the run completes with nothing lost or duplicated, with a depot killed and a
 #     host partitioned and healed on the way.
 # Skipped (77) where namespaces or TUN devices cannot be made. No namespace may be left.
@@ -13,8 +13,13 @@ if [ "$(id -u)" -ne 0 ] || [ ! -c /dev/net/tun ] || ! command -v ip > /dev/null;
 fi
 before=$(ip netns list | grep -c '^swarm-' || true)
 fail=0
-want=$("$SWARM" run "$SCEN" --duration 5 --json --quiet | python3 -c 'import json,sys; print(json.load(sys.stdin)["event_log_sha256"])')
-out=$(timeout 600 "$SWARM" launch "$SCEN" --duration 5 --vendor mixed --mode lockstep --netns --domain "$DOMAIN" \
+# Lock-step with a 0.3 s liveliness lease, so that lost tokens make live bodies' leases lapse
+# (a few per run): none may be taken for dead, or the run forks from the engine's.
+SHORT=$(mktemp /tmp/swarm-netns-XXXXXX.yaml)
+trap 'rm -f "$SHORT"' EXIT
+sed 's/^timing:/radio: {liveliness_lease_s: 0.3}\ntiming:/' "$SCEN" > "$SHORT"
+want=$("$SWARM" run "$SHORT" --duration 5 --json --quiet | python3 -c 'import json,sys; print(json.load(sys.stdin)["event_log_sha256"])')
+out=$(timeout 600 "$SWARM" launch "$SHORT" --duration 5 --vendor mixed --mode lockstep --netns --domain "$DOMAIN" \
       --fault netem:loss=10%,delay=50ms:all@0 --timeout 500 --json)
 rc=$?
 python3 - "$out" "$want" "$rc" <<'PY' || fail=1
