@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Real-time scaling: robot processes (plus 16 depots and the world) at 32 Hz on this machine;
-# a size holds when world overruns and late commands stay under 1%. Usage:
+# a size holds when world overruns and late commands stay under 1%; deaths are bodies the world
+# took for dead (none is killed here), lapses the lapsed leases of bodies heard again. Usage:
 #   bench/realtime_scale.sh [VENDOR] [SIZES...]      e.g. bench/realtime_scale.sh cyclone 25 50 75
 # Environment: PAUSE_DAMON=1 (root) switches the kernel's DAMON monitors off for the sweep and
 # back on at the end: a physical-address monitor sampling every 500 ms stalls every process of a
@@ -19,7 +20,8 @@ elif [ ${#damon[@]} -gt 0 ]; then
 else
   echo "# DAMON: no monitor running"
 fi
-printf "%-8s %7s %10s %10s %10s %10s %12s %10s %16s\n" vendor robots processes ticks/s overrun% late% discovery_s MiB_total cmd_p50/p99_ms
+printf "%-8s %7s %10s %10s %10s %10s %12s %10s %16s %7s %7s\n" vendor robots processes ticks/s overrun% late% discovery_s \
+  MiB_total cmd_p50/p99_ms deaths lapses
 d=0
 for n in "${SIZES[@]}"; do
   d=$(( d % 24 + 1 ))  # domains up to 24: their fixed ports stay below the ephemeral range
@@ -28,7 +30,8 @@ for n in "${SIZES[@]}"; do
   python3 -c '
 import json, sys
 r = json.loads(sys.argv[3]); ticks = r["ticks"]; bodies = r["processes"] - 1; c = r["timing_ms"]["command_delay"]
-print("%-8s %7s %10d %10.1f %10.2f %10.2f %12.1f %10.0f %16s" % (sys.argv[1], sys.argv[2], r["processes"],
+print("%-8s %7s %10d %10.1f %10.2f %10.2f %12.1f %10.0f %16s %7d %7d" % (sys.argv[1], sys.argv[2], r["processes"],
       r["ticks_per_s"], 100.0 * r["world_overruns"] / ticks, 100.0 * r["late_commands"] / (ticks * bodies),
-      r["discovery_s"], r["memory_mib"]["total"], "%g/%g" % (c["p50"], c["p99"])))' "$VENDOR" "$n" "$out"
+      r["discovery_s"], r["memory_mib"]["total"], "%g/%g" % (c["p50"], c["p99"]), r["deaths"],
+      r["lapses_survived"]))' "$VENDOR" "$n" "$out"
 done

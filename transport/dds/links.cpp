@@ -173,8 +173,8 @@ void DdsBodyLink::absorb(Arrivals& a) {
 
 void DdsBodyLink::probe() {
   const auto now = Clock_::now();
-  // A fifth, not a quarter: polled every quarter lease, each poll then sends one (with a quarter,
-  // a poll a little early skipped it, and tokens went every half lease: lapses under loss).
+  // A fifth, not a quarter: a waiting body is polled every quarter lease, and each poll then
+  // sends one (with a quarter, a poll a little early skipped it: a token every half lease).
   if (now - last_assert_ >= config_.liveliness_lease / 5) {
     Pose token;
     token.tick = newest_tick_;
