@@ -140,10 +140,12 @@ int main(int argc, char** argv) {
     // A lapsed lease makes a body suspect, dead after a further lease unheard (world/lapses.hpp).
     world::LapseJudge lapses(std::chrono::duration_cast<SteadyClock::duration>(
         std::chrono::duration<double>(s.radio().liveliness_lease_s())));
-    auto lapsed = [&](std::vector<BodyKey>& now_lost) {
+    auto judge_lapses = [&](std::vector<BodyKey>& now_lost) {
       const auto now = SteadyClock::now();
-      for (BodyKey k : now_lost)
-        if (w.alive(index_of(k))) lapses.lapsed(index_of(k), link.tokens(k), now);
+      for (BodyKey k : now_lost) {
+        const std::size_t i = index_of(k);
+        if (w.alive(i)) lapses.lapsed(i, link.tokens(k), now);
+      }
       now_lost.clear();
       for (std::size_t i : lapses.judge([&](std::size_t j) { return link.tokens(keys[j]); }, now))
         mark_dead(i, "lost liveliness");
@@ -198,7 +200,7 @@ int main(int argc, char** argv) {
           {
             std::lock_guard<std::mutex> lock(reactor.work_mutex());
             for (BodyKey k : link.poll()) lost.push_back(k);
-            lapsed(lost);
+            judge_lapses(lost);
             if (complete(t) || dds::stop_requested()) break;
             if (seconds_since(tick_start) > stall_timeout) {
               for (std::size_t i = 0; i < keys.size(); ++i)
@@ -218,7 +220,7 @@ int main(int argc, char** argv) {
       }
       std::lock_guard<std::mutex> lock(reactor.work_mutex());
       for (BodyKey k : link.poll()) lost.push_back(k);
-      lapsed(lost);
+      judge_lapses(lost);
       for (std::size_t i = 0; i < keys.size(); ++i) {
         if (mode == dds::Mode::kLockstep) {
           commands[i] = w.alive(i) ? link.command(keys[i], t) : nullptr;

@@ -173,9 +173,9 @@ void DdsBodyLink::absorb(Arrivals& a) {
 
 void DdsBodyLink::probe() {
   const auto now = Clock_::now();
-  // A fifth, not a quarter: a waiting body is polled every quarter lease, and each poll then
-  // sends one (with a quarter, a poll a little early skipped it: a token every half lease).
-  if (now - last_assert_ >= config_.liveliness_lease / 5) {
+  // Due a little before token_period(), at which a waiting body is polled, so that each such poll
+  // sends one (due at exactly the period, a poll a little early skipped it: one every half lease).
+  if (now - last_assert_ >= token_period() * 4 / 5) {
     Pose token;
     token.tick = newest_tick_;
     token.body = self_;
