@@ -220,18 +220,19 @@ void CpfaController::arrive(Command& cmd, Outbox& out) {
   visit.kind = PheromoneKind::kVisit;
   visit.to = depot_key(return_depot_);
   bool use_site_fidelity = false;
+  bool laid = false;
   if (carrying_) {
     cmd.drop = true;
     if (has_fidelity_) {
       // Algorithm 1 lines 8-12, decided at the depot from the c sensed at pickup.
-      if (rng_.uniform() < poisson_cdf(density_, p_.lambda_lp))
-        visit.waypoints.push_back({fidelity_, 1.0, density_});
+      laid = rng_.uniform() < poisson_cdf(density_, p_.lambda_lp);
+      if (laid) visit.waypoints.push_back({fidelity_, 1.0, density_});
       use_site_fidelity = rng_.uniform() < poisson_cdf(density_, p_.lambda_sf);
     }
   }
-  // The site a robot returns to is a sighting its depot may steer by (eq. 5.1); a visit
-  // without one withdraws the robot's last.
-  if (has_fidelity_ && use_site_fidelity) {
+  // The place of the find it delivers is a sighting its depot may steer by (eq. 5.1), as in
+  // the research code: unless a pheromone now carries it. A visit without one withdraws the last.
+  if (carrying_ && has_fidelity_ && !laid) {
     visit.has_sighting = true;
     visit.sighting = {fidelity_, 1.0, density_};
   }

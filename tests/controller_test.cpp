@@ -143,6 +143,7 @@ TEST(Controller, AtTheZoneDropsLaysPheromoneAndUsesSiteFidelity) {
   ASSERT_EQ(visit.waypoints.size(), 1u);
   EXPECT_NEAR(visit.waypoints[0].position.x(), 2.0, 1e-12);
   EXPECT_EQ(visit.waypoints[0].density, 4u);
+  EXPECT_FALSE(visit.has_sighting);  // the pheromone carries the find to a dynamic depot
   EXPECT_FALSE(visit.request);  // site fidelity: no need for the depot's list
   EXPECT_EQ(d.c.phase(), Phase::kDeparting);
   EXPECT_TRUE(d.c.informed_trip());
@@ -160,6 +161,10 @@ TEST(Controller, WithoutInformationItAsksTheDepotAndFollowsItsWaypoint) {
   ASSERT_EQ(d.out.pheromones.size(), 1u);
   EXPECT_TRUE(d.out.pheromones[0].request);
   EXPECT_TRUE(d.out.pheromones[0].waypoints.empty());
+  // No pheromone and no site fidelity: the find is still a sighting (the research code's rule).
+  ASSERT_TRUE(d.out.pheromones[0].has_sighting);
+  EXPECT_NEAR(d.out.pheromones[0].sighting.position.x(), 2.0, 1e-12);
+  EXPECT_EQ(d.out.pheromones[0].sighting.density, 2u);
   EXPECT_EQ(d.c.phase(), Phase::kAtDepot);
   // A reply from another depot, or addressed to another robot, is ignored.
   Pheromone other;
@@ -212,6 +217,9 @@ TEST(Controller, GivingUpForgetsTheSiteAndReturns) {
   d.step(sense_at(1, {2, 2}));
   EXPECT_EQ(d.c.phase(), Phase::kReturning);
   EXPECT_FALSE(d.c.has_site_fidelity());
+  d.step(sense_at(2, {0.1, 0}));
+  ASSERT_EQ(d.out.pheromones.size(), 1u);
+  EXPECT_FALSE(d.out.pheromones[0].has_sighting);  // the visit withdraws its last sighting
 }
 
 TEST(Controller, ADepotThatDoesNotAnswerIsLeftAfterTheTimeout) {

@@ -147,7 +147,7 @@ TEST(MovingDepot, MovesTowardsTheCentroidOfWhatRobotsReportedAndForgetsWithdrawa
   s.position = Vec2(0, 0);
   Inbox in;
   Outbox out;
-  // Robot 1 returns to (2, 0) by site fidelity (c = 1); robot 2 lays a pheromone at (0, 4) (c = 3).
+  // Robot 1 delivers a find from (2, 0) (c = 1); robot 2 lays a pheromone at (0, 4) (c = 3).
   in.pheromones.push_back(sighting_visit(robot_key(1), Vec2(2, 0), 1));
   in.pheromones.push_back(visit(robot_key(2), depot_key(0), false, {{Vec2(0, 4), 1, 3}}));
   Command c = d.step(s, in, out);
@@ -157,7 +157,7 @@ TEST(MovingDepot, MovesTowardsTheCentroidOfWhatRobotsReportedAndForgetsWithdrawa
   EXPECT_NEAR(d.target()->y(), 16.0 / 6, 1e-12);
   EXPECT_EQ(c.goal, *d.target());
   EXPECT_DOUBLE_EQ(c.linear_speed, 0.032);
-  // Robot 1 comes back without using site fidelity: its sighting no longer counts.
+  // Robot 1 comes back empty (it gave up): its sighting no longer counts.
   in.pheromones.clear();
   in.pheromones.push_back(visit(robot_key(1), depot_key(0), true));
   s.tick = 1;

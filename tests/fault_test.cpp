@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 #include <sstream>
 
 #include "agent/live_depots.hpp"
@@ -342,10 +344,12 @@ TEST(EngineFaults, DeadDepotsLoseNothingAndEveryRobotHeadingForOneTurnsAway) {
   EXPECT_TRUE(j.contains("max_reroute_s"));
 }
 
-// mpfa_central: depot-1 is away at the central depot (closed) from 126 s to 165 s; killed at
-// 130 s, its beacon stays closed. Its foragers wait for it, but not past the longest trip a depot
-// makes (RobotConfig::closed_patience_ticks, 177 s here): then they take it for dead and go to
-// the nearest other depot. Before that rule, 8 were still waiting at 400 s.
+// mpfa_central: depot-1 is away at the central depot (closed) from 121 s; killed at 130 s, its
+// beacon stays closed. A forager heading for it waits, but not past the longest trip a depot
+// makes (RobotConfig::closed_patience_ticks, 177 s here): then it takes it for dead and goes to
+// the nearest other depot. A robot that never came near it learns this only by waiting, so
+// robots keep heading for it now and then (9 between 138 s and 289 s); each must turn away
+// within its own patience. Before that rule, 8 were still waiting at 400 s.
 TEST(EngineFaults, ForagersOfADepotThatDiesAwayAtTheCentreStopWaitingForIt) {
   Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
   s.set_algorithm(scenario::MPFA_CENTRAL);
@@ -356,15 +360,47 @@ TEST(EngineFaults, ForagersOfADepotThatDiesAwayAtTheCentreStopWaitingForIt) {
   const auto& c = *r.check;
   expect_conserved(c);
   EXPECT_GT(c.reroutes, 0u) << "no robot was heading for the dead depot: the test shows nothing";
-  EXPECT_EQ(c.reroutes_unfinished, 0u) << "a forager still waits for the dead depot at the end";
-  // It died closed: no depot_open of depot-1 between its last depot_closed and its death.
+  const double hz = s.timing().tick_rate_hz();
+  const double corner = std::hypot(s.arena().width_m(), s.arena().height_m()) / 2;
+  const double patience_s = 2 * (2 * corner / s.depots().transport_speed_mps());
+  // It died closed (no depot_open of depot-1 between its last depot_closed and its death), and
+  // every wait for it that outlasts its death ends within the patience (counted from when it was
+  // both closed and the robot's goal), or is cut by the end of the run.
   bool closed = false, died_closed = false;
+  double closed_s = 0, death_s = -1, end_s = 0;
+  std::map<std::string, double> heading_since;  // robot -> when it headed for depot-1
+  int waits = 0;
+  auto judge = [&](const std::string& who, double since, double until, const char* what) {
+    if (death_s < 0) return;  // turned away before the death: not this test's business
+    ++waits;
+    EXPECT_LE(until - std::max(since, closed_s), patience_s + 1) << who << what << since << " s";
+  };
   for (const auto& line : r.event_lines) {
-    if (line.find(" depot_closed depot-1 ") != std::string::npos) closed = true;
-    if (line.find(" depot_open depot-1 ") != std::string::npos) closed = false;
-    if (line.find(" death depot-1 ") != std::string::npos) died_closed = closed;
+    std::istringstream in(line);
+    std::uint64_t tick = 0;
+    std::string kind, who, what;
+    in >> tick >> kind >> who >> what;
+    const double t = tick / hz;
+    if (kind == "depot_closed" && who == "depot-1") {
+      closed = true;
+      closed_s = t;
+    }
+    if (kind == "depot_open" && who == "depot-1") closed = false;
+    if (kind == "death" && who == "depot-1") {
+      died_closed = closed;
+      death_s = t;
+    }
+    if (kind == "end") end_s = t;
+    if (kind != "heading") continue;
+    if (auto h = heading_since.find(who); h != heading_since.end()) {
+      judge(who, h->second, t, " waited for the dead depot from ");
+      heading_since.erase(h);
+    }
+    if (what == "depot-1") heading_since[who] = t;
   }
+  for (const auto& [who, since] : heading_since) judge(who, since, end_s, " still waits at the end, since ");
   EXPECT_TRUE(died_closed) << "depot-1 was not away when it died: move the fault";
+  EXPECT_GT(waits, 0) << "no forager headed for depot-1 after its death: the test shows nothing";
 }
 
 TEST(EngineFaults, SameFaultsSameSeedSameHistory) {
