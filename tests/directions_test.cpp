@@ -1,8 +1,9 @@
 // The dissertation's directions over 30 replicates (prints the medians beside the text's):
 // ch. 3, 4 nests collect more than the CPFA in all three distributions in 12 minutes;
 // ch. 5 set 1, the static and dynamic MPFAs' median times to 88% are below the CPFA's, the
-// dynamic one's below the static one's on clustered resources, central delivery beats a CPFA
-// of 28 robots; ch. 7 configuration 1, the DDSA collects more than the CPFA.
+// dynamic one's below the static one's on clustered resources (shipped sets) and on uniform
+// ones (evolved sets), central delivery beats a CPFA of 28 robots; ch. 7 configuration 1, the
+// DDSA collects more than the CPFA.
 // ch. 6's scaling slopes take most of an hour: bench/ch6_scaling.sh (docs/RESULTS.md).
 #include <gtest/gtest.h>
 
@@ -94,11 +95,33 @@ TEST(Directions, Chapter5DynamicDepotsAreFasterThanTheCpfaAndOnClustersThanStati
                 distribution_name(d).c_str(), cpfa, st, dyn, 100 * (1 - dyn / cpfa), 100 * (1 - dyn / st), gs,
                 gd);
     EXPECT_LT(dyn, cpfa) << distribution_name(d);
-    // On uniform resources the depots' motion is neutral and the shipped dynamic set is slower
-    // than the static set on this implementation (docs/algorithms.md): asserted where it holds.
-    if (d != scenario::RANDOM) EXPECT_LT(dyn, st) << distribution_name(d);
+    // On uniform resources the shipped dynamic set is slower than the static set on this
+    // implementation (docs/algorithms.md); the evolved sets are compared in the next test.
+    if (d != scenario::RANDOM) {
+      EXPECT_LT(dyn, st) << distribution_name(d);
+    }
     EXPECT_LT(gd, cpfa) << distribution_name(d);
   }
+}
+
+// The dissertation compares each algorithm with its own evolved set (ch. 5.5.2). On uniform
+// resources the shipped sets decide the order, so this compares the sets `swarm evolve` found
+// for each (scenarios/params/), on placements the GA never saw.
+TEST(Directions, Chapter5OnUniformResourcesDynamicDepotsWithTheirEvolvedSetBeatStaticOnes) {
+  Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
+  s.set_seed(1001);
+  auto evolved = [&](const char* algorithm) {
+    Scenario e = s;
+    *e.mutable_parameters() = load_scenario_file(std::string(SWARM_SOURCE_DIR "/scenarios/params/ch5-set1-random-") +
+                                                 algorithm + ".yaml")
+                                  .parameters();
+    return e;
+  };
+  const double st = median_of(evolved("mpfa_static"), scenario::MPFA_STATIC, scenario::RANDOM, time88);
+  const double dyn = median_of(evolved("mpfa_dynamic"), scenario::MPFA_DYNAMIC, scenario::RANDOM, time88);
+  std::printf("ch. 5 set 1, random, evolved sets, seeds 1001-%u: static %7.1f  dynamic %7.1f (%+.1f%%)\n",
+              1000 + kReplicates, st, dyn, 100 * (dyn / st - 1));
+  EXPECT_LT(dyn, st);
 }
 
 TEST(Directions, Chapter5CentralDeliveryIsFasterThanACpfaOf28Robots) {
