@@ -3,11 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cmath>
 #include <map>
 #include <sstream>
 
 #include "agent/live_depots.hpp"
+#include "agent/robot_config.hpp"
 #include "core/faults.hpp"
 #include "orchestrator/checker.hpp"
 #include "orchestrator/engine.hpp"
@@ -361,8 +361,7 @@ TEST(EngineFaults, ForagersOfADepotThatDiesAwayAtTheCentreStopWaitingForIt) {
   expect_conserved(c);
   EXPECT_GT(c.reroutes, 0u) << "no robot was heading for the dead depot: the test shows nothing";
   const double hz = s.timing().tick_rate_hz();
-  const double corner = std::hypot(s.arena().width_m(), s.arena().height_m()) / 2;
-  const double patience_s = 2 * (2 * corner / s.depots().transport_speed_mps());
+  const double patience_s = agent::robot_config(s).closed_patience_ticks / hz;
   // It died closed (no depot_open of depot-1 between its last depot_closed and its death), and
   // every wait for it that outlasts its death ends within the patience (counted from when it was
   // both closed and the robot's goal), or is cut by the end of the run.
