@@ -242,25 +242,32 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
       host_env.push_back(transport::dds::config_env(transport::dds::write_config_files(sub, cfg)));
     }
   } else if (scoped) {
-    // Participant indices: the world 0, depots 1..D, robots after them, a rogue last. Robots announce
-    // themselves only to 0..D, the others to everyone: two participants meet when either does.
+    // Participant indices: the world 0, depots 1..D (the hubs), robots after them, a rogue last.
+    // Robots announce themselves only to the hubs, the hubs to everyone: two participants meet when
+    // either does. Fast DDS hubs name only hubs and learn of robots from the robots (config.hpp).
+    enum class Role { kHub, kRobot, kRogue };
     const int depots = static_cast<int>(layout.depots.size());
-    auto write = [&](const std::string& name, int index, bool robot) {
+    auto write = [&](const std::string& name, int index, Role role) {
       transport::dds::NetworkConfig cfg = net;
       cfg.multicast = false;
       cfg.participant_index = index;
       cfg.domain = domain;
-      for (int i = 0; i <= (robot ? depots : processes); ++i)
+      for (int i = 0; i <= (role == Role::kRobot ? depots : processes); ++i)
         if (i != index) cfg.peer_indices.push_back(i);
+      if (role == Role::kHub) {
+        cfg.fast_peer_indices.emplace();
+        for (int i = 0; i <= depots; ++i)
+          if (i != index) cfg.fast_peer_indices->push_back(i);
+      }
       const std::string sub = dir + "/dds/" + name;
       fs::create_directories(sub);
       scoped_env[name] = transport::dds::config_env(transport::dds::write_config_files(sub, cfg));
     };
-    write("world", 0, false);
-    for (int j = 0; j < depots; ++j) write(body_name(depot_key(j)), 1 + j, false);
+    write("world", 0, Role::kHub);
+    for (int j = 0; j < depots; ++j) write(body_name(depot_key(j)), 1 + j, Role::kHub);
     for (std::size_t i = 0; i < layout.robots.size(); ++i)
-      write(body_name(robot_key(static_cast<std::uint32_t>(i))), 1 + depots + static_cast<int>(i), true);
-    write("rogue", processes, false);
+      write(body_name(robot_key(static_cast<std::uint32_t>(i))), 1 + depots + static_cast<int>(i), Role::kRobot);
+    write("rogue", processes, Role::kRogue);
   } else {
     transport::dds::export_config(transport::dds::write_config_files(dir, net));
   }

@@ -86,5 +86,26 @@ TEST(DdsConfig, FixedIndexAnnouncesOnlyToNamedPeers) {
   expect_cyclone_accepts(net, 24);
 }
 
+// A hub (world or depot) in a Fast DDS swarm names only the other hubs in its Fast DDS profile,
+// and still everyone in its Cyclone config: Fast DDS hubs that announce to robots get flooded.
+TEST(DdsConfig, FastDdsHubNamesOnlyHubs) {
+  NetworkConfig net;
+  net.multicast = false;
+  net.participant_index = 1;
+  net.domain = 3;
+  net.peer_indices = {0, 2, 3, 40, 41};
+  net.fast_peer_indices = std::vector<int>{0, 2};
+  const std::string fast = fast_profile_xml(net);
+  const std::string cyc = cyclone_config_xml(net);
+  for (int i : {0, 2}) {
+    EXPECT_NE(fast.find("<port>" + std::to_string(discovery_port(net, 3, i)) + "</port>"), std::string::npos);
+    EXPECT_NE(cyc.find(":" + std::to_string(discovery_port(net, 3, i)) + "\""), std::string::npos);
+  }
+  for (int i : {3, 40, 41}) {
+    EXPECT_EQ(fast.find("<port>" + std::to_string(discovery_port(net, 3, i)) + "</port>"), std::string::npos) << i;
+    EXPECT_NE(cyc.find(":" + std::to_string(discovery_port(net, 3, i)) + "\""), std::string::npos) << i;
+  }
+}
+
 }  // namespace
 }  // namespace swarm::transport::dds

@@ -44,7 +44,7 @@ std::string fast_profile_xml(const NetworkConfig& net) {
     x << "          <avoid_builtin_multicast>true</avoid_builtin_multicast>\n";
     x << "          <initialPeersList>\n";
     if (net.participant_index >= 0)
-      for (int i : net.peer_indices)
+      for (int i : net.fast_peer_indices ? *net.fast_peer_indices : net.peer_indices)
         x << "            <locator><udpv4><address>" << net.interface_address << "</address><port>"
           << discovery_port(net, net.domain, i) << "</port></udpv4></locator>\n";
     else

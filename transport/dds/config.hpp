@@ -2,6 +2,7 @@
 // Cyclone DDS XML config, loopback-only by default, and the environment that points at them.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,12 @@ struct NetworkConfig {
   int participant_index = -1;
   int domain = 0;
   std::vector<int> peer_indices;
+  // The Fast DDS profile's peers when they differ from `peer_indices`. Fast DDS 2.9 re-sends its
+  // announcement to every initial peer each time it discovers a participant, and a reader that
+  // hears of a writer before the writer's participant hears of it sends that writer an ACKNACK
+  // every 70 ms until it does: hubs that announce to 200 robots get flooded by them (4.8 million
+  // datagrams dropped at their sockets in a minute). Hubs then name only hubs.
+  std::optional<std::vector<int>> fast_peer_indices;
   // Participants in the whole swarm. Beyond kSlowHeartbeatParticipants, Cyclone's writers
   // heartbeat every second instead of every 100 ms: discovery of a hundred participants otherwise
   // drowns in heartbeats, at the cost of slower repair of a lost sample (liveliness leases under

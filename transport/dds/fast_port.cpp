@@ -545,6 +545,11 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     fd::DataReaderQos q = fd::DATAREADER_QOS_DEFAULT;
     common(q);
     q.reliability().kind = fd::RELIABLE_RELIABILITY_QOS;
+    // Fast DDS 2.9 repeats a reader's first ACKNACK at this period, without backing off, until the
+    // writer's first heartbeat: at the default 70 ms, 200 robots that heard of the depots' writers
+    // before the depots heard of their readers flooded the depots. The heartbeat brings the data.
+    q.reliable_reader_qos().times.initialAcknackDelay =
+        eprosima::fastrtps::Duration_t(4 * spec_.repair_period.count() / 1000.0);
     // Lock-step needs every sample: keep all, so that a flood under a body's key (a rogue's)
     // cannot push the body's own sample out of the instance's history before it is taken.
     q.history().kind = spec_.realtime ? fd::KEEP_LAST_HISTORY_QOS : fd::KEEP_ALL_HISTORY_QOS;
