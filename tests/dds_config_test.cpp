@@ -97,13 +97,19 @@ TEST(DdsConfig, FastDdsHubNamesOnlyHubs) {
   net.fast_peer_indices = std::vector<int>{0, 2};
   const std::string fast = fast_profile_xml(net);
   const std::string cyc = cyclone_config_xml(net);
+  auto named = [&](const std::string& xml, int i, const char* before, const char* after) {
+    std::string needle = before;
+    needle += std::to_string(discovery_port(net, 3, i));
+    needle += after;
+    return xml.find(needle) != std::string::npos;
+  };
   for (int i : {0, 2}) {
-    EXPECT_NE(fast.find("<port>" + std::to_string(discovery_port(net, 3, i)) + "</port>"), std::string::npos);
-    EXPECT_NE(cyc.find(":" + std::to_string(discovery_port(net, 3, i)) + "\""), std::string::npos);
+    EXPECT_TRUE(named(fast, i, "<port>", "</port>")) << i;
+    EXPECT_TRUE(named(cyc, i, ":", "\"")) << i;
   }
   for (int i : {3, 40, 41}) {
-    EXPECT_EQ(fast.find("<port>" + std::to_string(discovery_port(net, 3, i)) + "</port>"), std::string::npos) << i;
-    EXPECT_NE(cyc.find(":" + std::to_string(discovery_port(net, 3, i)) + "\""), std::string::npos) << i;
+    EXPECT_FALSE(named(fast, i, "<port>", "</port>")) << i;
+    EXPECT_TRUE(named(cyc, i, ":", "\"")) << i;
   }
 }
 
