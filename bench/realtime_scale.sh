@@ -6,6 +6,7 @@
 # Environment: PAUSE_DAMON=1 (root) switches the kernel's DAMON monitors off for the sweep and
 # back on at the end: a physical-address monitor sampling every 500 ms stalls every process of a
 # large swarm at once (docs/distributed.md). The first line says whether one was running.
+# Discovery may take up to 600 s (Fast DDS, 200 robots: 335-405 s).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 VENDOR="${1:-cyclone}"; shift || true
@@ -26,7 +27,7 @@ d=0
 for n in "${SIZES[@]}"; do
   d=$(( d % 24 + 1 ))  # domains up to 24: their fixed ports stay below the ephemeral range
   out=$(build/bin/swarm launch scenarios/bench-realtime.yaml --robots "$n" --vendor "$VENDOR" --mode realtime \
-          --duration 30 --ready-timeout 400 --domain $d --json 2>&1) || { echo "$VENDOR $n: failed: ${out:0:200}"; continue; }
+          --duration 30 --ready-timeout 600 --domain $d --json 2>&1) || { echo "$VENDOR $n: failed: ${out:0:200}"; continue; }
   python3 -c '
 import json, sys
 r = json.loads(sys.argv[3]); ticks = r["ticks"]; bodies = r["processes"] - 1; c = r["timing_ms"]["command_delay"]

@@ -29,8 +29,8 @@ struct NetworkConfig {
   // The Fast DDS profile's peers when they differ from `peer_indices`. Fast DDS 2.9 re-sends its
   // announcement to every initial peer each time it discovers a participant, and a reader that
   // hears of a writer before the writer's participant hears of it sends that writer an ACKNACK
-  // every 70 ms until it does: hubs that announce to 200 robots get flooded by them (4.8 million
-  // datagrams dropped at their sockets in a minute). Hubs then name only hubs.
+  // every 70 ms until it does: hubs that announced to 200 robots were flooded by them (3.4 of 4.8
+  // million datagrams dropped at full sockets in the first minute). Hubs then name only hubs.
   std::optional<std::vector<int>> fast_peer_indices;
   // Participants in the whole swarm. Beyond kSlowHeartbeatParticipants, Cyclone's writers
   // heartbeat every second instead of every 100 ms: discovery of a hundred participants otherwise
