@@ -59,9 +59,16 @@ RobotConfig robot_config(const Scenario& s) {
   c.target_tolerance = r.target_tolerance_m();
   c.angle_tolerance = r.angle_tolerance_rad();
   c.survey = r.survey();
+  c.collision_rule = r.collision_rule();
+  c.avoidance_cone = r.avoidance_cone_deg() * kPi / 180;
+  c.avoidance_delay_min = r.avoidance_delay_min_s();
+  c.avoidance_delay_max = r.avoidance_delay_max_s();
   c.probability_check_ticks = std::max<std::uint32_t>(
       1, static_cast<std::uint32_t>(std::lround(s.timing().probability_check_period_s() * c.tick_rate_hz)));
   c.informed_clock_in_steps = s.timing().informed_decay_clock() == scenario::STEPS;
+  c.timed_search_steps = r.search_steps() == scenario::TIMED;
+  c.informed_trip_patience = r.informed_trip_patience();
+  c.search_period_ticks = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(0.5 * c.tick_rate_hz)));
   c.reply_timeout_ticks = std::max<std::uint32_t>(
       1, static_cast<std::uint32_t>(std::lround(r.depot_reply_timeout_s() * c.tick_rate_hz)));
   // Half the communication radius: a live depot's status, sent every period, surely reaches
@@ -90,6 +97,7 @@ CpfaController::CpfaController(std::uint32_t index, const ForagingParams& params
     : index_(index), p_(params), config_(config), rng_(rng), home_depot_(home_depot) {
   return_depot_ = home_depot;
   live_ = LiveDepots(config.depot_near_m, config.depot_silence_ticks);
+  avoidance_.set_rule(config.collision_rule);
 }
 
 CpfaController::Motion CpfaController::drive_to(const Vec2& target) const {
@@ -122,6 +130,14 @@ void CpfaController::depart_informed(const Vec2& goal) {
   phase_ = Phase::kDeparting;
   informed_trip_ = true;
   target_ = config_.forage_area.clamp(goal);
+  trip_deadline_.reset();
+  if (config_.informed_trip_patience > 0) {
+    // A half turn on the spot and the straight drive, times the patience.
+    const double straight_s =
+        std::sqrt(distance_sq(pos_, target_)) / config_.forward_speed + kPi / config_.rotation_speed;
+    const double patience_s = config_.informed_trip_patience * straight_s;
+    trip_deadline_ = tick_ + static_cast<std::uint32_t>(std::ceil(patience_s * config_.tick_rate_hz));
+  }
   ++goal_seq_;
   goal_remembered_ = true;  // the world applies the odometry error of ch. 5.6.1 to this trip
   has_fidelity_ = false;    // a remembered place is used once; a new find sets a new one
@@ -148,9 +164,19 @@ void CpfaController::next_search_step() {
 }
 
 void CpfaController::begin_return(const Sense& s) {
-  // The closest depot (the world lists beacons nearest first); the CPFA has only one.
+  choose_depot(s);
+  start_return();
+}
+
+void CpfaController::start_return() {
   phase_ = Phase::kReturning;
   closed_since_.reset();
+  ++goal_seq_;
+  goal_remembered_ = false;
+}
+
+void CpfaController::choose_depot(const Sense& s) {
+  // The closest depot (the world lists beacons nearest first); the CPFA has only one.
   if (config_.home_only) {
     return_depot_ = home_depot_;  // ch. 6: a robot serves its own region's zone
     for (const auto& b : s.beacons)
@@ -159,13 +185,12 @@ void CpfaController::begin_return(const Sense& s) {
     return_depot_ = b->depot;
     return_beacon_ = *b;
   }
-  ++goal_seq_;
-  goal_remembered_ = false;
 }
 
 bool CpfaController::departing(Motion& m) {
   if (informed_trip_) {
-    if (std::sqrt(distance_sq(pos_, target_)) <= config_.target_tolerance) {
+    const bool overdue = trip_deadline_ && tick_ >= *trip_deadline_;  // a crowd holds the place
+    if (overdue || std::sqrt(distance_sq(pos_, target_)) <= config_.target_tolerance) {
       begin_search(true);
       return false;
     }
@@ -200,15 +225,23 @@ bool CpfaController::searching(const Sense& s, Command& cmd, Motion& m) {
     m = drive_to(r.position);
     return true;
   }
-  if (!step_active_ || std::sqrt(distance_sq(pos_, step_target_)) <= config_.target_tolerance)
-    next_search_step();
+  if (!step_active_ || step_done()) next_search_step();
   m = drive_to(step_target_);
   return true;
 }
 
-bool CpfaController::surveying(const Sense& s, Motion& m) {
+bool CpfaController::step_done() const {
+  const double d = std::sqrt(distance_sq(pos_, step_target_));
+  if (!config_.timed_search_steps) return d <= config_.target_tolerance;
+  // The research code's Searching() runs every half second and, uninformed, compares the squared
+  // distance with the tolerance: every step ends on its next half second, even if blocked.
+  if (tick_ % config_.search_period_ticks != 0) return false;
+  return d <= (informed_search_ ? config_.target_tolerance : std::sqrt(config_.target_tolerance));
+}
+
+bool CpfaController::surveying(Motion& m) {
   if (!config_.survey || survey_remaining_ <= 0) {
-    begin_return(s);
+    start_return();  // to the depot chosen at the pickup (the research code's SetClosestNest)
     return false;
   }
   m = rotate(survey_remaining_);
@@ -334,6 +367,7 @@ Command CpfaController::step(const Sense& s, const Inbox& in, Outbox& out) {
       density_ = s.carried_density;
       phase_ = Phase::kSurveying;
       survey_remaining_ = kTwoPi;
+      choose_depot(s);
     }
   }
   carrying_ = s.carrying;
@@ -355,14 +389,14 @@ Command CpfaController::step(const Sense& s, const Inbox& in, Outbox& out) {
         break;
       case Phase::kDeparting: done = departing(m); break;
       case Phase::kSearching: done = searching(s, cmd, m); break;
-      case Phase::kSurveying: done = surveying(s, m); break;
+      case Phase::kSurveying: done = surveying(m); break;
       case Phase::kReturning: done = returning(s, cmd, out, m); break;
       case Phase::kAtDepot: done = at_depot(in, m); break;
     }
     if (done) break;
     m = {};
   }
-  motion::drive(cmd, avoidance_, config_, s, heading_, m, moving_phase(), activity_of(phase_));
+  motion::drive(cmd, avoidance_, config_, s, heading_, m, moving_phase(), activity_of(phase_), rng_);
   cmd.goal_seq = goal_seq_;
   cmd.goal_remembered = goal_remembered_;
   cmd.goal = target_;

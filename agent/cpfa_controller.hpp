@@ -38,6 +38,7 @@ class CpfaController {
   bool has_site_fidelity() const { return has_fidelity_; }
   Vec2 site_fidelity() const { return fidelity_; }
   Vec2 target() const { return target_; }
+  Vec2 search_step() const { return step_target_; }  // where the current search step ends
   std::uint32_t return_depot() const { return return_depot_; }
   // Standard deviation of the next search turn (eq. 5.2 while informed).
   double turning_sd() const;
@@ -54,7 +55,7 @@ class CpfaController {
   // Phase handlers return false when they changed phase and the tick must be re-dispatched.
   bool departing(Motion& m);
   bool searching(const Sense& s, Command& cmd, Motion& m);
-  bool surveying(const Sense& s, Motion& m);
+  bool surveying(Motion& m);
   bool returning(const Sense& s, Command& cmd, Outbox& out, Motion& m);
   bool at_depot(const Inbox& in, Motion& m);
 
@@ -62,7 +63,10 @@ class CpfaController {
   void depart_informed(const Vec2& goal);
   void begin_search(bool informed);
   void next_search_step();
-  void begin_return(const Sense& s);
+  bool step_done() const;  // the current search step has ended (robots.search_steps)
+  void begin_return(const Sense& s);  // choose_depot, then start_return
+  void choose_depot(const Sense& s);  // the nearest live depot (home_only: the home zone)
+  void start_return();
   void arrive(Command& cmd, Outbox& out);
 
   std::uint32_t index_;
@@ -80,6 +84,7 @@ class CpfaController {
 
   Vec2 target_{0, 0};           // trip target (departing)
   bool informed_trip_ = false;  // travelling to a remembered place
+  std::optional<std::uint32_t> trip_deadline_;  // when an informed trip gives up arriving
   std::uint32_t goal_seq_ = 0;
   bool goal_remembered_ = false;
 

@@ -58,6 +58,7 @@ DdsaController::DdsaController(std::uint32_t index, std::uint32_t robot_count,
       spiral_(index + 1, robot_count, gap_m, nest_centre, config.forage_area) {
   return_depot_ = home_depot;
   live_ = LiveDepots(config.depot_near_m, config.depot_silence_ticks);
+  avoid_.set_rule(config.collision_rule);
 }
 
 bool DdsaController::inside_home_zone(const Sense& s) const {
@@ -247,7 +248,7 @@ Command DdsaController::step(const Sense& s, const Inbox& in, Outbox& /*out*/) {
     if (done) break;
     m = {};
   }
-  motion::drive(cmd, avoid_, config_, s, heading_, m, moving_phase(), activity_of(phase_));
+  motion::drive(cmd, avoid_, config_, s, heading_, m, moving_phase(), activity_of(phase_), rng_);
   cmd.goal_seq = goal_seq_;
   cmd.goal_remembered = goal_remembered_;
   cmd.goal = target_;

@@ -64,7 +64,7 @@ class DdsaController {
 
   std::uint32_t index_;
   RobotConfig config_;
-  Rng rng_;  // the DDSA draws nothing; kept so every controller is built from the same inputs
+  Rng rng_;  // the DDSA draws only the proximity rule's forward delays
   std::uint32_t home_depot_;
   DdsaSpiral spiral_;
 

@@ -1,14 +1,17 @@
-// How a searching robot drives: turn-then-go towards a point, turn on the spot, and the
-// committed collision-avoidance manoeuvre of ch. 4.8.2. The same rules as the CPFA controller
-// shared by the CPFA and DDSA controllers.
+// How a searching robot drives: turn-then-go towards a point, turn on the spot, and collision
+// avoidance (ch. 4.8.2, 5.7.3) by the rule the scenario names; shared by the CPFA and DDSA
+// controllers.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "agent/robot_config.hpp"
 #include "core/geometry.hpp"
 #include "core/messages.hpp"
+#include "core/proximity.hpp"
+#include "core/rng.hpp"
 
 namespace swarm::agent::motion {
 
@@ -42,9 +45,9 @@ inline Motion rotate(const RobotConfig& c, double& remaining) {
   return {0.0, w};
 }
 
-// The avoidance manoeuvre's state: a robot ahead within the collision-sensing distance makes it
+// CPFA-ARGoS master's rule: a body ahead within the collision-sensing distance makes the robot
 // turn away and then drive one avoidance step, whatever its task wanted this tick.
-class Avoidance {
+class ConeAvoidance {
  public:
   bool active() const { return avoiding_; }
   void reset() {
@@ -95,12 +98,88 @@ class Avoidance {
   double drive_ = 0;  // m still to drive
 };
 
-// The tick's wheels: avoidance overrides the task's motion while the robot moves and neither
-// picks up nor drops; the activity says which of the two drove it.
+// The chapter 5-6 research code's rule (BaseController::CollisionDetection and Move, commit
+// 1af9bc0): the mean of the proximity readings, when it points within the cone (37.5 degrees)
+// of the heading, stops the robot, replaces its plans by one search step forward and turns it by
+// that vector's angle, re-checked every tick. Both branches of the code turn clockwise (a
+// negative angle given to SetLeftTurn turns right). For a random 0-1 s after a detection, a
+// turn is driven forward instead.
+class ProximityAvoidance {
+ public:
+  // Collision time counts only the ticks that detect, as the research code's counter.
+  bool active() const { return detected_; }
+  void reset() {
+    detected_ = false;
+    turn_ticks_ = step_ticks_ = 0;
+  }
+
+  Motion apply(const RobotConfig& c, const Sense& s, Motion m, Rng& rng) {
+    const Vec2 v = proximity::mean_vector(s.proximity);
+    const double angle = std::atan2(v.y(), v.x());
+    detected_ = v.squaredNorm() > 0 && std::abs(angle) <= c.avoidance_cone;
+    if (detected_) {
+      turn_ticks_ = ticks(std::abs(angle) / c.rotation_speed, c);
+      step_ticks_ = ticks(c.search_step / c.forward_speed, c);
+      // (size_t)(U * ticks per second): the last tick whose turns are driven forward.
+      const double delay = rng.uniform(c.avoidance_delay_min, c.avoidance_delay_max);
+      forward_until_ = s.tick + static_cast<std::uint32_t>(delay * c.tick_rate_hz);
+      delayed_ = true;
+      if (turn_ticks_ == 0) return {};  // dead ahead: a zero turn is a stop
+      --turn_ticks_;
+      return {0.0, -c.rotation_speed};
+    }
+    const bool drive_turns = delayed_ && s.tick <= forward_until_;
+    if (turn_ticks_ > 0) {
+      --turn_ticks_;
+      return drive_turns ? Motion{c.forward_speed, 0.0} : Motion{0.0, -c.rotation_speed};
+    }
+    if (step_ticks_ > 0) {
+      --step_ticks_;
+      return {c.forward_speed, 0.0};
+    }
+    if (drive_turns && m.v == 0 && m.w != 0) return {c.forward_speed, 0.0};  // the task's turns too
+    return m;
+  }
+
+ private:
+  // The research code's timed movements: whole ticks, rounded up.
+  static std::uint32_t ticks(double seconds, const RobotConfig& c) {
+    return static_cast<std::uint32_t>(std::ceil(seconds * c.tick_rate_hz));
+  }
+  bool detected_ = false;
+  std::uint32_t turn_ticks_ = 0;  // clockwise turn still to do
+  std::uint32_t step_ticks_ = 0;  // the forward search step pushed on detection
+  std::uint32_t forward_until_ = 0;
+  bool delayed_ = false;  // a detection has set forward_until_
+};
+
+// The rule the scenario names (robots.collision_rule).
+class Avoidance {
+ public:
+  bool active() const { return proximity_rule_ ? proximity_.active() : cone_.active(); }
+  void reset() {
+    cone_.reset();
+    proximity_.reset();
+  }
+  void set_rule(scenario::CollisionRule rule) { proximity_rule_ = rule == scenario::PROXIMITY; }
+  // The proximity rule holds in every phase (the research code's Move() runs in all of them).
+  bool every_phase() const { return proximity_rule_; }
+  Motion apply(const RobotConfig& c, const Sense& s, double heading, Motion m, Rng& rng) {
+    return proximity_rule_ ? proximity_.apply(c, s, m, rng) : cone_.apply(c, s, heading, m);
+  }
+
+ private:
+  bool proximity_rule_ = false;
+  ConeAvoidance cone_;
+  ProximityAvoidance proximity_;
+};
+
+// The tick's wheels: avoidance overrides the task's motion (while the robot moves and neither
+// picks up nor drops, under the cone rule); the activity says which of the two drove it.
 inline void drive(Command& cmd, Avoidance& avoidance, const RobotConfig& c, const Sense& s, double heading,
-                  Motion m, bool moving, Activity task) {
-  if (moving && !cmd.pickup && !cmd.drop) {
-    m = avoidance.apply(c, s, heading, m);
+                  Motion m, bool moving, Activity task, Rng& rng) {
+  if (avoidance.every_phase() || (moving && !cmd.pickup && !cmd.drop)) {
+    m = avoidance.apply(c, s, heading, m, rng);
   } else {
     avoidance.reset();
   }

@@ -21,7 +21,13 @@ struct RobotConfig {
   double target_tolerance = 0.05;
   double angle_tolerance = 0.1;
   bool survey = true;
+  scenario::CollisionRule collision_rule = scenario::PROXIMITY;
+  double avoidance_cone = 37.5 * kPi / 180;         // proximity: trigger angle (rad)
+  double avoidance_delay_min = 0, avoidance_delay_max = 1;  // s: turns driven forward after one
   std::uint32_t probability_check_ticks = 160;  // p_s and p_r are sampled on these ticks
+  bool timed_search_steps = false;              // robots.search_steps: timed
+  double informed_trip_patience = 0;            // x the straight travel time; 0: no limit
+  std::uint32_t search_period_ticks = 16;       // timed: steps are chosen on these ticks (0.5 s)
   bool informed_clock_in_steps = false;         // eq. 5.2's t: seconds (false) or search steps
   std::uint32_t reply_timeout_ticks = 32;
   // A depot this near that has said nothing for this long is taken for dead (agent/live_depots.hpp).

@@ -97,6 +97,9 @@ struct Sense {
   SmallVec<SensedResource, 8> resources;
   SmallVec<Neighbor, 8> neighbors;
   SmallVec<Beacon, 4> beacons;  // the nearest zones, nearest first
+  // The foot-bot's 24 proximity readings (core/proximity.hpp), ray i at 7.5 + 15 i degrees
+  // from the heading; filled only for robots whose collision rule reads them.
+  SmallVec<double, 24> proximity;
   std::vector<RadioCount> manifest;
 };
 

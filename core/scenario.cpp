@@ -7,6 +7,7 @@
 #include <google/protobuf/reflection.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cerrno>
@@ -277,9 +278,18 @@ Scenario default_scenario() {
   r->set_angle_tolerance_rad(0.1);
   r->set_survey(true);
   r->set_depot_reply_timeout_s(1.0);
+  r->set_collision_rule(scenario::PROXIMITY);  // the ch. 5-6 research code's
+  r->set_avoidance_cone_deg(37.5);
+  r->set_avoidance_delay_min_s(0);
+  r->set_avoidance_delay_max_s(1);
+  r->set_search_steps(scenario::TIMED);
+  r->set_informed_trip_patience(3);  // ours: the research code never gives up
   auto* d = s.mutable_depots();
   d->set_count(4);
   d->set_radius_m(0.25);
+  d->set_marker_radius_m(0);
+  d->set_clear_radius_m(0);
+  d->set_cpfa_nest(scenario::TOTAL_AREA);
   d->set_placement(scenario::UNIFORM);
   d->set_speed_mps(0.032);
   d->set_capacity(24);
@@ -336,6 +346,59 @@ Scenario parse_scenario_yaml(const std::string& text, const std::string& origin)
   return s;
 }
 
+namespace {
+
+YAML::Node read_yaml_file(const std::filesystem::path& p, const std::string& what) {
+  std::ifstream in(p);
+  if (!in) throw ScenarioError({what + ": cannot open " + p.string()});
+  try {
+    return YAML::Load(std::string(std::istreambuf_iterator<char>(in), {}));
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError({p.string() + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg});
+  }
+}
+
+std::filesystem::path beside(const std::string& scenario_path, const std::string& relative) {
+  std::filesystem::path p(relative);
+  return p.is_relative() ? std::filesystem::path(scenario_path).parent_path() / p : p;
+}
+
+void merge_parameters_file(Scenario& s, const std::filesystem::path& p) {
+  const YAML::Node root = read_yaml_file(p, "parameters_file");
+  if (!root.IsMap() || !root["parameters"])
+    throw ScenarioError({"parameters_file: " + p.string() + " has no parameters: block"});
+  scenario::ForagingParameters from_file;
+  YamlToProto walker(p.string());
+  walker.message(root["parameters"], &from_file, "parameters");
+  if (!walker.problems.empty()) throw ScenarioError(walker.problems);
+  from_file.MergeFrom(s.parameters());  // the scenario's own values win
+  *s.mutable_parameters() = from_file;
+}
+
+}  // namespace
+
+void load_parameter_table(Scenario& s, const std::string& folder) {
+  std::vector<std::filesystem::path> files;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(folder, ec))
+    if (e.path().extension() == ".yaml") files.push_back(e.path());
+  if (ec || files.empty()) throw ScenarioError({"parameter_table: no *.yaml parameter sets in " + folder});
+  std::sort(files.begin(), files.end());  // a fixed order, whatever the file system's
+  s.clear_parameter_sets();
+  std::vector<std::string> problems;
+  for (const auto& f : files) {
+    scenario::ParameterSet set;
+    YamlToProto walker(f.string());
+    walker.message(read_yaml_file(f, "parameter_table"), &set, "");
+    problems.insert(problems.end(), walker.problems.begin(), walker.problems.end());
+    if (set.algorithm() == scenario::ALGORITHM_UNSPECIFIED || set.distribution() == scenario::DISTRIBUTION_UNSPECIFIED)
+      problems.push_back(f.string() + ": a parameter set needs its algorithm and distribution");
+    *s.add_parameter_sets() = set;
+  }
+  if (!problems.empty()) throw ScenarioError(problems);
+  s.clear_parameter_table();  // now held inline: a copy written elsewhere stays complete
+}
+
 Scenario load_scenario_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ScenarioError({path + ": cannot open the scenario file"});
@@ -343,26 +406,10 @@ Scenario load_scenario_file(const std::string& path) {
   ss << in.rdbuf();
   Scenario s = parse_scenario_yaml(ss.str(), path);
   if (!s.parameters_file().empty()) {
-    std::filesystem::path p(s.parameters_file());
-    if (p.is_relative()) p = std::filesystem::path(path).parent_path() / p;
-    std::ifstream pin(p);
-    if (!pin) throw ScenarioError({"parameters_file: cannot open " + p.string()});
-    YAML::Node root;
-    try {
-      root = YAML::Load(std::string(std::istreambuf_iterator<char>(pin), {}));
-    } catch (const YAML::Exception& e) {
-      throw ScenarioError({p.string() + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg});
-    }
-    if (!root.IsMap() || !root["parameters"])
-      throw ScenarioError({"parameters_file: " + p.string() + " has no parameters: block"});
-    scenario::ForagingParameters from_file;
-    YamlToProto walker(p.string());
-    walker.message(root["parameters"], &from_file, "parameters");
-    if (!walker.problems.empty()) throw ScenarioError(walker.problems);
-    from_file.MergeFrom(s.parameters());  // the scenario's own values win
-    *s.mutable_parameters() = from_file;
+    merge_parameters_file(s, beside(path, s.parameters_file()));
     s.clear_parameters_file();  // now held inline: a copy written elsewhere stays complete
   }
+  if (!s.parameter_table().empty()) load_parameter_table(s, beside(path, s.parameter_table()).string());
   return s;
 }
 
@@ -462,7 +509,12 @@ ForagingParams foraging_params(const Scenario& s) {
     default:
       break;
   }
-  const auto& f = s.parameters();
+  // The cell's evolved set, then the scenario's own values, each over what came before.
+  scenario::ForagingParameters f;
+  for (const auto& set : s.parameter_sets())
+    if (set.algorithm() == s.algorithm() && set.distribution() == s.resources().distribution())
+      f = set.parameters();
+  f.MergeFrom(s.parameters());
   if (f.has_probability_of_switching_to_search())
     p.p_switch_to_search = f.probability_of_switching_to_search();
   if (f.has_probability_of_giving_up_search()) p.p_give_up = f.probability_of_giving_up_search();
@@ -559,11 +611,27 @@ std::vector<std::string> validate(const Scenario& s) {
   positive(r.target_tolerance_m(), "robots.target_tolerance_m");
   positive(r.angle_tolerance_rad(), "robots.angle_tolerance_rad");
   positive(r.depot_reply_timeout_s(), "robots.depot_reply_timeout_s");
+  need(r.collision_rule() != scenario::COLLISION_RULE_UNSPECIFIED, "robots.collision_rule",
+       "must be proximity or cone");
+  need(r.avoidance_cone_deg() > 0 && r.avoidance_cone_deg() < 180, "robots.avoidance_cone_deg",
+       "must be above 0 and below 180");
+  non_negative(r.avoidance_delay_min_s(), "robots.avoidance_delay_min_s");
+  non_negative(r.informed_trip_patience(), "robots.informed_trip_patience");
+  need(r.search_steps() != scenario::SEARCH_STEPS_UNSPECIFIED, "robots.search_steps",
+       "must be timed or on_arrival");
+  need(r.avoidance_delay_max_s() >= r.avoidance_delay_min_s(), "robots.avoidance_delay_max_s",
+       "must be at least robots.avoidance_delay_min_s");
 
   const auto& d = s.depots();
   need(d.count() >= 1, "depots.count", "must be at least 1");
   need(d.count() <= 10000, "depots.count", "must be at most 10000");
   positive(d.radius_m(), "depots.radius_m");
+  non_negative(d.marker_radius_m(), "depots.marker_radius_m");
+  need(d.marker_radius_m() < d.radius_m(), "depots.marker_radius_m",
+       "must be smaller than depots.radius_m, or robots could never deliver");
+  non_negative(d.clear_radius_m(), "depots.clear_radius_m");
+  need(d.cpfa_nest() != scenario::CPFA_NEST_UNSPECIFIED, "depots.cpfa_nest",
+       "must be total_area or one_zone");
   need(d.placement() != scenario::DEPOT_PLACEMENT_UNSPECIFIED, "depots.placement", "must be set");
   if (d.placement() == scenario::EXPLICIT) {
     need(d.positions_size() == static_cast<int>(d.count()), "depots.positions",

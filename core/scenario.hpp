@@ -31,6 +31,8 @@ Scenario default_scenario();
 // ScenarioError with the field path and line. `origin` names the source in messages.
 Scenario parse_scenario_yaml(const std::string& text, const std::string& origin);
 Scenario load_scenario_file(const std::string& path);
+// Replaces the scenario's parameter sets by the *.yaml files of `folder` (parameter_table).
+void load_parameter_table(Scenario& s, const std::string& folder);
 
 // Flags of `swarm run` that override the file.
 struct Overrides {
@@ -57,7 +59,8 @@ void check(const Scenario& s);
 double transport_dock_distance(const Scenario& s);
 double transport_reach(const Scenario& s);
 
-// The 7 parameters in effect: the file's values over the algorithm's shipped set.
+// The 7 parameters in effect: the file's values over the cell's parameter set (if the
+// scenario has one for its algorithm and distribution) over the algorithm's shipped set.
 ForagingParams foraging_params(const Scenario& s);
 
 std::string algorithm_name(scenario::Algorithm a);

@@ -29,6 +29,12 @@ Scenario file(const std::string& dir, const std::string& name) {
   return load_scenario_file((fs::path(dir) / (name + ".yaml")).string());
 }
 
+// ch. 5 sets 2-4 take the research code's sets of their own experiments (params/ch5-setN/).
+Scenario with_table(Scenario s, const std::string& dir, const std::string& table) {
+  load_parameter_table(s, (fs::path(dir) / "params" / table).string());
+  return s;
+}
+
 Scenario with(Scenario s, scenario::Algorithm a, scenario::Distribution d = scenario::DISTRIBUTION_UNSPECIFIED) {
   s.set_algorithm(a);
   if (d != scenario::DISTRIBUTION_UNSPECIFIED) {
@@ -175,7 +181,7 @@ Experiment make_experiment(const std::string& name, const std::string& dir) {
     e.x_name = "arena_m2";
     e.claim = "arena size hurts MPFA_dynamic least";
     for (int w : {10, 12, 14, 16}) {
-      Scenario s = file(dir, "ch5-set1");
+      Scenario s = with_table(file(dir, "ch5-set1"), dir, "ch5-set2");
       s.mutable_arena()->set_width_m(w);
       s.mutable_arena()->set_height_m(w);
       const std::string g = "w" + std::to_string(w);
@@ -186,7 +192,7 @@ Experiment make_experiment(const std::string& name, const std::string& dir) {
   } else if (name == "ch5-set3") {
     e.metric = Metric::kTimeToFraction;
     e.claim = "MPFA_dynamic scales best to a large arena and swarm";
-    Scenario s = file(dir, "ch5-set1");
+    Scenario s = with_table(file(dir, "ch5-set1"), dir, "ch5-set3");
     s.mutable_arena()->set_width_m(50);
     s.mutable_arena()->set_height_m(50);
     s.mutable_robots()->set_count(96);
@@ -194,7 +200,7 @@ Experiment make_experiment(const std::string& name, const std::string& dir) {
   } else if (name == "ch5-set4") {
     e.metric = Metric::kTimeToFraction;
     e.claim = "with central delivery MPFA_dynamic is still 30% faster than a CPFA of 28 robots";
-    const Scenario s = file(dir, "ch5-set1");
+    const Scenario s = with_table(file(dir, "ch5-set1"), dir, "ch5-set4");
     Scenario cpfa28 = s;
     cpfa28.mutable_robots()->set_count(28);
     for (auto d : kThree) {

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstring>
@@ -44,6 +45,7 @@ Sense sample_sense() {
   s.resources.push_back({11, Vec2(0.1, 0.2)});
   s.resources.push_back({4000000000u, Vec2(-4.9, 4.9)});
   s.neighbors.push_back({Vec2(0.1, -0.2)});
+  for (std::size_t i = 0; i < s.proximity.capacity(); ++i) s.proximity.push_back(i % 5 ? 0.0 : 0.1 + 0.037 * i);
   s.beacons.push_back({2, Vec2(2.5, 2.5), 0.25});
   s.beacons.push_back({0, Vec2(-2.5, -2.5), 0.15, false});
   s.has_oracle_goal = true;
@@ -105,6 +107,9 @@ std::string compare(const Sense& a, const Sense& b) {
       return "resources[" + std::to_string(i) + "] differs";
   if (a.neighbors.size() != b.neighbors.size() || (a.neighbors.size() && a.neighbors[0].offset != b.neighbors[0].offset))
     return "neighbors differ";
+  if (a.proximity.size() != b.proximity.size() ||
+      !std::equal(a.proximity.begin(), a.proximity.end(), b.proximity.begin()))
+    return "proximity differs";
   if (a.has_oracle_goal != b.has_oracle_goal || a.oracle_goal != b.oracle_goal) return "oracle_goal differs";
   if (a.beacons.size() != b.beacons.size()) return "beacons length differs";
   for (std::size_t i = 0; i < a.beacons.size(); ++i)

@@ -7,7 +7,18 @@ algorithm: mpfa_static
 seed: 1
 arena: {width_m: 10, height_m: 10}
 robots: {count: 24}
-depots: {count: 4, radius_m: 0.15, placement: uniform}
+# Zones as the ch. 5 code had them (lukey11/Foraging-Swarm-Robot-ARGoS-1 @1af9bc0): a resource
+# is delivered within 2 x NestRadius = 0.5 m of a zone's centre (CPFA_controller::IsInTheNest),
+# resources are kept NestRadius = 0.25 m clear of it (loop functions, IsCollidingWithNest), a
+# solid cylinder of radius 0.15 m stands at its centre (experiments/*_10by10.xml, cyl1..cyl4),
+# and the CPFA's one nest is of the same size (NestRadius 0.25 in CPFA/ as in the MPFA folders).
+depots:
+  count: 4
+  radius_m: 0.5
+  clear_radius_m: 0.25
+  marker_radius_m: 0.15
+  cpfa_nest: one_zone
+  placement: uniform
 resources:
   distribution: partially_clustered
   count: 384
@@ -16,8 +27,9 @@ stop:
   duration_s: 3600          # upper bound: one hour
   collected_fraction: 0.88
 metrics: {fraction: 0.88}
-# No parameters: each algorithm takes its shipped set (core/params.hpp): the CPFA / static
-# set, the dynamic set (mpfa_dynamic, mpfa_central) or the global static set (mpfa_global_*).
+# No parameters: each (algorithm, distribution) takes the set the research code evolved for it
+# (params/ch5-set1/, each file naming its XML); mpfa_central, which has none, the shipped set.
+parameter_table: params/ch5-set1
 timing:
   tick_rate_hz: 32
   probability_check_period_s: 5.0   # the MPFA code's cadence these parameters were evolved with

@@ -1,11 +1,11 @@
-# A chapter 5 set 1 variant small enough for tests: 8 robots, 2 static depots of 0.15 m,
+# A chapter 5 set 1 variant small enough for tests: 8 robots, 2 static depots as in ch5-set1.yaml,
 # 10 x 10 m, 384 resources partially clustered, 2 simulated minutes.
 name: ch5-small
 description: "ch. 5 set 1, small: 8 robots, 2 depots, 2 minutes"
 algorithm: mpfa_static
 arena: {width_m: 10, height_m: 10}
 robots: {count: 8}
-depots: {count: 2, radius_m: 0.15, placement: uniform}
+depots: {count: 2, radius_m: 0.5, clear_radius_m: 0.25, marker_radius_m: 0.15, cpfa_nest: one_zone, placement: uniform}  # as ch5-set1.yaml
 resources: {distribution: partially_clustered, count: 384, radius_m: 0.05}
 stop: {duration_s: 120}
 metrics: {fraction: 0.88}

@@ -8,7 +8,8 @@ description: "ch. 6 Set I, N_r = 16, A = 16 x 16 m"
 algorithm: mpfa_t
 seed: 1
 arena: {width_m: 16, height_m: 16}
-robots: {count: 64}
+# Pinned to the rules these figures were measured with (docs/model.md): the ch. 6 code's rule (proximity, cone 80 deg, delay 0.5-1 s) is not rerun yet.
+robots: {count: 64, collision_rule: cone, search_steps: on_arrival, informed_trip_patience: 0}
 depots: {radius_m: 0.15}
 resources:
   distribution: random

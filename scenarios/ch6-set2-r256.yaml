@@ -8,7 +8,8 @@ description: "ch. 6 Set II, N_r = 256, A = 64 x 64 m"
 algorithm: mpfa_t
 seed: 1
 arena: {width_m: 64, height_m: 64}
-robots: {count: 1024}
+# Pinned to the rules these figures were measured with (docs/model.md): the ch. 6 code's rule (proximity, cone 80 deg, delay 0.5-1 s) is not rerun yet.
+robots: {count: 1024, collision_rule: cone, search_steps: on_arrival, informed_trip_patience: 0}
 depots: {radius_m: 0.15}
 resources:
   distribution: random

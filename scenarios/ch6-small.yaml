@@ -5,7 +5,8 @@ description: "ch. 6 Set I variant for tests: N_r = 4, 8 robots, 4 delivery depot
 algorithm: mpfa_t
 seed: 1
 arena: {width_m: 4, height_m: 4}
-robots: {count: 8}
+# Pinned to the rules these figures were measured with (docs/model.md): the ch. 6 code's rule (proximity, cone 80 deg, delay 0.5-1 s) is not rerun yet.
+robots: {count: 8, collision_rule: cone, search_steps: on_arrival, informed_trip_patience: 0}
 depots: {radius_m: 0.15}
 resources:
   distribution: random

@@ -5,7 +5,8 @@ description: "ch. 7 configuration 4: four 4 x 8 piles in the corners, 7.43 m fro
 algorithm: ddsa
 seed: 1
 arena: {width_m: 14, height_m: 14}
-robots: {count: 4}
+# Pinned to the rules these figures were measured with (docs/model.md): ch. 7 ran in Gazebo, not ARGoS: no research code to follow.
+robots: {count: 4, collision_rule: cone, search_steps: on_arrival, informed_trip_patience: 0}
 # One central collection zone (the CPFA and the DDSA both use the central nest).
 depots: {count: 1, radius_m: 0.5}
 stop: {duration_s: 1200}

@@ -14,7 +14,8 @@ add_executable(swarm_tests
   evolve_test.cpp
   stats_test.cpp
   fault_test.cpp
-  lapses_test.cpp)
+  lapses_test.cpp
+  avoidance_test.cpp)
 target_link_libraries(swarm_tests PRIVATE swarm_engine GTest::gtest GTest::gtest_main)
 target_compile_definitions(swarm_tests PRIVATE SWARM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 include(GoogleTest)

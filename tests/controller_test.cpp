@@ -150,6 +150,65 @@ TEST(Controller, AtTheZoneDropsLaysPheromoneAndUsesSiteFidelity) {
   EXPECT_TRUE(c.goal_remembered);
 }
 
+// A crowd standing on the remembered place: the robot never gets there, and after
+// `informed_trip_patience` times the straight trip it searches where it is.
+TEST(Controller, AnInformedTripThatCannotArriveBecomesASearch) {
+  ForagingParams p = params(1, 0);
+  p.lambda_sf = 0;  // always return to the site (2, 2)
+  for (double patience : {3.0, 0.0}) {
+    RobotConfig cfg = config();
+    cfg.informed_trip_patience = patience;
+    Driver d = make(1.0, 0.0, 1, cfg, p);
+    d.step(sense_at(0, {2, 2}));
+    Sense found = sense_at(1, {2, 2});
+    found.resources.push_back({3, Vec2(2.05, 2.0)});
+    d.step(found);
+    std::uint32_t t = 2;
+    for (; t < 2000 && d.c.phase() != Phase::kDeparting; ++t) {
+      Sense c = sense_at(t, t < 400 ? Vec2(2, 2) : Vec2(0.1, 0));
+      c.carrying = true;  // until the drop, which ends this loop
+      c.carried_density = 4;
+      d.step(c);
+    }
+    ASSERT_TRUE(d.c.informed_trip());
+    const std::uint32_t left = t;
+    // Held 1 m short of the site: it never arrives.
+    for (; t < left + 3000 && d.c.phase() == Phase::kDeparting; ++t) d.step(sense_at(t, {1.3, 1.3}));
+    const double straight_s = std::hypot(1.9, 2.0) / cfg.forward_speed + kPi / cfg.rotation_speed;
+    if (patience > 0) {
+      EXPECT_EQ(d.c.phase(), Phase::kSearching);
+      EXPECT_TRUE(d.c.informed_search());
+      EXPECT_NEAR((t - left) / 32.0, patience * straight_s, 0.1);
+    } else {
+      EXPECT_EQ(d.c.phase(), Phase::kDeparting);  // the research code's rule: only arriving ends it
+    }
+  }
+}
+
+// The research code's Searching() runs every half second and ends an uninformed step within
+// sqrt(0.05) m of its end: a blocked robot still takes a new step on each half second, where
+// with steps that end only on arrival it stays stuck on the one it cannot reach.
+TEST(Controller, TimedSearchStepsEndOnTheHalfSecondEvenWhenBlocked) {
+  for (bool timed : {true, false}) {
+    RobotConfig cfg = config();
+    cfg.timed_search_steps = timed;
+    Driver d = make(1.0, 0.0, 1, cfg);
+    d.step(sense_at(0, {2, 2}));
+    std::uint32_t changes = 0;
+    Vec2 last = d.c.search_step();
+    for (std::uint32_t t = 1; t < 161; ++t) {
+      d.step(sense_at(t, {2, 2}));  // held in place
+      ASSERT_EQ(d.c.phase(), Phase::kSearching);
+      if (d.c.search_step() == last) continue;
+      last = d.c.search_step();
+      EXPECT_TRUE(timed) << "tick " << t;
+      EXPECT_EQ(t % 16, 0u) << "tick " << t;
+      ++changes;
+    }
+    EXPECT_EQ(changes, timed ? 10u : 0u);  // one per half second, or never
+  }
+}
+
 TEST(Controller, WithoutInformationItAsksTheDepotAndFollowsItsWaypoint) {
   ForagingParams p = params(1, 0);
   p.lambda_lp = 1e6;  // POIS(c, huge) ~ 0: never lay, never site fidelity
@@ -258,8 +317,10 @@ TEST(Controller, InformedSearchTurningDecaysFromTwoPiToSigma) {
   EXPECT_NEAR(d.c.turning_sd(), p.sigma + (kTwoPi - p.sigma) * std::exp(-p.lambda_id * 10), 1e-9);
 }
 
-TEST(Controller, AvoidsARobotAheadButNotOneBehind) {
-  Driver d = make(1.0, 0.0);
+TEST(Controller, ConeRuleAvoidsARobotAheadButNotOneBehind) {
+  RobotConfig cone = config();
+  cone.collision_rule = scenario::CONE;
+  Driver d = make(1.0, 0.0, 1, cone);
   d.step(sense_at(0, {2, 2}, 0));
   Sense ahead = sense_at(1, {2, 2}, 0);
   ahead.neighbors.push_back({Vec2(0.2, 0.02)});
@@ -268,7 +329,7 @@ TEST(Controller, AvoidsARobotAheadButNotOneBehind) {
   EXPECT_LT(c.angular_speed, 0.0);  // obstacle slightly to the left: turn right
   EXPECT_EQ(c.linear_speed, 0.0);
 
-  Driver e = make(1.0, 0.0);
+  Driver e = make(1.0, 0.0, 1, cone);
   e.step(sense_at(0, {2, 2}, 0));
   Sense behind = sense_at(1, {2, 2}, 0);
   behind.neighbors.push_back({Vec2(-0.2, 0.0)});

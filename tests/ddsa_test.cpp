@@ -351,8 +351,10 @@ TEST(DdsaController, IgnoresResourcesBeyondThePickupRadius) {
   expect_point(s.c.target(), 0, kGap);  // no detour: still the spiral leg
 }
 
-TEST(DdsaController, AvoidsARobotAhead) {
-  Sim s = make({0.1, 0});
+TEST(DdsaController, ConeRuleAvoidsARobotAhead) {
+  RobotConfig cone = config();
+  cone.collision_rule = scenario::CONE;
+  Sim s = make({0.1, 0}, 0, 1, cone);
   s.heading = kPi / 2;  // facing north, along the first leg
   s.step();
   Sense ahead = s.sense();

@@ -44,9 +44,38 @@ TEST(Scenario, Chapter5Set1IsTable52Set1) {
   EXPECT_EQ(tiers[0].count * tiers[0].size, 128u);
   EXPECT_EQ(tiers[1].count, 32u);
   EXPECT_EQ(tiers[2].count, 128u);
+  // Each cell takes the research code's set for it (params/ch5-set1/): static zones on
+  // partially clustered resources, Static_MPFA/experiments/Powerlaw_static_MPFA_10by10.xml.
+  ASSERT_EQ(s.parameter_sets_size(), 15);
   const ForagingParams p = foraging_params(s);
-  EXPECT_DOUBLE_EQ(p.p_switch_to_search, 0.7231);
-  EXPECT_DOUBLE_EQ(p.lambda_pd, 0.02451);
+  EXPECT_DOUBLE_EQ(p.p_switch_to_search, 0.789084171088);
+  EXPECT_DOUBLE_EQ(p.lambda_pd, 0.266650859406);
+  EXPECT_NEAR(p.sigma, 10.5223357671 * kPi / 180, 1e-11);  // degrees in the XML
+  Scenario cpfa = s;
+  cpfa.set_algorithm(scenario::CPFA);
+  cpfa.mutable_resources()->set_distribution(scenario::RANDOM);
+  EXPECT_DOUBLE_EQ(foraging_params(cpfa).p_switch_to_search, 0.878073599953);
+  // The file's own values win over the table; a cell without a set takes the shipped one.
+  cpfa.mutable_parameters()->set_rate_of_pheromone_decay(0.5);
+  EXPECT_DOUBLE_EQ(foraging_params(cpfa).lambda_pd, 0.5);
+  EXPECT_DOUBLE_EQ(foraging_params(cpfa).lambda_sf, 8.74013239164);
+  cpfa.set_algorithm(scenario::MPFA_CENTRAL);
+  EXPECT_DOUBLE_EQ(foraging_params(cpfa).p_switch_to_search, kDynamicMpfaSet.p_switch_to_search);
+}
+
+TEST(Scenario, ParameterTablesNameTheirSourceAndCoverTheirCells) {
+  for (const char* table : {"ch5-set1", "ch5-set2", "ch5-set3", "ch5-set4"}) {
+    Scenario s = default_scenario();
+    load_parameter_table(s, std::string(SWARM_SOURCE_DIR "/scenarios/params/") + table);
+    EXPECT_GE(s.parameter_sets_size(), 6) << table;
+    for (const auto& set : s.parameter_sets()) {
+      EXPECT_NE(set.source().find("@1af9bc0:"), std::string::npos) << table;
+      EXPECT_TRUE(set.parameters().has_rate_of_pheromone_decay()) << table;
+      EXPECT_LT(set.parameters().uninformed_search_variation_rad(), kPi / 2) << table;  // radians
+    }
+  }
+  Scenario s = default_scenario();
+  EXPECT_THROW(load_parameter_table(s, "/nonexistent"), ScenarioError);
 }
 
 TEST(Scenario, PowerLawPresetForChapter3) {

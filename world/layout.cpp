@@ -169,14 +169,21 @@ Layout make_layout(const Scenario& s) {
     return l;
   }
   if (central_nest(s)) {
-    // One central nest with the area of all the scenario's nests together.
-    l.depots.push_back({Vec2(0, 0), d.radius_m() * std::sqrt(static_cast<double>(d.count()))});
+    // One central nest: with the area of all the scenario's nests together (ch. 3.5.2), or as
+    // the ch. 5 code had it, of one zone's size.
+    const double scale = d.cpfa_nest() == scenario::ONE_ZONE ? 1.0 : std::sqrt(static_cast<double>(d.count()));
+    l.depots.push_back({Vec2(0, 0), d.radius_m() * scale});
   } else if (d.placement() == scenario::EXPLICIT) {
     for (const auto& p : d.positions()) l.depots.push_back({Vec2(p.x(), p.y()), d.radius_m()});
   } else {
     for (const Vec2& p : uniform_positions(d.count(), l.arena)) l.depots.push_back({p, d.radius_m()});
   }
   l.zones = static_cast<std::uint32_t>(l.depots.size());
+  // Markers stand only at zones that never move (the moving depots of ch. 5 are bare floor).
+  for (auto& z : l.depots) {
+    if (!moving_depots(s) && s.algorithm() != scenario::MPFA_GLOBAL_STATIC) z.marker = d.marker_radius_m();
+    z.clear = d.clear_radius_m();
+  }
   if (s.algorithm() == scenario::MPFA_CENTRAL) {
     DepotSite c;
     c.position = Vec2(0, 0);

@@ -25,6 +25,9 @@ struct DepotSite {
   double capacity = 0;
   double speed = 0;
   bool solid = false;  // collides with robots, depots and walls
+  // A solid cylinder at a static zone's centre (depots.marker_radius_m), 0: none.
+  double marker = 0;
+  double clear = 0;  // resources are placed farther than this from the centre (0: radius)
 };
 
 struct RobotStart {

@@ -53,7 +53,7 @@ struct Physics::Impl {
   std::vector<Vec2> correction;
   std::vector<Vec2> placed;  // where Bullet holds each body now (NaN: never placed by resolve)
   std::unique_ptr<btBoxShape> shape_x, shape_y;  // walls along x (top, bottom) and along y
-  std::vector<std::unique_ptr<btBoxShape>> box_shapes;
+  std::vector<std::unique_ptr<btCollisionShape>> wall_shapes;  // obstacles and markers
 };
 
 Physics::Physics(const Rect& arena) : impl_(std::make_unique<Impl>(arena)) {
@@ -88,16 +88,26 @@ Physics::~Physics() {
 
 void Physics::add_box(const Rect& box) {
   auto shape = std::make_unique<btBoxShape>(btVector3(box.width() / 2, box.height() / 2, 0.5));
+  add_wall(shape.get(), Vec2((box.min_x + box.max_x) / 2, (box.min_y + box.max_y) / 2));
+  impl_->wall_shapes.push_back(std::move(shape));
+}
+
+void Physics::add_post(const Vec2& centre, double radius) {
+  auto shape = std::make_unique<btSphereShape>(radius);
+  add_wall(shape.get(), centre);
+  impl_->wall_shapes.push_back(std::move(shape));
+}
+
+void Physics::add_wall(btCollisionShape* shape, const Vec2& centre) {
   auto o = std::make_unique<btCollisionObject>();
-  o->setCollisionShape(shape.get());
+  o->setCollisionShape(shape);
   btTransform tr;
   tr.setIdentity();
-  tr.setOrigin(btVector3((box.min_x + box.max_x) / 2, (box.min_y + box.max_y) / 2, 0));
+  tr.setOrigin(btVector3(centre.x(), centre.y(), 0));
   o->setWorldTransform(tr);
   o->setUserIndex(kWallHandle);
   o->setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT);
   impl_->world.addCollisionObject(o.get(), kWallGroup, kSolidGroup);
-  impl_->box_shapes.push_back(std::move(shape));
   impl_->walls.push_back(std::move(o));
 }
 

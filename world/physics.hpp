@@ -8,6 +8,8 @@
 
 #include "core/geometry.hpp"
 
+class btCollisionShape;  // Bullet's, declared only: this header includes no Bullet
+
 namespace swarm::world {
 
 // Contact geometry from Bullet's collision pipeline; the response is positional: overlapping
@@ -26,6 +28,8 @@ class Physics {
   std::size_t add_disc(const Vec2& p, double radius, bool solid);
   // A static box, like a wall: solid bodies are pushed out of it (ch. 7 obstacles).
   void add_box(const Rect& box);
+  // A static cylinder, like a wall (a zone's marker).
+  void add_post(const Vec2& centre, double radius);
   // Moves every body to `positions[handle]`, then corrects overlaps in place.
   // Returns the number of penetrating contacts found.
   int resolve(std::vector<Vec2>& positions);
@@ -33,6 +37,7 @@ class Physics {
 
  private:
   struct Impl;
+  void add_wall(::btCollisionShape* shape, const Vec2& centre);
   std::unique_ptr<Impl> impl_;
 };
 

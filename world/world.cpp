@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/kmeans.hpp"
+#include "core/proximity.hpp"
 #include "world/placement.hpp"
 
 namespace swarm::world {
@@ -119,7 +120,15 @@ World::World(const Scenario& s, const Layout& layout, WorldOptions options)
     physics_.add_disc(site.position, site.radius, site.solid);
     if (site.solid) solid_depots_.push_back(j);
   }
+  max_solid_radius_ = s.robots().radius_m();
+  for (std::uint32_t j : solid_depots_) max_solid_radius_ = std::max(max_solid_radius_, depots_[j].radius);
   for (const Rect& o : layout.obstacles) physics_.add_box(o);
+  for (const DepotSite& site : layout.depots)
+    if (site.marker > 0) {
+      physics_.add_post(site.position, site.marker);
+      markers_.push_back({site.position, site.marker});
+    }
+  proximity_ = s.robots().collision_rule() == scenario::PROXIMITY;
   Rng placement(s.seed(), Stream::kPlacement, 0);
   for (const Vec2& p : place_resources(s, layout, placement)) field_.add(p);
   const auto alg = s.algorithm();
@@ -194,6 +203,7 @@ void World::sense(std::size_t index, Sense& out) const {
   out.resources.clear();
   out.neighbors.clear();
   out.beacons.clear();
+  out.proximity.clear();
   out.manifest.clear();
   if (options_.radio_manifests) add_manifest(index, out);
   if (index >= robots_.size()) {
@@ -244,6 +254,7 @@ void World::sense(std::size_t index, Sense& out) const {
       out.neighbors.push_back({at - r.position});
     }
   }
+  if (proximity_) add_proximity(static_cast<std::uint32_t>(index), out);
   {
     NearestK<decltype(out.beacons)::capacity()> near;
     if (layout_.robots[index].region_bound) {
@@ -275,6 +286,21 @@ void World::add_neighbors(std::uint32_t depot, Sense& out) const {
   NearestK<decltype(out.neighbors)::capacity()> near;
   for_each_solid_within(p, self, [&](double d2, std::uint32_t j) { near.offer({d2, j}); });
   for (const auto& n : near) out.neighbors.push_back({grid_point(n.id) - p});
+}
+
+void World::add_proximity(std::uint32_t index, Sense& out) const {
+  // Each ray reads the nearest body it meets: robots, solid depots, markers and obstacles. The
+  // arena has no walls to sense: the chapter 5 arenas of the research code had none.
+  const Robot& r = robots_[index];
+  const double rim = scenario_.robots().radius_m();
+  proximity::Ring ring(r.position, r.heading, rim);
+  robot_grid_.for_each_near(r.position, ring.reach() + max_solid_radius_, [&](std::uint32_t j) {
+    if (j == index) return;
+    ring.disc(grid_point(j), j < robots_.size() ? rim : depots_[solid_depots_[j - robots_.size()]].radius);
+  });
+  for (const auto& m : markers_) ring.disc(m.centre, m.radius);
+  for (const Rect& b : layout_.obstacles) ring.box(b);
+  ring.read(out.proximity);
 }
 
 template <class Offer>

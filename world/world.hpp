@@ -128,6 +128,8 @@ class World {
   void add_manifest(std::size_t index, Sense& out) const;
   void refresh_beacon_candidates(const Robot& r) const;
   void add_neighbors(std::uint32_t depot, Sense& out) const;
+  // The robot's proximity readings (robots.collision_rule: proximity).
+  void add_proximity(std::uint32_t index, Sense& out) const;
   // Calls offer(d2, j) for each solid body j (robots, then solid depots) within the collision
   // sensing radius of p, except `self`.
   template <class Offer>
@@ -162,6 +164,13 @@ class World {
   std::vector<std::uint32_t> zone_ids_;      // depots robots deliver to (role kZone)
   std::vector<std::uint32_t> solid_depots_;  // delivery depots that collide (ch. 6)
   std::vector<Vec2> grid_points_;            // robots, then solid depots
+  struct Marker {
+    Vec2 centre;
+    double radius;
+  };
+  std::vector<Marker> markers_;  // solid cylinders at static zones' centres
+  bool proximity_ = false;       // robots read the proximity ring
+  double max_solid_radius_ = 0;  // of robots and solid depots
   double depot_cell_ = 1;
   std::vector<Vec2> positions_;  // physics handles: robots, then depots
   Rng replenish_rng_;

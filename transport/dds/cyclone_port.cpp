@@ -35,6 +35,7 @@ struct CSense {
   std::vector<swarmdds_SensedResource> resources;
   std::vector<swarmdds_Neighbor> neighbors;
   std::vector<swarmdds_Beacon> beacons;
+  std::vector<double> proximity;
   std::vector<swarmdds_RadioCount> manifest;
   explicit CSense(const Sense& x) {
     s.body = x.body;
@@ -50,10 +51,12 @@ struct CSense {
     for (const auto& r : x.resources) resources.push_back({r.id, to_c(r.position)});
     for (const auto& n : x.neighbors) neighbors.push_back({to_c(n.offset)});
     for (const auto& b : x.beacons) beacons.push_back({b.depot, to_c(b.position), b.radius, b.open});
+    proximity.assign(x.proximity.begin(), x.proximity.end());
     for (const auto& m : x.manifest) manifest.push_back({m.sender, m.counts[0], m.counts[1]});
     point(s.resources, resources);
     point(s.neighbors, neighbors);
     point(s.beacons, beacons);
+    point(s.proximity, proximity);
     point(s.manifest, manifest);
   }
 };
@@ -77,6 +80,7 @@ Sense from_c(const swarmdds_Sense& s) {
     const auto& b = s.beacons._buffer[i];
     o.beacons.push_back({b.depot, from_c(b.position), b.radius, b.open});
   }
+  for (std::uint32_t i = 0; i < s.proximity._length; ++i) o.proximity.push_back(s.proximity._buffer[i]);
   for (std::uint32_t i = 0; i < s.manifest._length; ++i) {
     const auto& m = s.manifest._buffer[i];
     o.manifest.push_back({m.sender, {m.pheromones, m.depot_status}});

@@ -83,6 +83,7 @@ Waypoint from_fast(const ::swarmdds::Waypoint& w) {
     x.open(b.open);
     o.beacons().push_back(x);
   }
+  o.proximity().assign(s.proximity.begin(), s.proximity.end());
   for (const auto& m : s.manifest) {
     ::swarmdds::RadioCount x;
     x.sender(m.sender);
@@ -107,6 +108,7 @@ Sense from_fast(const ::swarmdds::Sense& s) {
   for (const auto& r : s.resources()) o.resources.push_back({r.id(), from_fast(r.position())});
   for (const auto& n : s.neighbors()) o.neighbors.push_back({from_fast(n.offset())});
   for (const auto& b : s.beacons()) o.beacons.push_back({b.depot(), from_fast(b.position()), b.radius(), b.open()});
+  for (double r : s.proximity()) o.proximity.push_back(r);
   for (const auto& m : s.manifest()) o.manifest.push_back({m.sender(), {m.pheromones(), m.depot_status()}});
   return o;
 }
