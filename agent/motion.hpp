@@ -153,25 +153,75 @@ class ProximityAvoidance {
   bool delayed_ = false;  // a detection has set forward_until_
 };
 
-// The rule the scenario names (robots.collision_rule).
-class Avoidance {
+// The chapter 3-4 research code's rule (iAnt-ARGoS lukey_development @b28a598,
+// iAnt_controller.cpp, IsCollisionDetected and ApproachTheTarget): the robot goes on only while
+// the mean proximity vector lies within the cone (15 degrees) and is shorter than 0.05, so one
+// front ray alone is ignored; otherwise it arcs away from the vector's side on wheels at the
+// rotation speed and half of it, re-checked every tick. For U(delay) s after, it does not turn
+// towards its target but drives straight on.
+class IantAvoidance {
  public:
-  bool active() const { return proximity_rule_ ? proximity_.active() : cone_.active(); }
+  bool active() const { return detected_; }
   void reset() {
-    cone_.reset();
-    proximity_.reset();
+    detected_ = false;
+    delayed_ = false;
   }
-  void set_rule(scenario::CollisionRule rule) { proximity_rule_ = rule == scenario::PROXIMITY; }
-  // The proximity rule holds in every phase (the research code's Move() runs in all of them).
-  bool every_phase() const { return proximity_rule_; }
-  Motion apply(const RobotConfig& c, const Sense& s, double heading, Motion m, Rng& rng) {
-    return proximity_rule_ ? proximity_.apply(c, s, m, rng) : cone_.apply(c, s, heading, m);
+
+  Motion apply(const RobotConfig& c, const Sense& s, Motion m, Rng& rng) {
+    const Vec2 v = proximity::mean_vector(s.proximity);
+    const double angle = std::atan2(v.y(), v.x());
+    detected_ = !(std::abs(angle) <= c.avoidance_cone && v.norm() < kClearLength);
+    if (detected_) {
+      const double delay = rng.uniform(c.avoidance_delay_min, c.avoidance_delay_max);
+      straight_until_ = s.tick + static_cast<std::uint32_t>(delay * c.tick_rate_hz);
+      delayed_ = true;
+      // Outer wheel at the spin's wheel speed u, inner at u / 2: v = 3u / 4, w = u / (2 axle).
+      const double u = c.rotation_speed * kHalfAxle;
+      return {0.75 * u, (angle > 0 ? -1 : 1) * u / (4 * kHalfAxle)};
+    }
+    if (delayed_ && s.tick <= straight_until_) return {c.forward_speed, 0.0};
+    return m;
   }
 
  private:
-  bool proximity_rule_ = false;
+  static constexpr double kClearLength = 0.05;
+  static constexpr double kHalfAxle = 0.07;  // m: half the foot-bot's 0.14 m interwheel distance
+  bool detected_ = false;
+  bool delayed_ = false;
+  std::uint32_t straight_until_ = 0;
+};
+
+// The rule the scenario names (robots.collision_rule).
+class Avoidance {
+ public:
+  bool active() const {
+    switch (rule_) {
+      case scenario::PROXIMITY: return proximity_.active();
+      case scenario::IANT: return iant_.active();
+      default: return cone_.active();
+    }
+  }
+  void reset() {
+    cone_.reset();
+    proximity_.reset();
+    iant_.reset();
+  }
+  void set_rule(scenario::CollisionRule rule) { rule_ = rule; }
+  // The proximity rule holds in every phase (the ch. 5 code's Move() runs in all of them).
+  bool every_phase() const { return rule_ == scenario::PROXIMITY; }
+  Motion apply(const RobotConfig& c, const Sense& s, double heading, Motion m, Rng& rng) {
+    switch (rule_) {
+      case scenario::PROXIMITY: return proximity_.apply(c, s, m, rng);
+      case scenario::IANT: return iant_.apply(c, s, m, rng);
+      default: return cone_.apply(c, s, heading, m);
+    }
+  }
+
+ private:
+  scenario::CollisionRule rule_ = scenario::CONE;
   ConeAvoidance cone_;
   ProximityAvoidance proximity_;
+  IantAvoidance iant_;
 };
 
 // The tick's wheels: avoidance overrides the task's motion (while the robot moves and neither

@@ -612,7 +612,7 @@ std::vector<std::string> validate(const Scenario& s) {
   positive(r.angle_tolerance_rad(), "robots.angle_tolerance_rad");
   positive(r.depot_reply_timeout_s(), "robots.depot_reply_timeout_s");
   need(r.collision_rule() != scenario::COLLISION_RULE_UNSPECIFIED, "robots.collision_rule",
-       "must be proximity or cone");
+       "must be proximity, cone or iant");
   need(r.avoidance_cone_deg() > 0 && r.avoidance_cone_deg() < 180, "robots.avoidance_cone_deg",
        "must be above 0 and below 180");
   non_negative(r.avoidance_delay_min_s(), "robots.avoidance_delay_min_s");

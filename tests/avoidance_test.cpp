@@ -171,3 +171,72 @@ TEST(ProximityAvoidance, CountsOnlyDetectingTicksAsCollisionTime) {
 
 }  // namespace
 }  // namespace swarm::agent
+
+namespace swarm::agent {
+namespace {
+
+RobotConfig iant_config() {
+  RobotConfig c;
+  c.collision_rule = scenario::IANT;
+  c.avoidance_cone = 15 * kPi / 180;
+  c.rotation_speed = 1.9;  // 13.3 cm/s wheels spinning in place
+  return c;
+}
+
+Sense ring_sense(std::uint32_t tick, std::initializer_list<std::pair<double, double>> neighbours) {
+  Sense s;
+  s.tick = tick;
+  proximity::Ring ring(Vec2(0, 0), 0.0, 0.085);
+  for (const auto& [d, deg] : neighbours) ring.disc(d * unit(deg * kPi / 180), 0.085);
+  ring.read(s.proximity);
+  return s;
+}
+
+TEST(IantAvoidance, ArcsAwayFromTheSideTheMeanVectorPointsTo) {
+  const RobotConfig c = iant_config();
+  for (double bearing : {40.0, 90.0, 150.0, -40.0, -90.0, 180.0}) {
+    motion::IantAvoidance a;
+    Rng rng(1);
+    const motion::Motion m = a.apply(c, ring_sense(3, {{0.2, bearing}}), {0.16, 0.0}, rng);
+    EXPECT_TRUE(a.active()) << bearing;
+    EXPECT_NEAR(m.v, 0.75 * 1.9 * 0.07, 1e-12) << bearing;  // an arc, not a turn on the spot
+    const double angle = std::atan2(std::sin(bearing * kPi / 180), std::cos(bearing * kPi / 180));
+    EXPECT_EQ(m.w < 0, angle > 0) << bearing;  // obstacle on the left: arc right, and back
+  }
+}
+
+TEST(IantAvoidance, OnlyAFaintReadingDeadAheadIsIgnored) {
+  const RobotConfig c = iant_config();
+  motion::IantAvoidance a;
+  Rng rng(1);
+  // Nearly out of reach straight ahead: the two front rays read little, the mean stays short.
+  const Sense faint = ring_sense(3, {{0.26, 0.0}});
+  ASSERT_GT(proximity::mean_vector(faint.proximity).norm(), 0.0);
+  a.apply(c, faint, {0.16, 0.0}, rng);
+  EXPECT_FALSE(a.active());
+  // Even 3 cm ahead the mean of the four front rays stays below 0.05: the rule lets it be.
+  a.apply(c, ring_sense(4, {{0.2, 0.0}}), {0.16, 0.0}, rng);
+  EXPECT_FALSE(a.active()) << "0.038 is below the 0.05 threshold";
+  a.apply(c, ring_sense(5, {{0.18, 0.0}, {0.2, 30.0}}), {0.16, 0.0}, rng);
+  EXPECT_TRUE(a.active());
+}
+
+TEST(IantAvoidance, HoldsOffHeadingCorrectionForTheRandomDelay) {
+  const RobotConfig c = iant_config();
+  motion::IantAvoidance a;
+  Rng rng(5), copy(5);
+  const std::uint32_t until = 10 + static_cast<std::uint32_t>(copy.uniform() * c.tick_rate_hz);
+  a.apply(c, ring_sense(10, {{0.2, 90.0}}), {0.0, 1.0}, rng);
+  for (std::uint32_t t = 11; t < 50; ++t) {
+    const motion::Motion m = a.apply(c, ring_sense(t, {}), {0.0, 1.0}, rng);
+    if (t <= until) {
+      EXPECT_EQ(m.v, c.forward_speed) << t;  // straight on, not the task's turn
+      EXPECT_EQ(m.w, 0.0) << t;
+    } else {
+      EXPECT_EQ(m.w, 1.0) << t;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace swarm::agent

@@ -128,7 +128,13 @@ World::World(const Scenario& s, const Layout& layout, WorldOptions options)
       physics_.add_post(site.position, site.marker);
       markers_.push_back({site.position, site.marker});
     }
-  proximity_ = s.robots().collision_rule() == scenario::PROXIMITY;
+  proximity_ = s.robots().collision_rule() == scenario::PROXIMITY || s.robots().collision_rule() == scenario::IANT;
+  if (s.arena().sensed_walls()) {
+    const Rect& a = layout.arena;
+    const double t = 0.05;  // the walls' thickness: only their inner faces can be met
+    sensed_walls_ = {Rect{a.min_x - t, a.min_y - t, a.max_x + t, a.min_y}, Rect{a.min_x - t, a.max_y, a.max_x + t, a.max_y + t},
+                     Rect{a.min_x - t, a.min_y, a.min_x, a.max_y}, Rect{a.max_x, a.min_y, a.max_x + t, a.max_y}};
+  }
   Rng placement(s.seed(), Stream::kPlacement, 0);
   for (const Vec2& p : place_resources(s, layout, placement)) field_.add(p);
   const auto alg = s.algorithm();
@@ -289,8 +295,8 @@ void World::add_neighbors(std::uint32_t depot, Sense& out) const {
 }
 
 void World::add_proximity(std::uint32_t index, Sense& out) const {
-  // Each ray reads the nearest body it meets: robots, solid depots, markers and obstacles. The
-  // arena has no walls to sense: the chapter 5 arenas of the research code had none.
+  // Each ray reads the nearest body it meets: robots, solid depots, markers, obstacles and, with
+  // arena.sensed_walls, the walls (the chapter 5 arenas of the research code had none).
   const Robot& r = robots_[index];
   const double rim = scenario_.robots().radius_m();
   proximity::Ring ring(r.position, r.heading, rim);
@@ -300,6 +306,7 @@ void World::add_proximity(std::uint32_t index, Sense& out) const {
   });
   for (const auto& m : markers_) ring.disc(m.centre, m.radius);
   for (const Rect& b : layout_.obstacles) ring.box(b);
+  for (const Rect& b : sensed_walls_) ring.box(b);
   ring.read(out.proximity);
 }
 
