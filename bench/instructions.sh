@@ -10,7 +10,8 @@
 #   bench/instructions.sh [ROBOTS...]        (default: 1000 5000; needs valgrind)
 #
 # Environment: SWARM (the swarm binary, default build/bin/swarm), SECONDS_T (default 10),
-# LL_MB (simulated last-level cache, default 16; 16-way, 64-byte lines).
+# LL_MB (simulated last-level cache, default 16; 16-way, 64-byte lines), COLLISION_RULE (cone,
+# the rule the ch. 6 scenarios are pinned to, default; or proximity, the ch. 5 code's ring).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SWARM="${SWARM:-build/bin/swarm}"
@@ -20,6 +21,11 @@ sizes=("$@")
 [ ${#sizes[@]} -eq 0 ] && sizes=(1000 5000)
 command -v valgrind >/dev/null || { echo "needs valgrind: apt-get install valgrind" >&2; exit 2; }
 [ -x "$SWARM" ] || { echo "no $SWARM: run ./setup first" >&2; exit 2; }
+case "${COLLISION_RULE:-cone}" in
+  cone) ROBOT_RULES="collision_rule: cone, search_steps: on_arrival, informed_trip_patience: 0" ;;
+  proximity) ROBOT_RULES="collision_rule: proximity" ;;
+  *) echo "COLLISION_RULE must be cone or proximity" >&2; exit 2 ;;
+esac
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
@@ -33,7 +39,7 @@ name: density-$1
 algorithm: mpfa_static
 seed: 1
 arena: {width_m: $side, height_m: $side}
-robots: {count: $1}
+robots: {count: $1, $ROBOT_RULES}
 depots: {count: $(($1 / 4)), radius_m: 0.25, placement: uniform}
 resources:
   distribution: random

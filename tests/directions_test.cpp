@@ -1,9 +1,10 @@
 // The dissertation's directions over 30 replicates (prints the medians beside the text's):
 // ch. 3, 4 nests collect more than the CPFA in all three distributions in 12 minutes;
-// ch. 5 set 1, the static and dynamic MPFAs' median times to 88% are below the CPFA's, the
-// dynamic one's below the static one's on clustered resources (shipped sets) and on uniform
-// ones (evolved sets), central delivery beats a CPFA of 28 robots; ch. 7 configuration 1, the
-// DDSA collects more than the CPFA.
+// ch. 5 set 1, each cell with the research code's set for it, the static and dynamic MPFAs'
+// median times to 88% are below the CPFA's and the dynamic one's below the static one's in all
+// three distributions (and on uniform ones also with this project's evolved sets), central
+// delivery beats a CPFA of 28 robots; ch. 7 configuration 1, the DDSA collects more than the
+// CPFA.
 // ch. 6's scaling slopes take most of an hour: bench/ch6_scaling.sh (docs/RESULTS.md).
 #include <gtest/gtest.h>
 
@@ -82,7 +83,7 @@ double time88(const RunResult& r) {
 
 TEST(Directions, Chapter5DynamicDepotsAreFasterThanTheCpfaAndOnClustersThanStaticOnes) {
   const Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
-  std::printf("ch. 5 set 1, median time to 88%% over %u runs (each algorithm with its shipped set):\n",
+  std::printf("ch. 5 set 1, median time to 88%% over %u runs (each cell with the research code's set):\n",
               kReplicates);
   for (auto d : kDistributions) {
     const double cpfa = median_of(s, scenario::CPFA, d, time88);
@@ -95,11 +96,7 @@ TEST(Directions, Chapter5DynamicDepotsAreFasterThanTheCpfaAndOnClustersThanStati
                 distribution_name(d).c_str(), cpfa, st, dyn, 100 * (1 - dyn / cpfa), 100 * (1 - dyn / st), gs,
                 gd);
     EXPECT_LT(dyn, cpfa) << distribution_name(d);
-    // On uniform resources the shipped dynamic set is slower than the static set on this
-    // implementation (docs/algorithms.md); the evolved sets are compared in the next test.
-    if (d != scenario::RANDOM) {
-      EXPECT_LT(dyn, st) << distribution_name(d);
-    }
+    EXPECT_LT(dyn, st) << distribution_name(d);
     EXPECT_LT(gd, cpfa) << distribution_name(d);
   }
 }
@@ -125,7 +122,8 @@ TEST(Directions, Chapter5OnUniformResourcesDynamicDepotsWithTheirEvolvedSetBeatS
 }
 
 TEST(Directions, Chapter5CentralDeliveryIsFasterThanACpfaOf28Robots) {
-  const Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
+  Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
+  load_parameter_table(s, SWARM_SOURCE_DIR "/scenarios/params/ch5-set4");  // as `swarm experiment ch5-set4`
   Scenario cpfa28 = s;
   cpfa28.mutable_robots()->set_count(28);  // the 4 mobile depots become searching robots
   std::printf("ch. 5.7.5, median time to 88%% over %u runs:\n", kReplicates);
