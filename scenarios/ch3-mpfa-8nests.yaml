@@ -3,7 +3,8 @@
 name: ch3-mpfa-8nests
 algorithm: mpfa_static
 arena: {width_m: 10, height_m: 10}
-# Pinned to the rules these figures were measured with (docs/model.md): ch. 3-4: the proximity rule of the iAnt code is not built yet.
+# Pinned to the rules these figures were measured with (docs/model.md); the ch. 3 code's own rule,
+# collision_rule: iant, is built but not run with the rest of that code's settings yet.
 robots: {count: 24, collision_rule: cone, search_steps: on_arrival, informed_trip_patience: 0}
 depots: {count: 8, radius_m: 0.18, placement: uniform}
 resources: {distribution: partially_clustered, count: 256, radius_m: 0.05}

@@ -6,7 +6,8 @@ description: "ch. 3: resources collected in 12 minutes by 24 robots, 4 nests"
 algorithm: mpfa_static
 seed: 1
 arena: {width_m: 10, height_m: 10}
-# Pinned to the rules these figures were measured with (docs/model.md): ch. 3-4: the proximity rule of the iAnt code is not built yet.
+# Pinned to the rules these figures were measured with (docs/model.md); the ch. 3 code's own rule,
+# collision_rule: iant, is built but not run with the rest of that code's settings yet.
 robots: {count: 24, collision_rule: cone, search_steps: on_arrival, informed_trip_patience: 0}
 depots: {count: 4, radius_m: 0.25, placement: uniform}
 resources:

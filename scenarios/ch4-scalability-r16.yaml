@@ -3,8 +3,9 @@
 name: ch4-scalability-r16
 algorithm: mpfa_static
 arena: {width_m: 15, height_m: 15}
-# Pinned to the rules these figures were measured with (docs/model.md): ch. 3-4: the proximity rule of the iAnt code is not built yet.
-robots: {count: 16, collision_rule: cone, search_steps: on_arrival, informed_trip_patience: 0}
+# No chapter 4 code was found (docs/model.md): the chapter 5 code's collision rule and search
+# steps, its nearest known relative.
+robots: {count: 16}
 depots: {count: 4, radius_m: 0.25, placement: uniform}
 resources: {distribution: partially_clustered, count: 1024, radius_m: 0.05}
 stop: {duration_s: 1800}
