@@ -68,7 +68,8 @@ RobotConfig robot_config(const Scenario& s) {
   c.informed_clock_in_steps = s.timing().informed_decay_clock() == scenario::STEPS;
   c.timed_search_steps = r.search_steps() == scenario::TIMED;
   c.informed_trip_patience = r.informed_trip_patience();
-  c.search_period_ticks = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(0.5 * c.tick_rate_hz)));
+  const auto half_second = static_cast<std::uint32_t>(std::lround(0.5 * c.tick_rate_hz));
+  c.search_period_ticks = std::max<std::uint32_t>(1, half_second);
   c.reply_timeout_ticks = std::max<std::uint32_t>(
       1, static_cast<std::uint32_t>(std::lround(r.depot_reply_timeout_s() * c.tick_rate_hz)));
   // Half the communication radius: a live depot's status, sent every period, surely reaches

@@ -3,6 +3,7 @@
 // ray reads, the chapter 5-6 collision rule (agent/motion.hpp) decides from the readings.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <utility>
@@ -16,6 +17,16 @@ inline constexpr double kRange = 0.1;  // m beyond the body's rim
 
 // Ray i points this far from the heading (counter-clockwise): 7.5 + 15 i degrees.
 inline double ray_angle(std::size_t i) { return kPi / 24 + static_cast<double>(i) * kPi / 12; }
+
+// unit(ray_angle(i)), computed once: the robot-frame direction of each ray.
+inline const Vec2& ray_direction(std::size_t i) {
+  static const auto table = [] {
+    std::array<Vec2, kRays> t;
+    for (std::size_t k = 0; k < kRays; ++k) t[k] = unit(ray_angle(k));
+    return t;
+  }();
+  return table[i];
+}
 
 // ARGoS's foot-bot reading of an obstacle `d` metres along a ray from the rim: 1 at contact,
 // about 0.1 at the end of the ray, 0 when nothing is hit.
@@ -60,20 +71,19 @@ inline double hit_box(const Vec2& origin, const Vec2& u, const Rect& box) {
 // One robot's ring at one tick: each ray keeps the nearest body it meets.
 class Ring {
  public:
-  Ring(const Vec2& centre, double heading, double rim) : centre_(centre), rim_(rim) {
-    for (std::size_t i = 0; i < kRays; ++i) {
-      dir_[i] = unit(heading + ray_angle(i));
-      hit_[i] = -1;
-    }
+  Ring(const Vec2& centre, double heading, double rim) : centre_(centre), heading_(heading), rim_(rim) {
+    for (double& h : hit_) h = -1;
   }
   // Bodies farther than this from the centre (plus their radius) meet no ray.
   double reach() const { return rim_ + kRange; }
   void disc(const Vec2& c, double radius) {
     if (distance_sq(c, centre_) > (reach() + radius) * (reach() + radius)) return;
+    aim();
     for (std::size_t i = 0; i < kRays; ++i) keep(i, hit_disc(origin(i), dir_[i], c, radius));
   }
   void box(const Rect& b) {
     if (distance_sq(b.clamp(centre_), centre_) > reach() * reach()) return;
+    aim();
     for (std::size_t i = 0; i < kRays; ++i) keep(i, hit_box(origin(i), dir_[i], b));
   }
   template <class Out>
@@ -82,12 +92,20 @@ class Ring {
   }
 
  private:
+  // The rays' world directions, worked out only once a body is within reach (most ticks none is).
+  void aim() {
+    if (aimed_) return;
+    for (std::size_t i = 0; i < kRays; ++i) dir_[i] = unit(heading_ + ray_angle(i));
+    aimed_ = true;
+  }
   Vec2 origin(std::size_t i) const { return centre_ + rim_ * dir_[i]; }
   void keep(std::size_t i, double t) {
     if (t >= 0 && (hit_[i] < 0 || t < hit_[i])) hit_[i] = t;
   }
   Vec2 centre_;
+  double heading_;
   double rim_;
+  bool aimed_ = false;
   Vec2 dir_[kRays];
   double hit_[kRays];
 };
@@ -98,7 +116,8 @@ template <class Readings>
 Vec2 mean_vector(const Readings& r) {
   Vec2 sum(0, 0);
   if (r.size() == 0) return sum;
-  for (std::size_t i = 0; i < r.size(); ++i) sum += r[i] * unit(ray_angle(i));
+  for (std::size_t i = 0; i < r.size(); ++i)
+    if (r[i] != 0) sum += r[i] * ray_direction(i);  // a zero reading adds nothing
   return sum / static_cast<double>(r.size());
 }
 

@@ -121,20 +121,10 @@ World::World(const Scenario& s, const Layout& layout, WorldOptions options)
     if (site.solid) solid_depots_.push_back(j);
   }
   max_solid_radius_ = s.robots().radius_m();
-  for (std::uint32_t j : solid_depots_) max_solid_radius_ = std::max(max_solid_radius_, depots_[j].radius);
+  for (std::uint32_t j : solid_depots_)
+    max_solid_radius_ = std::max(max_solid_radius_, depots_[j].radius);
   for (const Rect& o : layout.obstacles) physics_.add_box(o);
-  for (const DepotSite& site : layout.depots)
-    if (site.marker > 0) {
-      physics_.add_post(site.position, site.marker);
-      markers_.push_back({site.position, site.marker});
-    }
-  proximity_ = s.robots().collision_rule() == scenario::PROXIMITY || s.robots().collision_rule() == scenario::IANT;
-  if (s.arena().sensed_walls()) {
-    const Rect& a = layout.arena;
-    const double t = 0.05;  // the walls' thickness: only their inner faces can be met
-    sensed_walls_ = {Rect{a.min_x - t, a.min_y - t, a.max_x + t, a.min_y}, Rect{a.min_x - t, a.max_y, a.max_x + t, a.max_y + t},
-                     Rect{a.min_x - t, a.min_y, a.min_x, a.max_y}, Rect{a.max_x, a.min_y, a.max_x + t, a.max_y}};
-  }
+  add_proximity_bodies(s, layout);
   Rng placement(s.seed(), Stream::kPlacement, 0);
   for (const Vec2& p : place_resources(s, layout, placement)) field_.add(p);
   const auto alg = s.algorithm();
@@ -174,6 +164,22 @@ World::World(const Scenario& s, const Layout& layout, WorldOptions options)
 }
 
 World::~World() = default;
+
+void World::add_proximity_bodies(const Scenario& s, const Layout& layout) {
+  for (const DepotSite& site : layout.depots)
+    if (site.marker > 0) {
+      physics_.add_post(site.position, site.marker);
+      markers_.push_back({site.position, site.marker});
+    }
+  const auto rule = s.robots().collision_rule();
+  proximity_ = rule == scenario::PROXIMITY || rule == scenario::IANT;
+  if (!s.arena().sensed_walls()) return;
+  const Rect& a = layout.arena;
+  const double t = 0.05;  // the walls' thickness: only their inner faces can be met
+  sensed_walls_ = {Rect{a.min_x - t, a.min_y - t, a.max_x + t, a.min_y},
+                   Rect{a.min_x - t, a.max_y, a.max_x + t, a.max_y + t},
+                   Rect{a.min_x - t, a.min_y, a.min_x, a.max_y}, Rect{a.max_x, a.min_y, a.max_x + t, a.max_y}};
+}
 
 void World::add_manifest(std::size_t index, Sense& out) const {
   // Senders within range of this body at the last tick, as both sides stood then: the same

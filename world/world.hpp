@@ -128,8 +128,10 @@ class World {
   void add_manifest(std::size_t index, Sense& out) const;
   void refresh_beacon_candidates(const Robot& r) const;
   void add_neighbors(std::uint32_t depot, Sense& out) const;
-  // The robot's proximity readings (robots.collision_rule: proximity).
+  // The robot's proximity readings (robots.collision_rule: proximity, iant).
   void add_proximity(std::uint32_t index, Sense& out) const;
+  // Zone markers (also solid in Bullet) and the walls the ring sees.
+  void add_proximity_bodies(const Scenario& s, const Layout& layout);
   // Calls offer(d2, j) for each solid body j (robots, then solid depots) within the collision
   // sensing radius of p, except `self`.
   template <class Offer>
