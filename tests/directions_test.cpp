@@ -62,26 +62,11 @@ TEST(Directions, Chapter3FourNestsCollectMoreThanTheCpfa) {
   }
 }
 
-double time88(const RunResult& r);
-
-TEST(Directions, Chapter5StaticMpfaIsFasterThanTheCpfa) {
-  const Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
-  std::printf("ch. 5 set 1 (24 robots, 384 resources), median time to 88%% over %u runs:\n",
-              kReplicates);
-  for (auto d : kDistributions) {
-    const double cpfa = median_of(s, scenario::CPFA, d, time88);
-    const double mpfa = median_of(s, scenario::MPFA_STATIC, d, time88);
-    std::printf("  %-20s CPFA %7.1f s  MPFA static %7.1f s  (%.0f%% faster)\n",
-                distribution_name(d).c_str(), cpfa, mpfa, 100 * (1 - mpfa / cpfa));
-    EXPECT_LT(mpfa, cpfa) << distribution_name(d);
-  }
-}
-
 double time88(const RunResult& r) {
   return r.metrics.time_to_fraction_s.value_or(r.metrics.sim_seconds * 10);
 }
 
-TEST(Directions, Chapter5DynamicDepotsAreFasterThanTheCpfaAndOnClustersThanStaticOnes) {
+TEST(Directions, Chapter5StaticAndDynamicDepotsAreFasterThanTheCpfaAndDynamicThanStatic) {
   const Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
   std::printf("ch. 5 set 1, median time to 88%% over %u runs (each cell with the research code's set):\n",
               kReplicates);
@@ -95,6 +80,7 @@ TEST(Directions, Chapter5DynamicDepotsAreFasterThanTheCpfaAndOnClustersThanStati
                 "static)  global static %7.1f  global dynamic %7.1f\n",
                 distribution_name(d).c_str(), cpfa, st, dyn, 100 * (1 - dyn / cpfa), 100 * (1 - dyn / st), gs,
                 gd);
+    EXPECT_LT(st, cpfa) << distribution_name(d);
     EXPECT_LT(dyn, cpfa) << distribution_name(d);
     EXPECT_LT(dyn, st) << distribution_name(d);
     EXPECT_LT(gd, cpfa) << distribution_name(d);
