@@ -134,10 +134,11 @@ void CpfaController::depart_informed(const Vec2& goal) {
   trip_deadline_.reset();
   if (config_.informed_trip_patience > 0) {
     // A half turn on the spot and the straight drive, times the patience.
-    const double straight_s =
-        std::sqrt(distance_sq(pos_, target_)) / config_.forward_speed + kPi / config_.rotation_speed;
+    const double straight_s = std::sqrt(distance_sq(pos_, target_)) / config_.forward_speed +
+                              kPi / config_.rotation_speed;
     const double patience_s = config_.informed_trip_patience * straight_s;
-    trip_deadline_ = tick_ + static_cast<std::uint32_t>(std::ceil(patience_s * config_.tick_rate_hz));
+    trip_deadline_ =
+        tick_ + static_cast<std::uint32_t>(std::ceil(patience_s * config_.tick_rate_hz));
   }
   ++goal_seq_;
   goal_remembered_ = true;  // the world applies the odometry error of ch. 5.6.1 to this trip
@@ -390,14 +391,17 @@ Command CpfaController::step(const Sense& s, const Inbox& in, Outbox& out) {
         break;
       case Phase::kDeparting: done = departing(m); break;
       case Phase::kSearching: done = searching(s, cmd, m); break;
-      case Phase::kSurveying: done = surveying(m); break;
+      case Phase::kSurveying:
+        done = surveying(m);
+        break;
       case Phase::kReturning: done = returning(s, cmd, out, m); break;
       case Phase::kAtDepot: done = at_depot(in, m); break;
     }
     if (done) break;
     m = {};
   }
-  motion::drive(cmd, avoidance_, config_, s, heading_, m, moving_phase(), activity_of(phase_), rng_);
+  motion::drive(cmd, avoidance_, config_, s, heading_, m, moving_phase(), activity_of(phase_),
+                rng_);
   cmd.goal_seq = goal_seq_;
   cmd.goal_remembered = goal_remembered_;
   cmd.goal = target_;

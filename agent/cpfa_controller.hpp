@@ -63,7 +63,7 @@ class CpfaController {
   void depart_informed(const Vec2& goal);
   void begin_search(bool informed);
   void next_search_step();
-  bool step_done() const;  // the current search step has ended (robots.search_steps)
+  bool step_done() const;             // the current search step has ended (robots.search_steps)
   void begin_return(const Sense& s);  // choose_depot, then start_return
   void choose_depot(const Sense& s);  // the nearest live depot (home_only: the home zone)
   void start_return();

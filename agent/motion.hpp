@@ -196,9 +196,12 @@ class Avoidance {
  public:
   bool active() const {
     switch (rule_) {
-      case scenario::PROXIMITY: return proximity_.active();
-      case scenario::IANT: return iant_.active();
-      default: return cone_.active();
+      case scenario::PROXIMITY:
+        return proximity_.active();
+      case scenario::IANT:
+        return iant_.active();
+      default:
+        return cone_.active();
     }
   }
   void reset() {
@@ -211,9 +214,12 @@ class Avoidance {
   bool every_phase() const { return rule_ == scenario::PROXIMITY; }
   Motion apply(const RobotConfig& c, const Sense& s, double heading, Motion m, Rng& rng) {
     switch (rule_) {
-      case scenario::PROXIMITY: return proximity_.apply(c, s, m, rng);
-      case scenario::IANT: return iant_.apply(c, s, m, rng);
-      default: return cone_.apply(c, s, heading, m);
+      case scenario::PROXIMITY:
+        return proximity_.apply(c, s, m, rng);
+      case scenario::IANT:
+        return iant_.apply(c, s, m, rng);
+      default:
+        return cone_.apply(c, s, heading, m);
     }
   }
 
@@ -226,8 +232,8 @@ class Avoidance {
 
 // The tick's wheels: avoidance overrides the task's motion (while the robot moves and neither
 // picks up nor drops, under the cone rule); the activity says which of the two drove it.
-inline void drive(Command& cmd, Avoidance& avoidance, const RobotConfig& c, const Sense& s, double heading,
-                  Motion m, bool moving, Activity task, Rng& rng) {
+inline void drive(Command& cmd, Avoidance& avoidance, const RobotConfig& c, const Sense& s,
+                  double heading, Motion m, bool moving, Activity task, Rng& rng) {
   if (avoidance.every_phase() || (moving && !cmd.pickup && !cmd.drop)) {
     m = avoidance.apply(c, s, heading, m, rng);
   } else {

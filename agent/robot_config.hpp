@@ -22,7 +22,7 @@ struct RobotConfig {
   double angle_tolerance = 0.1;
   bool survey = true;
   scenario::CollisionRule collision_rule = scenario::PROXIMITY;
-  double avoidance_cone = 37.5 * kPi / 180;         // proximity: trigger angle (rad)
+  double avoidance_cone = 37.5 * kPi / 180;                 // proximity: trigger angle (rad)
   double avoidance_delay_min = 0, avoidance_delay_max = 1;  // s: turns driven forward after one
   std::uint32_t probability_check_ticks = 160;  // p_s and p_r are sampled on these ticks
   bool timed_search_steps = false;              // robots.search_steps: timed

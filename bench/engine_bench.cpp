@@ -75,6 +75,10 @@ BENCHMARK(BM_Ch5Set1_24Robots)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 // This VM's neighbours make single runs vary by 30% or more: five of each, and read the medians.
 BENCHMARK(BM_Ch6Density)->Arg(100)->Arg(1000)->Arg(5000)->Unit(benchmark::kMillisecond)->Iterations(1)
     ->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK(BM_Ch6DensityProximity)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1)
-    ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Ch6DensityProximity)
+    ->Arg(1000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 BENCHMARK_MAIN();

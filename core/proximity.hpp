@@ -16,7 +16,9 @@ inline constexpr std::size_t kRays = 24;
 inline constexpr double kRange = 0.1;  // m beyond the body's rim
 
 // Ray i points this far from the heading (counter-clockwise): 7.5 + 15 i degrees.
-inline double ray_angle(std::size_t i) { return kPi / 24 + static_cast<double>(i) * kPi / 12; }
+inline double ray_angle(std::size_t i) {
+  return kPi / 24 + static_cast<double>(i) * kPi / 12;
+}
 
 // unit(ray_angle(i)), computed once: the robot-frame direction of each ray.
 inline const Vec2& ray_direction(std::size_t i) {
@@ -71,7 +73,8 @@ inline double hit_box(const Vec2& origin, const Vec2& u, const Rect& box) {
 // One robot's ring at one tick: each ray keeps the nearest body it meets.
 class Ring {
  public:
-  Ring(const Vec2& centre, double heading, double rim) : centre_(centre), heading_(heading), rim_(rim) {
+  Ring(const Vec2& centre, double heading, double rim)
+      : centre_(centre), heading_(heading), rim_(rim) {
     for (double& h : hit_) h = -1;
   }
   // Bodies farther than this from the centre (plus their radius) meet no ray.

@@ -1,21 +1,21 @@
 // YAML onto the Protobuf scenario schema by reflection, then defaults, overrides and validation.
 #include "core/scenario.hpp"
 
-#include "core/faults.hpp"
-
 #include <google/protobuf/descriptor.h>
 #include <google/protobuf/reflection.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "core/faults.hpp"
 
 namespace swarm {
 namespace {
@@ -354,7 +354,8 @@ YAML::Node read_yaml_file(const std::filesystem::path& p, const std::string& wha
   try {
     return YAML::Load(std::string(std::istreambuf_iterator<char>(in), {}));
   } catch (const YAML::Exception& e) {
-    throw ScenarioError({p.string() + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg});
+    throw ScenarioError(
+        {p.string() + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg});
   }
 }
 
@@ -382,7 +383,8 @@ void load_parameter_table(Scenario& s, const std::string& folder) {
   std::error_code ec;
   for (const auto& e : std::filesystem::directory_iterator(folder, ec))
     if (e.path().extension() == ".yaml") files.push_back(e.path());
-  if (ec || files.empty()) throw ScenarioError({"parameter_table: no *.yaml parameter sets in " + folder});
+  if (ec || files.empty())
+    throw ScenarioError({"parameter_table: no *.yaml parameter sets in " + folder});
   std::sort(files.begin(), files.end());  // a fixed order, whatever the file system's
   s.clear_parameter_sets();
   std::vector<std::string> problems;
@@ -391,7 +393,8 @@ void load_parameter_table(Scenario& s, const std::string& folder) {
     YamlToProto walker(f.string());
     walker.message(read_yaml_file(f, "parameter_table"), &set, "");
     problems.insert(problems.end(), walker.problems.begin(), walker.problems.end());
-    if (set.algorithm() == scenario::ALGORITHM_UNSPECIFIED || set.distribution() == scenario::DISTRIBUTION_UNSPECIFIED)
+    if (set.algorithm() == scenario::ALGORITHM_UNSPECIFIED ||
+        set.distribution() == scenario::DISTRIBUTION_UNSPECIFIED)
       problems.push_back(f.string() + ": a parameter set needs its algorithm and distribution");
     *s.add_parameter_sets() = set;
   }
@@ -409,7 +412,8 @@ Scenario load_scenario_file(const std::string& path) {
     merge_parameters_file(s, beside(path, s.parameters_file()));
     s.clear_parameters_file();  // now held inline: a copy written elsewhere stays complete
   }
-  if (!s.parameter_table().empty()) load_parameter_table(s, beside(path, s.parameter_table()).string());
+  if (!s.parameter_table().empty())
+    load_parameter_table(s, beside(path, s.parameter_table()).string());
   return s;
 }
 

@@ -45,7 +45,8 @@ Sense sample_sense() {
   s.resources.push_back({11, Vec2(0.1, 0.2)});
   s.resources.push_back({4000000000u, Vec2(-4.9, 4.9)});
   s.neighbors.push_back({Vec2(0.1, -0.2)});
-  for (std::size_t i = 0; i < s.proximity.capacity(); ++i) s.proximity.push_back(i % 5 ? 0.0 : 0.1 + 0.037 * i);
+  for (std::size_t i = 0; i < s.proximity.capacity(); ++i)
+    s.proximity.push_back(i % 5 ? 0.0 : 0.1 + 0.037 * i);
   s.beacons.push_back({2, Vec2(2.5, 2.5), 0.25});
   s.beacons.push_back({0, Vec2(-2.5, -2.5), 0.15, false});
   s.has_oracle_goal = true;

@@ -34,7 +34,7 @@ constexpr motion::Motion kTask{0.16, 0.0};
 TEST(ProximityRing, ReadsAsTheFootBot) {
   EXPECT_EQ(proximity::reading(0.0), 1.0);
   EXPECT_NEAR(proximity::reading(0.1), 0.1, 1e-3);  // end of the ray
-  const Sense s = sense(0, {{0.2, 0}});  // 3 cm rim to rim, dead ahead
+  const Sense s = sense(0, {{0.2, 0}});             // 3 cm rim to rim, dead ahead
   ASSERT_EQ(s.proximity.size(), proximity::kRays);
   // The four front rays (+-7.5, +-22.5 degrees) see it, symmetrically; no other ray does.
   EXPECT_GT(s.proximity[0], s.proximity[1]);
@@ -50,9 +50,10 @@ TEST(ProximityRing, ReadsAsTheFootBot) {
 TEST(ProximityRing, BoxesAreSeenAlongTheRays) {
   Sense s;
   proximity::Ring ring(Vec2(0, 0), kPi / 2, kRim);  // facing +y
-  ring.box({-1, 0.12, 1, 0.5});                         // a wall 3.5 cm beyond the rim
+  ring.box({-1, 0.12, 1, 0.5});                     // a wall 3.5 cm beyond the rim
   ring.read(s.proximity);
-  EXPECT_NEAR(s.proximity[0], proximity::reading((0.12 - kRim * std::cos(kPi / 24)) / std::cos(kPi / 24)), 1e-12);
+  EXPECT_NEAR(s.proximity[0],
+              proximity::reading((0.12 - kRim * std::cos(kPi / 24)) / std::cos(kPi / 24)), 1e-12);
   EXPECT_EQ(s.proximity[12], 0.0);  // behind
 }
 
@@ -89,10 +90,13 @@ TEST(ProximityAvoidance, TurnsThenStepsWithTheRandomDelay) {
     motion::ProximityAvoidance a;
     Rng rng(seed), copy(seed);
     const std::uint32_t t0 = 100;
-    const std::uint32_t forward_until = t0 + static_cast<std::uint32_t>(copy.uniform() * c.tick_rate_hz);
+    const std::uint32_t forward_until =
+        t0 + static_cast<std::uint32_t>(copy.uniform() * c.tick_rate_hz);
     a.apply(c, sense(t0, {{0.2, 30.0}}), kTask, rng);
-    const auto turn = static_cast<std::uint32_t>(std::ceil(30.0 * kPi / 180 / c.rotation_speed * c.tick_rate_hz));
-    const auto step = static_cast<std::uint32_t>(std::ceil(c.search_step / c.forward_speed * c.tick_rate_hz));
+    const auto turn =
+        static_cast<std::uint32_t>(std::ceil(30.0 * kPi / 180 / c.rotation_speed * c.tick_rate_hz));
+    const auto step =
+        static_cast<std::uint32_t>(std::ceil(c.search_step / c.forward_speed * c.tick_rate_hz));
     std::uint32_t t = t0 + 1;
     for (; t < t0 + turn; ++t) {
       const motion::Motion m = a.apply(c, sense(t, {}), kTask, rng);
@@ -119,7 +123,8 @@ TEST(ProximityAvoidance, TheTasksTurnsAreDrivenForwardDuringTheDelay) {
   const RobotConfig c = config();
   motion::ProximityAvoidance a;
   Rng rng(3), copy(3);
-  const std::uint32_t forward_until = 10 + static_cast<std::uint32_t>(copy.uniform() * c.tick_rate_hz);
+  const std::uint32_t forward_until =
+      10 + static_cast<std::uint32_t>(copy.uniform() * c.tick_rate_hz);
   a.apply(c, sense(10, {{0.2, 0.0}}), kTask, rng);  // dead ahead: a turn of at most a tick
   std::uint32_t t = 11;
   // Past the turn and the step, a turn on the spot the task asks for is still driven forward.
@@ -127,8 +132,10 @@ TEST(ProximityAvoidance, TheTasksTurnsAreDrivenForwardDuringTheDelay) {
   const motion::Motion spin{0.0, 1.0};
   for (; t < 60; ++t) {
     const motion::Motion m = a.apply(c, sense(t, {}), spin, rng);
-    if (t <= forward_until) EXPECT_EQ(m.v, c.forward_speed) << t;
-    else EXPECT_EQ(m.w, 1.0) << t;
+    if (t <= forward_until)
+      EXPECT_EQ(m.v, c.forward_speed) << t;
+    else
+      EXPECT_EQ(m.w, 1.0) << t;
   }
 }
 
@@ -136,15 +143,17 @@ TEST(ProximityAvoidance, RechecksEveryTickAndRestartsTheTurn) {
   const RobotConfig c = config();
   motion::ProximityAvoidance a;
   Rng rng(7);
-  a.apply(c, sense(0, {{0.2, 30.0}}), kTask, rng);   // a long turn begins
+  a.apply(c, sense(0, {{0.2, 30.0}}), kTask, rng);  // a long turn begins
   const Sense again = sense(1, {{0.2, 10.0}});
   a.apply(c, again, kTask, rng);  // still ahead: the turn restarts, shorter
   EXPECT_TRUE(a.active());
   const Vec2 v = proximity::mean_vector(again.proximity);
   const double angle = std::atan2(v.y(), v.x());
   ASSERT_LT(angle, 20.0 * kPi / 180);
-  const auto turn = static_cast<std::uint32_t>(std::ceil(angle / c.rotation_speed * c.tick_rate_hz));
-  const auto step = static_cast<std::uint32_t>(std::ceil(c.search_step / c.forward_speed * c.tick_rate_hz));
+  const auto turn =
+      static_cast<std::uint32_t>(std::ceil(angle / c.rotation_speed * c.tick_rate_hz));
+  const auto step =
+      static_cast<std::uint32_t>(std::ceil(c.search_step / c.forward_speed * c.tick_rate_hz));
   // (turn - 1) ticks of turning left, then the step, then the task's own motion.
   std::uint32_t overridden = 0;
   for (std::uint32_t t = 2; t < 80; ++t) {
@@ -201,7 +210,7 @@ TEST(IantAvoidance, ArcsAwayFromTheSideTheMeanVectorPointsTo) {
     EXPECT_TRUE(a.active()) << bearing;
     EXPECT_NEAR(m.v, 0.75 * 1.9 * 0.07, 1e-12) << bearing;  // an arc, not a turn on the spot
     const double angle = std::atan2(std::sin(bearing * kPi / 180), std::cos(bearing * kPi / 180));
-    EXPECT_EQ(m.w < 0, angle > 0) << bearing;  // obstacle on the left: arc right, and back
+    EXPECT_EQ(m.w<0, angle> 0) << bearing;  // obstacle on the left: arc right, and back
   }
 }
 

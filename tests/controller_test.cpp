@@ -173,7 +173,8 @@ TEST(Controller, AnInformedTripThatCannotArriveBecomesASearch) {
     ASSERT_TRUE(d.c.informed_trip());
     const std::uint32_t left = t;
     // Held 1 m short of the site: it never arrives.
-    for (; t < left + 3000 && d.c.phase() == Phase::kDeparting; ++t) d.step(sense_at(t, {1.3, 1.3}));
+    for (; t < left + 3000 && d.c.phase() == Phase::kDeparting; ++t)
+      d.step(sense_at(t, {1.3, 1.3}));
     const double straight_s = std::hypot(1.9, 2.0) / cfg.forward_speed + kPi / cfg.rotation_speed;
     if (patience > 0) {
       EXPECT_EQ(d.c.phase(), Phase::kSearching);

@@ -68,8 +68,9 @@ double time88(const RunResult& r) {
 
 TEST(Directions, Chapter5StaticAndDynamicDepotsAreFasterThanTheCpfaAndDynamicThanStatic) {
   const Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
-  std::printf("ch. 5 set 1, median time to 88%% over %u runs (each cell with the research code's set):\n",
-              kReplicates);
+  std::printf(
+      "ch. 5 set 1, median time to 88%% over %u runs (each cell with the research code's set):\n",
+      kReplicates);
   for (auto d : kDistributions) {
     const double cpfa = median_of(s, scenario::CPFA, d, time88);
     const double st = median_of(s, scenario::MPFA_STATIC, d, time88);
@@ -109,7 +110,8 @@ TEST(Directions, Chapter5OnUniformResourcesDynamicDepotsWithTheirEvolvedSetBeatS
 
 TEST(Directions, Chapter5CentralDeliveryIsFasterThanACpfaOf28Robots) {
   Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
-  load_parameter_table(s, SWARM_SOURCE_DIR "/scenarios/params/ch5-set4");  // as `swarm experiment ch5-set4`
+  load_parameter_table(
+      s, SWARM_SOURCE_DIR "/scenarios/params/ch5-set4");  // as `swarm experiment ch5-set4`
   Scenario cpfa28 = s;
   cpfa28.mutable_robots()->set_count(28);  // the 4 mobile depots become searching robots
   std::printf("ch. 5.7.5, median time to 88%% over %u runs:\n", kReplicates);

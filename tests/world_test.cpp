@@ -61,7 +61,7 @@ void expect_valid_placement(const Scenario& s) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     EXPECT_TRUE(area.contains(p[i]));
     for (const auto& d : l.depots)
-      EXPECT_GE(std::sqrt(distance_sq(p[i], d.position)), (d.clear > 0 ? d.clear : d.radius) + r);
+      EXPECT_GE(std::sqrt(distance_sq(p[i], d.position)), d.resource_free_radius() + r);
     for (std::size_t j = i + 1; j < p.size(); ++j)
       ASSERT_GE(std::sqrt(distance_sq(p[i], p[j])), 2 * r - 1e-12);
   }

@@ -171,7 +171,8 @@ Layout make_layout(const Scenario& s) {
   if (central_nest(s)) {
     // One central nest: with the area of all the scenario's nests together (ch. 3.5.2), or as
     // the ch. 5 code had it, of one zone's size.
-    const double scale = d.cpfa_nest() == scenario::ONE_ZONE ? 1.0 : std::sqrt(static_cast<double>(d.count()));
+    const double scale =
+        d.cpfa_nest() == scenario::ONE_ZONE ? 1.0 : std::sqrt(static_cast<double>(d.count()));
     l.depots.push_back({Vec2(0, 0), d.radius_m() * scale});
   } else if (d.placement() == scenario::EXPLICIT) {
     for (const auto& p : d.positions()) l.depots.push_back({Vec2(p.x(), p.y()), d.radius_m()});
@@ -181,7 +182,8 @@ Layout make_layout(const Scenario& s) {
   l.zones = static_cast<std::uint32_t>(l.depots.size());
   // Markers stand only at zones that never move (the moving depots of ch. 5 are bare floor).
   for (auto& z : l.depots) {
-    if (!moving_depots(s) && s.algorithm() != scenario::MPFA_GLOBAL_STATIC) z.marker = d.marker_radius_m();
+    if (!moving_depots(s) && s.algorithm() != scenario::MPFA_GLOBAL_STATIC)
+      z.marker = d.marker_radius_m();
     z.clear = d.clear_radius_m();
   }
   if (s.algorithm() == scenario::MPFA_CENTRAL) {

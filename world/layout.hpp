@@ -27,7 +27,9 @@ struct DepotSite {
   bool solid = false;  // collides with robots, depots and walls
   // A solid cylinder at a static zone's centre (depots.marker_radius_m), 0: none.
   double marker = 0;
-  double clear = 0;  // resources are placed farther than this from the centre (0: radius)
+  double clear = 0;  // depots.clear_radius_m (0: the delivery radius)
+  // Resources are placed farther than this (plus their radius) from the centre.
+  double resource_free_radius() const { return clear > 0 ? clear : radius; }
 };
 
 struct RobotStart {

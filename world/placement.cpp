@@ -13,7 +13,8 @@ Placer::Placer(const Rect& usable, double radius, const std::vector<DepotSite>& 
 bool Placer::free(const Vec2& p) const {
   if (!usable_.contains(p)) return false;
   for (const auto& z : zones_)
-    if (distance_sq(p, z.position) < std::pow((z.clear > 0 ? z.clear : z.radius) + radius_, 2)) return false;
+    if (distance_sq(p, z.position) < std::pow(z.resource_free_radius() + radius_, 2))
+      return false;
   // Clear of obstacles by two diameters, so that a robot can reach the resource.
   for (const auto& o : obstacles_)
     if (o.inset(-4 * radius_).contains(p)) return false;

@@ -178,7 +178,8 @@ void World::add_proximity_bodies(const Scenario& s, const Layout& layout) {
   const double t = 0.05;  // the walls' thickness: only their inner faces can be met
   sensed_walls_ = {Rect{a.min_x - t, a.min_y - t, a.max_x + t, a.min_y},
                    Rect{a.min_x - t, a.max_y, a.max_x + t, a.max_y + t},
-                   Rect{a.min_x - t, a.min_y, a.min_x, a.max_y}, Rect{a.max_x, a.min_y, a.max_x + t, a.max_y}};
+                   Rect{a.min_x - t, a.min_y, a.min_x, a.max_y},
+                   Rect{a.max_x, a.min_y, a.max_x + t, a.max_y}};
 }
 
 void World::add_manifest(std::size_t index, Sense& out) const {
@@ -308,7 +309,8 @@ void World::add_proximity(std::uint32_t index, Sense& out) const {
   proximity::Ring ring(r.position, r.heading, rim);
   robot_grid_.for_each_near(r.position, ring.reach() + max_solid_radius_, [&](std::uint32_t j) {
     if (j == index) return;
-    ring.disc(grid_point(j), j < robots_.size() ? rim : depots_[solid_depots_[j - robots_.size()]].radius);
+    ring.disc(grid_point(j),
+              j < robots_.size() ? rim : depots_[solid_depots_[j - robots_.size()]].radius);
   });
   for (const auto& m : markers_) ring.disc(m.centre, m.radius);
   for (const Rect& b : layout_.obstacles) ring.box(b);

@@ -170,10 +170,10 @@ class World {
     Vec2 centre;
     double radius;
   };
-  std::vector<Marker> markers_;  // solid cylinders at static zones' centres
-  bool proximity_ = false;       // robots read the proximity ring
+  std::vector<Marker> markers_;     // solid cylinders at static zones' centres
+  bool proximity_ = false;          // robots read the proximity ring
   std::vector<Rect> sensed_walls_;  // arena.sensed_walls: the four walls, for the ring
-  double max_solid_radius_ = 0;  // of robots and solid depots
+  double max_solid_radius_ = 0;     // of robots and solid depots
   double depot_cell_ = 1;
   std::vector<Vec2> positions_;  // physics handles: robots, then depots
   Rng replenish_rng_;

@@ -80,7 +80,8 @@ Sense from_c(const swarmdds_Sense& s) {
     const auto& b = s.beacons._buffer[i];
     o.beacons.push_back({b.depot, from_c(b.position), b.radius, b.open});
   }
-  for (std::uint32_t i = 0; i < s.proximity._length; ++i) o.proximity.push_back(s.proximity._buffer[i]);
+  for (std::uint32_t i = 0; i < s.proximity._length; ++i)
+    o.proximity.push_back(s.proximity._buffer[i]);
   for (std::uint32_t i = 0; i < s.manifest._length; ++i) {
     const auto& m = s.manifest._buffer[i];
     o.manifest.push_back({m.sender, {m.pheromones, m.depot_status}});
