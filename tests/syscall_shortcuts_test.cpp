@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
@@ -32,8 +33,8 @@ TEST(SyscallShortcuts, LibrariesResolveThemToTheExecutable) {
 TEST(SyscallShortcuts, GettidIsEachThreadsOwnId) {
   EXPECT_EQ(syscall(SYS_gettid), gettid());
   EXPECT_EQ(syscall(SYS_gettid), syscall(SYS_gettid));
-  std::vector<long> ids(4);
-  std::vector<bool> same(4);
+  std::array<long, 4> ids{};
+  std::array<bool, 4> same{};  // not vector<bool>: its bits share words, so threads would race
   std::vector<std::thread> threads;
   for (int i = 0; i < 4; ++i)
     threads.emplace_back([&, i] {
