@@ -491,12 +491,12 @@ void apply_overrides(Scenario& s, const Overrides& o) {
   if (!problems.empty()) throw ScenarioError(problems);
 }
 
-double transport_dock_distance(const Scenario& s) {
-  return s.depots().radius_m() + s.transport().depot_radius_m() + 0.02;
+double transport_dock_distance(const Scenario& s, double zone_radius) {
+  return zone_radius + s.transport().depot_radius_m() + 0.02;
 }
 
-double transport_reach(const Scenario& s) {
-  return std::hypot(transport_dock_distance(s), s.transport().lane_offset_m()) + 0.05;
+double transport_reach(const Scenario& s, double zone_radius) {
+  return std::hypot(transport_dock_distance(s, zone_radius), s.transport().lane_offset_m()) + 0.05;
 }
 
 ForagingParams foraging_params(const Scenario& s) {

@@ -54,10 +54,10 @@ std::vector<std::string> validate(const Scenario& s);
 // validate() and throw ScenarioError when anything is wrong.
 void check(const Scenario& s);
 
-// ch. 6: how far from a zone's centre delivery depots dock (the world's reach for loading and
-// unloading is this plus the lane offset and a margin).
-double transport_dock_distance(const Scenario& s);
-double transport_reach(const Scenario& s);
+// ch. 6: how far from the centre of a zone of `zone_radius` delivery depots dock (the world's
+// reach for loading and unloading is this plus the lane offset and a margin).
+double transport_dock_distance(const Scenario& s, double zone_radius);
+double transport_reach(const Scenario& s, double zone_radius);
 
 // The 7 parameters in effect: the file's values over the cell's parameter set (if the
 // scenario has one for its algorithm and distribution) over the algorithm's shipped set.

@@ -17,7 +17,8 @@ std::variant<StaticDepot, MovingDepot, TransportDepot> make(const Scenario& s, s
     t.capacity = site.capacity;
     t.speed = site.speed;
     t.lane_offset = s.transport().lane_offset_m();
-    t.dock_distance = transport_dock_distance(s);
+    t.dock_source = transport_dock_distance(s, site.source_radius);
+    t.dock_destination = transport_dock_distance(s, site.destination_radius);
     const double patience_s = s.transport().patience_s() > 0
                                   ? s.transport().patience_s()
                                   : 2 * std::sqrt(distance_sq(t.source, t.destination)) / t.speed;

@@ -21,6 +21,7 @@ struct DepotSiteInfo {
   // ch. 6 delivery depots: the route between two zones, capacity and speed.
   bool delivery = false;
   Vec2 source{0, 0}, destination{0, 0};
+  double source_radius = 0, destination_radius = 0;  // the two zones' delivery radii
   double capacity = 0, speed = 0;
 };
 
@@ -40,6 +41,8 @@ DepotSiteInfo site_info(const Layout& l, std::uint32_t j) {
     info.delivery = true;
     info.source = l.depots[d.source].position;
     info.destination = l.depots[d.destination].position;
+    info.source_radius = l.depots[d.source].radius;
+    info.destination_radius = l.depots[d.destination].radius;
     info.capacity = d.capacity;
     info.speed = d.speed;
   }

@@ -30,8 +30,8 @@ TransportDepot::TransportDepot(std::uint32_t /*index: its route says all it need
                                const TransportConfig& config)
     : config_(config), normal_(right_of(config.source, config.destination)) {
   const Vec2 u(-normal_.y(), normal_.x());  // along the route, source to destination
-  dock_source_ = config.source + config.dock_distance * u;
-  dock_destination_ = config.destination - config.dock_distance * u;
+  dock_source_ = config.source + config.dock_source * u;
+  dock_destination_ = config.destination - config.dock_destination * u;
 }
 
 bool TransportDepot::blocked_ahead(const Sense& s) const {

@@ -15,8 +15,8 @@ struct TransportConfig {
   double speed = 0.16;
   double lane_offset = 0.12;  // keep right of the route, so that the two directions pass
   // Depots dock this far from a zone's centre, at its rim on the route's side, so that they
-  // do not stand where searching robots drop (zone radius + depot radius + a gap).
-  double dock_distance = 0.3;
+  // do not stand where searching robots drop (zone radius + depot radius + a gap), at each end.
+  double dock_source = 0.3, dock_destination = 0.3;
   double arrival_tolerance = 0.03;  // pushed by others, a depot counts as there this close
   // A depot holding resources leaves after waiting this many ticks for a full load.
   std::uint32_t patience_ticks = 0;

@@ -8,15 +8,18 @@ description: "ch. 6 Set III, N_r = 16, A = 20 x 20 m"
 algorithm: mpfa_t
 seed: 1
 arena: {width_m: 20, height_m: 20}
-# Pinned to the rules these figures were measured with (docs/model.md): the ch. 6 code's rule (proximity, cone 80 deg, delay 0.5-1 s) is not rerun yet.
-robots: {count: 64, collision_rule: cone, search_steps: on_arrival, informed_trip_patience: 0}
-depots: {radius_m: 0.15}
+# The ch. 6 code's avoidance (Transportation_MPFA/source/Base/BaseController.cpp @e71babf): the
+# proximity rule with an 80-deg cone and U(0.5, 1) s of forward turns.
+robots: {count: 64, avoidance_cone_deg: 80, avoidance_delay_min_s: 0.5, avoidance_delay_max_s: 1.0}
+# NestRadius 0.20 in that code's XMLs of this size; zones above the leaves grow by sqrt(1 + levels above the leaves).
+depots: {radius_m: 0.20}
 resources:
   distribution: random
   count: 400
   radius_m: 0.05
   replenish: true
 transport:
+  zone_radius_by_level: true
   regions: 16
   scale_capacity: true
   base_capacity: 4

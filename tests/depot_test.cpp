@@ -215,7 +215,7 @@ TEST(TransportDepot, LoadsCarriesOnTheRightLaneUnloadsAndReturnsOnTheOther) {
   t.destination = Vec2(4, 0);
   t.capacity = 4;
   t.lane_offset = 0.12;
-  t.dock_distance = 0.3;
+  t.dock_source = t.dock_destination = 0.3;
   t.patience_ticks = 100;
   TransportDepot d(0, t);
   // Docks: loading on the return lane at the source's rim, unloading on the outbound lane.
@@ -273,7 +273,7 @@ TEST(TransportDepot, TrafficRulesQueueOnTheReturnLaneOnly) {
   t.destination = Vec2(8, 0);  // return lane y = +0.12 from x = 7.7 down to 0.3
   t.capacity = 4;
   t.lane_offset = 0.12;
-  t.dock_distance = 0.3;
+  t.dock_source = t.dock_destination = 0.3;
   t.patience_ticks = 100;
   t.traffic = true;
   t.follow_distance = 0.25;

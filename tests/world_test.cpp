@@ -357,6 +357,37 @@ TEST(World, RunsConserveResourcesAndStopOnTime) {
   EXPECT_EQ(w.metrics().event_log_sha256.size(), 64u);
 }
 
+// The ch. 6 code's zones grow towards the centre as sqrt(1 + levels above the leaves), and the
+// delivery depots dock at each end's own rim.
+TEST(Layout, ZonesGrowByLevelAndDepotsDockAtEachRim) {
+  Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch6-set1-r16.yaml");
+  ASSERT_TRUE(s.transport().zone_radius_by_level());
+  const double r = s.depots().radius_m();
+  for (const auto alg : {scenario::MPFA_T, scenario::MPFA_EXPLOSION}) {
+    s.set_algorithm(alg);
+    const Layout l = make_layout(s);
+    std::map<DepotRole, std::vector<double>> radii;
+    for (const auto& d : l.depots)
+      if (d.role != DepotRole::kDelivery) radii[d.role].push_back(d.radius);
+    ASSERT_EQ(radii[DepotRole::kCentral].size(), 1u);
+    EXPECT_NEAR(radii[DepotRole::kCentral][0], r * std::sqrt(3.0), 1e-12);  // 2 levels above
+    ASSERT_EQ(radii[DepotRole::kZone].size(), 16u);
+    for (double z : radii[DepotRole::kZone]) EXPECT_DOUBLE_EQ(z, r);
+    for (double h : radii[DepotRole::kHub]) EXPECT_NEAR(h, r * std::sqrt(2.0), 1e-12);
+    EXPECT_EQ(radii[DepotRole::kHub].size(), alg == scenario::MPFA_T ? 4u : 0u);
+    // Every delivery depot starts outside its source zone's rim.
+    for (const auto& d : l.depots)
+      if (d.role == DepotRole::kDelivery) {
+        const auto& z = l.depots[static_cast<std::size_t>(d.source)];
+        EXPECT_GT((d.position - z.position).norm(), z.radius + d.radius);
+      }
+  }
+  s.mutable_transport()->set_zone_radius_by_level(false);
+  for (const auto& d : make_layout(s).depots)
+    if (d.role != DepotRole::kDelivery) EXPECT_DOUBLE_EQ(d.radius, r);
+  EXPECT_DOUBLE_EQ(transport_dock_distance(s, 0.5) - transport_dock_distance(s, 0.2), 0.3);
+}
+
 // Traffic rules: each route's delivery depots start on its return lane, a following distance or
 // more apart, the overflow on the outbound lane; and solid delivery depots sense what is near.
 TEST(Layout, TrafficRulesStartDeliveryDepotsAlongTheirLanes) {

@@ -55,18 +55,19 @@ namespace {
 // Traffic rules (ch. 6): a route's delivery depots start evenly spread along its return lane,
 // queued for their source zone (the lanes and docks of depot/transport_depot.hpp). What the lane
 // cannot hold at a following distance apart starts evenly on the outbound lane, empty.
-Vec2 lane_slot(const Scenario& s, const Vec2& source, const Vec2& destination, std::uint32_t k, std::uint32_t n) {
-  const Vec2 route = destination - source;
+Vec2 lane_slot(const Scenario& s, const DepotSite& source, const DepotSite& destination, std::uint32_t k,
+               std::uint32_t n) {
+  const Vec2 route = destination.position - source.position;
   const double d = route.norm();
-  if (d < 1e-9) return source;
+  if (d < 1e-9) return source.position;
   const Vec2 u = route / d, right(u.y(), -u.x());
-  const double dock = transport_dock_distance(s), lane = s.transport().lane_offset_m();
-  const double length = std::max(d - 2 * dock, 0.0);
+  const double dock = transport_dock_distance(s, source.radius), lane = s.transport().lane_offset_m();
+  const double length = std::max(d - dock - transport_dock_distance(s, destination.radius), 0.0);
   const double apart = std::max(2.5 * s.transport().depot_radius_m(), s.robots().collision_sensing_radius_m() + 0.05);
   const auto room = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(length / apart));
   const std::uint32_t back = std::min(n, room);
-  if (k < back) return source + dock * u - lane * right + (k + 0.5) * length / back * u;
-  return source + dock * u + lane * right + (k - back + 0.5) * length / (n - back) * u;
+  if (k < back) return source.position + dock * u - lane * right + (k + 0.5) * length / back * u;
+  return source.position + dock * u + lane * right + (k - back + 0.5) * length / (n - back) * u;
 }
 
 // Bodies on rings around a centre, `spacing` apart, starting just outside `inner`.
@@ -99,11 +100,14 @@ void transport_layout(const Scenario& s, Layout& l) {
                                                      : network::explosion_network(spec);
   l.transport = true;
   const auto leaves = static_cast<std::uint32_t>(net.size()) - spec.regions;
+  const std::uint32_t levels = network::network_levels(spec);
   for (const auto& z : net) {
     DepotSite d;
     d.position = z.position;
-    d.radius = s.depots().radius_m();
     const bool leaf = z.index >= leaves;
+    // The ch. 6 code's zones grow towards the centre (transport.zone_radius_by_level).
+    const double above_leaves = leaf ? 0.0 : static_cast<double>(levels - z.level);
+    d.radius = s.depots().radius_m() * (t.zone_radius_by_level() ? std::sqrt(1 + above_leaves) : 1.0);
     d.role = leaf ? DepotRole::kZone : (z.parent < 0 ? DepotRole::kCentral : DepotRole::kHub);
     d.final = z.parent < 0;
     l.depots.push_back(d);
@@ -113,7 +117,8 @@ void transport_layout(const Scenario& s, Layout& l) {
   const double r_depot = t.depot_radius_m();
   const double r_robot = s.robots().radius_m();
   const double spacing = std::max({2.5 * r_depot, 2.5 * r_robot, s.robots().collision_sensing_radius_m() + 0.05});
-  const double inner = s.depots().radius_m() + std::max(r_depot, r_robot) + 0.05;
+  // Just outside a zone's rim.
+  const auto inner = [&](const DepotSite& zone) { return zone.radius + std::max(r_depot, r_robot) + 0.05; };
   const std::uint32_t per_region = (s.robots().count() + spec.regions - 1) / spec.regions;
   for (const auto& z : net) {
     if (z.parent < 0) continue;
@@ -122,8 +127,8 @@ void transport_layout(const Scenario& s, Layout& l) {
       double angle = 0;
       d.position = l.forage_area.clamp(
           t.traffic_rules()
-              ? lane_slot(s, z.position, l.depots[static_cast<std::size_t>(z.parent)].position, k, z.depots)
-              : ring_slot(z.position, inner, spacing, (z.index >= leaves ? per_region : 0) + k, angle));
+              ? lane_slot(s, l.depots[z.index], l.depots[static_cast<std::size_t>(z.parent)], k, z.depots)
+              : ring_slot(z.position, inner(l.depots[z.index]), spacing, (z.index >= leaves ? per_region : 0) + k, angle));
       d.radius = r_depot;
       d.role = DepotRole::kDelivery;
       d.final = false;
@@ -143,7 +148,7 @@ void transport_layout(const Scenario& s, Layout& l) {
     RobotStart r;
     double angle = 0;
     r.position = l.arena.inset(r_robot + 0.01).clamp(
-        ring_slot(l.depots[home].position, inner, spacing, placed[region]++, angle));
+        ring_slot(l.depots[home].position, inner(l.depots[home]), spacing, placed[region]++, angle));
     r.heading = wrap_angle(angle);
     r.home_depot = home;
     r.region_bound = true;

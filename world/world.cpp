@@ -509,7 +509,7 @@ void World::transfer(std::uint32_t j, const Command& cmd) {
   Depot& d = depots_[j];
   if (cmd.pickup && d.load < d.capacity && d.source >= 0) {
     Depot& z = depots_[d.source];
-    if (z.alive && z.load > 0 && within_range(d.position, z.position, transport_reach(scenario_))) {
+    if (z.alive && z.load > 0 && within_range(d.position, z.position, transport_reach(scenario_, z.radius))) {
       const auto n = static_cast<std::uint32_t>(std::min<double>(z.load, d.capacity - d.load));
       z.load -= n;
       d.load += n;
@@ -518,7 +518,7 @@ void World::transfer(std::uint32_t j, const Command& cmd) {
   }
   if (cmd.drop && d.load > 0 && d.destination >= 0) {
     Depot& z = depots_[d.destination];
-    if (z.alive && within_range(d.position, z.position, transport_reach(scenario_))) {
+    if (z.alive && within_range(d.position, z.position, transport_reach(scenario_, z.radius))) {
       const std::uint32_t n = d.load;
       events_.add(tick_, "unload", "depot-%u -> depot-%d n=%u", j, d.destination, n);
       z.load += n;
