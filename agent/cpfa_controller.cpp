@@ -66,6 +66,7 @@ RobotConfig robot_config(const Scenario& s) {
   c.probability_check_ticks = std::max<std::uint32_t>(
       1, static_cast<std::uint32_t>(std::lround(s.timing().probability_check_period_s() * c.tick_rate_hz)));
   c.informed_clock_in_steps = s.timing().informed_decay_clock() == scenario::STEPS;
+  c.clock_start = s.timing().controller_clock_start();
   c.timed_search_steps = r.search_steps() == scenario::TIMED;
   c.informed_trip_patience = r.informed_trip_patience();
   const auto half_second = static_cast<std::uint32_t>(std::lround(0.5 * c.tick_rate_hz));
@@ -237,7 +238,7 @@ bool CpfaController::step_done() const {
   if (!config_.timed_search_steps) return d <= config_.target_tolerance;
   // The research code's Searching() runs every half second and, uninformed, compares the squared
   // distance with the tolerance: every step ends on its next half second, even if blocked.
-  if (tick_ % config_.search_period_ticks != 0) return false;
+  if ((tick_ + config_.clock_start) % config_.search_period_ticks != 0) return false;
   return d <= (informed_search_ ? config_.target_tolerance : std::sqrt(config_.target_tolerance));
 }
 

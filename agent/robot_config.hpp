@@ -25,6 +25,7 @@ struct RobotConfig {
   double avoidance_cone = 37.5 * kPi / 180;                 // proximity: trigger angle (rad)
   double avoidance_delay_min = 0, avoidance_delay_max = 1;  // s: turns driven forward after one
   std::uint32_t probability_check_ticks = 160;  // p_s and p_r are sampled on these ticks
+  std::uint32_t clock_start = 1;                // the periodic checks' clock on the first tick
   bool timed_search_steps = false;              // robots.search_steps: timed
   double informed_trip_patience = 0;            // x the straight travel time; 0: no limit
   std::uint32_t search_period_ticks = 16;       // timed: steps are chosen on these ticks (0.5 s)

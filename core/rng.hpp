@@ -14,6 +14,7 @@ enum class Stream : std::uint64_t {
   kReplenish = 5,   // new resources placed after pickups
   kEvolution = 6,   // the genetic algorithm
   kOracle = 7,      // global k-means seeding (mpfa_global_* only)
+  kStart = 8,       // robot start places in squares (robots.start_square_m), once per run
 };
 
 // xoshiro256** seeded through splitmix64; distributions are written here, not taken from

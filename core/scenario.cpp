@@ -313,6 +313,7 @@ Scenario default_scenario() {
   auto* t = s.mutable_timing();
   t->set_tick_rate_hz(32);
   t->set_probability_check_period_s(5.0);
+  t->set_controller_clock_start(1);
   t->set_informed_decay_clock(scenario::SECONDS);
   s.mutable_ddsa()->set_gap_m(0.41);
   auto* tr = s.mutable_transport();
@@ -621,6 +622,10 @@ std::vector<std::string> validate(const Scenario& s) {
        "must be above 0 and below 180");
   non_negative(r.avoidance_delay_min_s(), "robots.avoidance_delay_min_s");
   non_negative(r.informed_trip_patience(), "robots.informed_trip_patience");
+  non_negative(r.start_square_m(), "robots.start_square_m");
+  non_negative(r.central_start_square_m(), "robots.central_start_square_m");
+  need(r.start_square_m() < std::min(a.width_m(), a.height_m()), "robots.start_square_m",
+       "must be smaller than the arena");
   need(r.search_steps() != scenario::SEARCH_STEPS_UNSPECIFIED, "robots.search_steps",
        "must be timed or on_arrival");
   need(r.avoidance_delay_max_s() >= r.avoidance_delay_min_s(), "robots.avoidance_delay_max_s",

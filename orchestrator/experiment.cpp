@@ -184,6 +184,8 @@ Experiment make_experiment(const std::string& name, const std::string& dir) {
       Scenario s = with_table(file(dir, "ch5-set1"), dir, "ch5-set2");
       s.mutable_arena()->set_width_m(w);
       s.mutable_arena()->set_height_m(w);
+      // The CPFA's start square in CPFA/experiments/vary_arena_same_foraging_rate/*.xml.
+      s.mutable_robots()->set_central_start_square_m(w == 10 ? 2.0 : 1.2);
       const std::string g = "w" + std::to_string(w);
       for (auto a : kCh5) add(e, g, algorithm_name(a), with(s, a), double(w) * w);
       e.comparisons.push_back({g + "/mpfa_dynamic", g + "/cpfa"});
@@ -196,6 +198,9 @@ Experiment make_experiment(const std::string& name, const std::string& dir) {
     s.mutable_arena()->set_width_m(50);
     s.mutable_arena()->set_height_m(50);
     s.mutable_robots()->set_count(96);
+    // Start squares of the */experiments/*_r96_50by50.xml files: 3 m per zone, 4 m for the CPFA.
+    s.mutable_robots()->set_start_square_m(3.0);
+    s.mutable_robots()->set_central_start_square_m(4.0);
     ch5_cells(e, s);
   } else if (name == "ch5-set4") {
     e.metric = Metric::kTimeToFraction;
@@ -203,6 +208,7 @@ Experiment make_experiment(const std::string& name, const std::string& dir) {
     const Scenario s = with_table(file(dir, "ch5-set1"), dir, "ch5-set4");
     Scenario cpfa28 = s;
     cpfa28.mutable_robots()->set_count(28);
+    cpfa28.mutable_robots()->set_central_start_square_m(2.0);  // CPFA/experiments/28robots/*.xml
     for (auto d : kThree) {
       const std::string g = distribution_name(d);
       add(e, g, "cpfa_28", with(cpfa28, scenario::CPFA, d));

@@ -10,4 +10,4 @@ robots: {count: 100, collision_rule: cone, search_steps: on_arrival, informed_tr
 depots: {count: 16, radius_m: 0.25, placement: uniform}
 resources: {distribution: random, count: 1600, radius_m: 0.05, replenish: true}
 stop: {duration_s: 30}
-timing: {tick_rate_hz: 32, probability_check_period_s: 5.0}
+timing: {tick_rate_hz: 32, probability_check_period_s: 5.0, controller_clock_start: 0}

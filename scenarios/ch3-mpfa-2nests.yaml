@@ -17,4 +17,4 @@ parameters:
   rate_of_site_fidelity: 14.15
   rate_of_laying_pheromone: 14.70
   rate_of_pheromone_decay: 0.02451
-timing: {tick_rate_hz: 32, probability_check_period_s: 5.0}
+timing: {tick_rate_hz: 32, probability_check_period_s: 5.0, controller_clock_start: 0}

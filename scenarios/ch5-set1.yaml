@@ -6,7 +6,9 @@ description: "ch. 5 set 1: time to collect 88% of 384 resources, 24 robots, 10 x
 algorithm: mpfa_static
 seed: 1
 arena: {width_m: 10, height_m: 10}
-robots: {count: 24}
+# Start places as that code's <distribute> blocks: uniform in a 1 x 1 m square around each MPFA
+# zone, a 1.2 x 1.2 m square around the CPFA's nest (experiments/*_10by10.xml).
+robots: {count: 24, start_square_m: 1.0, central_start_square_m: 1.2}
 # Zones as the ch. 5 code had them (lukey11/Foraging-Swarm-Robot-ARGoS-1 @1af9bc0): a resource
 # is delivered within 2 x NestRadius = 0.5 m of a zone's centre (CPFA_controller::IsInTheNest),
 # resources are kept NestRadius = 0.25 m clear of it (loop functions, IsCollidingWithNest), a

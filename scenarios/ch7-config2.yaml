@@ -10,7 +10,7 @@ robots: {count: 4, collision_rule: cone, search_steps: on_arrival, informed_trip
 # One central collection zone (the CPFA and the DDSA both use the central nest).
 depots: {count: 1, radius_m: 0.5}
 stop: {duration_s: 1200}
-timing: {tick_rate_hz: 32, probability_check_period_s: 0.5}
+timing: {tick_rate_hz: 32, probability_check_period_s: 0.5, controller_clock_start: 0}
 # g: neighbouring spiral paths this far apart. The Swarmies' 0.41 m matched their camera;
 # here a path sweeps 2 x pickup radius (0.26 m), so g = 0.26 leaves no unswept strips.
 ddsa: {gap_m: 0.26}

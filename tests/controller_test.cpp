@@ -189,10 +189,13 @@ TEST(Controller, AnInformedTripThatCannotArriveBecomesASearch) {
 // The research code's Searching() runs every half second and ends an uninformed step within
 // sqrt(0.05) m of its end: a blocked robot still takes a new step on each half second, where
 // with steps that end only on arrival it stays stuck on the one it cannot reach.
+// The clock starts at 1 as in ARGoS (timing.controller_clock_start), so the half seconds fall
+// on ticks 15, 31, ... of the world's clock; with 0, on 16, 32, ...
 TEST(Controller, TimedSearchStepsEndOnTheHalfSecondEvenWhenBlocked) {
-  for (bool timed : {true, false}) {
+  for (const auto [timed, clock_start] : {std::pair{true, 1u}, {true, 0u}, {false, 1u}}) {
     RobotConfig cfg = config();
     cfg.timed_search_steps = timed;
+    cfg.clock_start = clock_start;
     Driver d = make(1.0, 0.0, 1, cfg);
     d.step(sense_at(0, {2, 2}));
     std::uint32_t changes = 0;
@@ -203,7 +206,7 @@ TEST(Controller, TimedSearchStepsEndOnTheHalfSecondEvenWhenBlocked) {
       if (d.c.search_step() == last) continue;
       last = d.c.search_step();
       EXPECT_TRUE(timed) << "tick " << t;
-      EXPECT_EQ(t % 16, 0u) << "tick " << t;
+      EXPECT_EQ((t + clock_start) % 16, 0u) << "tick " << t;
       ++changes;
     }
     EXPECT_EQ(changes, timed ? 10u : 0u);  // one per half second, or never

@@ -344,17 +344,17 @@ TEST(EngineFaults, DeadDepotsLoseNothingAndEveryRobotHeadingForOneTurnsAway) {
   EXPECT_TRUE(j.contains("max_reroute_s"));
 }
 
-// mpfa_central: depot-1 is away at the central depot (closed) from 121 s; killed at 130 s, its
+// mpfa_central: depot-1 is away at the central depot (closed) from 151 s; killed at 170 s, its
 // beacon stays closed. A forager heading for it waits, but not past the longest trip a depot
 // makes (RobotConfig::closed_patience_ticks, 177 s here): then it takes it for dead and goes to
 // the nearest other depot. A robot that never came near it learns this only by waiting, so
-// robots keep heading for it now and then (9 between 138 s and 289 s); each must turn away
+// robots keep heading for it now and then; each must turn away
 // within its own patience. Before that rule, 8 were still waiting at 400 s.
 TEST(EngineFaults, ForagersOfADepotThatDiesAwayAtTheCentreStopWaitingForIt) {
   Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
   s.set_algorithm(scenario::MPFA_CENTRAL);
   s.mutable_stop()->set_duration_s(400);
-  *s.add_faults() = parse_fault_flag("kill:depot-1@130");
+  *s.add_faults() = parse_fault_flag("kill:depot-1@170");
   const auto r = orchestrator::run_in_process(s, {.keep_event_lines = true});
   ASSERT_TRUE(r.check);
   const auto& c = *r.check;

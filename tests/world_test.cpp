@@ -357,6 +357,38 @@ TEST(World, RunsConserveResourcesAndStopOnTime) {
   EXPECT_EQ(w.metrics().event_log_sha256.size(), 64u);
 }
 
+// The ch. 5 code's <distribute>: uniform in a square around each zone (the CPFA's own size),
+// clear of each other and of the zone markers; the same seed places them the same way.
+TEST(Layout, SquareStartsAroundEachZoneAsTheCh5Code) {
+  Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
+  for (const auto alg : {scenario::MPFA_STATIC, scenario::CPFA}) {
+    s.set_algorithm(alg);
+    const double side = alg == scenario::CPFA ? s.robots().central_start_square_m() : s.robots().start_square_m();
+    const Layout l = make_layout(s);
+    ASSERT_EQ(l.robots.size(), 24u);
+    double heading_sum_sin = 0, heading_sum_cos = 0;
+    for (std::size_t i = 0; i < l.robots.size(); ++i) {
+      const auto& r = l.robots[i];
+      const auto& z = l.depots[r.home_depot];
+      EXPECT_LE(std::abs(r.position.x() - z.position.x()), side / 2);
+      EXPECT_LE(std::abs(r.position.y() - z.position.y()), side / 2);
+      EXPECT_GE((r.position - z.position).norm(), z.marker + s.robots().radius_m());
+      for (std::size_t j = 0; j < i; ++j)
+        EXPECT_GE((r.position - l.robots[j].position).norm(), 2 * s.robots().radius_m());
+      heading_sum_sin += std::sin(r.heading);
+      heading_sum_cos += std::cos(r.heading);
+    }
+    EXPECT_LT(std::hypot(heading_sum_sin, heading_sum_cos), 12.0);  // not all one way (24 unit vectors)
+    EXPECT_EQ(make_layout(s).robots[5].position, l.robots[5].position);
+    Scenario other = s;
+    other.set_seed(s.seed() + 1);
+    EXPECT_NE(make_layout(other).robots[5].position, l.robots[5].position);
+  }
+  s.mutable_robots()->set_start_square_m(0.2);  // no room for 6 robots beside a 0.15 m marker
+  s.set_algorithm(scenario::MPFA_STATIC);
+  EXPECT_THROW(make_layout(s), std::runtime_error);
+}
+
 // The ch. 6 code's zones grow towards the centre as sqrt(1 + levels above the leaves), and the
 // delivery depots dock at each end's own rim.
 TEST(Layout, ZonesGrowByLevelAndDepotsDockAtEachRim) {

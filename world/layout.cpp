@@ -3,6 +3,10 @@
 
 #include <cmath>
 
+#include <stdexcept>
+#include <string>
+
+#include "core/rng.hpp"
 #include "core/transport_network.hpp"
 
 namespace swarm::world {
@@ -157,6 +161,40 @@ void transport_layout(const Scenario& s, Layout& l) {
   }
 }
 
+// The ch. 5 code's <distribute>: robots evenly shared among the zones, each uniform in a square
+// around its zone at a uniform heading, redrawn where it would overlap a body (ARGoS's
+// max_trials, 100).
+void square_starts(const Scenario& s, Layout& l) {
+  const double r = s.robots().radius_m();
+  const bool one_nest = central_nest(s) && s.robots().central_start_square_m() > 0;
+  const double side = one_nest ? s.robots().central_start_square_m() : s.robots().start_square_m();
+  const Rect inside = l.arena.inset(r + 0.01);
+  Rng rng(s.seed(), Stream::kStart, 0);
+  const auto clear = [&](const Vec2& p) {
+    for (const auto& o : l.robots)
+      if (distance_sq(o.position, p) < 4 * r * r) return false;
+    for (const auto& z : l.depots)
+      if (z.marker > 0 && distance_sq(z.position, p) < std::pow(z.marker + r, 2)) return false;
+    for (const auto& b : l.obstacles)
+      if (p.x() > b.min_x - r && p.x() < b.max_x + r && p.y() > b.min_y - r && p.y() < b.max_y + r) return false;
+    return inside.contains(p);
+  };
+  for (std::uint32_t i = 0; i < s.robots().count(); ++i) {
+    RobotStart start;
+    start.home_depot = i % l.zones;
+    const Vec2 c = l.depots[start.home_depot].position;
+    int trial = 0;
+    do {
+      if (++trial > 100)
+        throw std::runtime_error("robots.start_square_m: no room for robot " + std::to_string(i) +
+                                 " in a square of " + std::to_string(side) + " m around its zone after 100 draws");
+      start.position = c + Vec2(rng.uniform(-side / 2, side / 2), rng.uniform(-side / 2, side / 2));
+    } while (!clear(start.position));
+    start.heading = rng.uniform(-kPi, kPi);
+    l.robots.push_back(start);
+  }
+}
+
 }  // namespace
 
 Layout make_layout(const Scenario& s) {
@@ -200,6 +238,10 @@ Layout make_layout(const Scenario& s) {
     l.depots.push_back(c);
   }
 
+  if (s.robots().start_square_m() > 0) {
+    square_starts(s, l);
+    return l;
+  }
   // Robots start evenly shared among the depots, on rings around them, facing outwards; ring
   // spacing keeps them farther apart than the collision-avoidance distance.
   const double r_robot = s.robots().radius_m();
