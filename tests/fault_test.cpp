@@ -344,17 +344,38 @@ TEST(EngineFaults, DeadDepotsLoseNothingAndEveryRobotHeadingForOneTurnsAway) {
   EXPECT_TRUE(j.contains("max_reroute_s"));
 }
 
-// mpfa_central: depot-1 is away at the central depot (closed) from 151 s; killed at 170 s, its
-// beacon stays closed. A forager heading for it waits, but not past the longest trip a depot
-// makes (RobotConfig::closed_patience_ticks, 177 s here): then it takes it for dead and goes to
-// the nearest other depot. A robot that never came near it learns this only by waiting, so
-// robots keep heading for it now and then; each must turn away
-// within its own patience. Before that rule, 8 were still waiting at 400 s.
+// The middle of depot-1's first trip away to the centre (closed) after 60 s, in s, from a run
+// without faults: the fault below must strike while it is away, whatever the rules make of its
+// timetable.
+double first_trip_away(const Scenario& s) {
+  const auto r = orchestrator::run_in_process(s, {.keep_event_lines = true});
+  const double hz = s.timing().tick_rate_hz();
+  double closed_s = -1;
+  for (const auto& line : r.event_lines) {
+    std::istringstream in(line);
+    std::uint64_t tick = 0;
+    std::string kind, who;
+    in >> tick >> kind >> who;
+    if (who != "depot-1" || tick / hz < 60) continue;
+    if (kind == "depot_closed") closed_s = tick / hz;
+    if (kind == "depot_open" && closed_s >= 0) return (closed_s + tick / hz) / 2;
+  }
+  return -1;
+}
+
+// mpfa_central: depot-1 is killed while away at the central depot (closed); its beacon stays
+// closed. A forager heading for it waits, but not past the longest trip a depot makes
+// (RobotConfig::closed_patience_ticks, 177 s here): then it takes it for dead and goes to the
+// nearest other depot. A robot that never came near it learns this only by waiting, so robots
+// keep heading for it now and then; each must turn away within its own patience. Before that
+// rule, 8 were still waiting at 400 s.
 TEST(EngineFaults, ForagersOfADepotThatDiesAwayAtTheCentreStopWaitingForIt) {
   Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
   s.set_algorithm(scenario::MPFA_CENTRAL);
   s.mutable_stop()->set_duration_s(400);
-  *s.add_faults() = parse_fault_flag("kill:depot-1@170");
+  const double away_s = first_trip_away(s);
+  ASSERT_GT(away_s, 0) << "depot-1 never left for the centre after 60 s";
+  *s.add_faults() = parse_fault_flag("kill:depot-1@" + std::to_string(static_cast<int>(away_s)));
   const auto r = orchestrator::run_in_process(s, {.keep_event_lines = true});
   ASSERT_TRUE(r.check);
   const auto& c = *r.check;

@@ -276,6 +276,40 @@ TEST(World, ADropInsideAZoneIsADeliveryOutsideItGoesBackOnTheGround) {
   ASSERT_EQ(w.metrics().collected_per_minute.size() >= 1, true);
 }
 
+// c at a pickup: the ch. 5-6 code counts 1 (the picked resource) + the resources around the
+// robot, the other reading the other resources around the picked one.
+TEST(World, DensityIsCountedAroundTheRobotAsTheCodeOrAroundTheResource) {
+  Scenario s = small_scenario();
+  std::map<scenario::DensityCount, std::uint32_t> seen;
+  for (const auto rule : {scenario::AROUND_ROBOT, scenario::AROUND_RESOURCE}) {
+    s.mutable_robots()->set_density_count(rule);
+    const Layout l = make_layout(s);
+    World w(s, l);
+    const auto& res = w.resources();
+    const std::uint32_t id = 0;
+    const Vec2 rp = res[id].position;
+    Command c;
+    const Sense at = testing::drive_robot0(w, rp - Vec2(0.1, 0), c);
+    c = Command{};
+    c.pickup = true;
+    c.resource = id;
+    std::vector<const Command*> cmds(w.bodies().size(), nullptr);
+    cmds[0] = &c;
+    w.step(cmds);
+    Sense se;
+    w.sense(0, se);
+    ASSERT_TRUE(se.carrying);
+    const double r2 = std::pow(s.robots().density_radius_m(), 2);
+    const Vec2 centre = rule == scenario::AROUND_ROBOT ? at.position : rp;
+    std::uint32_t expect = rule == scenario::AROUND_ROBOT ? 1 : 0;
+    for (std::uint32_t k = 0; k < res.size(); ++k)
+      if (k != id && distance_sq(res[k].position, centre) < r2) ++expect;
+    EXPECT_EQ(se.carried_density, expect);
+    seen[rule] = se.carried_density;
+  }
+  EXPECT_NE(seen[scenario::AROUND_ROBOT], seen[scenario::AROUND_RESOURCE]) << "the two rules agree here: move the robot";
+}
+
 TEST(World, BadCommandsAreRejectedAndCounted) {
   TwoRobots t;
   Command nan;

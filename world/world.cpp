@@ -397,7 +397,9 @@ void World::apply_robot(std::uint32_t i, const Command* cmd) {
                     within_range(field_[id].position, r.position, cfg.pickup_radius_m());
     if (ok) {
       const Vec2 where = field_[id].position;
-      r.density = field_.count_within(where, cfg.density_radius_m(), id);
+      r.density = cfg.density_count() == scenario::AROUND_ROBOT
+                      ? 1 + field_.count_within(r.position, cfg.density_radius_m(), id)
+                      : field_.count_within(where, cfg.density_radius_m(), id);
       field_.pick_up(id, i);
       r.carrying = true;
       r.resource = id;
