@@ -66,6 +66,9 @@ RobotConfig robot_config(const Scenario& s) {
   c.probability_check_ticks = std::max<std::uint32_t>(
       1, static_cast<std::uint32_t>(std::lround(s.timing().probability_check_period_s() * c.tick_rate_hz)));
   c.informed_clock_in_steps = s.timing().informed_decay_clock() == scenario::STEPS;
+  c.informed_turn = r.informed_turn() == scenario::EQ_5_2 ? InformedTurn::kEq52
+                    : s.algorithm() == scenario::CPFA     ? InformedTurn::kCpfaFolder
+                                                          : InformedTurn::kMpfaFolders;
   c.clock_start = s.timing().controller_clock_start();
   c.timed_search_steps = r.search_steps() == scenario::TIMED;
   c.informed_trip_patience = r.informed_trip_patience();
@@ -112,6 +115,9 @@ CpfaController::Motion CpfaController::rotate(double& remaining) const {
 
 double CpfaController::turning_sd() const {
   if (!informed_search_) return p_.sigma;
+  const double steps = static_cast<double>(search_steps_);
+  if (config_.informed_turn == InformedTurn::kCpfaFolder)
+    return p_.sigma + (2 * kTwoPi - p_.sigma) * std::exp(-p_.lambda_id * steps);
   const double t = config_.informed_clock_in_steps
                        ? static_cast<double>(search_steps_)
                        : (tick_ - search_start_tick_) / config_.tick_rate_hz;
@@ -154,8 +160,16 @@ void CpfaController::begin_search(bool informed) {
   step_active_ = false;
 }
 
+double CpfaController::search_turn() {
+  if (config_.informed_turn != InformedTurn::kMpfaFolders || !informed_search_)
+    return rng_.normal(0.0, turning_sd());
+  // The MPFA folders: the decay blends the drawn turn towards 2 pi, that is, no turn at all.
+  const double r = rng_.normal(0.0, p_.sigma);
+  return wrap_angle(r + (kTwoPi - r) * std::exp(-p_.lambda_id * static_cast<double>(search_steps_)));
+}
+
 void CpfaController::next_search_step() {
-  double theta = heading_ + rng_.normal(0.0, turning_sd());
+  double theta = heading_ + search_turn();
   Vec2 next = pos_ + config_.search_step * unit(theta);
   for (int k = 0; k < 10 && config_.blocked(next); ++k) {
     theta -= kWallTurn;  // at the forage edge the research code turns right and tries again

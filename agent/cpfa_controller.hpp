@@ -40,7 +40,8 @@ class CpfaController {
   Vec2 target() const { return target_; }
   Vec2 search_step() const { return step_target_; }  // where the current search step ends
   std::uint32_t return_depot() const { return return_depot_; }
-  // Standard deviation of the next search turn (eq. 5.2 while informed).
+  // Standard deviation of the next search turn (eq. 5.2 or the CPFA folder's while informed; the
+  // MPFA folders' informed turn is no draw of it: search_turn).
   double turning_sd() const;
 
  private:
@@ -62,6 +63,7 @@ class CpfaController {
   void depart_uninformed();
   void depart_informed(const Vec2& goal);
   void begin_search(bool informed);
+  double search_turn();  // the next search step's turn from the heading
   void next_search_step();
   bool step_done() const;             // the current search step has ended (robots.search_steps)
   void begin_return(const Sense& s);  // choose_depot, then start_return

@@ -10,6 +10,9 @@
 
 namespace swarm::agent {
 
+// How an informed robot turns (robots.informed_turn, resolved for the robot's algorithm).
+enum class InformedTurn { kEq52, kCpfaFolder, kMpfaFolders };
+
 // Everything a robot knows a priori: its body, its clock and the forage area.
 struct RobotConfig {
   double tick_rate_hz = 32;
@@ -30,6 +33,7 @@ struct RobotConfig {
   double informed_trip_patience = 0;            // x the straight travel time; 0: no limit
   std::uint32_t search_period_ticks = 16;       // timed: steps are chosen on these ticks (0.5 s)
   bool informed_clock_in_steps = false;         // eq. 5.2's t: seconds (false) or search steps
+  InformedTurn informed_turn = InformedTurn::kEq52;
   std::uint32_t reply_timeout_ticks = 32;
   // A depot this near that has said nothing for this long is taken for dead (agent/live_depots.hpp).
   double depot_near_m = 1.0;

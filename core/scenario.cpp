@@ -275,6 +275,7 @@ Scenario default_scenario() {
   r->set_avoidance_step_m(0.08);
   r->set_density_radius_m(4.0 * std::sqrt(2.0) * 0.05);
   r->set_density_count(scenario::AROUND_ROBOT);
+  r->set_informed_turn(scenario::RESEARCH_CODE);
   r->set_target_tolerance_m(0.05);
   r->set_angle_tolerance_rad(0.1);
   r->set_survey(true);
@@ -627,6 +628,8 @@ std::vector<std::string> validate(const Scenario& s) {
   non_negative(r.central_start_square_m(), "robots.central_start_square_m");
   need(r.start_square_m() < std::min(a.width_m(), a.height_m()), "robots.start_square_m",
        "must be smaller than the arena");
+  need(r.informed_turn() != scenario::INFORMED_TURN_UNSPECIFIED, "robots.informed_turn",
+       "must be research_code or eq_5_2");
   need(r.density_count() != scenario::DENSITY_COUNT_UNSPECIFIED, "robots.density_count",
        "must be around_robot or around_resource");
   need(r.search_steps() != scenario::SEARCH_STEPS_UNSPECIFIED, "robots.search_steps",

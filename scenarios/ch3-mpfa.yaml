@@ -9,7 +9,7 @@ arena: {width_m: 10, height_m: 10}
 # Pinned to the rules these figures were measured with (docs/model.md); the ch. 3 code's own rule,
 # collision_rule: iant, is built but not run with the rest of that code's settings yet.
 robots: {count: 24, collision_rule: cone, search_steps: on_arrival, informed_trip_patience: 0,
-         density_count: around_resource}
+         density_count: around_resource, informed_turn: eq_5_2}
 depots: {count: 4, radius_m: 0.25, placement: uniform}
 resources:
   distribution: partially_clustered

@@ -7,7 +7,7 @@ seed: 1
 arena: {width_m: 14, height_m: 14}
 # Pinned to the rules these figures were measured with (docs/model.md): ch. 7 ran in Gazebo, not ARGoS: no research code to follow.
 robots: {count: 4, collision_rule: cone, search_steps: on_arrival, informed_trip_patience: 0,
-         density_count: around_resource}
+         density_count: around_resource, informed_turn: eq_5_2}
 # One central collection zone (the CPFA and the DDSA both use the central nest).
 depots: {count: 1, radius_m: 0.5}
 stop: {duration_s: 1200}

@@ -97,8 +97,9 @@ TEST(Controller, ApproachesAResourceBeyondReach) {
 }
 
 // Drives a robot through pickup and survey; returns it in the returning phase.
-Driver found_resource(std::uint32_t density, ForagingParams p) {
-  Driver d = make(1.0, 0.0, 1, config(), p);
+Driver found_resource(std::uint32_t density, ForagingParams p, RobotConfig cfg = config(),
+                      std::uint64_t seed = 1) {
+  Driver d = make(1.0, 0.0, seed, cfg, p);
   d.step(sense_at(0, {2, 2}));
   Sense s = sense_at(1, {2, 2});
   s.resources.push_back({3, Vec2(2.05, 2.0)});
@@ -319,6 +320,57 @@ TEST(Controller, InformedSearchTurningDecaysFromTwoPiToSigma) {
   // 10 s later: sigma + (2 pi - sigma) exp(-lambda_id 10)
   d.step(sense_at(601 + 320, {2, 2}));
   EXPECT_NEAR(d.c.turning_sd(), p.sigma + (kTwoPi - p.sigma) * std::exp(-p.lambda_id * 10), 1e-9);
+}
+
+// The research code's informed walk, t in informed search steps: the CPFA folder's sd starts
+// at 4 pi; the MPFA folders' turn r + (2 pi - r) e^(-lambda_id t) is no turn at the first step
+// and tends to the uninformed walk's r.
+TEST(Controller, ResearchCodeInformedTurnsOfTheCpfaAndMpfaFolders) {
+  ForagingParams p = params(1, 0);
+  p.lambda_sf = 0;
+  p.lambda_lp = 1e6;
+  p.lambda_id = 0.5;
+  RobotConfig cfg = config();
+  cfg.informed_turn = InformedTurn::kCpfaFolder;
+  Driver cpfa = found_resource(1, p, cfg);
+  Sense s = sense_at(600, {0.1, 0});
+  s.carrying = true;
+  cpfa.step(s);
+  cpfa.step(sense_at(601, {2, 2}));
+  ASSERT_TRUE(cpfa.c.informed_search());
+  // Its first step drew with t = 0 (sd 4 pi); the next draws with t = 1.
+  EXPECT_NEAR(cpfa.c.turning_sd(), p.sigma + (2 * kTwoPi - p.sigma) * std::exp(-0.5), 1e-9);
+
+  cfg.informed_turn = InformedTurn::kMpfaFolders;
+  std::vector<double> second, late;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    Driver d = found_resource(1, p, cfg, seed);
+    Sense c = sense_at(600, {0.1, 0});
+    c.carrying = true;
+    d.step(c);
+    Vec2 at(2, 2);
+    d.step(sense_at(601, at));  // arrived: informed search starts with its first step
+    ASSERT_TRUE(d.c.informed_search());
+    std::vector<double> turns;  // each step's direction from where it starts; heading 0 throughout
+    Vec2 step = d.c.search_step();
+    turns.push_back(std::atan2(step.y() - at.y(), step.x() - at.x()));
+    for (std::uint32_t t = 602; turns.size() < 25; ++t) {
+      at = step;
+      d.step(sense_at(t, at));  // at each step's end: the next one begins
+      ASSERT_NE(d.c.search_step(), step);
+      step = d.c.search_step();
+      turns.push_back(std::atan2(step.y() - at.y(), step.x() - at.x()));
+    }
+    EXPECT_NEAR(turns[0], 0.0, 1e-6) << "seed " << seed;  // e^0: a turn of 2 pi, none at all
+    second.push_back(std::abs(turns[1]));
+    late.push_back(std::abs(turns[24]));
+  }
+  std::sort(second.begin(), second.end());
+  std::sort(late.begin(), late.end());
+  // Step 2: r + (2 pi - r) e^(-0.5), about 2 pi 0.61 - 2 pi = -2.47 rad: a sharp turn, every time.
+  EXPECT_GT(second.front(), 1.5);
+  // Step 25: e^(-12) leaves the uninformed turn r ~ N(0, sigma).
+  EXPECT_LT(late[late.size() / 2], 2 * p.sigma + 1e-3);
 }
 
 TEST(Controller, ConeRuleAvoidsARobotAheadButNotOneBehind) {

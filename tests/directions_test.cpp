@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "orchestrator/batch.hpp"
+#include "orchestrator/experiment.hpp"
 
 namespace swarm::orchestrator {
 namespace {
@@ -109,15 +110,18 @@ TEST(Directions, Chapter5OnUniformResourcesDynamicDepotsWithTheirEvolvedSetBeatS
 }
 
 TEST(Directions, Chapter5CentralDeliveryIsFasterThanACpfaOf28Robots) {
-  Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
-  load_parameter_table(
-      s, SWARM_SOURCE_DIR "/scenarios/params/ch5-set4");  // as `swarm experiment ch5-set4`
-  Scenario cpfa28 = s;
-  cpfa28.mutable_robots()->set_count(28);  // the 4 mobile depots become searching robots
+  // The cells of `swarm experiment ch5-set4`: its sets, and the 28 robots' start square.
+  const Experiment e = make_experiment("ch5-set4", SWARM_SOURCE_DIR "/scenarios");
+  auto cell = [&](scenario::Distribution d, const std::string& series) {
+    for (const auto& c : e.cells)
+      if (c.series == series && c.scenario.resources().distribution() == d) return c.scenario;
+    ADD_FAILURE() << "ch5-set4 has no cell " << series << " on " << distribution_name(d);
+    return Scenario{};
+  };
   std::printf("ch. 5.7.5, median time to 88%% over %u runs:\n", kReplicates);
   for (auto d : kDistributions) {
-    const double cpfa = median_of(cpfa28, scenario::CPFA, d, time88);
-    const double central = median_of(s, scenario::MPFA_CENTRAL, d, time88);
+    const double cpfa = median_of(cell(d, "cpfa_28"), scenario::CPFA, d, time88);
+    const double central = median_of(cell(d, "mpfa_central"), scenario::MPFA_CENTRAL, d, time88);
     std::printf("  %-20s CPFA (28 robots) %7.1f s  MPFA dynamic + central delivery %7.1f s (%.0f%% faster)\n",
                 distribution_name(d).c_str(), cpfa, central, 100 * (1 - central / cpfa));
     EXPECT_LT(central, cpfa) << distribution_name(d);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "agent/live_depots.hpp"
@@ -319,7 +320,32 @@ TEST(EngineFaults, DeadDepotsLoseNothingAndEveryRobotHeadingForOneTurnsAway) {
   expect_conserved(c);
   EXPECT_EQ(c.faults, 8u);
   EXPECT_GT(c.reroutes, 0u) << "no robot was heading for a killed depot: the test shows nothing";
-  EXPECT_EQ(c.reroutes_unfinished, 0u) << "a robot still heads for a dead depot at the end";
+  // A robot that heads for a dead depot learns of its death only near it: one still on its way at
+  // the end must have set out less than a crossing of the arena and two silent status periods
+  // before (robot-13, seed 1, set out 1.7 s before the end).
+  const double hz = s.timing().tick_rate_hz();
+  const double crossing_s = std::hypot(s.arena().width_m(), s.arena().height_m()) / s.robots().forward_speed_mps() +
+                            2 * s.radio().depot_status_period_s();
+  std::map<std::string, std::pair<std::string, double>> heading;  // robot -> (depot, since)
+  std::set<std::string> dead;
+  double end_s = 0;
+  for (const auto& line : r.event_lines) {
+    std::istringstream in(line);
+    std::uint64_t tick = 0;
+    std::string kind, who, what;
+    in >> tick >> kind >> who >> what;
+    if (kind == "heading" && (heading.count(who) == 0 || heading[who].first != what)) heading[who] = {what, tick / hz};
+    if (kind == "death") dead.insert(who);
+    if (kind == "rejoin") dead.erase(who);
+    if (kind == "end") end_s = tick / hz;
+  }
+  std::uint32_t on_the_way = 0;
+  for (const auto& [robot, h] : heading)
+    if (dead.count(h.first) && !dead.count(robot)) {
+      ++on_the_way;
+      EXPECT_LT(end_s - h.second, crossing_s) << robot << " still heads for dead " << h.first;
+    }
+  EXPECT_EQ(c.reroutes_unfinished, on_the_way);
   // depot-2 (stopped 80-95 s) and depot-0 (restarted at 120 s) came back before some robots
   // heading for them came near: those needed no turn.
   EXPECT_GT(c.reroutes_outlasted, 0u);

@@ -186,8 +186,10 @@ void square_starts(const Scenario& s, Layout& l) {
     int trial = 0;
     do {
       if (++trial > 100)
-        throw std::runtime_error("robots.start_square_m: no room for robot " + std::to_string(i) +
-                                 " in a square of " + std::to_string(side) + " m around its zone after 100 draws");
+        throw std::runtime_error(std::string(one_nest ? "robots.central_start_square_m" : "robots.start_square_m") +
+                                 ": no room for robot " + std::to_string(i) + " of " +
+                                 std::to_string(s.robots().count()) + " in a square of " + std::to_string(side) +
+                                 " m around its zone after 100 draws; make the square larger");
       start.position = c + Vec2(rng.uniform(-side / 2, side / 2), rng.uniform(-side / 2, side / 2));
     } while (!clear(start.position));
     start.heading = rng.uniform(-kPi, kPi);
