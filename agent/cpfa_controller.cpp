@@ -165,7 +165,8 @@ double CpfaController::search_turn() {
     return rng_.normal(0.0, turning_sd());
   // The MPFA folders: the decay blends the drawn turn towards 2 pi, that is, no turn at all.
   const double r = rng_.normal(0.0, p_.sigma);
-  return wrap_angle(r + (kTwoPi - r) * std::exp(-p_.lambda_id * static_cast<double>(search_steps_)));
+  return wrap_angle(r +
+                    (kTwoPi - r) * std::exp(-p_.lambda_id * static_cast<double>(search_steps_)));
 }
 
 void CpfaController::next_search_step() {

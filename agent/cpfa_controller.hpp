@@ -46,7 +46,9 @@ class CpfaController {
 
  private:
   using Motion = motion::Motion;
-  bool decision_tick() const { return (tick_ + config_.clock_start) % config_.probability_check_ticks == 0; }
+  bool decision_tick() const {
+    return (tick_ + config_.clock_start) % config_.probability_check_ticks == 0;
+  }
   bool moving_phase() const {
     return phase_ == Phase::kDeparting || phase_ == Phase::kSearching || phase_ == Phase::kReturning;
   }

@@ -13,8 +13,8 @@
 #include "orchestrator/checker.hpp"
 #include "orchestrator/engine.hpp"
 #include "orchestrator/report.hpp"
-#include "world/world.hpp"
 #include "tests/world_helpers.hpp"
+#include "world/world.hpp"
 
 namespace swarm {
 namespace {
@@ -324,8 +324,9 @@ TEST(EngineFaults, DeadDepotsLoseNothingAndEveryRobotHeadingForOneTurnsAway) {
   // the end must have set out less than a crossing of the arena and two silent status periods
   // before (robot-13, seed 1, set out 1.7 s before the end).
   const double hz = s.timing().tick_rate_hz();
-  const double crossing_s = std::hypot(s.arena().width_m(), s.arena().height_m()) / s.robots().forward_speed_mps() +
-                            2 * s.radio().depot_status_period_s();
+  const double crossing_s =
+      std::hypot(s.arena().width_m(), s.arena().height_m()) / s.robots().forward_speed_mps() +
+      2 * s.radio().depot_status_period_s();
   std::map<std::string, std::pair<std::string, double>> heading;  // robot -> (depot, since)
   std::set<std::string> dead;
   double end_s = 0;
@@ -334,7 +335,8 @@ TEST(EngineFaults, DeadDepotsLoseNothingAndEveryRobotHeadingForOneTurnsAway) {
     std::uint64_t tick = 0;
     std::string kind, who, what;
     in >> tick >> kind >> who >> what;
-    if (kind == "heading" && (heading.count(who) == 0 || heading[who].first != what)) heading[who] = {what, tick / hz};
+    if (kind == "heading" && (heading.count(who) == 0 || heading[who].first != what))
+      heading[who] = {what, tick / hz};
     if (kind == "death") dead.insert(who);
     if (kind == "rejoin") dead.erase(who);
     if (kind == "end") end_s = tick / hz;

@@ -307,7 +307,8 @@ TEST(World, DensityIsCountedAroundTheRobotAsTheCodeOrAroundTheResource) {
     EXPECT_EQ(se.carried_density, expect);
     seen[rule] = se.carried_density;
   }
-  EXPECT_NE(seen[scenario::AROUND_ROBOT], seen[scenario::AROUND_RESOURCE]) << "the two rules agree here: move the robot";
+  EXPECT_NE(seen[scenario::AROUND_ROBOT], seen[scenario::AROUND_RESOURCE])
+      << "the two rules agree here: move the robot";
 }
 
 TEST(World, BadCommandsAreRejectedAndCounted) {
@@ -397,7 +398,8 @@ TEST(Layout, SquareStartsAroundEachZoneAsTheCh5Code) {
   Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
   for (const auto alg : {scenario::MPFA_STATIC, scenario::CPFA}) {
     s.set_algorithm(alg);
-    const double side = alg == scenario::CPFA ? s.robots().central_start_square_m() : s.robots().start_square_m();
+    const double side =
+        alg == scenario::CPFA ? s.robots().central_start_square_m() : s.robots().start_square_m();
     const Layout l = make_layout(s);
     ASSERT_EQ(l.robots.size(), 24u);
     double heading_sum_sin = 0, heading_sum_cos = 0;
@@ -412,7 +414,8 @@ TEST(Layout, SquareStartsAroundEachZoneAsTheCh5Code) {
       heading_sum_sin += std::sin(r.heading);
       heading_sum_cos += std::cos(r.heading);
     }
-    EXPECT_LT(std::hypot(heading_sum_sin, heading_sum_cos), 12.0);  // not all one way (24 unit vectors)
+    // Not all one way: the sum of 24 unit vectors.
+    EXPECT_LT(std::hypot(heading_sum_sin, heading_sum_cos), 12.0);
     EXPECT_EQ(make_layout(s).robots[5].position, l.robots[5].position);
     Scenario other = s;
     other.set_seed(s.seed() + 1);

@@ -2,7 +2,6 @@
 #include "world/layout.hpp"
 
 #include <cmath>
-
 #include <stdexcept>
 #include <string>
 
@@ -59,13 +58,14 @@ namespace {
 // Traffic rules (ch. 6): a route's delivery depots start evenly spread along its return lane,
 // queued for their source zone (the lanes and docks of depot/transport_depot.hpp). What the lane
 // cannot hold at a following distance apart starts evenly on the outbound lane, empty.
-Vec2 lane_slot(const Scenario& s, const DepotSite& source, const DepotSite& destination, std::uint32_t k,
-               std::uint32_t n) {
+Vec2 lane_slot(const Scenario& s, const DepotSite& source, const DepotSite& destination,
+               std::uint32_t k, std::uint32_t n) {
   const Vec2 route = destination.position - source.position;
   const double d = route.norm();
   if (d < 1e-9) return source.position;
   const Vec2 u = route / d, right(u.y(), -u.x());
-  const double dock = transport_dock_distance(s, source.radius), lane = s.transport().lane_offset_m();
+  const double dock = transport_dock_distance(s, source.radius),
+               lane = s.transport().lane_offset_m();
   const double length = std::max(d - dock - transport_dock_distance(s, destination.radius), 0.0);
   const double apart = std::max(2.5 * s.transport().depot_radius_m(), s.robots().collision_sensing_radius_m() + 0.05);
   const auto room = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(length / apart));
@@ -111,7 +111,8 @@ void transport_layout(const Scenario& s, Layout& l) {
     const bool leaf = z.index >= leaves;
     // The ch. 6 code's zones grow towards the centre (transport.zone_radius_by_level).
     const double above_leaves = leaf ? 0.0 : static_cast<double>(levels - z.level);
-    d.radius = s.depots().radius_m() * (t.zone_radius_by_level() ? std::sqrt(1 + above_leaves) : 1.0);
+    d.radius =
+        s.depots().radius_m() * (t.zone_radius_by_level() ? std::sqrt(1 + above_leaves) : 1.0);
     d.role = leaf ? DepotRole::kZone : (z.parent < 0 ? DepotRole::kCentral : DepotRole::kHub);
     d.final = z.parent < 0;
     l.depots.push_back(d);
@@ -122,7 +123,9 @@ void transport_layout(const Scenario& s, Layout& l) {
   const double r_robot = s.robots().radius_m();
   const double spacing = std::max({2.5 * r_depot, 2.5 * r_robot, s.robots().collision_sensing_radius_m() + 0.05});
   // Just outside a zone's rim.
-  const auto inner = [&](const DepotSite& zone) { return zone.radius + std::max(r_depot, r_robot) + 0.05; };
+  const auto inner = [&](const DepotSite& zone) {
+    return zone.radius + std::max(r_depot, r_robot) + 0.05;
+  };
   const std::uint32_t per_region = (s.robots().count() + spec.regions - 1) / spec.regions;
   for (const auto& z : net) {
     if (z.parent < 0) continue;
@@ -130,9 +133,10 @@ void transport_layout(const Scenario& s, Layout& l) {
       DepotSite d;
       double angle = 0;
       d.position = l.forage_area.clamp(
-          t.traffic_rules()
-              ? lane_slot(s, l.depots[z.index], l.depots[static_cast<std::size_t>(z.parent)], k, z.depots)
-              : ring_slot(z.position, inner(l.depots[z.index]), spacing, (z.index >= leaves ? per_region : 0) + k, angle));
+          t.traffic_rules() ? lane_slot(s, l.depots[z.index],
+                                        l.depots[static_cast<std::size_t>(z.parent)], k, z.depots)
+                            : ring_slot(z.position, inner(l.depots[z.index]), spacing,
+                                        (z.index >= leaves ? per_region : 0) + k, angle));
       d.radius = r_depot;
       d.role = DepotRole::kDelivery;
       d.final = false;
@@ -151,8 +155,9 @@ void transport_layout(const Scenario& s, Layout& l) {
     const std::uint32_t home = network::leaf_zone_index(net, spec.regions, region);
     RobotStart r;
     double angle = 0;
-    r.position = l.arena.inset(r_robot + 0.01).clamp(
-        ring_slot(l.depots[home].position, inner(l.depots[home]), spacing, placed[region]++, angle));
+    r.position = l.arena.inset(r_robot + 0.01)
+                     .clamp(ring_slot(l.depots[home].position, inner(l.depots[home]), spacing,
+                                      placed[region]++, angle));
     r.heading = wrap_angle(angle);
     r.home_depot = home;
     r.region_bound = true;
@@ -176,7 +181,8 @@ void square_starts(const Scenario& s, Layout& l) {
     for (const auto& z : l.depots)
       if (z.marker > 0 && distance_sq(z.position, p) < std::pow(z.marker + r, 2)) return false;
     for (const auto& b : l.obstacles)
-      if (p.x() > b.min_x - r && p.x() < b.max_x + r && p.y() > b.min_y - r && p.y() < b.max_y + r) return false;
+      if (p.x() > b.min_x - r && p.x() < b.max_x + r && p.y() > b.min_y - r && p.y() < b.max_y + r)
+        return false;
     return inside.contains(p);
   };
   for (std::uint32_t i = 0; i < s.robots().count(); ++i) {
@@ -186,10 +192,11 @@ void square_starts(const Scenario& s, Layout& l) {
     int trial = 0;
     do {
       if (++trial > 100)
-        throw std::runtime_error(std::string(one_nest ? "robots.central_start_square_m" : "robots.start_square_m") +
-                                 ": no room for robot " + std::to_string(i) + " of " +
-                                 std::to_string(s.robots().count()) + " in a square of " + std::to_string(side) +
-                                 " m around its zone after 100 draws; make the square larger");
+        throw std::runtime_error(
+            std::string(one_nest ? "robots.central_start_square_m" : "robots.start_square_m") +
+            ": no room for robot " + std::to_string(i) + " of " +
+            std::to_string(s.robots().count()) + " in a square of " + std::to_string(side) +
+            " m around its zone after 100 draws; make the square larger");
       start.position = c + Vec2(rng.uniform(-side / 2, side / 2), rng.uniform(-side / 2, side / 2));
     } while (!clear(start.position));
     start.heading = rng.uniform(-kPi, kPi);

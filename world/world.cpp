@@ -511,7 +511,8 @@ void World::transfer(std::uint32_t j, const Command& cmd) {
   Depot& d = depots_[j];
   if (cmd.pickup && d.load < d.capacity && d.source >= 0) {
     Depot& z = depots_[d.source];
-    if (z.alive && z.load > 0 && within_range(d.position, z.position, transport_reach(scenario_, z.radius))) {
+    if (z.alive && z.load > 0 &&
+        within_range(d.position, z.position, transport_reach(scenario_, z.radius))) {
       const auto n = static_cast<std::uint32_t>(std::min<double>(z.load, d.capacity - d.load));
       z.load -= n;
       d.load += n;
