@@ -40,4 +40,18 @@ inline Sense drive_robot0(World& w, const Vec2& target, Command& c, int max_tick
   return se;
 }
 
+// Robot 0, within reach of `resource`, asks to pick it up for one tick; returns its Sense after.
+inline Sense pick_up_robot0(World& w, std::uint32_t resource) {
+  Command c;
+  c.pickup = true;
+  c.resource = resource;
+  c.activity = Activity::kSearching;
+  std::vector<const Command*> cmds(w.bodies().size(), nullptr);
+  cmds[0] = &c;
+  w.step(cmds);
+  Sense se;
+  w.sense(0, se);
+  return se;
+}
+
 }  // namespace swarm::world::testing

@@ -290,14 +290,7 @@ TEST(World, DensityIsCountedAroundTheRobotAsTheCodeOrAroundTheResource) {
     const Vec2 rp = res[id].position;
     Command c;
     const Sense at = testing::drive_robot0(w, rp - Vec2(0.1, 0), c);
-    c = Command{};
-    c.pickup = true;
-    c.resource = id;
-    std::vector<const Command*> cmds(w.bodies().size(), nullptr);
-    cmds[0] = &c;
-    w.step(cmds);
-    Sense se;
-    w.sense(0, se);
+    const Sense se = testing::pick_up_robot0(w, id);
     ASSERT_TRUE(se.carrying);
     const double r2 = std::pow(s.robots().density_radius_m(), 2);
     const Vec2 centre = rule == scenario::AROUND_ROBOT ? at.position : rp;
@@ -642,16 +635,8 @@ TEST(World, DeliveryDepotsLoadAtTheirSourceAndCollectAtTheCentre) {
   Vec2 rp = w.resources()[0].position;
   Command c;
   drive_robot0(w, rp + Vec2(0.1, 0), c);  // within pickup radius
-  c = Command{};
-  c.pickup = true;
-  c.resource = resource;
-  c.activity = Activity::kSearching;
+  ASSERT_TRUE(testing::pick_up_robot0(w, resource).carrying);
   std::vector<const Command*> cmds(w.bodies().size(), nullptr);
-  cmds[0] = &c;
-  w.step(cmds);
-  Sense se;
-  w.sense(0, se);
-  ASSERT_TRUE(se.carrying);
   Command d;
   const std::uint32_t home = l.robots[0].home_depot;
   drive_robot0(w, l.depots[home].position, d);
