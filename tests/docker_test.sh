@@ -72,6 +72,13 @@ else
     if [ "$rc" != 0 ]; then skip "no Docker daemon could be reached or started (start-daemon.sh exit $rc)"; fi
     started_daemon=1
 fi
+# A run of this test killed before its cleanup leaves its network, whose subnet the next run's
+# would overlap ("Pool overlaps"): remove this test's own networks (swarmtest*) that no
+# container uses.
+for n in $(timeout 20 docker network ls --filter name=swarmtest --format '{{.Name}}' 2>/dev/null); do
+    say "removing a stale network of an earlier run: $n"
+    timeout 20 docker network rm "$n" >/dev/null 2>&1 || say "warning: $n is still in use"
+done
 
 # --- 2. the image -------------------------------------------------------------------------
 # build-image.sh returns at once when the image holds these very binaries (a hash label), and
