@@ -296,6 +296,18 @@ TEST(Checker, ARobotStillHeadingForADepotThatRejoinedOutlastedItsDeath) {
 
 // --- whole runs in process --------------------------------------------------------------------
 
+// The first fields of an event-log line: "<tick> <kind> <who> <what> ...".
+struct EventLine {
+  std::uint64_t tick = 0;
+  std::string kind, who, what;
+};
+EventLine parse_event(const std::string& line) {
+  EventLine e;
+  std::istringstream in(line);
+  in >> e.tick >> e.kind >> e.who >> e.what;
+  return e;
+}
+
 // The checker agrees with the world, and nothing was lost or duplicated.
 void expect_conserved(const orchestrator::HistoryCheck& c) {
   EXPECT_TRUE(c.ok()) << orchestrator::to_json(c).dump();
@@ -331,10 +343,7 @@ TEST(EngineFaults, DeadDepotsLoseNothingAndEveryRobotHeadingForOneTurnsAway) {
   std::set<std::string> dead;
   double end_s = 0;
   for (const auto& line : r.event_lines) {
-    std::istringstream in(line);
-    std::uint64_t tick = 0;
-    std::string kind, who, what;
-    in >> tick >> kind >> who >> what;
+    const auto [tick, kind, who, what] = parse_event(line);
     if (kind == "heading" && (heading.count(who) == 0 || heading[who].first != what))
       heading[who] = {what, tick / hz};
     if (kind == "death") dead.insert(who);
@@ -380,10 +389,7 @@ double first_trip_away(const Scenario& s) {
   const double hz = s.timing().tick_rate_hz();
   double closed_s = -1;
   for (const auto& line : r.event_lines) {
-    std::istringstream in(line);
-    std::uint64_t tick = 0;
-    std::string kind, who;
-    in >> tick >> kind >> who;
+    const auto [tick, kind, who, what] = parse_event(line);
     if (who != "depot-1" || tick / hz < 60) continue;
     if (kind == "depot_closed") closed_s = tick / hz;
     if (kind == "depot_open" && closed_s >= 0) return (closed_s + tick / hz) / 2;
@@ -424,10 +430,7 @@ TEST(EngineFaults, ForagersOfADepotThatDiesAwayAtTheCentreStopWaitingForIt) {
     EXPECT_LE(until - std::max(since, closed_s), patience_s + 1) << who << what << since << " s";
   };
   for (const auto& line : r.event_lines) {
-    std::istringstream in(line);
-    std::uint64_t tick = 0;
-    std::string kind, who, what;
-    in >> tick >> kind >> who >> what;
+    const auto [tick, kind, who, what] = parse_event(line);
     const double t = tick / hz;
     if (kind == "depot_closed" && who == "depot-1") {
       closed = true;
