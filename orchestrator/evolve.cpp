@@ -117,6 +117,13 @@ double run_fitness(const Scenario& s, std::uint64_t seed) {
   return fitness_of(run_in_process(t));
 }
 
+std::vector<Genome> first_generation(const Scenario& s, const EvolveOptions& o, Rng& rng) {
+  std::vector<Genome> population;
+  for (std::uint32_t i = 0; i < o.population; ++i) population.push_back(random_genome(rng));
+  if (o.from_scenario_set && !population.empty()) population[0] = from_params(foraging_params(s));
+  return population;
+}
+
 EvolveResult evolve(const Scenario& s, const EvolveOptions& o,
                     const std::function<void(const GenerationStats&)>& on_generation) {
   check(s);
@@ -124,8 +131,7 @@ EvolveResult evolve(const Scenario& s, const EvolveOptions& o,
   if (o.placements < 1) throw std::invalid_argument("--placements: must be at least 1");
   if (o.max_generations < 1) throw std::invalid_argument("--generations: must be at least 1");
   Rng rng(o.seed, Stream::kEvolution, 0);
-  std::vector<Genome> population;
-  for (std::uint32_t i = 0; i < o.population; ++i) population.push_back(random_genome(rng));
+  std::vector<Genome> population = first_generation(s, o, rng);
   BatchOptions bo;
   bo.threads = std::max(1u, o.threads);
   EvolveResult result;

@@ -55,7 +55,14 @@ struct EvolveOptions {
   // `convergence` of the 5 before, and diversity is below `low_diversity`.
   double convergence = 0.01;
   double low_diversity = 0.05;
+  // Generation 0 holds the scenario's own parameter set in place of its first random genome:
+  // the GA refines a known set (a shorter run then cannot end below it on its placements).
+  bool from_scenario_set = false;
 };
+
+// Generation 0: `population` genomes drawn from Table 5.1, the first replaced by the scenario's
+// set with `from_scenario_set`.
+std::vector<Genome> first_generation(const Scenario& s, const EvolveOptions& options, Rng& rng);
 
 struct GenerationStats {
   std::uint32_t generation = 0;

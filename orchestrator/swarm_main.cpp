@@ -254,12 +254,14 @@ int cmd_evolve(EvolveFlags& f) {
       std::fprintf(stderr, "generation %3u  best %8.4f  mean %8.4f  diversity %.3f  (%.1f s)\n", g.generation,
                    g.best, g.mean, g.diversity, g.wall_s);
   });
-  char comment[256];
+  char comment[512];
   std::snprintf(comment, sizeof comment,
-                "swarm evolve %s --algorithm %s --seed %llu: fitness %.4f resources per minute, %zu generations (%s)",
+                "swarm evolve %s --algorithm %s --seed %llu --population %u --placements %u%s: fitness %.4f resources "
+                "per minute, %zu generations (%s)",
                 s.name().c_str(), algorithm_name(s.algorithm()).c_str(),
-                static_cast<unsigned long long>(f.options.seed), result.best_fitness, result.generations.size(),
-                result.stop_reason.c_str());
+                static_cast<unsigned long long>(f.options.seed), f.options.population, f.options.placements,
+                f.options.from_scenario_set ? " --from-scenario-set" : "", result.best_fitness,
+                result.generations.size(), result.stop_reason.c_str());
   write_file(out / "best.yaml", orchestrator::parameters_yaml(result.best, comment));
   std::printf("%s\nwritten: %s, %s (use it with `parameters_file: %s` in a scenario)\n", comment,
               (out / "generations.csv").c_str(), (out / "best.yaml").c_str(), fs::absolute(out / "best.yaml").c_str());
@@ -390,6 +392,8 @@ int main(int argc, char** argv) {
   evo->add_option("--placements", evolve_flags.options.placements,
                   "fitness: mean over this many random resource placements")
       ->capture_default_str();
+  evo->add_flag("--from-scenario-set", evolve_flags.options.from_scenario_set,
+                "generation 0 holds the scenario's own parameter set in place of one random genome (refine a known set)");
   evo->add_option("--threads", evolve_flags.run.threads, "runs in parallel (results do not depend on it)")
       ->check(CLI::PositiveNumber);
   evo->add_option("--out", evolve_flags.run.out_dir, "write generations.csv and best.yaml here (default evolve-NAME)");

@@ -81,6 +81,21 @@ TEST(Ga, FirstGenerationFollowsTable51AndDiversityIsZeroForClones) {
   EXPECT_EQ(diversity(std::vector<Genome>(5, pop[0])), 0.0);
 }
 
+TEST(Ga, FirstGenerationCanHoldTheScenariosOwnSet) {
+  const Scenario s = tiny();
+  EvolveOptions o;
+  o.population = 4;
+  Rng a(7, Stream::kEvolution, 0), b(7, Stream::kEvolution, 0);
+  const auto drawn = first_generation(s, o, a);
+  o.from_scenario_set = true;
+  const auto seeded = first_generation(s, o, b);
+  ASSERT_EQ(seeded.size(), 4u);
+  EXPECT_EQ(seeded[0], from_params(foraging_params(s)));
+  EXPECT_NE(drawn[0], seeded[0]);
+  for (std::size_t i = 1; i < 4; ++i) EXPECT_EQ(seeded[i], drawn[i]);  // the rest as without it
+  EXPECT_EQ(a.next_u64(), b.next_u64());  // and the GA's stream goes on as without it
+}
+
 TEST(Evolve, SameSeedSameEvolutionWhateverTheThreads) {
   EvolveOptions o;
   o.population = 6;
