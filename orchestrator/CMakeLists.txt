@@ -7,8 +7,12 @@ add_library(swarm_engine STATIC engine.cpp batch.cpp report.cpp evolve.cpp stats
 target_link_libraries(swarm_engine PUBLIC swarm_checker swarm_world swarm_agent swarm_depot swarm_transport
                       nlohmann_json::nlohmann_json Threads::Threads)
 
+# Which /dev/shm entries a swarm made (the launcher removes only those).
+add_library(swarm_shm STATIC shm.cpp)
+target_include_directories(swarm_shm PUBLIC ${CMAKE_SOURCE_DIR})
+
 add_library(swarm_launch STATIC launch.cpp interop.cpp compose.cpp netns.cpp)
-target_link_libraries(swarm_launch PUBLIC swarm_checker swarm_world swarm_dds nlohmann_json::nlohmann_json)
+target_link_libraries(swarm_launch PUBLIC swarm_checker swarm_world swarm_dds swarm_shm nlohmann_json::nlohmann_json)
 
 add_executable(swarm swarm_main.cpp)
 target_link_libraries(swarm PRIVATE swarm_engine swarm_launch CLI11::CLI11)

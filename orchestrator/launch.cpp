@@ -28,6 +28,7 @@
 #include "core/messages.hpp"
 #include "orchestrator/checker.hpp"
 #include "orchestrator/netns.hpp"
+#include "orchestrator/shm.hpp"
 #include "transport/dds/config.hpp"
 #include "world/layout.hpp"
 
@@ -102,13 +103,6 @@ double rss_mib(pid_t pid) {
     std::getline(in, rest);
   }
   return 0;
-}
-
-std::set<std::string> shm_files() {
-  std::set<std::string> out;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator("/dev/shm", ec)) out.insert(e.path().filename().string());
-  return out;
 }
 
 std::string describe(int status) {
@@ -271,7 +265,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   } else {
     transport::dds::export_config(transport::dds::write_config_files(dir, net));
   }
-  const auto shm_before = shm_files();
+  shm::Ledger shm_ledger;  // what is in /dev/shm now is not the swarm's
 
   std::vector<Child> children;
   // The world tells its simulated clock on a pipe: faults are scheduled in simulated seconds.
@@ -431,6 +425,11 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   // Watch: reap, sample memory, apply faults; the run ends when the world exits.
   std::optional<SteadyClock::time_point> world_done;
   auto last_sample = SteadyClock::now() - std::chrono::seconds(1);
+  int samples = 0;
+  const auto observe_shm = [&] {
+    for (const auto& c : children)
+      if (c.running) shm_ledger.observe(c.pid);
+  };
   while (failure.empty()) {
     int status = 0;
     pid_t pid;
@@ -479,9 +478,11 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
       last_sample = SteadyClock::now();
       for (auto& c : children)
         if (c.running) c.max_rss_mib = std::max(c.max_rss_mib, rss_mib(c.pid));
+      if (samples++ % 4 == 0) observe_shm();  // every 2 s: a shared segment lives as long as its participant
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
+  observe_shm();
 
   // Teardown: TERM (each process deletes its participant), then KILL whatever is left.
   if (clock.fd >= 0) close(clock.fd);
@@ -508,10 +509,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     }
   }
   const bool orphans = group > 0 && kill(-group, 0) == 0;
-  std::vector<std::string> shm_left;
-  for (const auto& f : shm_files())
-    if (!shm_before.count(f)) shm_left.push_back(f);
-  for (const auto& f : shm_left) fs::remove(fs::path("/dev/shm") / f);  // and say so below
+  const auto shm_cleanup = shm_ledger.clean(group);  // removes the swarm's, and says so below
 
   if (failure.empty()) {
     std::ifstream in(dir + "/result.json");
@@ -628,7 +626,8 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     for (const auto& c : children) placement[c.name] = hosts->name(c.host);
     result["netns"] = {{"hosts", o.netns_hosts}, {"router", hosts->stats()}, {"placement", placement}};
   }
-  result["shm_leftovers"] = shm_left;
+  result["shm_leftovers"] = shm_cleanup.removed;
+  result["shm_left_alone"] = shm_cleanup.left_alone;
   if (o.keep) result["run_folder"] = dir;
   else fs::remove_all(dir);
   return result;

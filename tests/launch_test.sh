@@ -74,6 +74,28 @@ else
 fi
 if [ -n "$(left_over $d)" ]; then echo "FAIL lock-step kill: processes left"; fail=1; fi
 
+# Another program's shared memory, made during a launch, is not the launcher's to remove.
+d=$((d + 1))
+foreign="swarmtest-foreign-$$"
+json=$(mktemp)
+timeout 300 "$SWARM" launch "$SCEN" --vendor mixed --mode realtime --duration 15 --domain $d --json --timeout 200 > "$json" 2>/dev/null &
+lp=$!
+for _ in $(seq 1 100); do
+  [ -n "$(pgrep -f "swarm-depot .*--domain $d ")" ] && break
+  sleep 0.1
+done
+sleep 2
+echo x > "/dev/shm/$foreign"
+wait $lp; rc=$?
+got=$(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); f=sys.argv[2]; print(f in d["shm_leftovers"], f in d["shm_left_alone"])' "$json" "$foreign" 2>/dev/null)
+if [ "$rc" -ne 0 ] || [ ! -e "/dev/shm/$foreign" ] || [ "$got" != "False True" ]; then
+  echo "FAIL foreign /dev/shm entry: rc=$rc exists=$([ -e "/dev/shm/$foreign" ] && echo yes || echo no) leftovers,left_alone=${got:-none}"; fail=1
+else
+  echo "ok   foreign /dev/shm entry survives the launch and is reported as left alone"
+fi
+rm -f "/dev/shm/$foreign" "$json"
+if [ -n "$(left_over $d)" ]; then echo "FAIL foreign shm: processes left"; fail=1; fi
+
 # A child that crashes mid-run: the launcher reports it, exits 1, and leaves nothing behind.
 d=$((d + 1))
 shm_before=$(ls /dev/shm | wc -l)
