@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "core/faults.hpp"
@@ -48,6 +49,7 @@ class YamlToProto {
     }
     const pb::Descriptor* desc = msg->GetDescriptor();
     const pb::Reflection* refl = msg->GetReflection();
+    std::set<std::string> seen;
     for (const auto& kv : node) {
       if (!kv.first.IsScalar()) {  // found by fuzz/scenario_fuzz: `{[a]: 1}`
         fail(kv.first, path.empty() ? "(top level)" : path, "a field name must be plain text");
@@ -55,6 +57,10 @@ class YamlToProto {
       }
       const std::string name = kv.first.Scalar();
       const std::string field_path = path.empty() ? name : path + "." + name;
+      if (!seen.insert(name).second) {  // YAML would keep the last silently
+        fail(kv.first, field_path, "given twice");
+        continue;
+      }
       const pb::FieldDescriptor* f = desc->FindFieldByName(name);
       if (f == nullptr) {
         std::vector<std::string> known;
@@ -333,7 +339,58 @@ Scenario default_scenario() {
   return s;
 }
 
+namespace {
+
+constexpr std::size_t kMaxScenarioBytes = 1 << 20;  // the shipped files have a few kilobytes
+constexpr int kMaxNesting = 32;                     // a scenario nests 4 levels deep
+
+// Deeper nesting than any scenario has is refused before the parser recurses into it: yaml-cpp
+// reports such input as "bad file" or runs out of stack.
+void check_nesting(const std::string& text, const std::string& origin) {
+  int line = 1, flow = 0;
+  std::vector<std::size_t> indents;
+  bool line_start = true, in_comment = false;
+  std::size_t column = 0;
+  char quote = 0;
+  for (const char c : text) {
+    if (c == '\n') {
+      ++line, line_start = true, in_comment = false, column = 0;
+      continue;
+    }
+    if (line_start && c == ' ') {
+      ++column;
+      continue;
+    }
+    if (line_start && c != '#') {
+      while (!indents.empty() && indents.back() >= column) indents.pop_back();
+      indents.push_back(column);
+    }
+    line_start = false;
+    if (in_comment) continue;
+    if (quote) {
+      if (c == quote) quote = 0;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '#') {
+      in_comment = true;
+    } else if (c == '[' || c == '{') {
+      ++flow;
+    } else if ((c == ']' || c == '}') && flow > 0) {
+      --flow;
+    }
+    if (flow + static_cast<int>(indents.size()) > kMaxNesting)
+      throw ScenarioError({origin + ":" + std::to_string(line) + ": nested more than " +
+                           std::to_string(kMaxNesting) + " levels deep (a scenario needs 4)"});
+  }
+}
+
+}  // namespace
+
 Scenario parse_scenario_yaml(const std::string& text, const std::string& origin) {
+  if (text.size() > kMaxScenarioBytes)
+    throw ScenarioError({origin + ": " + std::to_string(text.size()) + " bytes, more than the " +
+                         std::to_string(kMaxScenarioBytes) + " a scenario may have"});
+  check_nesting(text, origin);
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -341,8 +398,9 @@ Scenario parse_scenario_yaml(const std::string& text, const std::string& origin)
     throw ScenarioError({origin + ":" + std::to_string(e.mark.line + 1) +
                          ": malformed YAML: " + e.msg});
   }
+  if (root.IsNull())
+    throw ScenarioError({origin + ": holds no scenario (the file is empty or only comments)"});
   Scenario s = default_scenario();
-  if (root.IsNull()) return s;
   YamlToProto walker(origin);
   walker.message(root, &s, "");
   if (!walker.problems.empty()) throw ScenarioError(walker.problems);
@@ -351,11 +409,32 @@ Scenario parse_scenario_yaml(const std::string& text, const std::string& origin)
 
 namespace {
 
+// The whole of a regular file of at most kMaxScenarioBytes (a directory, a device or a pipe is
+// refused before anything is read from it).
+std::string read_text_file(const std::filesystem::path& p, const std::string& what) {
+  const std::string at = p.string() + ": ";
+  std::error_code ec;
+  const auto st = std::filesystem::status(p, ec);
+  if (ec || !std::filesystem::exists(st)) throw ScenarioError({at + "cannot open " + what + " (no such file)"});
+  if (!std::filesystem::is_regular_file(st))
+    throw ScenarioError({at + what + " is not a regular file" +
+                         (std::filesystem::is_directory(st) ? " (it is a directory)" : "")});
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw ScenarioError({at + "cannot open " + what});
+  std::string text(kMaxScenarioBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxScenarioBytes)
+    throw ScenarioError({at + what + " has more than " + std::to_string(kMaxScenarioBytes) +
+                         " bytes (a scenario has a few kilobytes)"});
+  return text;
+}
+
 YAML::Node read_yaml_file(const std::filesystem::path& p, const std::string& what) {
-  std::ifstream in(p);
-  if (!in) throw ScenarioError({what + ": cannot open " + p.string()});
+  const std::string text = read_text_file(p, what);
+  check_nesting(text, p.string());
   try {
-    return YAML::Load(std::string(std::istreambuf_iterator<char>(in), {}));
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ScenarioError(
         {p.string() + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg});
@@ -406,11 +485,7 @@ void load_parameter_table(Scenario& s, const std::string& folder) {
 }
 
 Scenario load_scenario_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError({path + ": cannot open the scenario file"});
-  std::stringstream ss;
-  ss << in.rdbuf();
-  Scenario s = parse_scenario_yaml(ss.str(), path);
+  Scenario s = parse_scenario_yaml(read_text_file(path, "the scenario file"), path);
   if (!s.parameters_file().empty()) {
     merge_parameters_file(s, beside(path, s.parameters_file()));
     s.clear_parameters_file();  // now held inline: a copy written elsewhere stays complete
@@ -576,6 +651,55 @@ std::vector<ClusterTier> effective_clusters(const Scenario& s) {
   }
 }
 
+namespace {
+
+// Well-formed UTF-8 as JSON writers demand it: no overlong forms, surrogates or code points
+// above U+10FFFF.
+bool valid_utf8(std::string_view t) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(t[k]); };
+  for (std::size_t i = 0; i < t.size();) {
+    const unsigned char c = byte(i);
+    int n = 0;
+    unsigned char lo = 0x80, hi = 0xBF;  // the range of the second byte
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if (c >= 0xC2 && c <= 0xDF) {
+      n = 1;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      n = 2;
+      if (c == 0xE0) lo = 0xA0;
+      if (c == 0xED) hi = 0x9F;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      n = 3;
+      if (c == 0xF0) lo = 0x90;
+      if (c == 0xF4) hi = 0x8F;
+    } else {
+      return false;
+    }
+    if (t.size() - i <= static_cast<std::size_t>(n)) return false;
+    if (byte(i + 1) < lo || byte(i + 1) > hi) return false;
+    for (int k = 2; k <= n; ++k)
+      if ((byte(i + k) >> 6) != 0x2) return false;
+    i += 1 + n;
+  }
+  return true;
+}
+
+// A name becomes file and folder names of the results: one plain component, readable.
+std::string name_problem(const std::string& n) {
+  if (!valid_utf8(n)) return "is not valid UTF-8";
+  if (n.empty() || n.size() > 200) return "must have 1 to 200 bytes";
+  if (n == "." || n == "..") return "must not be '.' or '..'";
+  for (const unsigned char c : n) {
+    if (c == '/' || c == '\\') return "must not hold '/' or '\\' (it names files in the output folder)";
+    if (c < 0x20 || c == 0x7F) return "must not hold control characters";
+  }
+  return "";
+}
+
+}  // namespace
+
 std::vector<std::string> validate(const Scenario& s) {
   std::vector<std::string> p;
   auto need = [&p](bool ok, const std::string& field, const std::string& what) {
@@ -592,6 +716,8 @@ std::vector<std::string> validate(const Scenario& s) {
          "is a probability and must lie in [0, 1], got " + std::to_string(v));
   };
 
+  if (const std::string why = name_problem(s.name()); !why.empty()) p.push_back("name: " + why);
+  need(valid_utf8(s.description()), "description", "is not valid UTF-8");
   need(s.algorithm() != scenario::ALGORITHM_UNSPECIFIED, "algorithm", "must be set");
   need(s.replicates() >= 1, "replicates", "must be at least 1");
 
@@ -607,6 +733,12 @@ std::vector<std::string> validate(const Scenario& s) {
   need(r.count() >= 1, "robots.count", "must be at least 1");
   need(r.count() <= 100000, "robots.count", "must be at most 100000");
   positive(r.radius_m(), "robots.radius_m");
+  // Discs cannot cover more than a hexagonal packing does (pi / sqrt(12) of the floor).
+  const double floor_area = a.width_m() * a.height_m();
+  const double bodies = r.count() * kPi * r.radius_m() * r.radius_m();
+  need(!(bodies > kPi / std::sqrt(12.0) * floor_area), "robots.count",
+       std::to_string(r.count()) + " robots of radius " + shortest(r.radius_m()) + " m do not fit a " +
+           shortest(a.width_m()) + " x " + shortest(a.height_m()) + " m arena");
   positive(r.forward_speed_mps(), "robots.forward_speed_mps");
   positive(r.rotation_speed_radps(), "robots.rotation_speed_radps");
   positive(r.search_step_m(), "robots.search_step_m");
@@ -682,9 +814,10 @@ std::vector<std::string> validate(const Scenario& s) {
   need(res.count() <= fits, "resources.count",
        std::to_string(res.count()) + " resources do not fit the forage area (at most about " +
            shortest(fits) + ")");
-  const bool clustered = res.distribution() == scenario::PARTIALLY_CLUSTERED ||
+  need(res.count() >= 1, "resources.count", "must be at least 1");
+  const bool clustered = res.count() >= 1 && (res.distribution() == scenario::PARTIALLY_CLUSTERED ||
                          res.distribution() == scenario::CLUSTERED ||
-                         res.distribution() == scenario::CORNERS;
+                                              res.distribution() == scenario::CORNERS);
   if (clustered) {
     const auto tiers = effective_clusters(s);
     if (tiers.empty()) {

@@ -3,7 +3,11 @@
 #include <signal.h>
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -29,6 +33,32 @@ namespace {
 constexpr int kExitInvalid = 2;  // bad flags or scenario: nothing ran
 constexpr int kExitLost = 5;     // the history checker found resources lost or counted twice
 
+// CLI11's own checks let "-1" wrap into an unsigned flag and print ranges of 300 digits: these
+// take exactly what the flag means and say so.
+CLI::Validator whole(std::uint64_t min, std::uint64_t max = std::numeric_limits<std::uint64_t>::max()) {
+  const std::string range = "a whole number from " + std::to_string(min) + " to " + std::to_string(max);
+  return CLI::Validator(
+      [=](std::string& v) -> std::string {
+        std::uint64_t x = 0;
+        const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
+        if (v.empty() || ec != std::errc() || end != v.data() + v.size() || x < min || x > max)
+          return "must be " + range + ", not '" + v + "'";
+        return "";
+      },
+      min == 0 ? "UINT" : "UINT>=" + std::to_string(min));
+}
+
+CLI::Validator positive() {
+  return CLI::Validator(
+      [](std::string& v) -> std::string {
+        char* end = nullptr;
+        const double x = std::strtod(v.c_str(), &end);
+        if (v.empty() || *end != '\0' || !std::isfinite(x) || x <= 0) return "must be a number above 0, not '" + v + "'";
+        return "";
+      },
+      "NUMBER>0");
+}
+
 struct RunFlags {
   std::string scenario_path;
   Overrides overrides;
@@ -41,18 +71,19 @@ struct RunFlags {
 
 void add_override_flags(CLI::App* cmd, RunFlags& f) {
   cmd->add_option("SCENARIO", f.scenario_path, "scenario file (YAML)")->required();
-  cmd->add_option("--seed", f.overrides.seed, "seed of the first replicate");
-  cmd->add_option("--replicates", f.overrides.replicates,
-                  "number of runs, seeds SEED, SEED+1, ...")
-      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", f.overrides.seed, "seed of the first replicate")->check(whole(0));
+  cmd->add_option("--replicates", f.overrides.replicates, "number of runs, seeds SEED, SEED+1, ...")
+      ->check(whole(1, std::numeric_limits<std::uint32_t>::max()));
   cmd->add_option("--algorithm", f.overrides.algorithm,
                   "cpfa | mpfa_static | mpfa_dynamic | mpfa_global_static | mpfa_global_dynamic | "
                   "mpfa_central | mpfa_explosion | mpfa_t | ddsa (docs/algorithms.md)");
   cmd->add_option("--distribution", f.overrides.distribution,
                   "random | partially_clustered | clustered | edges | corners");
-  cmd->add_option("--robots", f.overrides.robots, "number of searching robots");
-  cmd->add_option("--depots", f.overrides.depots, "number of depots (collection zones)");
-  cmd->add_option("--duration", f.overrides.duration_s, "simulated seconds (upper bound)");
+  cmd->add_option("--robots", f.overrides.robots, "number of searching robots")
+      ->check(whole(1, std::numeric_limits<std::uint32_t>::max()));
+  cmd->add_option("--depots", f.overrides.depots, "number of depots (collection zones)")
+      ->check(whole(0, std::numeric_limits<std::uint32_t>::max()));
+  cmd->add_option("--duration", f.overrides.duration_s, "simulated seconds (upper bound)")->check(positive());
   cmd->add_flag("--ideal-transport", f.overrides.ideal_transport,
                 "mpfa_explosion / mpfa_t: delivery depots pass through everything (MPFA*, MPFA_T*)");
   cmd->add_flag("--traffic-rules", f.overrides.traffic_rules,
@@ -312,7 +343,7 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "run a scenario in one process, reproducibly");
   add_override_flags(run, run_flags);
   run->add_option("--threads", run_flags.threads, "replicates run in parallel (results do not depend on it)")
-      ->check(CLI::PositiveNumber);
+      ->check(whole(1, 4096));
   run->add_flag("--json", run_flags.json, "one JSON object per run, one per line, on stdout");
   run->add_option("--out", run_flags.out_dir,
                   "write runs.csv, runs.jsonl and, per run, events.log, per_minute.csv, "
@@ -329,9 +360,13 @@ int main(int argc, char** argv) {
                   "fast | cyclone | mixed (mixed: alternate processes use the other vendor)");
   lch->add_option("--mode", launch_flags.options.mode,
                   "lockstep (deterministic: equals swarm run) | realtime (32 Hz wall clock)");
-  lch->add_option("--domain", launch_flags.options.domain, "DDS domain id (default: from the pid)");
-  lch->add_option("--timeout", launch_flags.options.timeout_s, "wall-clock limit of a run, seconds");
-  lch->add_option("--ready-timeout", launch_flags.options.ready_timeout_s, "discovery limit, seconds");
+  // Fast DDS maps domain d to port 7400 + 250 d + ...: 232 is the last that fits below 65536.
+  lch->add_option("--domain", launch_flags.options.domain, "DDS domain id, 0 to 232 (default: from the pid)")
+      ->check(whole(0, 232));
+  lch->add_option("--timeout", launch_flags.options.timeout_s, "wall-clock limit of a run, seconds")
+      ->check(positive());
+  lch->add_option("--ready-timeout", launch_flags.options.ready_timeout_s, "discovery limit, seconds")
+      ->check(whole(1));
   lch->add_flag("--keep", launch_flags.options.keep, "keep the run folder (logs, DDS configs, result)");
   lch->add_flag("--multicast-data", launch_flags.options.multicast_data,
                 "Cyclone-only swarms: multicast for data and endpoint discovery too");
@@ -344,7 +379,8 @@ int main(int argc, char** argv) {
                   "longest wait of a lost DDS sample for its repair, ms (Fast DDS writers heartbeat this often); "
                   "0: 1000 on loopback, 100 with --netns");
   lch->add_option("--start-rate", launch_flags.options.start_rate,
-                  "body processes started per second (discovery of hundreds is paced)");
+                  "body processes started per second (discovery of hundreds is paced)")
+      ->check(positive());
   lch->add_option("--world-priority", launch_flags.options.world_fifo_priority,
                   "real-time mode: SCHED_FIFO priority of the world process where permitted (root or CAP_SYS_NICE), 0: normal "
                   "scheduling; the result's world_scheduling says which it got")
@@ -357,7 +393,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   bool netns = false;
   lch->add_flag("--netns", netns, "run the processes on 3 emulated hosts (network namespaces, unicast discovery)");
-  lch->add_option("--netns-hosts", launch_flags.options.netns_hosts, "with --netns: this many hosts");
+  lch->add_option("--netns-hosts", launch_flags.options.netns_hosts, "with --netns: this many hosts")
+      ->check(whole(1, 64));
   lch->add_flag("--json", launch_flags.run.json, "one JSON object per run on stdout");
   lch->add_option("--out", launch_flags.run.out_dir, "append each run's JSON to DIR/launches.jsonl");
 
@@ -366,7 +403,7 @@ int main(int argc, char** argv) {
   auto* iop = app.add_subcommand(
       "interop", "DDS vendor interoperability matrix: every type, pub vendor x sub vendor");
   iop->add_option("--junit", junit, "write a JUnit XML report here");
-  iop->add_option("--domain", interop_options.base_domain, "first DDS domain id (one per case)");
+  iop->add_option("--domain", interop_options.base_domain, "first DDS domain id (one per case)")->check(whole(0, 232));
   iop->add_option("--timeout", interop_options.case_timeout_s, "seconds per case");
   std::string peer_vendor, peer_type;
   int peer_domain = 0;
@@ -383,19 +420,25 @@ int main(int argc, char** argv) {
   EvolveFlags evolve_flags;
   auto* evo = app.add_subcommand("evolve", "evolve the 7 parameters for a scenario with the GA of ch. 3.5.1 / 5.5.2");
   add_override_flags(evo, evolve_flags.run);
-  evo->add_option("--population", evolve_flags.options.population, "genomes per generation")->capture_default_str();
+  const auto u32 = std::numeric_limits<std::uint32_t>::max();
+  evo->add_option("--population", evolve_flags.options.population, "genomes per generation")
+      ->capture_default_str()
+      ->check(whole(2, u32));
   evo->add_option("--generations", evolve_flags.options.max_generations, "at most this many generations")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(whole(1, u32));
   evo->add_option("--min-generations", evolve_flags.options.min_generations,
                   "no convergence stop before this many")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(whole(0, u32));
   evo->add_option("--placements", evolve_flags.options.placements,
                   "fitness: mean over this many random resource placements")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(whole(1, u32));
   evo->add_flag("--from-scenario-set", evolve_flags.options.from_scenario_set,
                 "generation 0 holds the scenario's own parameter set in place of one random genome (refine a known set)");
   evo->add_option("--threads", evolve_flags.run.threads, "runs in parallel (results do not depend on it)")
-      ->check(CLI::PositiveNumber);
+      ->check(whole(1, 4096));
   evo->add_option("--out", evolve_flags.run.out_dir, "write generations.csv and best.yaml here (default evolve-NAME)");
   evo->add_flag("--quiet", evolve_flags.run.quiet, "no progress lines");
 
@@ -403,9 +446,11 @@ int main(int argc, char** argv) {
   auto* exq = app.add_subcommand("experiment", "run an experiment set of the dissertation: CSV, statistics, plots");
   exq->add_option("NAME", exp_flags.name, "experiment (see --list)");
   exq->add_flag("--list", exp_flags.list, "name every experiment");
-  exq->add_option("--replicates", exp_flags.options.replicates, "runs per cell")->capture_default_str()->check(CLI::PositiveNumber);
-  exq->add_option("--seed", exp_flags.options.seed, "seed of the first replicate")->capture_default_str();
-  exq->add_option("--threads", exp_flags.options.threads, "runs in parallel")->check(CLI::PositiveNumber);
+  exq->add_option("--replicates", exp_flags.options.replicates, "runs per cell")
+      ->capture_default_str()
+      ->check(whole(1, std::numeric_limits<std::uint32_t>::max()));
+  exq->add_option("--seed", exp_flags.options.seed, "seed of the first replicate")->capture_default_str()->check(whole(0));
+  exq->add_option("--threads", exp_flags.options.threads, "runs in parallel")->check(whole(1, 4096));
   exq->add_option("--out", exp_flags.options.out_dir, "output folder (default experiment-NAME)");
   exq->add_option("--scenarios", exp_flags.scenarios, "folder of the scenario files")->capture_default_str();
   exq->add_option("--series", exp_flags.series, "only these series, e.g. 'MPFA*,MPFA_T*' (the ideal ch. 6 variants)")
@@ -429,7 +474,7 @@ int main(int argc, char** argv) {
   cmp->add_option("--subnet", compose_options.subnet, "the compose network (a /24)")->capture_default_str();
   cmp->add_option("--image", compose_options.image, "image with the binaries (docker/build-image.sh)")
       ->capture_default_str();
-  cmp->add_option("--domain", compose_options.domain, "DDS domain id")->capture_default_str();
+  cmp->add_option("--domain", compose_options.domain, "DDS domain id")->capture_default_str()->check(whole(0, 232));
   cmp->add_option("--ready-timeout", compose_options.ready_timeout_s, "discovery limit, seconds")
       ->capture_default_str();
 

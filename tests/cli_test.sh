@@ -50,6 +50,27 @@ check bad-fault 2 "faults[0].target: 'depot-7' does not exist" -- "$SWARM" run "
 check bad-fault-flag 2 "--fault 'kill:depot-1'" -- "$SWARM" run "$SRC/scenarios/ch5-small.yaml" --fault kill:depot-1
 check netem-needs-netns 2 "network faults need swarm launch --netns" -- "$SWARM" launch "$SRC/scenarios/ch5-small.yaml" --fault netem:loss=5%:all@1
 check stop-needs-realtime 2 "need --mode realtime" -- "$SWARM" launch "$SRC/scenarios/ch5-small.yaml" --fault stop:depot-1@1
+
+# Flags that once wrapped, ran, or printed ranges of 300 digits (issue 26): exit 2, nothing runs.
+SMALL="$SRC/scenarios/ch5-small.yaml"
+check seed-negative 2 "--seed: must be a whole number from 0 to 18446744073709551615, not '-1'" -- "$SWARM" run "$SMALL" --seed -1
+check seed-overflow 2 "not '99999999999999999999999'" -- "$SWARM" run "$SMALL" --seed 99999999999999999999999
+check replicates-zero 2 "--replicates: must be a whole number from 1 to 4294967295, not '0'" -- "$SWARM" run "$SMALL" --replicates 0
+check threads-zero 2 "--threads: must be a whole number from 1 to 4096, not '0'" -- "$SWARM" run "$SMALL" --threads 0
+check duration-zero 2 "--duration: must be a number above 0" -- "$SWARM" run "$SMALL" --duration 0
+check timeout-negative 2 "--timeout: must be a number above 0, not '-1'" -- "$SWARM" launch "$SMALL" --timeout -1
+check netns-hosts-zero 2 "--netns-hosts: must be a whole number from 1 to 64" -- "$SWARM" launch "$SMALL" --netns-hosts 0
+check domain-negative 2 "--domain: must be a whole number from 0 to 232, not '-1'" -- "$SWARM" launch "$SMALL" --domain -1
+check start-rate-zero 2 "--start-rate: must be a number above 0" -- "$SWARM" launch "$SMALL" --start-rate 0
+check scenario-directory 2 "is not a regular file (it is a directory)" -- "$SWARM" run "$TMP"
+check scenario-device 2 "is not a regular file" -- timeout 10 "$SWARM" run /dev/zero
+: > "$TMP/empty.yaml"
+check scenario-empty 2 "holds no scenario" -- "$SWARM" run "$TMP/empty.yaml"
+printf 'name: "../../escaped/x"\n' > "$TMP/escape.yaml"
+check name-path 2 "name: must not hold '/'" -- "$SWARM" run "$TMP/escape.yaml" --out "$TMP/a/b"
+if [ -e "$TMP/escaped" ]; then echo "FAIL name-path: wrote outside --out"; fail=1; fi
+printf 'name: "a\xff"\n' > "$TMP/utf8.yaml"
+check name-utf8 2 "name: is not valid UTF-8" -- "$SWARM" run "$TMP/utf8.yaml" --json
 check faults-in-process 0 "" -- "$SWARM" run "$SRC/scenarios/ch5-small.yaml" --duration 30 --quiet --fault kill:depot-1@5 --fault kill:robot-carrying@6
 check compose-bad-subnet 2 "--subnet" -- "$SWARM" compose "$SRC/scenarios/ch5-small.yaml" --out "$TMP/c0" --subnet 10.0.0.0/16
 
