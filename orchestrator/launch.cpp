@@ -105,6 +105,29 @@ double rss_mib(pid_t pid) {
   return 0;
 }
 
+// Domains up to 24 keep every port below Linux's ephemeral range (32768 by default). Another swarm
+// on the machine holds its domain's fixed ports: the default steps past such a domain, and one
+// asked for with --domain is refused naming the port. Network namespaces have ports of their own.
+int choose_domain(const LaunchOptions& o, const transport::dds::NetworkConfig& net, int processes) {
+  const int top = transport::dds::max_domain(net);
+  if (o.domain > top) throw ScenarioError({"--domain: at most " + std::to_string(top)});
+  const auto taken = [&](int d) { return o.netns_hosts > 0 ? 0 : transport::dds::taken_port(net, d, processes); };
+  if (o.domain >= 0) {
+    if (const int port = taken(o.domain))
+      throw ScenarioError({"--domain " + std::to_string(o.domain) + ": UDP port " + std::to_string(port) + " on " +
+                           net.interface_address + " is taken (another swarm on this domain?): choose another "
+                           "or leave --domain out"});
+    return o.domain;
+  }
+  const int first = static_cast<int>(getpid() % 24);
+  for (int k = 0; k < top; ++k) {
+    const int d = 1 + (first + k) % top;
+    if (!taken(d)) return d;
+  }
+  throw ScenarioError({"no DDS domain from 1 to " + std::to_string(top) + " has its ports free on " +
+                       net.interface_address});
+}
+
 std::string describe(int status) {
   if (WIFEXITED(status)) return "exit " + std::to_string(WEXITSTATUS(status));
   if (WIFSIGNALED(status)) return std::string("signal ") + strsignal(WTERMSIG(status));
@@ -184,10 +207,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     throw ScenarioError({"robots.count: " + std::to_string(processes) + " processes exceed the " +
                          std::to_string(transport::dds::max_participants(net)) +
                          " DDS participants one domain can host on one address"});
-  // Domains up to 24 keep every port below Linux's ephemeral range (32768 by default).
-  const int domain = o.domain >= 0 ? o.domain : 1 + static_cast<int>(getpid() % 24);
-  if (domain > transport::dds::max_domain(net))
-    throw ScenarioError({"--domain: at most " + std::to_string(transport::dds::max_domain(net))});
+  const int domain = choose_domain(o, net, processes);
 
   std::string tmpl = o.run_root + "/swarm-launch-XXXXXX";
   if (mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("cannot create a run folder in " + o.run_root);

@@ -394,7 +394,7 @@ int main(int argc, char** argv) {
   bool netns = false;
   lch->add_flag("--netns", netns, "run the processes on 3 emulated hosts (network namespaces, unicast discovery)");
   lch->add_option("--netns-hosts", launch_flags.options.netns_hosts, "with --netns: this many hosts")
-      ->check(whole(1, 64));
+      ->check(whole(2, 200));
   lch->add_flag("--json", launch_flags.run.json, "one JSON object per run on stdout");
   lch->add_option("--out", launch_flags.run.out_dir, "append each run's JSON to DIR/launches.jsonl");
 

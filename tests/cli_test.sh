@@ -59,7 +59,7 @@ check replicates-zero 2 "--replicates: must be a whole number from 1 to 42949672
 check threads-zero 2 "--threads: must be a whole number from 1 to 4096, not '0'" -- "$SWARM" run "$SMALL" --threads 0
 check duration-zero 2 "--duration: must be a number above 0" -- "$SWARM" run "$SMALL" --duration 0
 check timeout-negative 2 "--timeout: must be a number above 0, not '-1'" -- "$SWARM" launch "$SMALL" --timeout -1
-check netns-hosts-zero 2 "--netns-hosts: must be a whole number from 1 to 64" -- "$SWARM" launch "$SMALL" --netns-hosts 0
+check netns-hosts-zero 2 "--netns-hosts: must be a whole number from 2 to 200" -- "$SWARM" launch "$SMALL" --netns-hosts 0
 check domain-negative 2 "--domain: must be a whole number from 0 to 232, not '-1'" -- "$SWARM" launch "$SMALL" --domain -1
 check start-rate-zero 2 "--start-rate: must be a number above 0" -- "$SWARM" launch "$SMALL" --start-rate 0
 check scenario-directory 2 "is not a regular file (it is a directory)" -- "$SWARM" run "$TMP"

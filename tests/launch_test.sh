@@ -96,6 +96,35 @@ fi
 rm -f "/dev/shm/$foreign" "$json"
 if [ -n "$(left_over $d)" ]; then echo "FAIL foreign shm: processes left"; fail=1; fi
 
+# Two swarms at once: the default domain steps past one another swarm holds, and asking for that
+# domain is refused naming the port. B's default is 1 + its pid % 24; A takes that domain first.
+jb=$(mktemp)
+( sleep 5; exec "$SWARM" launch "$SCEN" --vendor cyclone --mode realtime --duration 10 --json --timeout 100 > "$jb" 2>/dev/null ) &
+b=$!
+db=$((1 + b % 24))
+timeout 120 "$SWARM" launch "$SCEN" --vendor fast --mode realtime --duration 25 --domain $db --json --timeout 100 > /dev/null 2>&1 &
+a=$!
+for _ in $(seq 1 40); do
+  [ -n "$(pgrep -f "swarm-depot .*--domain $db ")" ] && break
+  sleep 0.1
+done
+if [ -n "$(pgrep -f "swarm-depot .*--domain $db ")" ]; then
+  check_out=$("$SWARM" launch "$SCEN" --domain $db --duration 1 2>&1); rc=$?
+  if [ "$rc" -ne 2 ] || ! grep -q "is taken" <<<"$check_out"; then echo "FAIL taken domain: rc=$rc $check_out"; fail=1; else echo "ok   taken domain: $(tail -1 <<<"$check_out" | head -c 120)"; fi
+else
+  echo "note: domain $db was held by another swarm already; B must step past it all the same"
+fi
+wait $b; rcb=$?
+wait $a
+got=$(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(d["domain"], d["resources_lost"])' "$jb" 2>/dev/null)
+set -- $got
+if [ "$rcb" -ne 0 ] || [ "${1:-$db}" = "$db" ] || [ "${2:-}" != 0 ]; then
+  echo "FAIL two swarms: B rc=$rcb domain=${1:-none} (A's: $db)"; fail=1
+else
+  echo "ok   two swarms at once: B stepped from domain $db to $1"
+fi
+rm -f "$jb"
+
 # A child that crashes mid-run: the launcher reports it, exits 1, and leaves nothing behind.
 d=$((d + 1))
 shm_before=$(ls /dev/shm | wc -l)

@@ -2,7 +2,14 @@
 // /dev/shm files after a kill and never crosses vendors), room for hundreds of participants.
 #include "transport/dds/config.hpp"
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -132,6 +139,23 @@ std::string cyclone_config_xml(const NetworkConfig& net) {
 int max_participants(const NetworkConfig& net) { return (net.domain_gain - 12) / 2; }
 
 int max_domain(const NetworkConfig& net) { return (65535 - 7400) / net.domain_gain - 1; }
+
+int taken_port(const NetworkConfig& net, int domain, int participants) {
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  if (inet_pton(AF_INET, net.interface_address.c_str(), &a.sin_addr) != 1) return 0;
+  for (int i = 0; i < participants; ++i) {
+    for (int port : {discovery_port(net, domain, i), discovery_port(net, domain, i) + 1}) {
+      const int fd = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+      if (fd < 0) return 0;
+      a.sin_port = htons(static_cast<std::uint16_t>(port));
+      const bool held = bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0 && errno == EADDRINUSE;
+      close(fd);
+      if (held) return port;
+    }
+  }
+  return 0;
+}
 
 int discovery_port(const NetworkConfig& net, int domain, int participant_index) {
   return 7400 + net.domain_gain * domain + 10 + 2 * participant_index;

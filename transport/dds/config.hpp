@@ -60,6 +60,10 @@ int max_domain(const NetworkConfig& net);
 // The unicast discovery (metatraffic) port of a participant index in a domain.
 int discovery_port(const NetworkConfig& net, int domain, int participant_index);
 std::string cyclone_config_xml(const NetworkConfig& net);
+// The first fixed UDP port of `domain` that another socket on net.interface_address holds
+// (discovery and data ports of `participants` indices), or 0 when all are free. A second swarm on
+// the same domain holds exactly these.
+int taken_port(const NetworkConfig& net, int domain, int participants);
 
 // FASTRTPS_DEFAULT_PROFILES_FILE and CYCLONEDDS_URI, for this process and its children.
 void export_config(const ConfigFiles& files);
