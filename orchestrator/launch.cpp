@@ -30,6 +30,7 @@
 #include "orchestrator/netns.hpp"
 #include "orchestrator/shm.hpp"
 #include "transport/dds/config.hpp"
+#include "transport/dds/node_exit.hpp"
 #include "world/layout.hpp"
 
 namespace swarm::orchestrator {
@@ -126,6 +127,16 @@ int choose_domain(const LaunchOptions& o, const transport::dds::NetworkConfig& n
   }
   throw ScenarioError({"no DDS domain from 1 to " + std::to_string(top) + " has its ports free on " +
                        net.interface_address});
+}
+
+// SIGKILL, SIGTERM, SIGINT and SIGHUP are what kill(1), docker kill and chaos tools send: a death
+// the run survives (a body that caught TERM or INT left in order with NodeExit::kStopped). Any
+// other end (a crash signal, another exit status) is a failure of the program.
+bool killed_from_outside(int status) {
+  if (WIFEXITED(status)) return WEXITSTATUS(status) == static_cast<int>(transport::dds::NodeExit::kStopped);
+  if (!WIFSIGNALED(status)) return false;
+  const int sig = WTERMSIG(status);
+  return sig == SIGKILL || sig == SIGTERM || sig == SIGINT || sig == SIGHUP;
 }
 
 std::string describe(int status) {
@@ -464,6 +475,17 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
           if (!clean)
             failure = std::string(c.faulted ? "the world was killed by the fault schedule: " : "the world stopped: ") +
                       describe(status) + " (see its log)";
+        } else if (!clean && !world_done && !c.faulted && killed_from_outside(status)) {
+          // A user's own chaos tool: the run goes on as after --fault kill, and the history says so.
+          c.faulted = true;
+          FaultEvent f;
+          f.action = FaultAction::kKill;
+          if (auto t = parse_fault_target(c.name)) f.target = *t;
+          f.at_s = clock.tick / hz;
+          applied.push_back({f, c.name, clock.tick, std::chrono::duration<double>(SteadyClock::now() - t0).count(),
+                             c.pid, "external: " + describe(status)});
+          std::fprintf(stderr, "swarm launch: %s was killed from outside (%s) at %.2f s simulated: the run goes on\n",
+                       c.name.c_str(), describe(status).c_str(), f.at_s);
         } else if (!clean && !world_done && !c.faulted) {
           failure = c.name + " crashed: " + describe(status);
         }

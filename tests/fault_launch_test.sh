@@ -3,7 +3,8 @@
 # vendors; two depots killed at different times, a robot killed while it carries, a depot
 # stopped and continued. The run must complete with nothing lost or duplicated; robots, which
 # learn of a death only near the depot (its silence, a refused drop), must turn away from dead
-# depots and never come back to one that refused them; nothing may be left behind.
+# depots and never come back to one that refused them; nothing may be left behind. Then kills
+# from outside the launcher, survived the same way.
 set -u
 SWARM="$1"; SRC="$2"; DOMAIN="${3:-30}"
 OUT=$(mktemp -d /tmp/swarm-fault-test-XXXXXX)
@@ -58,6 +59,44 @@ for p in problems: print("FAIL", p)
 sys.exit(1 if problems else 0)
 PY
 ok=$?
+
+# Killed from outside, as a user's own chaos tool does it (kill -9 of a robot and of a depot,
+# kill -TERM of another robot): the run goes on, each death is in the history with its wall
+# time, and the checker judges the run.
+D2=$((DOMAIN + 3))  # 15 is the rogue test's, 20 on the interop test's
+timeout 200 "$SWARM" launch "$SRC/scenarios/ch5-small.yaml" --vendor mixed --mode realtime --duration 30 \
+  --domain "$D2" --timeout 150 --json > "$OUT/external.json" &
+lp=$!
+for _ in $(seq 1 100); do
+  [ -n "$(pgrep -f "swarm-agent .*--domain $D2 .*--index 5( |$)")" ] && break
+  sleep 0.1
+done
+sleep 5
+kill -KILL $(pgrep -f "swarm-agent .*--domain $D2 .*--index 5( |$)") 2>/dev/null
+sleep 2
+kill -KILL $(pgrep -f "swarm-depot .*--domain $D2 .*--index 1( |$)") 2>/dev/null
+kill -TERM $(pgrep -f "swarm-agent .*--domain $D2 .*--index 2( |$)") 2>/dev/null
+wait $lp; rc2=$?
+python3 - "$OUT/external.json" "$rc2" <<'PY' || ok=1
+import json, sys
+rc = int(sys.argv[2])
+try:
+    j = json.loads(open(sys.argv[1]).read())
+except ValueError:
+    print("FAIL external kills: exit %d and no JSON" % rc); sys.exit(1)
+ext = [(f["target"], f["note"], round(f["wall_s"], 2)) for f in j["fault_history"] if f["note"].startswith("external")]
+print("external kills: exit %d, %s; lost %d, duplicated %d, checker ok %s" %
+      (rc, ext, j["resources_lost"], j["resources_duplicated"], j["checker"]["ok"]))
+problems = []
+if rc != 0: problems.append("exit %d" % rc)
+if sorted(t for t, _, _ in ext) != ["depot-1", "robot-2", "robot-5"]: problems.append("recorded %s" % ext)
+if any(w <= 0 for _, _, w in ext): problems.append("no wall time")
+if j["resources_lost"] or j["resources_duplicated"] or not j["checker"]["ok"] or j["checker"]["faults"] != 3:
+    problems.append("checker %s" % j["checker"])
+for p in problems: print("FAIL external kills:", p)
+sys.exit(1 if problems else 0)
+PY
+if pgrep -f "swarm-(world|agent|depot) .*--domain $D2 " > /dev/null; then echo "FAIL external kills: processes left"; ok=1; fi
 if pgrep -f "swarm-(world|agent|depot) .*--domain $DOMAIN " > /dev/null; then echo "FAIL processes left"; ok=1; fi
 if [ "$(ls /dev/shm | wc -l)" -gt "$shm_before" ]; then echo "FAIL /dev/shm files left"; ok=1; fi
 [ "$rc" -eq 0 ] && [ "$ok" -eq 0 ] && echo "PASS" && exit 0

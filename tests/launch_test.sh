@@ -98,10 +98,15 @@ if [ -n "$(left_over $d)" ]; then echo "FAIL foreign shm: processes left"; fail=
 
 # Two swarms at once: the default domain steps past one another swarm holds, and asking for that
 # domain is refused naming the port. B's default is 1 + its pid % 24; A takes that domain first.
+# B's domain must be one this script has finished with (1-13), not another test's (14 and up).
 jb=$(mktemp)
-( sleep 5; exec "$SWARM" launch "$SCEN" --vendor cyclone --mode realtime --duration 10 --json --timeout 100 > "$jb" 2>/dev/null ) &
-b=$!
-db=$((1 + b % 24))
+for _ in $(seq 1 50); do
+  ( sleep 5; exec "$SWARM" launch "$SCEN" --vendor cyclone --mode realtime --duration 10 --json --timeout 100 > "$jb" 2>/dev/null ) &
+  b=$!
+  db=$((1 + b % 24))
+  [ "$db" -le 13 ] && break
+  pkill -P $b sleep; kill $b 2>/dev/null; wait $b 2>/dev/null
+done
 timeout 120 "$SWARM" launch "$SCEN" --vendor fast --mode realtime --duration 25 --domain $db --json --timeout 100 > /dev/null 2>&1 &
 a=$!
 for _ in $(seq 1 40); do

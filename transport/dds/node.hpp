@@ -16,6 +16,7 @@
 
 #include "core/scenario.hpp"
 #include "transport/dds/links.hpp"
+#include "transport/dds/node_exit.hpp"
 
 namespace swarm::transport::dds {
 
@@ -49,8 +50,6 @@ inline LinkConfig link_config(const Scenario& s, Vendor vendor, int domain, Mode
   c.probe_period = std::chrono::milliseconds(std::clamp<std::uint32_t>(15 * bodies, 300, 1000));
   return c;
 }
-
-enum class NodeExit { kDone = 0, kStopped = 3, kNoWorld = 4 };
 
 // Lets a process react on the DDS receive thread without ever blocking it: the thread does the
 // work if nobody else is doing it, else it leaves a note for whoever is. (Blocking there would
