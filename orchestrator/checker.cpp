@@ -144,6 +144,7 @@ HistoryCheck check_history(const std::vector<std::string>& lines, double hz) {
         pending[*d] = std::move(p);
       }
     } else if (kind == "death") {
+      ++c.deaths;
       if (auto r = robot(2)) {
         dead_robots.insert(*r);
         for (auto& [d, p] : pending) p.robots.erase(*r);  // a dead robot turns nowhere
@@ -157,6 +158,7 @@ HistoryCheck check_history(const std::vector<std::string>& lines, double hz) {
       ++c.refusals;
       if (!refused.insert({*r, *d}).second) ++c.repeat_refusals;
     } else if (kind == "rejoin") {
+      ++c.rejoins;
       if (auto r = robot(2)) dead_robots.erase(*r);
       if (auto d = depot(2)) {
         close_pending(*d);
@@ -200,7 +202,8 @@ nlohmann::json to_json(const HistoryCheck& c) {
           {"held", c.held},             {"lost", c.lost},
           {"duplicated", c.duplicated}, {"anomalies", c.anomalies},
           {"ended", c.ended},           {"agrees_with_world", c.agrees_with_world},
-          {"faults", c.faults},         {"max_reroute_s", c.max_reroute_s},
+          {"faults", c.faults},         {"deaths", c.deaths},
+          {"rejoins", c.rejoins},       {"max_reroute_s", c.max_reroute_s},
           {"reroutes", c.reroutes},     {"reroutes_unfinished", c.reroutes_unfinished},
           {"reroutes_outlasted", c.reroutes_outlasted}, {"refusals", c.refusals},
           {"repeat_refusals", c.repeat_refusals},

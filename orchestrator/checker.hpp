@@ -25,6 +25,7 @@ struct HistoryCheck {
   bool ended = false;            // the log has its end line
   bool agrees_with_world = false;  // the end line's counts equal the replay's
   std::uint64_t faults = 0;
+  std::uint64_t deaths = 0, rejoins = 0;  // bodies the world found dead, and found back
   // Re-routing: from a depot's kill or stop to the last robot heading for it turning away. A
   // robot hears of a death only near the depot (agent/live_depots.hpp), so this includes the trip.
   double max_reroute_s = 0;

@@ -413,7 +413,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
       if (f.action == FaultAction::kPartition) hosts->set_partition(h, true);
       if (f.action == FaultAction::kHeal) hosts->set_partition(h, false);
       a.note = h < 0 ? "all hosts" : hosts->name(h);
-    } else if (c == nullptr || !c->running) {
+    } else if (c == nullptr || (!c->running && f.action != FaultAction::kRestart)) {
       a.note = "target not running";
     } else {
       switch (f.action) {
@@ -431,9 +431,12 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
           kill(c->pid, SIGCONT);
           if (name == "world") world_stopped.reset();
           break;
-        case FaultAction::kRestart: {
-          kill(c->pid, SIGKILL);
-          waitpid(c->pid, nullptr, 0);
+        case FaultAction::kRestart: {  // of a live process, or of one killed before: a new one
+          if (c->running) {
+            kill(c->pid, SIGKILL);
+            waitpid(c->pid, nullptr, 0);
+          }
+          c->running = true;
           ++c->restarts;
           c->stopped = false;
           c->faulted = false;

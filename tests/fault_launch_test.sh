@@ -63,7 +63,7 @@ ok=$?
 # Killed from outside, as a user's own chaos tool does it (kill -9 of a robot and of a depot,
 # kill -TERM of another robot): the run goes on, each death is in the history with its wall
 # time, and the checker judges the run.
-D2=$((DOMAIN + 3))  # 15 is the rogue test's, 20 on the interop test's
+D2=$((DOMAIN + 3))  # 15 is the rogue test's, 20 and up the interop test's
 timeout 200 "$SWARM" launch "$SRC/scenarios/ch5-small.yaml" --vendor mixed --mode realtime --duration 30 \
   --domain "$D2" --timeout 150 --json > "$OUT/external.json" &
 lp=$!
@@ -97,6 +97,25 @@ for p in problems: print("FAIL external kills:", p)
 sys.exit(1 if problems else 0)
 PY
 if pgrep -f "swarm-(world|agent|depot) .*--domain $D2 " > /dev/null; then echo "FAIL external kills: processes left"; ok=1; fi
+
+# Kill, then restart much later, of a depot and of a robot (the restart once found its target
+# "not running" and did nothing): both rejoin, and the checker counts the rejoins.
+D3=$((DOMAIN + 4))
+timeout 200 "$SWARM" launch "$SRC/scenarios/ch5-small.yaml" --vendor mixed --mode realtime --duration 40 \
+  --domain "$D3" --timeout 150 --json --fault kill:depot-0@8 --fault kill:robot-1@9 \
+  --fault restart:depot-0@22 --fault restart:robot-1@24 > "$OUT/restart.json"
+rc3=$?
+python3 - "$OUT/restart.json" "$rc3" <<'PY' || ok=1
+import json, sys
+j = json.loads(open(sys.argv[1]).read() or "{}")
+c = j.get("checker", {})
+print("kill then restart: exit %s, deaths %s, rejoins %s, lost %s, notes %s" %
+      (sys.argv[2], c.get("deaths"), c.get("rejoins"), j.get("resources_lost"),
+       [f["note"] for f in j.get("fault_history", [])]))
+if sys.argv[2] != "0" or c.get("deaths") != 2 or c.get("rejoins") != 2 or not c.get("ok") or j.get("resources_lost"):
+    print("FAIL kill then restart"); sys.exit(1)
+PY
+if pgrep -f "swarm-(world|agent|depot) .*--domain $D3 " > /dev/null; then echo "FAIL restart: processes left"; ok=1; fi
 if pgrep -f "swarm-(world|agent|depot) .*--domain $DOMAIN " > /dev/null; then echo "FAIL processes left"; ok=1; fi
 if [ "$(ls /dev/shm | wc -l)" -gt "$shm_before" ]; then echo "FAIL /dev/shm files left"; ok=1; fi
 [ "$rc" -eq 0 ] && [ "$ok" -eq 0 ] && echo "PASS" && exit 0

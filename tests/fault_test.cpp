@@ -324,6 +324,32 @@ Scenario ch5_with_faults() {
   return s;
 }
 
+// Issue 26: a restart of a body killed before is a new process that rejoins (it once did nothing).
+TEST(EngineFaults, AKilledDepotAndRobotRestartedLaterRejoinAndWork) {
+  Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-small.yaml");
+  s.mutable_stop()->set_duration_s(150);
+  for (const char* f : {"kill:depot-0@17", "kill:robot-1@20", "restart:depot-0@70", "restart:robot-1@72"})
+    *s.add_faults() = parse_fault_flag(f);
+  const auto r = orchestrator::run_in_process(s, {.keep_event_lines = true});
+  ASSERT_TRUE(r.check);
+  expect_conserved(*r.check);
+  EXPECT_EQ(r.check->deaths, 2u);
+  EXPECT_EQ(r.check->rejoins, 2u);
+  const double hz = s.timing().tick_rate_hz();
+  double depot_back = -1, robot_back = -1;
+  bool robot_picks_after = false;
+  for (const auto& line : r.event_lines) {
+    const auto [tick, kind, who, what] = parse_event(line);
+    if (kind == "rejoin" && who == "depot-0") depot_back = tick / hz;
+    if (kind == "rejoin" && who == "robot-1") robot_back = tick / hz;
+    if (kind == "pickup" && who == "robot-1" && robot_back > 0) robot_picks_after = true;
+  }
+  // Back two leases after the restart, as from a live process.
+  EXPECT_NEAR(depot_back, 70 + 2 * s.radio().liveliness_lease_s(), 0.1);
+  EXPECT_NEAR(robot_back, 72 + 2 * s.radio().liveliness_lease_s(), 0.1);
+  EXPECT_TRUE(robot_picks_after) << "the restarted robot forages again";
+}
+
 TEST(EngineFaults, DeadDepotsLoseNothingAndEveryRobotHeadingForOneTurnsAway) {
   const Scenario s = ch5_with_faults();
   const auto r = orchestrator::run_in_process(s, {.keep_event_lines = true});
