@@ -139,6 +139,24 @@ bool killed_from_outside(int status) {
   return sig == SIGKILL || sig == SIGTERM || sig == SIGINT || sig == SIGHUP;
 }
 
+// What is known of a run whose world was killed before it wrote its result: the scenario, the
+// last simulated second it reported; the history and its check are added as for a whole run.
+nlohmann::json partial_result(const Scenario& s, std::uint32_t ticks, double hz) {
+  return {{"scenario", s.name()},
+          {"algorithm", algorithm_name(s.algorithm())},
+          {"distribution", distribution_name(s.resources().distribution())},
+          {"seed", s.seed()},
+          {"ticks", ticks},
+          {"sim_seconds", ticks / hz},
+          {"stopped", true}};
+}
+
+std::string shortest_seconds(double s) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", s);
+  return b;
+}
+
 std::string describe(int status) {
   if (WIFEXITED(status)) return "exit " + std::to_string(WEXITSTATUS(status));
   if (WIFSIGNALED(status)) return std::string("signal ") + strsignal(WTERMSIG(status));
@@ -341,6 +359,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
 
   const auto t0 = SteadyClock::now();
   std::string failure;
+  std::string world_death;  // the world was killed: the run ends with what the history holds
   nlohmann::json result;
   pid_t group = 0;
   try {
@@ -455,6 +474,18 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     return true;
   };
 
+  // A user's own chaos tool: the run goes on as after --fault kill, and the history says so.
+  auto record_external_kill = [&](Child& c, int status) {
+    c.faulted = true;
+    FaultEvent f;
+    f.action = FaultAction::kKill;
+    if (auto t = parse_fault_target(c.name)) f.target = *t;
+    f.at_s = clock.tick / hz;
+    applied.push_back({f, c.name, clock.tick, std::chrono::duration<double>(SteadyClock::now() - t0).count(), c.pid,
+                       "external: " + describe(status)});
+    std::fprintf(stderr, "swarm launch: %s was killed from outside (%s) at %.2f s simulated%s\n", c.name.c_str(),
+                 describe(status).c_str(), f.at_s, c.name == "world" ? "" : ": the run goes on");
+  };
   bool rogue_started = false;
   // Watch: reap, sample memory, apply faults; the run ends when the world exits.
   std::optional<SteadyClock::time_point> world_done;
@@ -473,28 +504,21 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
         c.running = false;
         c.status = status;
         const bool clean = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+        const bool outside = !clean && !world_done && !c.faulted && killed_from_outside(status);
+        if (outside) record_external_kill(c, status);
         if (c.name == "world") {
           world_done = SteadyClock::now();
-          if (!clean)
-            failure = std::string(c.faulted ? "the world was killed by the fault schedule: " : "the world stopped: ") +
-                      describe(status) + " (see its log)";
-        } else if (!clean && !world_done && !c.faulted && killed_from_outside(status)) {
-          // A user's own chaos tool: the run goes on as after --fault kill, and the history says so.
-          c.faulted = true;
-          FaultEvent f;
-          f.action = FaultAction::kKill;
-          if (auto t = parse_fault_target(c.name)) f.target = *t;
-          f.at_s = clock.tick / hz;
-          applied.push_back({f, c.name, clock.tick, std::chrono::duration<double>(SteadyClock::now() - t0).count(),
-                             c.pid, "external: " + describe(status)});
-          std::fprintf(stderr, "swarm launch: %s was killed from outside (%s) at %.2f s simulated: the run goes on\n",
-                       c.name.c_str(), describe(status).c_str(), f.at_s);
+          if (!clean && c.faulted)
+            world_death = std::string(outside ? "killed from outside: " : "killed by the fault schedule: ") +
+                          describe(status) + " at " + shortest_seconds(clock.tick / hz) + " s simulated";
+          else if (!clean)
+            failure = "the world stopped: " + describe(status) + " (see its log)";
         } else if (!clean && !world_done && !c.faulted) {
           failure = c.name + " crashed: " + describe(status);
         }
       }
     }
-    if (!failure.empty()) break;
+    if (!failure.empty() || !world_death.empty()) break;
     clock.read_lines();
     if (!o.rogue_vendor.empty() && !rogue_started && clock.tick > 0) {
       rogue_started = true;  // after discovery, so that it cannot be first to claim an id
@@ -558,7 +582,9 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
 
   if (failure.empty()) {
     std::ifstream in(dir + "/result.json");
-    if (!in) {
+    if (!in && !world_death.empty()) {
+      result = partial_result(scenario, clock.tick, hz);  // a killed world writes none
+    } else if (!in) {
       failure = "the world wrote no result";
     } else {
       try {
@@ -625,6 +651,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     result["rejected_by_bodies"] = by_bodies;
     result["fault_history"] = fault_history;
     result["faults_pending"] = faults.size() - next_fault;  // scheduled after the run ended
+    if (!world_death.empty()) result["world_died"] = world_death;
   }
   const double wall_s = std::chrono::duration<double>(SteadyClock::now() - t0).count();
   if (!failure.empty()) {

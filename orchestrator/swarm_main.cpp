@@ -32,6 +32,7 @@ namespace {
 
 constexpr int kExitInvalid = 2;  // bad flags or scenario: nothing ran
 constexpr int kExitLost = 5;     // the history checker found resources lost or counted twice
+constexpr int kExitWorldDied = 6;  // the world was killed: the JSON holds the history up to then
 
 // CLI11's own checks let "-1" wrap into an unsigned flag and print ranges of 300 digits: these
 // take exactly what the flag means and say so.
@@ -199,7 +200,7 @@ int cmd_launch(const LaunchFlags& f) {
   signal(SIGINT, [](int) { orchestrator::request_launch_stop(); });
   signal(SIGTERM, [](int) { orchestrator::request_launch_stop(); });
   const auto runs = orchestrator::replicate(s);
-  int failures = 0, unsound = 0;
+  int failures = 0, unsound = 0, world_deaths = 0;
   for (const auto& r : runs) {
     nlohmann::json j;
     try {
@@ -232,7 +233,11 @@ int cmd_launch(const LaunchFlags& f) {
       fs::create_directories(f.run.out_dir);
       std::ofstream(fs::path(f.run.out_dir) / "launches.jsonl", std::ios::app) << j.dump() << "\n";
     }
-    if (j.contains("checker") && !j["checker"].value("ok", false)) {
+    if (j.contains("world_died")) {
+      ++world_deaths;
+      std::cerr << "swarm launch: seed " << r.seed() << ": the world was " << j["world_died"].get<std::string>()
+                << "; the result holds the history up to its death, checked\n";
+    } else if (j.contains("checker") && !j["checker"].value("ok", false)) {
       ++unsound;
       std::cerr << "swarm launch: seed " << r.seed() << ": the history checker failed: " << j["checker"].dump() << "\n";
     }
@@ -241,6 +246,7 @@ int cmd_launch(const LaunchFlags& f) {
                   j.value("resources_lost", 0ull), j.value("resources_duplicated", 0ull), j.value("max_reroute_s", 0.0));
   }
   if (failures) return 1;
+  if (world_deaths) return kExitWorldDied;
   return unsound ? kExitLost : 0;
 }
 

@@ -116,6 +116,23 @@ if sys.argv[2] != "0" or c.get("deaths") != 2 or c.get("rejoins") != 2 or not c.
     print("FAIL kill then restart"); sys.exit(1)
 PY
 if pgrep -f "swarm-(world|agent|depot) .*--domain $D3 " > /dev/null; then echo "FAIL restart: processes left"; ok=1; fi
+
+# The world killed: exit 6, not a crash's 1, and a JSON holding the history up to its death,
+# checked (nothing lost so far; no end line, since the run did not end).
+timeout 200 "$SWARM" launch "$SRC/scenarios/ch5-small.yaml" --vendor mixed --mode realtime --duration 40 \
+  --domain "$D3" --timeout 150 --json --fault kill:world@10 > "$OUT/world.json"
+rc4=$?
+python3 - "$OUT/world.json" "$rc4" <<'PY' || ok=1
+import json, sys
+raw = open(sys.argv[1]).read()
+j = json.loads(raw) if raw.strip() else {}
+c = j.get("checker", {})
+print("kill:world: exit %s, %s; checker lost %s, ended %s, picked up %s" %
+      (sys.argv[2], j.get("world_died"), c.get("lost"), c.get("ended"), c.get("picked_up")))
+if sys.argv[2] != "6" or "world_died" not in j or c.get("lost") != 0 or c.get("ended") is not False or not c.get("placed"):
+    print("FAIL kill:world"); sys.exit(1)
+PY
+if pgrep -f "swarm-(world|agent|depot) .*--domain $D3 " > /dev/null; then echo "FAIL kill:world: processes left"; ok=1; fi
 if pgrep -f "swarm-(world|agent|depot) .*--domain $DOMAIN " > /dev/null; then echo "FAIL processes left"; ok=1; fi
 if [ "$(ls /dev/shm | wc -l)" -gt "$shm_before" ]; then echo "FAIL /dev/shm files left"; ok=1; fi
 [ "$rc" -eq 0 ] && [ "$ok" -eq 0 ] && echo "PASS" && exit 0

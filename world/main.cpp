@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
   app.add_option("--ready-timeout", ready_timeout, "seconds to wait for every body to be discovered");
   int repair_ms = 100;
   dds::add_repair_flag(app, repair_ms);
-  app.add_option("--events", events_path, "write the event log here at the end");
+  app.add_option("--events", events_path, "write the event log here, as the run goes");
   app.add_option("--clock-fd", clock_fd,
                  "write 'tick T carrying I J ...' lines to this file descriptor (the launcher's fault clock)");
   app.add_option("--realtime-priority", realtime_priority,
@@ -126,7 +126,18 @@ int main(int argc, char** argv) {
       w.set_alive(i, true, "rejoined");
       std::cerr << "swarm-world: " << body_name(keys[i]) << " rejoined at tick " << w.tick() << "\n";
     };
+    // The event log grows on disk as the run goes: a world killed mid-run leaves what it knew.
+    std::ofstream events_out;
+    if (!events_path.empty()) events_out.open(events_path);
+    std::size_t events_written = 0;
+    auto write_events = [&] {
+      const auto& lines = w.events().lines();
+      if (!events_out || events_written == lines.size()) return;
+      for (; events_written < lines.size(); ++events_written) events_out << lines[events_written] << "\n";
+      events_out.flush();
+    };
     auto report_clock = [&](std::uint32_t t) {
+      write_events();
       if (clock_fd < 0 || t % 4 != 0) return;
       std::string line = "tick " + std::to_string(t) + " carrying";
       for (std::uint32_t i = 0; i < w.robot_count(); ++i)
@@ -285,10 +296,7 @@ int main(int argc, char** argv) {
                      {"unknown", st.rejected.unknown},
                      {"out_of_time", st.rejected.out_of_time}};
     j["stopped"] = dds::stop_requested().load();
-    if (!events_path.empty()) {
-      std::ofstream ev(events_path);
-      for (const auto& line : w.events().lines()) ev << line << "\n";
-    }
+    write_events();
     std::ofstream out(result_path);
     out << j.dump(2) << "\n";
     return dds::stop_requested() ? 3 : 0;
