@@ -81,6 +81,29 @@ TEST(Scenario, ParameterTablesNameTheirSourceAndCoverTheirCells) {
   EXPECT_THROW(load_parameter_table(s, "/nonexistent"), ScenarioError);
 }
 
+// Chapter 4 has no research code: its sets per swarm size come from this project's GA, each
+// with the command that made it and every generation beside it.
+TEST(Scenario, Chapter4SizesTakeTheSetsEvolvedForThem) {
+  int tables = 0;
+  for (const auto& e : std::filesystem::directory_iterator(SWARM_SOURCE_DIR "/scenarios/params")) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("ch4-scalability-r", 0) != 0) continue;
+    ++tables;
+    Scenario s = load_scenario_file(std::string(SWARM_SOURCE_DIR "/scenarios/") + name + ".yaml");
+    ASSERT_EQ(s.parameter_sets_size(), 2) << name;
+    for (const auto& set : s.parameter_sets()) {
+      const std::string alg = algorithm_name(set.algorithm());
+      EXPECT_NE(set.source().find("swarm evolve scenarios/" + name + ".yaml --algorithm " + alg), std::string::npos);
+      EXPECT_TRUE(std::filesystem::exists(e.path() / (alg + "-generations.csv"))) << name << " " << alg;
+      Scenario cell = s;
+      cell.set_algorithm(set.algorithm());
+      EXPECT_EQ(foraging_params(cell).lambda_lp, set.parameters().rate_of_laying_pheromone()) << name << " " << alg;
+      EXPECT_EQ(foraging_params(cell).sigma, set.parameters().uninformed_search_variation_rad()) << name << " " << alg;
+    }
+  }
+  EXPECT_GE(tables, 1);
+}
+
 TEST(Scenario, PowerLawPresetForChapter3) {
   Scenario s = default_scenario();
   s.mutable_resources()->set_count(256);
