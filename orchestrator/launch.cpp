@@ -200,6 +200,12 @@ std::string vendor_of(const std::string& mix, std::size_t k) {
   return mix;
 }
 
+double run_timeout_s(const Scenario& s, const LaunchOptions& o) {
+  const double sim_s = s.stop().duration_s();
+  const double run_s = o.mode == "realtime" ? 1.5 * sim_s : sim_s * s.timing().tick_rate_hz() / 2.0;
+  return o.ready_timeout_s + run_s + 60;
+}
+
 nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   check(scenario);
   if (o.vendor != "fast" && o.vendor != "cyclone" && o.vendor != "mixed")
@@ -237,6 +243,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
                          std::to_string(transport::dds::max_participants(net)) +
                          " DDS participants one domain can host on one address"});
   const int domain = choose_domain(o, net, processes);
+  const double timeout_s = o.timeout_s > 0 ? o.timeout_s : run_timeout_s(scenario, o);
 
   std::string tmpl = o.run_root + "/swarm-launch-XXXXXX";
   if (mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("cannot create a run folder in " + o.run_root);
@@ -539,8 +546,8 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
       failure = "stopped by a signal";
       break;
     }
-    if (SteadyClock::now() - t0 > std::chrono::duration<double>(o.timeout_s)) {
-      failure = "timed out after " + std::to_string(o.timeout_s) + " s";
+    if (SteadyClock::now() - t0 > std::chrono::duration<double>(timeout_s)) {
+      failure = "timed out after " + shortest_seconds(timeout_s) + " s (--timeout)";
       break;
     }
     if (SteadyClock::now() - last_sample > std::chrono::milliseconds(500)) {
@@ -688,6 +695,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   result["launch_wall_s"] = wall_s;
   result["wall_s"] = wall_s;
   result["domain"] = domain;
+  result["timeout_s"] = timeout_s;
   result["memory_mib"] = {{"world", world_mib},
                           {"body_median", bodies_mib.empty() ? 0 : bodies_mib[bodies_mib.size() / 2]},
                           {"body_max", body_max},

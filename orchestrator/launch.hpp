@@ -14,7 +14,7 @@ struct LaunchOptions {
   std::string vendor = "cyclone";  // fast | cyclone | mixed
   std::string mode = "lockstep";   // lockstep | realtime
   int domain = -1;                 // -1: chosen from the process id
-  double timeout_s = 1800;         // wall-clock limit for the whole run
+  double timeout_s = 0;            // wall-clock limit for the whole run; 0: run_timeout_s
   int ready_timeout_s = 120;       // discovery limit
   bool keep = false;               // keep the run folder (logs, configs, result)
   // Processes started per second after the world: hundreds of participants discovering each
@@ -44,6 +44,12 @@ struct LaunchOptions {
 // Runs one scenario (its seed) as processes, with its fault schedule (docs/faults.md); returns
 // the world's summary with launch fields added (processes, vendor_mix, discovery_s, memory,
 // faults, checker, max_reroute_s, ...). Throws on failure, after teardown.
+// The default wall-clock limit: discovery, then the simulated duration at the pace the mode
+// cannot fall below without something being wrong (real time: the clock itself, with half as
+// much again; lock-step: 2 ticks a second, the pace of ch5-small under 20% loss and 30 ms delay
+// was 2.25), and a minute to end.
+double run_timeout_s(const Scenario& s, const LaunchOptions& options);
+
 nlohmann::json launch(const Scenario& s, const LaunchOptions& options);
 
 // The vendor of process k (0: the world, then robots, then depots) for a vendor mix.

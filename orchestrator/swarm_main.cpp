@@ -369,7 +369,9 @@ int main(int argc, char** argv) {
   // Fast DDS maps domain d to port 7400 + 250 d + ...: 232 is the last that fits below 65536.
   lch->add_option("--domain", launch_flags.options.domain, "DDS domain id, 0 to 232 (default: from the pid)")
       ->check(whole(0, 232));
-  lch->add_option("--timeout", launch_flags.options.timeout_s, "wall-clock limit of a run, seconds")
+  lch->add_option("--timeout", launch_flags.options.timeout_s,
+                  "wall-clock limit of a run, seconds (default: discovery + the duration at 2 ticks/s in lock-step, "
+                  "1.5 x in real time, + 60)")
       ->check(positive());
   lch->add_option("--ready-timeout", launch_flags.options.ready_timeout_s, "discovery limit, seconds")
       ->check(whole(1));

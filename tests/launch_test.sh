@@ -28,6 +28,13 @@ for v in fast cyclone mixed; do
   if [ -n "$(left_over $d)" ]; then echo "FAIL $v: processes left"; fail=1; fi
 done
 
+# Without --timeout the limit comes from the scenario: 120 s of discovery, 5 s x 32 Hz at 2
+# ticks/s, and a minute (lock-step under 20% loss once ran 1711 s against a fixed 1800). On the
+# last launch's domain, which has ended: domains above 13 are the other tests'.
+got=$(timeout 300 "$SWARM" launch "$SCEN" --mode lockstep --duration 5 --domain $d --json 2>/dev/null |
+      python3 -c 'import json,sys; print(json.load(sys.stdin)["timeout_s"])' 2>/dev/null)
+if [ "$got" != "260.0" ]; then echo "FAIL default timeout: ${got:-none}, wanted 260.0"; fail=1; else echo "ok   default timeout from the scenario: $got s"; fi
+
 # Everyone discovering everyone by multicast (--discovery all) gives the same log.
 d=$((d + 1))
 out=$(timeout 300 "$SWARM" launch "$SCEN" --vendor mixed --mode lockstep --discovery all --domain $d --json --timeout 240)
@@ -74,8 +81,8 @@ else
 fi
 if [ -n "$(left_over $d)" ]; then echo "FAIL lock-step kill: processes left"; fail=1; fi
 
-# Another program's shared memory, made during a launch, is not the launcher's to remove.
-d=$((d + 1))
+# Another program's shared memory, made during a launch, is not the launcher's to remove (on
+# the last launch's domain, which has ended).
 foreign="swarmtest-foreign-$$"
 json=$(mktemp)
 timeout 300 "$SWARM" launch "$SCEN" --vendor mixed --mode realtime --duration 15 --domain $d --json --timeout 200 > "$json" 2>/dev/null &
