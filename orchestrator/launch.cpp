@@ -639,7 +639,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     if (!o.history_path.empty()) fs::copy_file(dir + "/history.log", o.history_path, fs::copy_options::overwrite_existing);
     add_check(result, check_history(history, hz), faults);
     // What the bodies refused (each prints its counts as it leaves), and what the rogue sent.
-    nlohmann::json by_bodies = {{"forged", 0}, {"invalid", 0}, {"unknown", 0}, {"out_of_time", 0}};
+    nlohmann::json by_bodies = {{"forged", 0}, {"invalid", 0}, {"unknown", 0}, {"out_of_time", 0}, {"before_rebind", 0}};
     for (const auto& c : children) {
       std::ifstream log(dir + "/" + c.name + ".log");
       for (std::string line; std::getline(log, line);) {

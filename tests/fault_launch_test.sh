@@ -109,10 +109,15 @@ python3 - "$OUT/restart.json" "$rc3" <<'PY' || ok=1
 import json, sys
 j = json.loads(open(sys.argv[1]).read() or "{}")
 c = j.get("checker", {})
-print("kill then restart: exit %s, deaths %s, rejoins %s, lost %s, notes %s" %
+forged = (j.get("rejected", {}).get("forged"), j.get("rejected_by_bodies", {}).get("forged"))
+print("kill then restart: exit %s, deaths %s, rejoins %s, lost %s, notes %s, forged (world, bodies) %s, "
+      "before a rebinding %s" %
       (sys.argv[2], c.get("deaths"), c.get("rejoins"), j.get("resources_lost"),
-       [f["note"] for f in j.get("fault_history", [])]))
-if sys.argv[2] != "0" or c.get("deaths") != 2 or c.get("rejoins") != 2 or not c.get("ok") or j.get("resources_lost"):
+       [f["note"] for f in j.get("fault_history", [])], forged,
+       j.get("rejected_by_bodies", {}).get("before_rebind")))
+# A restart is no attack: it adds nothing to the forged counters (once 131 and 246).
+if sys.argv[2] != "0" or c.get("deaths") != 2 or c.get("rejoins") != 2 or not c.get("ok") or j.get("resources_lost") \
+        or forged != (0, 0):
     print("FAIL kill then restart"); sys.exit(1)
 PY
 if pgrep -f "swarm-(world|agent|depot) .*--domain $D3 " > /dev/null; then echo "FAIL restart: processes left"; ok=1; fi

@@ -88,3 +88,43 @@ TEST(FilterBox, WithoutAnArenaTheBoxFollowsTheReceiver) {
   const auto path = wander(5, 1000, 3);
   EXPECT_GT(boxes_along(config, path, 5), 1);
 }
+
+namespace swarm::transport::dds {
+
+// Issue 26: a restarted body's samples that arrive before its hello are counted as what they are.
+TEST(WriterBindings, SamplesOfARestartedWriterBeforeItsHelloAreNotForgeries) {
+  WriterBindings b;
+  const BodyKey depot = 7;
+  const WriterId old_writer = 1, restarted = 2, rogue = 3;
+  EXPECT_TRUE(b.accept(depot, old_writer, true, true));
+  for (int i = 0; i < 3; ++i) EXPECT_FALSE(b.accept(depot, restarted, false, true));  // before its hello
+  for (int i = 0; i < 2; ++i) EXPECT_FALSE(b.accept(depot, rogue, false, true));      // never says hello
+  EXPECT_EQ(b.take_rebound(), 0u);
+  EXPECT_TRUE(b.accept(depot, restarted, true, true));  // its hello rebinds the id
+  EXPECT_EQ(b.take_rebound(), 3u);
+  EXPECT_EQ(b.take_rebound(), 0u);
+  EXPECT_FALSE(b.accept(depot, old_writer, false, true));  // the old writer is the stranger now
+  EXPECT_FALSE(b.accept(depot, rogue, false, true));
+  EXPECT_EQ(b.take_rebound(), 0u);
+}
+
+TEST(WriterBindings, AWriterBoundAfterAReleaseTakesItsEarlierRefusalsAlong) {
+  WriterBindings b;
+  EXPECT_TRUE(b.accept(4, 10, false, false));
+  EXPECT_FALSE(b.accept(4, 11, false, false));  // the restarted process, before the world let go
+  b.release(4);                                 // the old one's lease lapsed
+  EXPECT_TRUE(b.accept(4, 11, false, false));
+  EXPECT_EQ(b.take_rebound(), 1u);
+}
+
+TEST(WriterBindings, InventedWritersCannotGrowTheLedger) {
+  WriterBindings b;
+  EXPECT_TRUE(b.accept(1, 1, true, true));
+  for (WriterId w = 100; w < 100 + 10000; ++w) EXPECT_FALSE(b.accept(1, w, false, true));
+  EXPECT_TRUE(b.accept(1, 100 + 9999, true, true));  // beyond the bound: stays counted as forged
+  EXPECT_EQ(b.take_rebound(), 0u);
+  EXPECT_TRUE(b.accept(1, 100, true, true));  // within it
+  EXPECT_EQ(b.take_rebound(), 1u);
+}
+
+}  // namespace swarm::transport::dds

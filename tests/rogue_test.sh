@@ -31,6 +31,8 @@ if j["dead"]: problems.append("bodies died: %s" % j["dead"])
 for who, r in (("world", w), ("bodies", b)):
     for reason in ("forged", "invalid", "unknown", "out_of_time"):
         if r[reason] == 0: problems.append("%s rejected no %s message" % (who, reason))
+    # The rogue never says hello: none of its forgeries may pass for a restarted body's.
+    if r.get("before_rebind", 0) != 0: problems.append("%s counted %d rogue samples as a restart's" % (who, r["before_rebind"]))
 if "rogue" not in j: problems.append("the rogue never reported")
 if j["orphans"] or j["shm_leftovers"]: problems.append("left behind")
 for p in problems: print("FAIL rogue %s: %s" % (rogue, p))

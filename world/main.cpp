@@ -294,7 +294,8 @@ int main(int argc, char** argv) {
     j["rejected"] = {{"forged", st.rejected.forged},
                      {"invalid", st.rejected.invalid},
                      {"unknown", st.rejected.unknown},
-                     {"out_of_time", st.rejected.out_of_time}};
+                     {"out_of_time", st.rejected.out_of_time},
+                     {"before_rebind", st.rejected.before_rebind}};
     j["stopped"] = dds::stop_requested().load();
     write_events();
     std::ofstream out(result_path);

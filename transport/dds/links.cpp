@@ -2,6 +2,10 @@
 #include "transport/dds/links.hpp"
 
 #include <algorithm>
+#include <initializer_list>
+#include <utility>
+
+#include <algorithm>
 
 #include "core/validate.hpp"
 #include <cstdio>
@@ -47,10 +51,34 @@ bool WriterBindings::accept(BodyKey key, WriterId writer, bool hello, bool rebin
     if (it != writer_of_.end()) key_of_.erase(it->second);
     writer_of_[key] = writer;
     key_of_[writer] = key;
+    if (auto r = refused_.find({key, writer}); r != refused_.end()) {
+      rebound_ += r->second;
+      refused_.erase(r);
+    }
     return true;
   }
-  return it->second == writer;
+  if (it->second == writer) return true;
+  if (auto r = refused_.find({key, writer}); r != refused_.end()) ++r->second;
+  else if (refused_.size() < kMaxPending) refused_[{key, writer}] = 1;
+  return false;
 }
+
+std::uint64_t WriterBindings::take_rebound() {
+  return std::exchange(rebound_, 0);
+}
+
+namespace {
+
+// A restarted body's samples refused before its new writer was bound were counted as forged.
+void settle_rebinds(Rejections& bad, std::initializer_list<WriterBindings*> bindings) {
+  for (WriterBindings* b : bindings) {
+    const std::uint64_t n = std::min(b->take_rebound(), bad.forged);
+    bad.forged -= n;
+    bad.before_rebind += n;
+  }
+}
+
+}  // namespace
 
 void WriterBindings::release(BodyKey key) {
   auto it = writer_of_.find(key);
@@ -168,6 +196,7 @@ void DdsBodyLink::absorb(Arrivals& a) {
     ++stats_.depot_status;
     status_[d.tick].push_back(d);
   }
+  settle_rebinds(bad, {&world_sense_, &world_clock_, &radio_senders_, &status_senders_});
   a.clear();
 }
 
@@ -431,6 +460,7 @@ std::vector<BodyKey> DdsWorldLink::poll() {
     else if (!alive_.accept(body, scratch_.alive_from[k], false, false)) ++bad.forged;
     else ++tokens_[body];
   }
+  settle_rebinds(bad, {&commanders_, &alive_});
   std::vector<BodyKey> lost;
   for (WriterId w : scratch_.alive_writers_lost)
     if (auto body = alive_.key_of(w)) lost.push_back(*body);  // a rogue's lapse kills nobody

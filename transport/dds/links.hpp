@@ -58,7 +58,10 @@ struct Rejections {
   std::uint64_t invalid = 0;      // not finite, out of range, too long
   std::uint64_t unknown = 0;      // an id that is not one of this link's peers
   std::uint64_t out_of_time = 0;  // a tick already consumed, or far in the future
-  std::uint64_t total() const { return forged + invalid + unknown + out_of_time; }
+  // Refused under a bound id from a new writer that then said hello: a restarted body's samples
+  // that arrived before its hello, not forgeries (moved out of `forged` when the hello comes).
+  std::uint64_t before_rebind = 0;
+  std::uint64_t total() const { return forged + invalid + unknown + out_of_time + before_rebind; }
 };
 
 struct LinkStats {
@@ -77,10 +80,18 @@ class WriterBindings {
   bool accept(BodyKey key, WriterId writer, bool hello, bool rebind_on_hello);
   void release(BodyKey key);
   std::optional<BodyKey> key_of(WriterId writer) const;
+  // Samples refused from writers that later rebound their id by hello, since the last call:
+  // the caller moves them from `forged` to `before_rebind`.
+  std::uint64_t take_rebound();
 
  private:
   std::map<BodyKey, WriterId> writer_of_;
   std::map<WriterId, BodyKey> key_of_;
+  // Refusals per (id, writer) not bound to it, until that writer rebinds; bounded, so that a
+  // participant inventing writers cannot grow it (the excess stays counted as forged).
+  static constexpr std::size_t kMaxPending = 256;
+  std::map<std::pair<BodyKey, WriterId>, std::uint64_t> refused_;
+  std::uint64_t rebound_ = 0;
 };
 
 // A robot's or depot's link. Discovery: it probes the radio topics and answers the world's
