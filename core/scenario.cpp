@@ -415,7 +415,8 @@ std::string read_text_file(const std::filesystem::path& p, const std::string& wh
   const std::string at = p.string() + ": ";
   std::error_code ec;
   const auto st = std::filesystem::status(p, ec);
-  if (ec || !std::filesystem::exists(st)) throw ScenarioError({at + "cannot open " + what + " (no such file)"});
+  if (ec || !std::filesystem::exists(st))
+    throw ScenarioError({at + "cannot open " + what + " (no such file)"});
   if (!std::filesystem::is_regular_file(st))
     throw ScenarioError({at + what + " is not a regular file" +
                          (std::filesystem::is_directory(st) ? " (it is a directory)" : "")});
@@ -692,7 +693,8 @@ std::string name_problem(const std::string& n) {
   if (n.empty() || n.size() > 200) return "must have 1 to 200 bytes";
   if (n == "." || n == "..") return "must not be '.' or '..'";
   for (const unsigned char c : n) {
-    if (c == '/' || c == '\\') return "must not hold '/' or '\\' (it names files in the output folder)";
+    if (c == '/' || c == '\\')
+      return "must not hold '/' or '\\' (it names files in the output folder)";
     if (c < 0x20 || c == 0x7F) return "must not hold control characters";
   }
   return "";
@@ -737,8 +739,9 @@ std::vector<std::string> validate(const Scenario& s) {
   const double floor_area = a.width_m() * a.height_m();
   const double bodies = r.count() * kPi * r.radius_m() * r.radius_m();
   need(!(bodies > kPi / std::sqrt(12.0) * floor_area), "robots.count",
-       std::to_string(r.count()) + " robots of radius " + shortest(r.radius_m()) + " m do not fit a " +
-           shortest(a.width_m()) + " x " + shortest(a.height_m()) + " m arena");
+       std::to_string(r.count()) + " robots of radius " + shortest(r.radius_m()) +
+           " m do not fit a " + shortest(a.width_m()) + " x " + shortest(a.height_m()) +
+           " m arena");
   positive(r.forward_speed_mps(), "robots.forward_speed_mps");
   positive(r.rotation_speed_radps(), "robots.rotation_speed_radps");
   positive(r.search_step_m(), "robots.search_step_m");
@@ -816,7 +819,7 @@ std::vector<std::string> validate(const Scenario& s) {
            shortest(fits) + ")");
   need(res.count() >= 1, "resources.count", "must be at least 1");
   const bool clustered = res.count() >= 1 && (res.distribution() == scenario::PARTIALLY_CLUSTERED ||
-                         res.distribution() == scenario::CLUSTERED ||
+                                              res.distribution() == scenario::CLUSTERED ||
                                               res.distribution() == scenario::CORNERS);
   if (clustered) {
     const auto tiers = effective_clusters(s);

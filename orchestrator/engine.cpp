@@ -106,7 +106,8 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
         case FaultAction::kStop:
         case FaultAction::kRestart: {
           if (!w.alive(k)) {
-            // Dead already (killed, stopped): a restart starts a new process, back as from a live one.
+            // Dead already (killed, stopped): a restart starts a new process, back as from a live
+            // one.
             if (e.fault.action == FaultAction::kRestart)
               schedule.push_back({t + 2 * lease_ticks, Scheduled::kRestartDone, e.fault, epoch[k]});
             break;

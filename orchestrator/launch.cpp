@@ -112,11 +112,14 @@ double rss_mib(pid_t pid) {
 int choose_domain(const LaunchOptions& o, const transport::dds::NetworkConfig& net, int processes) {
   const int top = transport::dds::max_domain(net);
   if (o.domain > top) throw ScenarioError({"--domain: at most " + std::to_string(top)});
-  const auto taken = [&](int d) { return o.netns_hosts > 0 ? 0 : transport::dds::taken_port(net, d, processes); };
+  const auto taken = [&](int d) {
+    return o.netns_hosts > 0 ? 0 : transport::dds::taken_port(net, d, processes);
+  };
   if (o.domain >= 0) {
     if (const int port = taken(o.domain))
-      throw ScenarioError({"--domain " + std::to_string(o.domain) + ": UDP port " + std::to_string(port) + " on " +
-                           net.interface_address + " is taken (another swarm on this domain?): choose another "
+      throw ScenarioError({"--domain " + std::to_string(o.domain) + ": UDP port " +
+                           std::to_string(port) + " on " + net.interface_address +
+                           " is taken (another swarm on this domain?): choose another "
                            "or leave --domain out"});
     return o.domain;
   }
@@ -125,15 +128,16 @@ int choose_domain(const LaunchOptions& o, const transport::dds::NetworkConfig& n
     const int d = 1 + (first + k) % top;
     if (!taken(d)) return d;
   }
-  throw ScenarioError({"no DDS domain from 1 to " + std::to_string(top) + " has its ports free on " +
-                       net.interface_address});
+  throw ScenarioError({"no DDS domain from 1 to " + std::to_string(top) +
+                       " has its ports free on " + net.interface_address});
 }
 
 // SIGKILL, SIGTERM, SIGINT and SIGHUP are what kill(1), docker kill and chaos tools send: a death
 // the run survives (a body that caught TERM or INT left in order with NodeExit::kStopped). Any
 // other end (a crash signal, another exit status) is a failure of the program.
 bool killed_from_outside(int status) {
-  if (WIFEXITED(status)) return WEXITSTATUS(status) == static_cast<int>(transport::dds::NodeExit::kStopped);
+  if (WIFEXITED(status))
+    return WEXITSTATUS(status) == static_cast<int>(transport::dds::NodeExit::kStopped);
   if (!WIFSIGNALED(status)) return false;
   const int sig = WTERMSIG(status);
   return sig == SIGKILL || sig == SIGTERM || sig == SIGINT || sig == SIGHUP;
@@ -488,10 +492,12 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     f.action = FaultAction::kKill;
     if (auto t = parse_fault_target(c.name)) f.target = *t;
     f.at_s = clock.tick / hz;
-    applied.push_back({f, c.name, clock.tick, std::chrono::duration<double>(SteadyClock::now() - t0).count(), c.pid,
+    applied.push_back({f, c.name, clock.tick,
+                       std::chrono::duration<double>(SteadyClock::now() - t0).count(), c.pid,
                        "external: " + describe(status)});
-    std::fprintf(stderr, "swarm launch: %s was killed from outside (%s) at %.2f s simulated%s\n", c.name.c_str(),
-                 describe(status).c_str(), f.at_s, c.name == "world" ? "" : ": the run goes on");
+    std::fprintf(stderr, "swarm launch: %s was killed from outside (%s) at %.2f s simulated%s\n",
+                 c.name.c_str(), describe(status).c_str(), f.at_s,
+                 c.name == "world" ? "" : ": the run goes on");
   };
   bool rogue_started = false;
   // Watch: reap, sample memory, apply faults; the run ends when the world exits.
@@ -516,8 +522,9 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
         if (c.name == "world") {
           world_done = SteadyClock::now();
           if (!clean && c.faulted)
-            world_death = std::string(outside ? "killed from outside: " : "killed by the fault schedule: ") +
-                          describe(status) + " at " + shortest_seconds(clock.tick / hz) + " s simulated";
+            world_death =
+                std::string(outside ? "killed from outside: " : "killed by the fault schedule: ") +
+                describe(status) + " at " + shortest_seconds(clock.tick / hz) + " s simulated";
           else if (!clean)
             failure = "the world stopped: " + describe(status) + " (see its log)";
         } else if (!clean && !world_done && !c.faulted) {
@@ -554,7 +561,8 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
       last_sample = SteadyClock::now();
       for (auto& c : children)
         if (c.running) c.max_rss_mib = std::max(c.max_rss_mib, rss_mib(c.pid));
-      if (samples++ % 4 == 0) observe_shm();  // every 2 s: a shared segment lives as long as its participant
+      if (samples++ % 4 == 0)
+        observe_shm();  // every 2 s: a shared segment lives as long as its participant
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
@@ -639,7 +647,8 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     if (!o.history_path.empty()) fs::copy_file(dir + "/history.log", o.history_path, fs::copy_options::overwrite_existing);
     add_check(result, check_history(history, hz), faults);
     // What the bodies refused (each prints its counts as it leaves), and what the rogue sent.
-    nlohmann::json by_bodies = {{"forged", 0}, {"invalid", 0}, {"unknown", 0}, {"out_of_time", 0}, {"before_rebind", 0}};
+    nlohmann::json by_bodies = {
+        {"forged", 0}, {"invalid", 0}, {"unknown", 0}, {"out_of_time", 0}, {"before_rebind", 0}};
     for (const auto& c : children) {
       std::ifstream log(dir + "/" + c.name + ".log");
       for (std::string line; std::getline(log, line);) {

@@ -19,7 +19,8 @@ std::string entry_of(std::string_view path) {
   if (path.substr(0, kDir.size()) != kDir) return "";
   path.remove_prefix(kDir.size());
   constexpr std::string_view kDeleted = " (deleted)";
-  if (path.size() > kDeleted.size() && path.substr(path.size() - kDeleted.size()) == kDeleted) return "";
+  if (path.size() > kDeleted.size() && path.substr(path.size() - kDeleted.size()) == kDeleted)
+    return "";
   if (path.empty() || path.find('/') != std::string_view::npos) return "";
   return std::string(path);
 }
@@ -47,7 +48,8 @@ std::set<std::string> held_by(pid_t pid) {
   for (std::string line; std::getline(maps, line);) {
     const auto at = line.find(kDir);
     if (at == std::string::npos) continue;
-    if (const std::string e = entry_of(std::string_view(line).substr(at)); !e.empty()) out.insert(e);
+    if (const std::string e = entry_of(std::string_view(line).substr(at)); !e.empty())
+      out.insert(e);
   }
   return out;
 }

@@ -11,8 +11,8 @@
 
 namespace swarm::orchestrator::shm {
 
-std::set<std::string> entries();               // the names in /dev/shm now
-std::set<std::string> held_by(pid_t pid);      // /dev/shm names pid has open or mapped
+std::set<std::string> entries();           // the names in /dev/shm now
+std::set<std::string> held_by(pid_t pid);  // /dev/shm names pid has open or mapped
 // Processes outside process group `group` holding `name` (the caller's own process counts).
 bool held_outside(const std::string& name, pid_t group);
 

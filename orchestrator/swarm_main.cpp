@@ -1,16 +1,16 @@
 // `swarm`: the command line. Parses flags, builds the scenario, hands it to the engine.
-#include <CLI/CLI.hpp>
 #include <signal.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <thread>
 
 #include "core/faults.hpp"
@@ -36,8 +36,10 @@ constexpr int kExitWorldDied = 6;  // the world was killed: the JSON holds the h
 
 // CLI11's own checks let "-1" wrap into an unsigned flag and print ranges of 300 digits: these
 // take exactly what the flag means and say so.
-CLI::Validator whole(std::uint64_t min, std::uint64_t max = std::numeric_limits<std::uint64_t>::max()) {
-  const std::string range = "a whole number from " + std::to_string(min) + " to " + std::to_string(max);
+CLI::Validator whole(std::uint64_t min,
+                     std::uint64_t max = std::numeric_limits<std::uint64_t>::max()) {
+  const std::string range =
+      "a whole number from " + std::to_string(min) + " to " + std::to_string(max);
   return CLI::Validator(
       [=](std::string& v) -> std::string {
         std::uint64_t x = 0;
@@ -54,7 +56,8 @@ CLI::Validator positive() {
       [](std::string& v) -> std::string {
         char* end = nullptr;
         const double x = std::strtod(v.c_str(), &end);
-        if (v.empty() || *end != '\0' || !std::isfinite(x) || x <= 0) return "must be a number above 0, not '" + v + "'";
+        if (v.empty() || *end != '\0' || !std::isfinite(x) || x <= 0)
+          return "must be a number above 0, not '" + v + "'";
         return "";
       },
       "NUMBER>0");
@@ -84,7 +87,8 @@ void add_override_flags(CLI::App* cmd, RunFlags& f) {
       ->check(whole(1, std::numeric_limits<std::uint32_t>::max()));
   cmd->add_option("--depots", f.overrides.depots, "number of depots (collection zones)")
       ->check(whole(0, std::numeric_limits<std::uint32_t>::max()));
-  cmd->add_option("--duration", f.overrides.duration_s, "simulated seconds (upper bound)")->check(positive());
+  cmd->add_option("--duration", f.overrides.duration_s, "simulated seconds (upper bound)")
+      ->check(positive());
   cmd->add_flag("--ideal-transport", f.overrides.ideal_transport,
                 "mpfa_explosion / mpfa_t: delivery depots pass through everything (MPFA*, MPFA_T*)");
   cmd->add_flag("--traffic-rules", f.overrides.traffic_rules,
@@ -235,7 +239,8 @@ int cmd_launch(const LaunchFlags& f) {
     }
     if (j.contains("world_died")) {
       ++world_deaths;
-      std::cerr << "swarm launch: seed " << r.seed() << ": the world was " << j["world_died"].get<std::string>()
+      std::cerr << "swarm launch: seed " << r.seed() << ": the world was "
+                << j["world_died"].get<std::string>()
                 << "; the result holds the history up to its death, checked\n";
     } else if (j.contains("checker") && !j["checker"].value("ok", false)) {
       ++unsound;
@@ -293,12 +298,13 @@ int cmd_evolve(EvolveFlags& f) {
   });
   char comment[512];
   std::snprintf(comment, sizeof comment,
-                "swarm evolve %s --algorithm %s --seed %llu --population %u --placements %u%s: fitness %.4f resources "
+                "swarm evolve %s --algorithm %s --seed %llu --population %u --placements %u%s: "
+                "fitness %.4f resources "
                 "per minute, %zu generations (%s)",
                 s.name().c_str(), algorithm_name(s.algorithm()).c_str(),
-                static_cast<unsigned long long>(f.options.seed), f.options.population, f.options.placements,
-                f.options.from_scenario_set ? " --from-scenario-set" : "", result.best_fitness,
-                result.generations.size(), result.stop_reason.c_str());
+                static_cast<unsigned long long>(f.options.seed), f.options.population,
+                f.options.placements, f.options.from_scenario_set ? " --from-scenario-set" : "",
+                result.best_fitness, result.generations.size(), result.stop_reason.c_str());
   write_file(out / "best.yaml", orchestrator::parameters_yaml(result.best, comment));
   std::printf("%s\nwritten: %s, %s (use it with `parameters_file: %s` in a scenario)\n", comment,
               (out / "generations.csv").c_str(), (out / "best.yaml").c_str(), fs::absolute(out / "best.yaml").c_str());
@@ -348,7 +354,8 @@ int main(int argc, char** argv) {
   RunFlags run_flags;
   auto* run = app.add_subcommand("run", "run a scenario in one process, reproducibly");
   add_override_flags(run, run_flags);
-  run->add_option("--threads", run_flags.threads, "replicates run in parallel (results do not depend on it)")
+  run->add_option("--threads", run_flags.threads,
+                  "replicates run in parallel (results do not depend on it)")
       ->check(whole(1, 4096));
   run->add_flag("--json", run_flags.json, "one JSON object per run, one per line, on stdout");
   run->add_option("--out", run_flags.out_dir,
@@ -367,13 +374,16 @@ int main(int argc, char** argv) {
   lch->add_option("--mode", launch_flags.options.mode,
                   "lockstep (deterministic: equals swarm run) | realtime (32 Hz wall clock)");
   // Fast DDS maps domain d to port 7400 + 250 d + ...: 232 is the last that fits below 65536.
-  lch->add_option("--domain", launch_flags.options.domain, "DDS domain id, 0 to 232 (default: from the pid)")
+  lch->add_option("--domain", launch_flags.options.domain,
+                  "DDS domain id, 0 to 232 (default: from the pid)")
       ->check(whole(0, 232));
   lch->add_option("--timeout", launch_flags.options.timeout_s,
-                  "wall-clock limit of a run, seconds (default: discovery + the duration at 2 ticks/s in lock-step, "
+                  "wall-clock limit of a run, seconds (default: discovery + the duration at 2 "
+                  "ticks/s in lock-step, "
                   "1.5 x in real time, + 60)")
       ->check(positive());
-  lch->add_option("--ready-timeout", launch_flags.options.ready_timeout_s, "discovery limit, seconds")
+  lch->add_option("--ready-timeout", launch_flags.options.ready_timeout_s,
+                  "discovery limit, seconds")
       ->check(whole(1));
   lch->add_flag("--keep", launch_flags.options.keep, "keep the run folder (logs, DDS configs, result)");
   lch->add_flag("--multicast-data", launch_flags.options.multicast_data,
@@ -401,7 +411,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   bool netns = false;
   lch->add_flag("--netns", netns, "run the processes on 3 emulated hosts (network namespaces, unicast discovery)");
-  lch->add_option("--netns-hosts", launch_flags.options.netns_hosts, "with --netns: this many hosts")
+  lch->add_option("--netns-hosts", launch_flags.options.netns_hosts,
+                  "with --netns: this many hosts")
       ->check(whole(2, 200));
   lch->add_flag("--json", launch_flags.run.json, "one JSON object per run on stdout");
   lch->add_option("--out", launch_flags.run.out_dir, "append each run's JSON to DIR/launches.jsonl");
@@ -411,7 +422,8 @@ int main(int argc, char** argv) {
   auto* iop = app.add_subcommand(
       "interop", "DDS vendor interoperability matrix: every type, pub vendor x sub vendor");
   iop->add_option("--junit", junit, "write a JUnit XML report here");
-  iop->add_option("--domain", interop_options.base_domain, "first DDS domain id (one per case)")->check(whole(0, 232));
+  iop->add_option("--domain", interop_options.base_domain, "first DDS domain id (one per case)")
+      ->check(whole(0, 232));
   iop->add_option("--timeout", interop_options.case_timeout_s, "seconds per case");
   std::string peer_vendor, peer_type;
   int peer_domain = 0;
@@ -432,7 +444,8 @@ int main(int argc, char** argv) {
   evo->add_option("--population", evolve_flags.options.population, "genomes per generation")
       ->capture_default_str()
       ->check(whole(2, u32));
-  evo->add_option("--generations", evolve_flags.options.max_generations, "at most this many generations")
+  evo->add_option("--generations", evolve_flags.options.max_generations,
+                  "at most this many generations")
       ->capture_default_str()
       ->check(whole(1, u32));
   evo->add_option("--min-generations", evolve_flags.options.min_generations,
@@ -444,8 +457,10 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(whole(1, u32));
   evo->add_flag("--from-scenario-set", evolve_flags.options.from_scenario_set,
-                "generation 0 holds the scenario's own parameter set in place of one random genome (refine a known set)");
-  evo->add_option("--threads", evolve_flags.run.threads, "runs in parallel (results do not depend on it)")
+                "generation 0 holds the scenario's own parameter set in place of one random genome "
+                "(refine a known set)");
+  evo->add_option("--threads", evolve_flags.run.threads,
+                  "runs in parallel (results do not depend on it)")
       ->check(whole(1, 4096));
   evo->add_option("--out", evolve_flags.run.out_dir, "write generations.csv and best.yaml here (default evolve-NAME)");
   evo->add_flag("--quiet", evolve_flags.run.quiet, "no progress lines");
@@ -457,8 +472,11 @@ int main(int argc, char** argv) {
   exq->add_option("--replicates", exp_flags.options.replicates, "runs per cell")
       ->capture_default_str()
       ->check(whole(1, std::numeric_limits<std::uint32_t>::max()));
-  exq->add_option("--seed", exp_flags.options.seed, "seed of the first replicate")->capture_default_str()->check(whole(0));
-  exq->add_option("--threads", exp_flags.options.threads, "runs in parallel")->check(whole(1, 4096));
+  exq->add_option("--seed", exp_flags.options.seed, "seed of the first replicate")
+      ->capture_default_str()
+      ->check(whole(0));
+  exq->add_option("--threads", exp_flags.options.threads, "runs in parallel")
+      ->check(whole(1, 4096));
   exq->add_option("--out", exp_flags.options.out_dir, "output folder (default experiment-NAME)");
   exq->add_option("--scenarios", exp_flags.scenarios, "folder of the scenario files")->capture_default_str();
   exq->add_option("--series", exp_flags.series, "only these series, e.g. 'MPFA*,MPFA_T*' (the ideal ch. 6 variants)")
@@ -482,7 +500,9 @@ int main(int argc, char** argv) {
   cmp->add_option("--subnet", compose_options.subnet, "the compose network (a /24)")->capture_default_str();
   cmp->add_option("--image", compose_options.image, "image with the binaries (docker/build-image.sh)")
       ->capture_default_str();
-  cmp->add_option("--domain", compose_options.domain, "DDS domain id")->capture_default_str()->check(whole(0, 232));
+  cmp->add_option("--domain", compose_options.domain, "DDS domain id")
+      ->capture_default_str()
+      ->check(whole(0, 232));
   cmp->add_option("--ready-timeout", compose_options.ready_timeout_s, "discovery limit, seconds")
       ->capture_default_str();
 

@@ -328,7 +328,8 @@ Scenario ch5_with_faults() {
 TEST(EngineFaults, AKilledDepotAndRobotRestartedLaterRejoinAndWork) {
   Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-small.yaml");
   s.mutable_stop()->set_duration_s(150);
-  for (const char* f : {"kill:depot-0@17", "kill:robot-1@20", "restart:depot-0@70", "restart:robot-1@72"})
+  for (const char* f :
+       {"kill:depot-0@17", "kill:robot-1@20", "restart:depot-0@70", "restart:robot-1@72"})
     *s.add_faults() = parse_fault_flag(f);
   const auto r = orchestrator::run_in_process(s, {.keep_event_lines = true});
   ASSERT_TRUE(r.check);

@@ -97,8 +97,10 @@ TEST(WriterBindings, SamplesOfARestartedWriterBeforeItsHelloAreNotForgeries) {
   const BodyKey depot = 7;
   const WriterId old_writer = 1, restarted = 2, rogue = 3;
   EXPECT_TRUE(b.accept(depot, old_writer, true, true));
-  for (int i = 0; i < 3; ++i) EXPECT_FALSE(b.accept(depot, restarted, false, true));  // before its hello
-  for (int i = 0; i < 2; ++i) EXPECT_FALSE(b.accept(depot, rogue, false, true));      // never says hello
+  for (int i = 0; i < 3; ++i)
+    EXPECT_FALSE(b.accept(depot, restarted, false, true));  // before its hello
+  for (int i = 0; i < 2; ++i)
+    EXPECT_FALSE(b.accept(depot, rogue, false, true));  // never says hello
   EXPECT_EQ(b.take_rebound(), 0u);
   EXPECT_TRUE(b.accept(depot, restarted, true, true));  // its hello rebinds the id
   EXPECT_EQ(b.take_rebound(), 3u);

@@ -1,14 +1,13 @@
 // core/scenario: parsing, presets, overrides and errors that name the field.
-#include <gtest/gtest.h>
-#include <google/protobuf/util/message_differencer.h>
+#include "core/scenario.hpp"
 
+#include <google/protobuf/util/message_differencer.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include "core/scenario.hpp"
 
 namespace swarm {
 namespace {
@@ -93,12 +92,16 @@ TEST(Scenario, Chapter4SizesTakeTheSetsEvolvedForThem) {
     ASSERT_EQ(s.parameter_sets_size(), 2) << name;
     for (const auto& set : s.parameter_sets()) {
       const std::string alg = algorithm_name(set.algorithm());
-      EXPECT_NE(set.source().find("swarm evolve scenarios/" + name + ".yaml --algorithm " + alg), std::string::npos);
-      EXPECT_TRUE(std::filesystem::exists(e.path() / (alg + "-generations.csv"))) << name << " " << alg;
+      EXPECT_NE(set.source().find("swarm evolve scenarios/" + name + ".yaml --algorithm " + alg),
+                std::string::npos);
+      EXPECT_TRUE(std::filesystem::exists(e.path() / (alg + "-generations.csv")))
+          << name << " " << alg;
       Scenario cell = s;
       cell.set_algorithm(set.algorithm());
-      EXPECT_EQ(foraging_params(cell).lambda_lp, set.parameters().rate_of_laying_pheromone()) << name << " " << alg;
-      EXPECT_EQ(foraging_params(cell).sigma, set.parameters().uninformed_search_variation_rad()) << name << " " << alg;
+      EXPECT_EQ(foraging_params(cell).lambda_lp, set.parameters().rate_of_laying_pheromone())
+          << name << " " << alg;
+      EXPECT_EQ(foraging_params(cell).sigma, set.parameters().uninformed_search_variation_rad())
+          << name << " " << alg;
     }
   }
   EXPECT_GE(tables, 1);
@@ -167,20 +170,27 @@ TEST(Scenario, EveryProblemIsReportedAtOnce) {
 TEST(Scenario, NoScenarioDuplicateKeysAndDeepNestingAreNamed) {
   EXPECT_NE(errors_of("").find("holds no scenario"), std::string::npos);
   EXPECT_NE(errors_of("# only a comment\n").find("holds no scenario"), std::string::npos);
-  EXPECT_NE(errors_of("name: a\nname: b\n").find("test.yaml:2: name: given twice"), std::string::npos);
-  EXPECT_NE(errors_of("robots: {count: 3, count: 4}").find("robots.count: given twice"), std::string::npos);
+  EXPECT_NE(errors_of("name: a\nname: b\n").find("test.yaml:2: name: given twice"),
+            std::string::npos);
+  EXPECT_NE(errors_of("robots: {count: 3, count: 4}").find("robots.count: given twice"),
+            std::string::npos);
   std::string deep = "a:\n";
   for (int i = 1; i <= 500; ++i) deep += std::string(2 * i, ' ') + "b:\n";
-  EXPECT_NE(errors_of(deep).find("nested more than 32 levels"), std::string::npos) << errors_of(deep);
-  EXPECT_NE(errors_of("a: " + std::string(500, '[') + std::string(500, ']')).find("nested more than 32"),
+  EXPECT_NE(errors_of(deep).find("nested more than 32 levels"), std::string::npos)
+      << errors_of(deep);
+  EXPECT_NE(
+      errors_of("a: " + std::string(500, '[') + std::string(500, ']')).find("nested more than 32"),
+      std::string::npos);
+  EXPECT_EQ(errors_of("name: \"[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[\"\n"),
+            "");  // in a string: text
+  EXPECT_NE(errors_of(std::string((1 << 20) + 1, '#')).find("a scenario may have"),
             std::string::npos);
-  EXPECT_EQ(errors_of("name: \"[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[\"\n"), "");  // in a string: text
-  EXPECT_NE(errors_of(std::string((1 << 20) + 1, '#')).find("a scenario may have"), std::string::npos);
 }
 
 TEST(Scenario, TheNameIsOnePlainUtf8Component) {
   EXPECT_NE(errors_of("name: \"a\xff\"").find("name: is not valid UTF-8"), std::string::npos);
-  EXPECT_NE(errors_of("name: \"\xc0\xaf\"").find("name: is not valid UTF-8"), std::string::npos);  // overlong '/'
+  EXPECT_NE(errors_of("name: \"\xc0\xaf\"").find("name: is not valid UTF-8"),
+            std::string::npos);  // overlong '/'
   EXPECT_NE(errors_of("name: ../../escaped/x").find("name: must not hold '/'"), std::string::npos);
   EXPECT_NE(errors_of("name: ..").find("name: must not be"), std::string::npos);
   EXPECT_NE(errors_of("name: \"a\\tb\"").find("control characters"), std::string::npos);
@@ -193,7 +203,8 @@ TEST(Scenario, ZeroResourcesAndRobotsThatCannotFitAreNamed) {
   const std::string zero = errors_of("resources: {count: 0}");
   EXPECT_NE(zero.find("resources.count: must be at least 1"), std::string::npos) << zero;
   EXPECT_EQ(zero.find("clusters"), std::string::npos) << zero;  // a field the file does not have
-  EXPECT_NE(errors_of("robots: {count: 5000}").find("robots.count: 5000 robots of radius 0.085 m do not fit"),
+  EXPECT_NE(errors_of("robots: {count: 5000}")
+                .find("robots.count: 5000 robots of radius 0.085 m do not fit"),
             std::string::npos);
   EXPECT_EQ(errors_of("robots: {count: 64}\narena: {width_m: 15, height_m: 15}\n"), "");
 }
@@ -207,16 +218,21 @@ TEST(Scenario, OnlyARegularFileOfBoundedSizeIsRead) {
     }
     return "";
   };
-  const auto dir = std::filesystem::temp_directory_path() / ("swarm-scenario-test-" + std::to_string(getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("swarm-scenario-test-" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
-  EXPECT_NE(error(dir.string()).find("is not a regular file (it is a directory)"), std::string::npos);
-  EXPECT_NE(error("/dev/zero").find("is not a regular file"), std::string::npos);  // once grew to 15 GB
+  EXPECT_NE(error(dir.string()).find("is not a regular file (it is a directory)"),
+            std::string::npos);
+  EXPECT_NE(error("/dev/zero").find("is not a regular file"),
+            std::string::npos);  // once grew to 15 GB
   {
     std::ofstream big(dir / "big.yaml");
     big << "name: x\n" << std::string(2 << 20, '#') << "\n";
   }
-  EXPECT_NE(error((dir / "big.yaml").string()).find("has more than 1048576 bytes"), std::string::npos);
-  EXPECT_NE(error((dir / "none.yaml").string()).find("cannot open the scenario file"), std::string::npos);
+  EXPECT_NE(error((dir / "big.yaml").string()).find("has more than 1048576 bytes"),
+            std::string::npos);
+  EXPECT_NE(error((dir / "none.yaml").string()).find("cannot open the scenario file"),
+            std::string::npos);
   std::filesystem::remove_all(dir);
 }
 

@@ -1,5 +1,7 @@
 // The launcher's /dev/shm ledger with real processes: it removes what the swarm's processes held,
 // also after they were killed, and leaves every other new entry alone.
+#include "orchestrator/shm.hpp"
+
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -11,8 +13,6 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include "orchestrator/shm.hpp"
 
 namespace shm = swarm::orchestrator::shm;
 namespace fs = std::filesystem;
@@ -87,7 +87,8 @@ TEST(Shm, LedgerRemovesOnlyWhatTheSwarmHeldEvenAfterAKill) {
   ASSERT_GT(swarm, 0);
   const pid_t other = holder(name("other"), true);  // another program's, live
   ASSERT_GT(other, 0);
-  std::ofstream(fs::path("/dev/shm") / name("foreign")) << "x";  // made during the run, held by none
+  std::ofstream(fs::path("/dev/shm") / name("foreign"))
+      << "x";  // made during the run, held by none
   ledger.observe(swarm);
   stop(swarm);  // killed: it cannot remove its own
 

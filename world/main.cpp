@@ -133,7 +133,8 @@ int main(int argc, char** argv) {
     auto write_events = [&] {
       const auto& lines = w.events().lines();
       if (!events_out || events_written == lines.size()) return;
-      for (; events_written < lines.size(); ++events_written) events_out << lines[events_written] << "\n";
+      for (; events_written < lines.size(); ++events_written)
+        events_out << lines[events_written] << "\n";
       events_out.flush();
     };
     auto report_clock = [&](std::uint32_t t) {

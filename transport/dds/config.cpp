@@ -149,7 +149,8 @@ int taken_port(const NetworkConfig& net, int domain, int participants) {
       const int fd = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
       if (fd < 0) return 0;
       a.sin_port = htons(static_cast<std::uint16_t>(port));
-      const bool held = bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0 && errno == EADDRINUSE;
+      const bool held =
+          bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0 && errno == EADDRINUSE;
       close(fd);
       if (held) return port;
     }

@@ -2,14 +2,12 @@
 #include "transport/dds/links.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <initializer_list>
+#include <thread>
 #include <utility>
 
-#include <algorithm>
-
 #include "core/validate.hpp"
-#include <cstdio>
-#include <thread>
 
 namespace swarm::transport::dds {
 namespace {
@@ -58,8 +56,10 @@ bool WriterBindings::accept(BodyKey key, WriterId writer, bool hello, bool rebin
     return true;
   }
   if (it->second == writer) return true;
-  if (auto r = refused_.find({key, writer}); r != refused_.end()) ++r->second;
-  else if (refused_.size() < kMaxPending) refused_[{key, writer}] = 1;
+  if (auto r = refused_.find({key, writer}); r != refused_.end())
+    ++r->second;
+  else if (refused_.size() < kMaxPending)
+    refused_[{key, writer}] = 1;
   return false;
 }
 

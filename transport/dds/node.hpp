@@ -7,12 +7,12 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
-#include <mutex>
 #include <csignal>
-#include <functional>
-#include <memory>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
+#include <memory>
+#include <mutex>
 
 #include "core/scenario.hpp"
 #include "transport/dds/links.hpp"
@@ -154,10 +154,13 @@ NodeExit run_body(DdsBodyLink& link, Logic& logic, Mode mode, std::chrono::secon
   reactor->close();
   link.on_data(nullptr);
   const Rejections& r = link.stats().rejected;  // the launcher sums these from the logs
-  std::fprintf(stderr, "%s: rejected forged=%llu invalid=%llu unknown=%llu out_of_time=%llu before_rebind=%llu\n",
-               body_name(link.key()).c_str(), static_cast<unsigned long long>(r.forged),
-               static_cast<unsigned long long>(r.invalid), static_cast<unsigned long long>(r.unknown),
-               static_cast<unsigned long long>(r.out_of_time), static_cast<unsigned long long>(r.before_rebind));
+  std::fprintf(
+      stderr,
+      "%s: rejected forged=%llu invalid=%llu unknown=%llu out_of_time=%llu before_rebind=%llu\n",
+      body_name(link.key()).c_str(), static_cast<unsigned long long>(r.forged),
+      static_cast<unsigned long long>(r.invalid), static_cast<unsigned long long>(r.unknown),
+      static_cast<unsigned long long>(r.out_of_time),
+      static_cast<unsigned long long>(r.before_rebind));
   return result;
 }
 
