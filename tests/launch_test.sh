@@ -9,6 +9,13 @@ fail=0
 left_over() {  # processes of domain $1 still alive
   pgrep -f "swarm-(world|agent|depot) .*--domain $1 " || true
 }
+wait_for_depot() {  # until a depot process of domain $1 runs, for at most $2 tenths of a second
+  for _ in $(seq 1 "$2"); do
+    [ -n "$(pgrep -f "swarm-depot .*--domain $1 ")" ] && return 0
+    sleep 0.1
+  done
+  return 1
+}
 expected=$("$SWARM" run "$SCEN" --json --quiet | python3 -c 'import json,sys; print(json.load(sys.stdin)["event_log_sha256"])')
 echo "in-process: $expected"
 d=$BASE_DOMAIN
@@ -87,10 +94,7 @@ foreign="swarmtest-foreign-$$"
 json=$(mktemp)
 timeout 300 "$SWARM" launch "$SCEN" --vendor mixed --mode realtime --duration 15 --domain $d --json --timeout 200 > "$json" 2>/dev/null &
 lp=$!
-for _ in $(seq 1 100); do
-  [ -n "$(pgrep -f "swarm-depot .*--domain $d ")" ] && break
-  sleep 0.1
-done
+wait_for_depot $d 100
 sleep 2
 echo x > "/dev/shm/$foreign"
 wait $lp; rc=$?
@@ -116,10 +120,7 @@ for _ in $(seq 1 50); do
 done
 timeout 120 "$SWARM" launch "$SCEN" --vendor fast --mode realtime --duration 25 --domain $db --json --timeout 100 > /dev/null 2>&1 &
 a=$!
-for _ in $(seq 1 40); do
-  [ -n "$(pgrep -f "swarm-depot .*--domain $db ")" ] && break
-  sleep 0.1
-done
+wait_for_depot $db 40
 if [ -n "$(pgrep -f "swarm-depot .*--domain $db ")" ]; then
   check_out=$("$SWARM" launch "$SCEN" --domain $db --duration 1 2>&1); rc=$?
   if [ "$rc" -ne 2 ] || ! grep -q "is taken" <<<"$check_out"; then echo "FAIL taken domain: rc=$rc $check_out"; fail=1; else echo "ok   taken domain: $(tail -1 <<<"$check_out" | head -c 120)"; fi
@@ -160,10 +161,7 @@ if [ "$(ls /dev/shm | wc -l)" -gt "$shm_before" ]; then echo "FAIL crash: /dev/s
 d=$((d + 1))
 timeout 300 "$SWARM" launch "$SCEN" --vendor fast --mode realtime --domain $d --json --timeout 200 > /dev/null 2>&1 &
 lp=$!
-for _ in $(seq 1 100); do
-  [ -n "$(pgrep -f "swarm-depot .*--domain $d ")" ] && break
-  sleep 0.1
-done
+wait_for_depot $d 100
 sleep 3
 kill -INT $lp
 wait $lp; rc=$?
