@@ -81,6 +81,7 @@ RobotConfig robot_config(const Scenario& s) {
   c.depot_near_m = s.radio().communication_radius_m() / 2;
   c.depot_silence_ticks = 2 * std::max<std::uint32_t>(
       1, static_cast<std::uint32_t>(std::lround(s.radio().depot_status_period_s() * c.tick_rate_hz)));
+  c.depot_news = s.radio().depot_news();
   c.forage_area = Rect::centred(s.arena().width_m(), s.arena().height_m())
                       .inset(s.arena().forage_inset_m());
   if (s.algorithm() == scenario::MPFA_CENTRAL) {
@@ -101,7 +102,8 @@ CpfaController::CpfaController(std::uint32_t index, const ForagingParams& params
                                const RobotConfig& config, Rng rng, std::uint32_t home_depot)
     : index_(index), p_(params), config_(config), rng_(rng), home_depot_(home_depot) {
   return_depot_ = home_depot;
-  live_ = LiveDepots(config.depot_near_m, config.depot_silence_ticks);
+  live_ =
+      LiveDepots(config.depot_near_m, config.depot_silence_ticks, config.depots, config.depot_news);
   avoidance_.set_rule(config.collision_rule);
 }
 
@@ -288,6 +290,7 @@ void CpfaController::arrive(Command& cmd, Outbox& out) {
     visit.sighting = {fidelity_, 1.0, density_};
   }
   visit.request = !use_site_fidelity;
+  live_.news(visit.news);
   out.pheromones.push_back(std::move(visit));
   if (use_site_fidelity) {
     depart_informed(fidelity_);
@@ -311,7 +314,7 @@ bool CpfaController::returning(const Sense& s, Command& cmd, Outbox& out, Motion
     if (!closed_since_) closed_since_ = tick_;
     if (config_.closed_patience_ticks > 0 && tick_ - *closed_since_ >= config_.closed_patience_ticks) {
       closed_since_.reset();
-      live_.refused(return_depot_);
+      live_.refused(return_depot_, tick_);
       begin_return(s);  // the nearest live depot, or this one again if none is left
       return false;
     }
@@ -344,6 +347,7 @@ bool CpfaController::at_depot(const Inbox& in, Motion& m) {
   }
   for (const auto& p : in.pheromones) {
     if (p.kind != PheromoneKind::kReply || p.sender != depot || p.to != robot_key(index_)) continue;
+    live_.learn(p.news);
     // Roulette wheel on strength (Algorithm 1 line 14): stronger trails recruit more robots.
     double total = 0;
     for (const auto& w : p.waypoints) total += w.strength;
@@ -393,7 +397,8 @@ Command CpfaController::step(const Sense& s, const Inbox& in, Outbox& out) {
   // Still holding what it dropped: the depot refused it, so it is dead (though perhaps not yet
   // silent for long). Take it to the nearest depot still believed alive.
   if (carrying_ && (phase_ == Phase::kAtDepot || phase_ == Phase::kDeparting || phase_ == Phase::kSearching)) {
-    if (phase_ == Phase::kAtDepot || phase_ == Phase::kDeparting) live_.refused(return_depot_);
+    if (phase_ == Phase::kAtDepot || phase_ == Phase::kDeparting)
+      live_.refused(return_depot_, tick_);
     begin_return(s);
   }
 

@@ -57,7 +57,8 @@ DdsaController::DdsaController(std::uint32_t index, std::uint32_t robot_count,
       home_depot_(home_depot),
       spiral_(index + 1, robot_count, gap_m, nest_centre, config.forage_area) {
   return_depot_ = home_depot;
-  live_ = LiveDepots(config.depot_near_m, config.depot_silence_ticks);
+  live_ =
+      LiveDepots(config.depot_near_m, config.depot_silence_ticks, config.depots, config.depot_news);
   avoid_.set_rule(config.collision_rule);
 }
 
@@ -191,7 +192,7 @@ bool DdsaController::returning(const Sense& s, Command& cmd, Motion& m) {
 bool DdsaController::at_depot(const Sense& s) {
   // The tick after the drop: back to the find (Fig. 7.1b, State C -> A).
   if (carrying_) {
-    live_.refused(return_depot_);  // it still holds its load: the zone did not take it
+    live_.refused(return_depot_, tick_);  // it still holds its load: the zone did not take it
     begin_return(s);
   } else if (has_find_) {
     depart_to_find();

@@ -11,6 +11,7 @@ std::variant<CpfaController, DdsaController> make(const Scenario& s, std::uint32
     config.forage_area = site.region->inset(s.arena().forage_inset_m());
     config.home_only = true;
   }
+  config.depots = site.depots;
   Rng rng(s.seed(), Stream::kRobot, index);
   if (s.algorithm() == scenario::DDSA)
     return DdsaController(index, s.robots().count(), config, s.ddsa().gap_m(), site.nest_centre, rng,

@@ -16,6 +16,7 @@ struct RobotSiteInfo {
   std::uint32_t home_depot = 0;
   Vec2 nest_centre{0, 0};        // the DDSA's spirals are centred here
   std::optional<Rect> region;    // ch. 6: the robot forages only here, delivers only home
+  std::uint32_t depots = 0;      // how many depots the layout has (their indices: 0..depots-1)
 };
 
 template <class Layout>
@@ -24,6 +25,7 @@ RobotSiteInfo site_info(const Layout& l, std::uint32_t i) {
   info.home_depot = l.robots[i].home_depot;
   info.nest_centre = l.depots[info.home_depot].position;
   if (l.robots[i].region_bound) info.region = l.robots[i].region;
+  info.depots = static_cast<std::uint32_t>(l.depots.size());
   return info;
 }
 

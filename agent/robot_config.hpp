@@ -38,6 +38,8 @@ struct RobotConfig {
   // A depot this near that has said nothing for this long is taken for dead (agent/live_depots.hpp).
   double depot_near_m = 1.0;
   std::uint32_t depot_silence_ticks = 64;
+  std::uint32_t depots = 0;  // in the layout
+  bool depot_news = true;    // radio.depot_news: pass on what it learns of dead depots
   Rect forage_area;
   // The arena's static obstacles, grown by the robot's radius: known a priori like the walls.
   std::vector<Rect> obstacles;

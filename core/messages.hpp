@@ -130,6 +130,14 @@ struct Waypoint {
 
 enum class PheromoneKind : std::uint8_t { kVisit = 0, kReply = 1 };
 
+// What a body has learned of one depot's life, and at which tick (radio.depot_news): passed
+// on by depots and robots so that the news of a death spreads with the swarm's own traffic.
+struct DepotNews {
+  std::uint32_t depot = 0;  // depot index
+  std::uint32_t tick = 0;   // when the evidence was seen
+  bool alive = false;       // heard it (alive) or found it silent or refusing (dead)
+};
+
 // Robot <-> depot exchange, only while the robot is at that depot.
 struct Pheromone {
   std::uint32_t tick = 0;
@@ -142,6 +150,7 @@ struct Pheromone {
   bool has_sighting = false;  // visit: where I last found resources (for dynamic depots)
   Waypoint sighting;
   std::vector<Waypoint> waypoints;  // visit: laid pheromone (0 or 1); reply: the live list
+  std::vector<DepotNews> news;      // what the sender knows of depots that have died
 };
 
 struct DepotStatus {
@@ -153,6 +162,7 @@ struct DepotStatus {
   double radius = 0;
   std::uint32_t load = 0;
   std::uint32_t waypoints = 0;
+  std::vector<DepotNews> news;  // what this depot knows of depots that have died
 };
 
 enum class RunPhase : std::uint8_t { kHello = 0, kRunning = 1, kFinished = 2 };

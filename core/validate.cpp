@@ -14,6 +14,14 @@ const char* invalid(const Waypoint& w) {
   return nullptr;
 }
 
+// News cannot be newer than the message that carries it.
+const char* invalid_news(const std::vector<DepotNews>& news, std::uint32_t tick) {
+  if (news.size() > kMaxDepotNews) return "the depot news list is too long";
+  for (const auto& n : news)
+    if (n.tick > tick) return "a depot news item is newer than its message";
+  return nullptr;
+}
+
 }  // namespace
 
 const char* invalid(const Command& c) {
@@ -32,13 +40,13 @@ const char* invalid(const Pheromone& p) {
     if (const char* why = invalid(w)) return why;
   if (p.has_sighting)
     if (const char* why = invalid(p.sighting)) return why;
-  return nullptr;
+  return invalid_news(p.news, p.tick);
 }
 
 const char* invalid(const DepotStatus& d) {
   if (!finite(d.sender_position) || !finite(d.position)) return "a position is not a finite coordinate";
   if (!std::isfinite(d.radius) || d.radius < 0) return "the radius is not a finite length";
-  return nullptr;
+  return invalid_news(d.news, d.tick);
 }
 
 const char* invalid(const Sense& s) {

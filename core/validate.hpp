@@ -11,6 +11,7 @@ namespace swarm {
 // Bounds no honest body comes near: a waypoint list, a manifest or a send list longer than
 // these, or a coordinate farther out, is garbage.
 inline constexpr std::size_t kMaxWaypoints = 4096;
+inline constexpr std::size_t kMaxDepotNews = 64;  // idl/swarm.idl's bound
 inline constexpr std::size_t kMaxListEntries = 1u << 16;
 inline constexpr double kMaxCoordinate = 1e6;
 

@@ -10,6 +10,7 @@ std::variant<StaticDepot, MovingDepot, TransportDepot> make(const Scenario& s, s
                                                             const DepotSiteInfo& site, bool realtime) {
   DepotConfig zone = depot_config(s, site.radius);
   zone.staggered_status = realtime;
+  zone.depots = site.depots;
   if (site.delivery) {
     TransportConfig t;
     t.source = site.source;

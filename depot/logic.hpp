@@ -23,6 +23,7 @@ struct DepotSiteInfo {
   Vec2 source{0, 0}, destination{0, 0};
   double source_radius = 0, destination_radius = 0;  // the two zones' delivery radii
   double capacity = 0, speed = 0;
+  std::uint32_t depots = 0;  // how many depots the layout has
 };
 
 // From a layout (world::Layout or anything shaped like it). Before ch. 6 depots [0, zones) are
@@ -32,6 +33,7 @@ DepotSiteInfo site_info(const Layout& l, std::uint32_t j) {
   DepotSiteInfo info;
   const auto& d = l.depots[j];
   info.radius = d.radius;
+  info.depots = static_cast<std::uint32_t>(l.depots.size());
   info.central = !l.transport && j >= l.zones;
   if (!l.transport && l.depots.size() > l.zones) {
     info.central_position = l.depots[l.zones].position;

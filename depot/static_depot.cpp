@@ -15,11 +15,12 @@ DepotConfig depot_config(const Scenario& s, double radius) {
   c.status_period_ticks = std::max<std::uint32_t>(
       1, static_cast<std::uint32_t>(std::lround(s.radio().depot_status_period_s() * c.tick_rate_hz)));
   c.radius = radius;
+  c.depot_news = s.radio().depot_news();
   return c;
 }
 
 StaticDepot::StaticDepot(std::uint32_t index, const DepotConfig& config)
-    : index_(index), config_(config), store_(config.decay_rate) {
+    : index_(index), config_(config), store_(config.decay_rate), news_(config.depots) {
   // 13 is odd, so consecutive depots take distinct phases of any power-of-two period.
   if (config_.staggered_status) next_status_ = (index * 13) % config_.status_period_ticks;
 }
@@ -38,17 +39,20 @@ Command StaticDepot::step(const Sense& s, const Inbox& in, Outbox& out) {
   const BodyKey me = depot_key(index_);
   for (const auto& p : in.pheromones) {
     if (p.kind != PheromoneKind::kVisit || p.to != me) continue;
+    if (config_.depot_news) news_.merge(p.news);
     for (const auto& w : p.waypoints) {
       store_.add(w.position, w.density, p.tick / config_.tick_rate_hz);
       ++deposits_;
     }
   }
+  news_.alive(index_, s.tick);  // whatever a visitor said of this depot, it lives now
   for (const auto& p : in.pheromones) {
     if (p.kind != PheromoneKind::kVisit || p.to != me || !p.request) continue;
     Pheromone reply;
     reply.kind = PheromoneKind::kReply;
     reply.to = p.sender;
     store_.live(now, reply.waypoints);
+    if (config_.depot_news) news_.news(reply.news);
     out.pheromones.push_back(std::move(reply));
     ++replies_;
   }
@@ -58,6 +62,7 @@ Command StaticDepot::step(const Sense& s, const Inbox& in, Outbox& out) {
     st.radius = config_.radius;
     st.load = s.load;
     st.waypoints = static_cast<std::uint32_t>(store_.size());
+    if (config_.depot_news) news_.news(st.news);
     out.depot_status.push_back(st);
   }
   Command cmd;  // a static zone does not move

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "core/depot_news.hpp"
 #include "core/messages.hpp"
 #include "core/scenario.hpp"
 #include "depot/pheromone_store.hpp"
@@ -19,6 +20,8 @@ struct DepotConfig {
   // it acts on at or after it (it may skip ticks). Otherwise every depot at tick % period == 0,
   // which in real time made all depots' statuses and their acknowledgements one burst.
   bool staggered_status = false;
+  std::uint32_t depots = 0;  // in the layout
+  bool depot_news = true;    // radio.depot_news: pass on what robots tell of dead depots
 };
 DepotConfig depot_config(const Scenario& s, double radius);
 
@@ -41,6 +44,7 @@ class StaticDepot {
   PheromoneStore store_;
   std::uint64_t deposits_ = 0, replies_ = 0;
   std::uint32_t next_status_ = 0;  // staggered_status: the first tick due
+  DepotNewsBoard news_;            // what visiting robots told of depots that died
   std::vector<Waypoint> scratch_;
 };
 

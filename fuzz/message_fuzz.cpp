@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <memory>
 
+#include "core/depot_news.hpp"
 #include "core/validate.hpp"
 #ifdef SWARM_FUZZ_WORLD
 #include "world/layout.hpp"
@@ -104,7 +105,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   d.sender_position = any_vec(in);
   d.position = any_vec(in);
   d.radius = any_double(in);
+  d.tick = in.ConsumeIntegral<std::uint32_t>();
+  const std::size_t items = in.ConsumeIntegralInRange<std::size_t>(0, 80);
+  for (std::size_t k = 0; k < items && in.remaining_bytes() > 0; ++k)
+    d.news.push_back({in.ConsumeIntegral<std::uint32_t>(), in.ConsumeIntegral<std::uint32_t>(),
+                      in.ConsumeBool()});
   if (!invalid(d) && !(bounded(d.position) && d.radius >= 0)) finding("validate accepted a bad DepotStatus");
+  if (!invalid(d))
+    for (const auto& item : d.news)
+      if (item.tick > d.tick || d.news.size() > kMaxDepotNews)
+        finding("validate accepted news from the future");
+  DepotNewsBoard board(4);  // whatever the news says, only the scenario's depots are listed
+  board.merge(d.news);
+  std::vector<DepotNews> passed;
+  board.news(passed);
+  if (passed.size() > 4) finding("the news board listed a depot that does not exist");
   Sense s;
   s.position = any_vec(in);
   s.radio_position = any_vec(in);

@@ -40,15 +40,20 @@ HistoryCheck check_history(const std::vector<std::string>& lines, double hz) {
   std::set<std::pair<std::uint32_t, std::uint32_t>> refused;  // (robot, depot) since it last rejoined
   struct Pending {
     double since_s;
-    std::set<std::uint32_t> robots;
+    std::map<std::uint32_t, double> robots;  // robot -> since when it heads for the dead depot
   };
   std::map<std::uint32_t, Pending> pending;  // depot -> robots still heading for it since it died
   auto anomaly = [&](std::size_t n, const std::string& what) {
     if (c.anomalies.size() < 10) c.anomalies.push_back("line " + std::to_string(n + 1) + ": " + what);
   };
   auto turned = [&](std::uint32_t robot, double t_s) {
-    for (auto& [depot, p] : pending)
-      if (p.robots.erase(robot)) c.max_reroute_s = std::max(c.max_reroute_s, t_s - p.since_s);
+    for (auto& [depot, p] : pending) {
+      auto it = p.robots.find(robot);
+      if (it == p.robots.end()) continue;
+      c.max_reroute_s = std::max(c.max_reroute_s, t_s - p.since_s);
+      c.wasted_trip_s += t_s - it->second;
+      p.robots.erase(it);
+    }
   };
   auto close_pending = [&](std::uint32_t depot) {
     auto it = pending.find(depot);
@@ -129,7 +134,11 @@ HistoryCheck check_history(const std::vector<std::string>& lines, double hz) {
       else heading.erase(*r);
       // Heading for a depot already dead also counts: until it turns away, it has not re-routed.
       auto it = d ? pending.find(*d) : pending.end();
-      if (it != pending.end() && !dead_robots.count(*r) && it->second.robots.insert(*r).second) ++c.reroutes;
+      if (it != pending.end() && !dead_robots.count(*r) &&
+          it->second.robots.emplace(*r, t_s).second) {
+        ++c.reroutes;
+        ++c.chose_dead;
+      }
     } else if (kind == "fault") {
       ++c.faults;
       // "fault <action> <target> ...": a depot's kill, stop or restart starts the re-route clock.
@@ -139,7 +148,7 @@ HistoryCheck check_history(const std::vector<std::string>& lines, double hz) {
       if (d && (action == "kill" || action == "stop" || action == "restart") && !pending.count(*d)) {
         Pending p{t_s, {}};
         for (const auto& [r, h] : heading)
-          if (h == *d && !dead_robots.count(r)) p.robots.insert(r);
+          if (h == *d && !dead_robots.count(r)) p.robots.emplace(r, t_s);
         c.reroutes += p.robots.size();
         pending[*d] = std::move(p);
       }
@@ -170,6 +179,7 @@ HistoryCheck check_history(const std::vector<std::string>& lines, double hz) {
   }
   for (auto& [d, p] : pending) {
     c.reroutes_unfinished += p.robots.size();
+    for (const auto& [r, since] : p.robots) c.wasted_trip_s += last_s - since;
     if (!p.robots.empty()) c.max_reroute_s = std::max(c.max_reroute_s, last_s - p.since_s);
   }
 
@@ -215,6 +225,8 @@ nlohmann::json to_json(const HistoryCheck& c) {
           {"reroutes", c.reroutes},
           {"reroutes_unfinished", c.reroutes_unfinished},
           {"reroutes_outlasted", c.reroutes_outlasted},
+          {"chose_dead", c.chose_dead},
+          {"wasted_trip_s", c.wasted_trip_s},
           {"refusals", c.refusals},
           {"repeat_refusals", c.repeat_refusals},
           {"ok", c.ok()}};

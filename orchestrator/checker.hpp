@@ -32,6 +32,10 @@ struct HistoryCheck {
   std::uint64_t reroutes = 0;  // robots heading for a depot as it died, or choosing it while dead
   std::uint64_t reroutes_unfinished = 0;  // still heading for a dead depot when the run ended
   std::uint64_t reroutes_outlasted = 0;   // still heading for it when it rejoined: no turn needed
+  // Wasted trips: robots choosing a depot already dead, and the robot-seconds spent heading for
+  // dead depots by the robots that then turned away or were still on the way at the end.
+  std::uint64_t chose_dead = 0;
+  double wasted_trip_s = 0;
   std::uint64_t refusals = 0;         // drops a dead depot refused
   std::uint64_t repeat_refusals = 0;  // a robot refused again by the same dead depot
   bool ok() const { return ended && lost == 0 && duplicated == 0 && agrees_with_world; }

@@ -85,10 +85,14 @@ Pheromone sample_pheromone() {
   p.has_sighting = true;
   p.sighting = {Vec2(1, 2), 0.5, 3};
   p.waypoints = {{Vec2(3, -3), 0.999, 4}, {Vec2(-1.5, 2.25), 0.001, 0}, {Vec2(4.9, 4.9), 1.0, 8}};
+  p.news = {{1, 7, false}, {3, 9, true}};
   return p;
 }
 
-DepotStatus sample_status() { return {32, depot_key(2), 4, {0.5, 0.25}, {-2.5, 2.5}, 0.15, 12, 5}; }
+DepotStatus sample_status() {
+  return {
+      32, depot_key(2), 4, {0.5, 0.25}, {-2.5, 2.5}, 0.15, 12, 5, {{0, 30, false}, {1, 31, true}}};
+}
 Pose sample_pose() { return {64, kMe, {1.0, -1.0}, 3.0, Activity::kSearching, true}; }
 Clock sample_clock() { return {1000, 31.25, RunPhase::kRunning}; }
 
@@ -140,6 +144,14 @@ std::string compare(const Command& a, const Command& b) {
   return "";
 }
 
+bool same(const std::vector<DepotNews>& a, const std::vector<DepotNews>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].depot != b[i].depot || a[i].tick != b[i].tick || a[i].alive != b[i].alive)
+      return false;
+  return true;
+}
+
 bool same(const Waypoint& a, const Waypoint& b) {
   return a.position == b.position && a.strength == b.strength && a.density == b.density;
 }
@@ -152,13 +164,16 @@ std::string compare(const Pheromone& a, const Pheromone& b) {
   if (a.waypoints.size() != b.waypoints.size()) return "waypoints length differs";
   for (std::size_t i = 0; i < a.waypoints.size(); ++i)
     if (!same(a.waypoints[i], b.waypoints[i])) return "waypoints[" + std::to_string(i) + "] differs";
+  if (!same(a.news, b.news)) return "news differs";
   return "";
 }
 
 std::string compare(const DepotStatus& a, const DepotStatus& b) {
   return diff("DepotStatus", a.tick == b.tick && a.depot == b.depot && a.seq == b.seq &&
-                                 a.sender_position == b.sender_position && a.position == b.position &&
-                                 a.radius == b.radius && a.load == b.load && a.waypoints == b.waypoints);
+                                 a.sender_position == b.sender_position &&
+                                 a.position == b.position && a.radius == b.radius &&
+                                 a.load == b.load && a.waypoints == b.waypoints &&
+                                 same(a.news, b.news));
 }
 std::string compare(const Pose& a, const Pose& b) {
   return diff("Pose", a.tick == b.tick && a.body == b.body && a.position == b.position &&

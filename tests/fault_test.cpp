@@ -9,6 +9,7 @@
 
 #include "agent/live_depots.hpp"
 #include "agent/robot_config.hpp"
+#include "core/depot_news.hpp"
 #include "core/faults.hpp"
 #include "orchestrator/checker.hpp"
 #include "orchestrator/engine.hpp"
@@ -89,12 +90,12 @@ TEST(LiveDepots, TheNearestLiveBeaconWinsAndAllDeadFallsBackToTheNearest) {
   SmallVec<Beacon, 4> beacons;
   beacons.push_back({1, {1, 0}, 0.25, true});
   beacons.push_back({0, {3, 0}, 0.25, true});
-  agent::LiveDepots live(1.0, 64);
+  agent::LiveDepots live(1.0, 64, 4, true);
   EXPECT_EQ(live.nearest(beacons)->depot, 1u);
-  live.refused(1);
+  live.refused(1, 10);
   EXPECT_TRUE(live.down(1));
   EXPECT_EQ(live.nearest(beacons)->depot, 0u);
-  live.refused(0);
+  live.refused(0, 11);
   EXPECT_EQ(live.nearest(beacons)->depot, 1u);
 }
 
@@ -108,7 +109,7 @@ TEST(LiveDepots, ADepotSilentForTwoPeriodsToARobotNearItIsDeadUntilHeardAgain) {
   SmallVec<Beacon, 4> beacons;
   beacons.push_back({2, {0.5, 0}, 0.25, true});  // 0.5 m away: near (1 m)
   beacons.push_back({3, {5, 0}, 0.25, true});    // 5 m away: out of range, never judged
-  agent::LiveDepots live(1.0, 64);
+  agent::LiveDepots live(1.0, 64, 4, true);
   const Vec2 me{0, 0};
   const std::vector<DepotStatus> none, from2{status_from(2)};
   live.update(100, me, beacons, none);  // near depot 2 since tick 100
@@ -130,7 +131,7 @@ TEST(LiveDepots, ADepotSilentForTwoPeriodsToARobotNearItIsDeadUntilHeardAgain) {
 TEST(LiveDepots, LeavingTheDepotsRangeRestartsItsSilence) {
   SmallVec<Beacon, 4> beacons;
   beacons.push_back({2, {0.5, 0}, 0.25, true});
-  agent::LiveDepots live(1.0, 64);
+  agent::LiveDepots live(1.0, 64, 4, true);
   const std::vector<DepotStatus> none;
   live.update(0, {0, 0}, beacons, none);
   live.update(50, {0, 0}, beacons, none);
@@ -140,6 +141,60 @@ TEST(LiveDepots, LeavingTheDepotsRangeRestartsItsSilence) {
   EXPECT_FALSE(live.down(2));
   live.update(116, {0, 0}, beacons, none);
   EXPECT_TRUE(live.down(2));
+}
+
+TEST(DepotNewsBoard, TheNewestEvidenceWinsAndADeathAndAReturnBothSpread) {
+  DepotNewsBoard robot(4), depot(4), other(4);
+  robot.alive(2, 100);
+  robot.dead(2, 164);  // silent near it for two periods
+  EXPECT_TRUE(robot.down(2));
+  std::vector<DepotNews> told;
+  robot.news(told);
+  ASSERT_EQ(told.size(), 1u) << "only depots someone found dead are news";
+  EXPECT_EQ(told[0].depot, 2u);
+  EXPECT_EQ(told[0].tick, 164u);
+  EXPECT_FALSE(told[0].alive);
+  depot.alive(2, 150);  // it heard depot 2 before the death: older than the news
+  depot.merge(told);
+  EXPECT_TRUE(depot.down(2));
+  depot.news(told);
+  other.merge(told);
+  EXPECT_TRUE(other.down(2)) << "heard second hand, at the next depot";
+  other.alive(2, 400);  // restarted: heard again
+  other.news(told);
+  ASSERT_EQ(told.size(), 1u);
+  EXPECT_TRUE(told[0].alive);
+  depot.merge(told);
+  EXPECT_FALSE(depot.down(2)) << "the return spreads like the death";
+  depot.merge({{2, 300, false}});  // stale news of the death arrives late
+  EXPECT_FALSE(depot.down(2));
+  depot.merge({{9, 10, false}, {1, kHelloTick, false}});  // no such depot; a tick that would wrap
+  depot.news(told);
+  EXPECT_EQ(told.size(), 1u);
+  EXPECT_FALSE(depot.down(1));
+}
+
+TEST(DepotNewsBoard, ARefusalAtTheTickOfAStatusIsDeath) {
+  DepotNewsBoard b(2);
+  b.alive(1, 50);
+  b.dead(1, 50);
+  EXPECT_TRUE(b.down(1));
+}
+
+TEST(LiveDepots, NewsHeardFromADepotTurnsARobotAwayOnlyWhenNewsIsOn) {
+  SmallVec<Beacon, 4> beacons;
+  beacons.push_back({0, {0.5, 0}, 0.25, true});
+  beacons.push_back({1, {8, 0}, 0.25, true});  // far: its silence says nothing
+  DepotStatus st = status_from(0);
+  st.news = {{1, 90, false}};
+  for (bool spread : {true, false}) {
+    agent::LiveDepots live(1.0, 64, 2, spread);
+    live.update(100, {0, 0}, beacons, {st});
+    EXPECT_EQ(live.down(1), spread);
+    std::vector<DepotNews> passed;
+    live.news(passed);
+    EXPECT_EQ(passed.size(), spread ? 1u : 0u);
+  }
 }
 
 // --- the world's accounting -------------------------------------------------------------------
@@ -406,6 +461,50 @@ TEST(EngineFaults, DeadDepotsLoseNothingAndEveryRobotHeadingForOneTurnsAway) {
   EXPECT_EQ(j["resources_lost"], 0);
   EXPECT_EQ(j["faults"].size(), 8u);
   EXPECT_TRUE(j.contains("max_reroute_s"));
+}
+
+// Issue 26: robots once learned of a dead depot only by going there. With radio.depot_news
+// (the default) depots and robots pass on what they know, so fewer robots set out for a depot
+// already dead and less time goes to such trips. ch. 5 set 1, seed 1, 3 of 4 depots killed (the
+// times docs/faults.md draws for seed 1), run to its stop: 88% collected.
+TEST(EngineFaults, NewsOfDeadDepotsSpreadsAndSavesTrips) {
+  Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
+  for (const char* f : {"kill:depot-1@45.5", "kill:depot-2@69.5", "kill:depot-0@64.9"})
+    *s.add_faults() = parse_fault_flag(f);
+  Scenario deaf = s;
+  deaf.mutable_radio()->set_depot_news(false);
+  const auto on = orchestrator::run_in_process(s), off = orchestrator::run_in_process(deaf);
+  ASSERT_TRUE(on.check && off.check);
+  expect_conserved(*on.check);
+  expect_conserved(*off.check);
+  // Measured: 19 against 50 robots setting out for a dead depot, 511 against 1,178 robot-seconds
+  // on such trips, the last turn 420 s against 1,372 s after the kill.
+  EXPECT_LT(on.check->chose_dead, off.check->chose_dead / 2);
+  EXPECT_LT(on.check->wasted_trip_s, 0.6 * off.check->wasted_trip_s);
+  EXPECT_LT(on.check->max_reroute_s, off.check->max_reroute_s / 2);
+  EXPECT_EQ(on.check->repeat_refusals, 0u);
+}
+
+// A restarted depot takes deliveries again, though robots had passed on the news of its death
+// (that the news of the return spreads as well: DepotNewsBoard's test above).
+TEST(EngineFaults, ARestartedDepotIsNewsToo) {
+  Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
+  s.mutable_stop()->set_duration_s(500);
+  s.mutable_stop()->set_collected_fraction(0);
+  for (const char* f : {"kill:depot-1@40", "restart:depot-1@200"})
+    *s.add_faults() = parse_fault_flag(f);
+  const auto r = orchestrator::run_in_process(s, {.keep_event_lines = true});
+  ASSERT_TRUE(r.check);
+  expect_conserved(*r.check);
+  bool back = false;
+  std::uint32_t after = 0;
+  for (const auto& line : r.event_lines) {
+    const auto [tick, kind, who, what] = parse_event(line);
+    if (kind == "rejoin" && who == "depot-1") back = true;
+    if (back && kind == "delivery" && line.find("depot-1") != std::string::npos) ++after;
+  }
+  EXPECT_TRUE(back);
+  EXPECT_GT(after, 10u) << "robots kept taking the restarted depot for dead";
 }
 
 // The middle of depot-1's first trip away to the centre (closed) after 60 s, in s, from a run

@@ -21,6 +21,16 @@ swarmdds_Vec2 to_c(const Vec2& v) { return {v.x(), v.y()}; }
 Vec2 from_c(const swarmdds_Vec2& v) { return {v.x, v.y}; }
 swarmdds_Waypoint to_c(const Waypoint& w) { return {to_c(w.position), w.strength, w.density}; }
 Waypoint from_c(const swarmdds_Waypoint& w) { return {from_c(w.position), w.strength, w.density}; }
+swarmdds_DepotNews to_c(const DepotNews& n) {
+  return {n.depot, n.tick, n.alive};
+}
+DepotNews from_c(const swarmdds_DepotNews& n) {
+  return {n.depot, n.tick, n.alive};
+}
+template <class Seq>
+void append_news(const Seq& seq, std::vector<DepotNews>& out) {
+  for (std::uint32_t i = 0; i < seq._length; ++i) out.push_back(from_c(seq._buffer[i]));
+}
 
 // A C sample whose sequences point into vectors it owns (never released by Cyclone).
 template <class Seq, class Elem>
@@ -133,6 +143,7 @@ Command from_c(const swarmdds_Command& c) {
 struct CPheromone {
   swarmdds_Pheromone p{};
   std::vector<swarmdds_Waypoint> waypoints;
+  std::vector<swarmdds_DepotNews> news;
   explicit CPheromone(const Pheromone& x) {
     p.sender = x.sender;
     p.tick = x.tick;
@@ -145,6 +156,8 @@ struct CPheromone {
     p.sighting = to_c(x.sighting);
     for (const auto& w : x.waypoints) waypoints.push_back(to_c(w));
     point(p.waypoints, waypoints);
+    for (const auto& n : x.news) news.push_back(to_c(n));
+    point(p.news, news);
   }
 };
 Pheromone from_c(const swarmdds_Pheromone& p) {
@@ -159,14 +172,25 @@ Pheromone from_c(const swarmdds_Pheromone& p) {
   o.has_sighting = p.has_sighting;
   o.sighting = from_c(p.sighting);
   for (std::uint32_t i = 0; i < p.waypoints._length; ++i) o.waypoints.push_back(from_c(p.waypoints._buffer[i]));
+  append_news(p.news, o.news);
   return o;
 }
 
-swarmdds_DepotStatus to_c(const DepotStatus& d) {
-  return {d.depot, d.tick, d.seq, to_c(d.sender_position), to_c(d.position), d.radius, d.load, d.waypoints};
-}
+struct CDepotStatus {
+  swarmdds_DepotStatus d{};
+  std::vector<swarmdds_DepotNews> news;
+  explicit CDepotStatus(const DepotStatus& x) {
+    d = {x.depot, x.tick,      x.seq, to_c(x.sender_position), to_c(x.position), x.radius,
+         x.load,  x.waypoints, {}};
+    for (const auto& n : x.news) news.push_back(to_c(n));
+    point(d.news, news);
+  }
+};
 DepotStatus from_c(const swarmdds_DepotStatus& d) {
-  return {d.tick, d.depot, d.seq, from_c(d.sender_position), from_c(d.position), d.radius, d.load, d.waypoints};
+  DepotStatus o{d.tick, d.depot,     d.seq, from_c(d.sender_position), from_c(d.position), d.radius,
+                d.load, d.waypoints, {}};
+  append_news(d.news, o.news);
+  return o;
 }
 swarmdds_Pose to_c(const Pose& p) {
   return {p.body, p.tick, to_c(p.position), p.heading, static_cast<swarmdds_Activity>(p.activity), p.carrying};
@@ -265,7 +289,10 @@ class CyclonePort final : public Port {
     CPheromone c(x);
     dds_write(w, &c.p);
   }
-  void write(const DepotStatus& x) override { auto c = to_c(x); dds_write(status_writer_, &c); }
+  void write(const DepotStatus& x) override {
+    CDepotStatus c(x);
+    dds_write(status_writer_, &c.d);
+  }
   void write(const Pose& x) override { auto c = to_c(x); dds_write(pose_writer_, &c); }
   void write(const Clock& x) override { auto c = to_c(x); dds_write(clock_writer_, &c); }
   void write_alive(const Pose& x) override {

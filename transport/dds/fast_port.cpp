@@ -48,6 +48,17 @@ swarm::Vec2 from_fast(const ::swarmdds::Vec2& v) { return {v.x(), v.y()}; }
   o.density(w.density);
   return o;
 }
+::swarmdds::DepotNews to_fast(const DepotNews& n) {
+  ::swarmdds::DepotNews o;
+  o.depot(n.depot);
+  o.tick(n.tick);
+  o.alive(n.alive);
+  return o;
+}
+DepotNews from_fast(const ::swarmdds::DepotNews& n) {
+  return {n.depot(), n.tick(), n.alive()};
+}
+
 Waypoint from_fast(const ::swarmdds::Waypoint& w) {
   return {from_fast(w.position()), w.strength(), w.density()};
 }
@@ -166,6 +177,7 @@ Command from_fast(const ::swarmdds::Command& c) {
   o.has_sighting(p.has_sighting);
   o.sighting(to_fast(p.sighting));
   for (const auto& w : p.waypoints) o.waypoints().push_back(to_fast(w));
+  for (const auto& n : p.news) o.news().push_back(to_fast(n));
   return o;
 }
 Pheromone from_fast(const ::swarmdds::Pheromone& p) {
@@ -180,6 +192,7 @@ Pheromone from_fast(const ::swarmdds::Pheromone& p) {
   o.has_sighting = p.has_sighting();
   o.sighting = from_fast(p.sighting());
   for (const auto& w : p.waypoints()) o.waypoints.push_back(from_fast(w));
+  for (const auto& n : p.news()) o.news.push_back(from_fast(n));
   return o;
 }
 
@@ -193,11 +206,21 @@ Pheromone from_fast(const ::swarmdds::Pheromone& p) {
   o.radius(d.radius);
   o.load(d.load);
   o.waypoints(d.waypoints);
+  for (const auto& n : d.news) o.news().push_back(to_fast(n));
   return o;
 }
 DepotStatus from_fast(const ::swarmdds::DepotStatus& d) {
-  return {d.tick(), d.depot(), d.seq(), from_fast(d.sender_position()), from_fast(d.position()),
-          d.radius(), d.load(), d.waypoints()};
+  DepotStatus o{d.tick(),
+                d.depot(),
+                d.seq(),
+                from_fast(d.sender_position()),
+                from_fast(d.position()),
+                d.radius(),
+                d.load(),
+                d.waypoints(),
+                {}};
+  for (const auto& n : d.news()) o.news.push_back(from_fast(n));
+  return o;
 }
 
 ::swarmdds::Pose to_fast(const Pose& p) {
