@@ -25,3 +25,6 @@ resources:
     - {count: 2, size: 16, columns: 4}
     - {count: 8, size: 4, columns: 2}
     - {count: 32, size: 1}
+# The CPFA takes the set this project's GA evolved for this configuration
+# (params/ch7-config1/, with its generations.csv); the DDSA has no parameters.
+parameter_table: params/ch7-config1

@@ -32,3 +32,6 @@ obstacles:
   - {centre: {x: -1.5, y: 4.0}, width_m: 0.5, height_m: 1.0}
   - {centre: {x: -3.2, y: -2.6}, width_m: 1.0, height_m: 0.5}
   - {centre: {x: 2.0, y: -4.2}, width_m: 0.5, height_m: 1.0}
+# The CPFA takes the set this project's GA evolved for this configuration
+# (params/ch7-config2/, with its generations.csv); the DDSA has no parameters.
+parameter_table: params/ch7-config2

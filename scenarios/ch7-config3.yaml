@@ -20,3 +20,6 @@ resources:
   count: 128
   radius_m: 0.05
   edge_inset_m: 2.0
+# The CPFA takes the set this project's GA evolved for this configuration
+# (params/ch7-config3/, with its generations.csv); the DDSA has no parameters.
+parameter_table: params/ch7-config3

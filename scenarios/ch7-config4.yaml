@@ -22,3 +22,6 @@ resources:
   corner_inset_m: 1.746   # (7 - 1.746) sqrt(2) = 7.43 m from the centre
   clusters:
     - {count: 4, size: 32, columns: 4}
+# The CPFA takes the set this project's GA evolved for this configuration
+# (params/ch7-config4/, with its generations.csv); the DDSA has no parameters.
+parameter_table: params/ch7-config4

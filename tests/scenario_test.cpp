@@ -82,6 +82,23 @@ TEST(Scenario, ParameterTablesNameTheirSourceAndCoverTheirCells) {
 
 // Chapter 4 has no research code: its sets per swarm size come from this project's GA, each
 // with the command that made it and every generation beside it.
+TEST(Scenario, Chapter7ConfigurationsTakeTheCpfaSetsEvolvedForThem) {
+  for (int c = 1; c <= 4; ++c) {
+    const std::string name = "ch7-config" + std::to_string(c);
+    Scenario s = load_scenario_file(std::string(SWARM_SOURCE_DIR "/scenarios/") + name + ".yaml");
+    ASSERT_EQ(s.parameter_sets_size(), 1) << name;
+    const auto& set = s.parameter_sets(0);
+    EXPECT_EQ(set.algorithm(), scenario::CPFA);
+    EXPECT_EQ(set.distribution(), s.resources().distribution()) << name;
+    EXPECT_NE(set.source().find("swarm evolve scenarios/" + name + ".yaml --algorithm cpfa"), std::string::npos);
+    EXPECT_TRUE(std::filesystem::exists(std::string(SWARM_SOURCE_DIR "/scenarios/params/") + name +
+                                        "/cpfa-generations.csv"));
+    Scenario cell = s;
+    cell.set_algorithm(scenario::CPFA);
+    EXPECT_EQ(foraging_params(cell).lambda_sf, set.parameters().rate_of_site_fidelity()) << name;
+  }
+}
+
 TEST(Scenario, Chapter4SizesTakeTheSetsEvolvedForThem) {
   int tables = 0;
   for (const auto& e : std::filesystem::directory_iterator(SWARM_SOURCE_DIR "/scenarios/params")) {
