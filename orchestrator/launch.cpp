@@ -247,6 +247,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
                          std::to_string(transport::dds::max_participants(net)) +
                          " DDS participants one domain can host on one address"});
   const int domain = choose_domain(o, net, processes);
+  const int repair_ms = o.repair_ms > 0 ? o.repair_ms : o.netns_hosts > 0 ? 20 : 1000;
   const double timeout_s = o.timeout_s > 0 ? o.timeout_s : run_timeout_s(scenario, o);
 
   std::string tmpl = o.run_root + "/swarm-launch-XXXXXX";
@@ -291,6 +292,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
       cfg.multicast_data = false;
       cfg.unicast_peers = peers;
       cfg.participants_per_host = processes / o.netns_hosts + 8;
+      cfg.repair_ms = repair_ms;  // across emulated hosts, where packets are lost
       const std::string sub = dir + "/dds-h" + std::to_string(h);
       fs::create_directories(sub);
       host_env.push_back(transport::dds::config_env(transport::dds::write_config_files(sub, cfg)));
@@ -334,7 +336,6 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   WorldClock clock;
   clock.fd = clock_pipe[0];
   fcntl(clock.fd, F_SETFL, fcntl(clock.fd, F_GETFL) | O_NONBLOCK);
-  const int repair_ms = o.repair_ms > 0 ? o.repair_ms : o.netns_hosts > 0 ? 100 : 1000;
   auto common = [&](const std::string& vendor) {
     return std::vector<std::string>{"--scenario", dir + "/scenario.yaml", "--vendor", vendor,
                                     "--domain", std::to_string(domain), "--mode", o.mode,

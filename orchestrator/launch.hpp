@@ -36,8 +36,9 @@ struct LaunchOptions {
   // Hosts emulated by network namespaces (0: all on loopback). The world is on host 0, bodies
   // round-robin; DDS discovers by unicast; network faults (netem, partition, heal) act between them.
   int netns_hosts = 0;
-  // PortSpec::repair_period of every process, ms; 0: 1000 on loopback (a datagram is lost only
-  // when a receive buffer overflows), 100 across namespaces (where faults emulate loss).
+  // PortSpec::repair_period of every process (and NetworkConfig::repair_ms of Cyclone's), ms; 0:
+  // 1000 on loopback (a datagram is lost only when a receive buffer overflows), 20 across
+  // namespaces, where faults emulate loss (docs/distributed.md has the measured trade-off).
   int repair_ms = 0;
 };
 

@@ -34,8 +34,8 @@ print("lock-step over %d hosts: %.1f ticks/s, packets sent %d, lost %d, lapses s
       "(in process %s)" %
       (j["netns"]["hosts"], j["ticks_per_s"], sum(h["sent"] for h in r), sum(h["lost"] for h in r),
        j["lapses_survived"], j["event_log_sha256"][:12], want[:12]))
-# Across namespaces, where loss is emulated, a lost sample waits at most 100 ms for its repair.
-ok = rc == 0 and j["event_log_sha256"] == want and sum(h["lost"] for h in r) > 0 and not j["dead"] and j["repair_ms"] == 100
+# Across namespaces, where loss is emulated, a lost sample waits at most 20 ms for a heartbeat.
+ok = rc == 0 and j["event_log_sha256"] == want and sum(h["lost"] for h in r) > 0 and not j["dead"] and j["repair_ms"] == 20
 print("ok   lock-step equals the engine under loss" if ok else
       "FAIL lock-step: exit %d, dead %s, repair_ms %s" % (rc, j["dead"], j["repair_ms"]))
 sys.exit(0 if ok else 1)

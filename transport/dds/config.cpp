@@ -125,8 +125,13 @@ std::string cyclone_config_xml(const NetworkConfig& net) {
   // Every reliable built-in writer heartbeats each peer until it acks. At 100 ms (the default),
   // with a hundred participants starting on two cores, those heartbeats and their ACKNACKs were
   // 98% of all RTPS submessages: receive buffers overflowed and discovery never ended.
-  if (net.participants > kSlowHeartbeatParticipants)
+  if (net.participants > kSlowHeartbeatParticipants) {
     x << "      <HeartbeatInterval min=\"20 ms\" minsched=\"50 ms\" max=\"8 s\">1 s</HeartbeatInterval>\n";
+  } else if (net.repair_ms > 0) {
+    x << "      <HeartbeatInterval min=\"" << std::min(net.repair_ms, 5) << " ms\" minsched=\"" << net.repair_ms
+      << " ms\" max=\"8 s\">" << net.repair_ms << " ms</HeartbeatInterval>\n"
+      << "      <NackDelay>0 ms</NackDelay>\n";
+  }
   x << R"(      <SocketReceiveBufferSize min="default" max=")" << net.socket_buffer_bytes << R"(B"/>
       <SocketSendBufferSize min="default" max=")" << net.socket_buffer_bytes << R"(B"/>
     </Internal>

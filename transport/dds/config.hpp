@@ -40,6 +40,10 @@ struct NetworkConfig {
   // Socket buffers: discovery of hundreds of participants arrives in bursts that overflow the
   // kernel's 208 KiB default and then retransmit for minutes (capped by net.core.rmem_max).
   int socket_buffer_bytes = 4 << 20;
+  // Cyclone's repair (PortSpec::repair_period for Fast DDS): > 0, its writers heartbeat this often
+  // while a reader has not acknowledged, and readers NACK a gap as soon as a heartbeat shows it;
+  // 0: Cyclone's defaults (100 ms). Not beyond kSlowHeartbeatParticipants (1 s there).
+  int repair_ms = 0;
   // RTPS port mapping, the same for both vendors: the standard domain gain of 250 leaves room
   // for only 120 participants per domain and address; 1000 fits about 490 (domains 0 to 57).
   int domain_gain = 1000;

@@ -562,6 +562,8 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     // default 0 wakes the event thread for every sample to every reliable reader, and each
     // expiry wakes it once per reader.
     q.reliable_writer_qos().times.nackSupressionDuration = eprosima::fastrtps::Duration_t(repair_s / 2);
+    // A NACK is answered at once (the default waits 5 ms to merge NACKs from several readers).
+    q.reliable_writer_qos().times.nackResponseDelay = eprosima::fastrtps::Duration_t(0, 0);
     q.history().kind = fd::KEEP_LAST_HISTORY_QOS;
     q.history().depth = 8;
     return q;
@@ -575,6 +577,8 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     // before the depots heard of their readers flooded the depots. The heartbeat brings the data.
     q.reliable_reader_qos().times.initialAcknackDelay =
         eprosima::fastrtps::Duration_t(4 * spec_.repair_period.count() / 1000.0);
+    // A heartbeat that shows a gap is NACKed at once (the default waits 5 ms).
+    q.reliable_reader_qos().times.heartbeatResponseDelay = eprosima::fastrtps::Duration_t(0, 0);
     // Lock-step needs every sample: keep all, so that a flood under a body's key (a rogue's)
     // cannot push the body's own sample out of the instance's history before it is taken.
     q.history().kind = spec_.realtime ? fd::KEEP_LAST_HISTORY_QOS : fd::KEEP_ALL_HISTORY_QOS;
