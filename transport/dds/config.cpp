@@ -128,8 +128,8 @@ std::string cyclone_config_xml(const NetworkConfig& net) {
   if (net.participants > kSlowHeartbeatParticipants) {
     x << "      <HeartbeatInterval min=\"20 ms\" minsched=\"50 ms\" max=\"8 s\">1 s</HeartbeatInterval>\n";
   } else if (net.repair_ms > 0) {
-    x << "      <HeartbeatInterval min=\"" << std::min(net.repair_ms, 5) << " ms\" minsched=\"" << net.repair_ms
-      << " ms\" max=\"8 s\">" << net.repair_ms << " ms</HeartbeatInterval>\n"
+    x << "      <HeartbeatInterval min=\"" << std::min(net.repair_ms, 5) << " ms\" minsched=\""
+      << net.repair_ms << " ms\" max=\"8 s\">" << net.repair_ms << " ms</HeartbeatInterval>\n"
       << "      <NackDelay>0 ms</NackDelay>\n";
   }
   x << R"(      <SocketReceiveBufferSize min="default" max=")" << net.socket_buffer_bytes << R"(B"/>
