@@ -90,7 +90,8 @@ TEST(Scenario, Chapter7ConfigurationsTakeTheCpfaSetsEvolvedForThem) {
     const auto& set = s.parameter_sets(0);
     EXPECT_EQ(set.algorithm(), scenario::CPFA);
     EXPECT_EQ(set.distribution(), s.resources().distribution()) << name;
-    EXPECT_NE(set.source().find("swarm evolve scenarios/" + name + ".yaml --algorithm cpfa"), std::string::npos);
+    EXPECT_NE(set.source().find("swarm evolve scenarios/" + name + ".yaml --algorithm cpfa"),
+              std::string::npos);
     EXPECT_TRUE(std::filesystem::exists(std::string(SWARM_SOURCE_DIR "/scenarios/params/") + name +
                                         "/cpfa-generations.csv"));
     Scenario cell = s;
