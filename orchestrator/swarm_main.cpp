@@ -22,6 +22,7 @@
 #include "orchestrator/interop.hpp"
 #include "orchestrator/launch.hpp"
 #include "orchestrator/report.hpp"
+#include "world/layout.hpp"
 #include "world/placement.hpp"
 #include "world/world.hpp"
 
@@ -340,6 +341,7 @@ int cmd_experiment(ExperimentFlags& f) {
 int cmd_check(const std::string& path) {
   Scenario s = load_scenario_file(path);
   check(s);
+  world::make_layout(s);  // the bodies fit where they start (throws PlacementError)
   std::cout << to_yaml(with_effective_parameters(s));
   return 0;
 }

@@ -37,6 +37,8 @@ printf 'depots: {count: 2, placement: explicit, positions: [{x: 0, y: 0}, {x: 9,
 check nest-outside 2 "depots.positions[1]" -- "$SWARM" run "$TMP/outside.yaml"
 printf 'resources: {distribution: random, count: 5000}\n' > "$TMP/crowded.yaml"
 check too-many 2 "resources.count" -- "$SWARM" run "$TMP/crowded.yaml"
+printf 'robots: {count: 1000}\n' > "$TMP/rings.yaml"
+check rings-full 2 "robots.count: 1000 robots do not fit on the start rings" -- "$SWARM" check "$TMP/rings.yaml"
 printf 'robots: {count: [1, 2]}\n' > "$TMP/type.yaml"
 check wrong-type 2 "robots.count: expected a single value" -- "$SWARM" run "$TMP/type.yaml"
 printf 'robots: {count: 3\n' > "$TMP/broken.yaml"

@@ -51,6 +51,33 @@ TEST(Layout, RobotsStartApartAndShareTheDepots) {
   }
 }
 
+// Issue 26: rings clamped to the walls once stacked robots on each other (5,000 in 10 x 10 m
+// were accepted). Every robot that starts on a ring is clear of the others, or the layout says
+// which robots do not fit.
+TEST(Layout, RobotsThatDoNotFitOnTheirStartRingsAreRefused) {
+  Scenario s = default_scenario();
+  s.set_algorithm(scenario::MPFA_STATIC);
+  const double d = 2 * s.robots().radius_m();
+  for (std::uint32_t n : {24u, 200u}) {
+    s.mutable_robots()->set_count(n);
+    const Layout l = make_layout(s);
+    for (std::size_t i = 0; i < l.robots.size(); ++i)
+      for (std::size_t j = i + 1; j < l.robots.size(); ++j)
+        ASSERT_GE(distance_sq(l.robots[i].position, l.robots[j].position), d * d * (1 - 1e-9)) << n;
+  }
+  s.mutable_robots()->set_count(1000);  // the rings of four zones in 10 x 10 m meet the walls
+  try {
+    make_layout(s);
+    FAIL() << "1000 robots on rings in 10 x 10 m were accepted";
+  } catch (const PlacementError& e) {
+    EXPECT_NE(std::string(e.what()).find("robots.count: 1000 robots do not fit"), std::string::npos)
+        << e.what();
+  }
+  s.mutable_arena()->set_width_m(40);  // room for the rings
+  s.mutable_arena()->set_height_m(40);
+  EXPECT_EQ(make_layout(s).robots.size(), 1000u);
+}
+
 void expect_valid_placement(const Scenario& s) {
   const Layout l = make_layout(s);
   Rng rng(s.seed(), Stream::kPlacement, 0);

@@ -2,11 +2,14 @@
 #include "world/layout.hpp"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "core/rng.hpp"
+#include "core/spatial_grid.hpp"
 #include "core/transport_network.hpp"
+#include "world/placement.hpp"
 
 namespace swarm::world {
 
@@ -169,6 +172,28 @@ void transport_layout(const Scenario& s, Layout& l) {
 // The ch. 5 code's <distribute>: robots evenly shared among the zones, each uniform in a square
 // around its zone at a uniform heading, redrawn where it would overlap a body (ARGoS's
 // max_trials, 100).
+// Start rings hold any number of robots, but the arena does not: rings clamped to the walls or
+// grown into a neighbouring zone's put robots on top of each other, which the physics would then
+// scatter in the first tick. Refused, naming the first two robots that would overlap.
+void check_rings_fit(const Scenario& s, const Layout& l) {
+  const double d = 2 * s.robots().radius_m();
+  CellGrid grid(l.arena, d);
+  for (std::uint32_t i = 0; i < l.robots.size(); ++i) {
+    const Vec2& p = l.robots[i].position;
+    std::optional<std::uint32_t> on;
+    grid.for_each_near(p, d, [&](std::uint32_t k) {
+      if (!on && distance_sq(p, l.robots[k].position) < d * d * (1 - 1e-9)) on = k;
+    });
+    if (on)
+      throw PlacementError("robots.count: " + std::to_string(l.robots.size()) +
+                           " robots do not fit on the start rings around their zones in this " +
+                           "arena: robot " + std::to_string(i) + " would start on robot " +
+                           std::to_string(*on) +
+                           "; fewer robots, a larger arena, or robots.start_square_m");
+    grid.insert(i, p);
+  }
+}
+
 void square_starts(const Scenario& s, Layout& l) {
   const double r = s.robots().radius_m();
   const bool one_nest = central_nest(s) && s.robots().central_start_square_m() > 0;
@@ -192,7 +217,7 @@ void square_starts(const Scenario& s, Layout& l) {
     int trial = 0;
     do {
       if (++trial > 100)
-        throw std::runtime_error(
+        throw PlacementError(
             std::string(one_nest ? "robots.central_start_square_m" : "robots.start_square_m") +
             ": no room for robot " + std::to_string(i) + " of " +
             std::to_string(s.robots().count()) + " in a square of " + std::to_string(side) +
@@ -218,6 +243,7 @@ Layout make_layout(const Scenario& s) {
   }
   if (s.algorithm() == scenario::MPFA_EXPLOSION || s.algorithm() == scenario::MPFA_T) {
     transport_layout(s, l);
+    check_rings_fit(s, l);
     return l;
   }
   if (central_nest(s)) {
@@ -269,6 +295,7 @@ Layout make_layout(const Scenario& s) {
     r.home_depot = home;
     l.robots.push_back(r);
   }
+  check_rings_fit(s, l);
   return l;
 }
 
