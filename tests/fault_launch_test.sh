@@ -99,11 +99,14 @@ PY
 if pgrep -f "swarm-(world|agent|depot) .*--domain $D2 " > /dev/null; then echo "FAIL external kills: processes left"; ok=1; fi
 
 # Kill, then restart much later, of a depot and of a robot (the restart once found its target
-# "not running" and did nothing): both rejoin, and the checker counts the rejoins.
+# "not running" and did nothing): both rejoin, and the checker counts the rejoins. robot-0 is
+# stopped while the restarted depot says its first hellos, so its reader matches the new writers
+# late; it once refused that depot's samples as forged to the end (12 in this run).
 D3=$((DOMAIN + 4))
-timeout 200 "$SWARM" launch "$SRC/scenarios/ch5-small.yaml" --vendor mixed --mode realtime --duration 40 \
+timeout 200 "$SWARM" launch "$SRC/scenarios/ch5-small.yaml" --vendor mixed --mode realtime --duration 45 \
   --domain "$D3" --timeout 150 --json --fault kill:depot-0@8 --fault kill:robot-1@9 \
-  --fault restart:depot-0@22 --fault restart:robot-1@24 > "$OUT/restart.json"
+  --fault restart:depot-0@22 --fault restart:robot-1@24 --fault stop:robot-0@22 --fault cont:robot-0@32 \
+  > "$OUT/restart.json"
 rc3=$?
 python3 - "$OUT/restart.json" "$rc3" <<'PY' || ok=1
 import json, sys
@@ -116,7 +119,7 @@ print("kill then restart: exit %s, deaths %s, rejoins %s, lost %s, notes %s, for
        [f["note"] for f in j.get("fault_history", [])], forged,
        j.get("rejected_by_bodies", {}).get("before_rebind")))
 # A restart is no attack: it adds nothing to the forged counters (once 131 and 246).
-if sys.argv[2] != "0" or c.get("deaths") != 2 or c.get("rejoins") != 2 or not c.get("ok") or j.get("resources_lost") \
+if sys.argv[2] != "0" or c.get("deaths") != 3 or c.get("rejoins") != 3 or not c.get("ok") or j.get("resources_lost") \
         or forged != (0, 0):
     print("FAIL kill then restart"); sys.exit(1)
 PY

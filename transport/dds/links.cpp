@@ -134,7 +134,11 @@ void DdsBodyLink::absorb(Arrivals& a) {
     const Clock& c = a.clocks[k];
     if (invalid(c)) ++bad.invalid;
     else if (!world_clock_.accept(0, a.clock_from[k], false, false)) ++bad.forged;
-    else phase_ = c.phase;
+    else {
+      if (!heard_clock_) joined_running_ = c.phase == RunPhase::kRunning;
+      heard_clock_ = true;
+      phase_ = c.phase;
+    }
   }
   for (std::size_t k = 0; k < a.senses.size(); ++k) {
     Sense& s = a.senses[k];
@@ -212,16 +216,7 @@ void DdsBodyLink::probe() {
     last_assert_ = now;
   }
   if (phase_ != RunPhase::kHello) {
-    // A depot joining a running swarm (restarted): a few hellos, which pass every filter, bind
-    // its new writer at every robot (real time rebinds on a hello), so robots hear it again.
-    if (is_depot(self_) && late_hellos_ < 10 && now - last_probe_ >= config_.probe_period) {
-      last_probe_ = now;
-      ++late_hellos_;
-      DepotStatus st;
-      st.tick = kHelloTick;
-      st.depot = self_;
-      port_->write(st);
-    }
+    late_hellos(now);
     return;
   }
   // Both directions with the world carry data, and every peer was heard: ready, at once.
@@ -251,6 +246,35 @@ void DdsBodyLink::probe() {
                  body_name(self_).c_str(), heard_radio_.size(), radio_peers_.size(), heard_status_.size(),
                  status_peers_.size(), world_probed_ ? "yes" : "not yet");
   if (ready) send_ready();  // again, in case the world missed it
+}
+
+// Hellos pass every filter and, in real time, bind the sender's writers wherever they arrive.
+// Every depot sends ten once the run has started. A process that joined a running swarm (a
+// restart) goes on saying hello every kLateHelloPeriods probe periods until the run ends: a
+// reader that matches its new writers late (discovery under load, a peer that was stopped)
+// binds them at the next one, not never (its old writers stay matched for a participant lease,
+// up to 120 s).
+void DdsBodyLink::late_hellos(std::chrono::steady_clock::time_point now) {
+  const bool quick = is_depot(self_) && late_hellos_ < 10;
+  if (!quick && !joined_running_) return;
+  const auto period =
+      quick ? config_.probe_period : LinkConfig::kLateHelloPeriods * config_.probe_period;
+  if (now - last_probe_ < period) return;
+  last_probe_ = now;
+  ++late_hellos_;
+  if (is_depot(self_)) {
+    DepotStatus st;
+    st.tick = kHelloTick;
+    st.depot = self_;
+    port_->write(st);
+  }
+  if (!joined_running_) return;
+  Pheromone hello;
+  hello.tick = kHelloTick;
+  hello.sender = self_;
+  hello.to = is_depot(self_) ? kAllRobots : kAllDepots;
+  hello.kind = is_depot(self_) ? PheromoneKind::kReply : PheromoneKind::kVisit;
+  port_->write(hello);
 }
 
 void DdsBodyLink::send_ready() {

@@ -40,6 +40,8 @@ struct LinkConfig {
   std::chrono::milliseconds liveliness_lease{2000};
   std::chrono::milliseconds probe_period{200};  // discovery probes while not all peers are heard
   static constexpr int kProbeBackoff = 16;      // their spacing doubles up to this many periods
+  static constexpr int kLateHelloPeriods =
+      25;  // a body that joined a running swarm: hellos this far apart
 };
 
 // The DDS filter box of a receiver at `at` whose box is now `current` (none before the first
@@ -127,6 +129,7 @@ class DdsBodyLink final : public BodyLink {
   void absorb(Arrivals& a);
   void probe();
   void send_ready();
+  void late_hellos(std::chrono::steady_clock::time_point now);
 
   BodyKey self_;
   LinkConfig config_;
@@ -140,6 +143,8 @@ class DdsBodyLink final : public BodyLink {
   bool ready_sent_ = false;
   std::chrono::steady_clock::time_point last_assert_{};
   int late_hellos_ = 0;
+  bool joined_running_ = false;  // the first clock it heard was a running one: a restarted process
+  bool heard_clock_ = false;
   // The world's writers (Sense, Clock) and the radio senders', as bound.
   WriterBindings world_sense_, world_clock_, radio_senders_, status_senders_;
   std::uint32_t newest_tick_ = 0;    // the newest Sense tick held
