@@ -228,18 +228,8 @@ void DdsBodyLink::probe() {
   // match later, each with every earlier probe still in the history; repeats only cover losses.
   // At a fixed 1 s, 200 robots' 16 depots alone would send 6,400 a second (2 topics x 200 readers).
   probe_interval_ = std::clamp(2 * probe_interval_, config_.probe_period, LinkConfig::kProbeBackoff * config_.probe_period);
-  Pheromone hello;
-  hello.tick = kHelloTick;
-  hello.sender = self_;
-  hello.to = is_depot(self_) ? kAllRobots : kAllDepots;
-  hello.kind = is_depot(self_) ? PheromoneKind::kReply : PheromoneKind::kVisit;
-  port_->write(hello);
-  if (is_depot(self_)) {
-    DepotStatus st;
-    st.tick = kHelloTick;
-    st.depot = self_;
-    port_->write(st);
-  }
+  hello_radio();
+  if (is_depot(self_)) hello_status();
   ++stats_.probes;
   if (probe_interval_ == LinkConfig::kProbeBackoff * config_.probe_period)  // a slow discovery explains itself
     std::fprintf(stderr, "%s: discovery: heard %zu/%zu radio peers, %zu/%zu depot beacons, world %s\n",
@@ -262,19 +252,26 @@ void DdsBodyLink::late_hellos(std::chrono::steady_clock::time_point now) {
   if (now - last_probe_ < period) return;
   last_probe_ = now;
   ++late_hellos_;
-  if (is_depot(self_)) {
-    DepotStatus st;
-    st.tick = kHelloTick;
-    st.depot = self_;
-    port_->write(st);
-  }
-  if (!joined_running_) return;
+  if (is_depot(self_)) hello_status();
+  if (joined_running_) hello_radio();
+}
+
+// A hello on the radio topic this body writes: depots' replies to all robots, robots' visits to
+// all depots.
+void DdsBodyLink::hello_radio() {
   Pheromone hello;
   hello.tick = kHelloTick;
   hello.sender = self_;
   hello.to = is_depot(self_) ? kAllRobots : kAllDepots;
   hello.kind = is_depot(self_) ? PheromoneKind::kReply : PheromoneKind::kVisit;
   port_->write(hello);
+}
+
+void DdsBodyLink::hello_status() {
+  DepotStatus st;
+  st.tick = kHelloTick;
+  st.depot = self_;
+  port_->write(st);
 }
 
 void DdsBodyLink::send_ready() {

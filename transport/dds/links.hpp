@@ -130,6 +130,8 @@ class DdsBodyLink final : public BodyLink {
   void probe();
   void send_ready();
   void late_hellos(std::chrono::steady_clock::time_point now);
+  void hello_radio();
+  void hello_status();  // depots
 
   BodyKey self_;
   LinkConfig config_;
