@@ -18,11 +18,12 @@ class DepotNewsBoard {
   DepotNewsBoard() = default;
   explicit DepotNewsBoard(std::uint32_t depots) : seen_(depots) {}
 
-  void alive(std::uint32_t depot, std::uint32_t tick) { note({depot, tick, true}); }
-  void dead(std::uint32_t depot, std::uint32_t tick) { note({depot, tick, false}); }
+  // What this body saw itself (a depot it heard or found dead: one the world or a link vouches for).
+  void alive(std::uint32_t depot, std::uint32_t tick) { note({depot, tick, true}, true); }
+  void dead(std::uint32_t depot, std::uint32_t tick) { note({depot, tick, false}, true); }
   // Evidence from another body; items naming no depot of the scenario are ignored.
   void merge(const std::vector<DepotNews>& news) {
-    for (const auto& n : news) note(n);
+    for (const auto& n : news) note(n, false);
   }
 
   bool down(std::uint32_t depot) const {
@@ -44,8 +45,12 @@ class DepotNewsBoard {
   struct Seen {
     std::uint32_t alive = 0, dead = 0;  // tick + 1 of the newest evidence; 0: none
   };
-  void note(const DepotNews& n) {
-    if (n.depot >= seen_.size() || n.tick == kHelloTick) return;  // kHelloTick + 1 would wrap
+  void note(const DepotNews& n, bool own) {
+    if (n.tick == kHelloTick) return;  // kHelloTick + 1 would wrap
+    if (n.depot >= seen_.size()) {
+      if (!own) return;
+      seen_.resize(n.depot + 1);
+    }
     std::uint32_t& t = n.alive ? seen_[n.depot].alive : seen_[n.depot].dead;
     if (n.tick + 1 > t) t = n.tick + 1;
   }

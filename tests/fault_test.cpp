@@ -181,6 +181,14 @@ TEST(DepotNewsBoard, ARefusalAtTheTickOfAStatusIsDeath) {
   EXPECT_TRUE(b.down(1));
 }
 
+TEST(DepotNewsBoard, WhatABodySeesItselfCountsWhateverTheDepotCountTold) {
+  DepotNewsBoard b;  // built without the layout's depot count
+  b.dead(3, 5);
+  EXPECT_TRUE(b.down(3)) << "a refusal or a silence it saw itself";
+  b.merge({{7, 9, false}});
+  EXPECT_FALSE(b.down(7)) << "others' news of a depot it does not know";
+}
+
 TEST(LiveDepots, NewsHeardFromADepotTurnsARobotAwayOnlyWhenNewsIsOn) {
   SmallVec<Beacon, 4> beacons;
   beacons.push_back({0, {0.5, 0}, 0.25, true});
