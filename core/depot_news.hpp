@@ -18,7 +18,8 @@ class DepotNewsBoard {
   DepotNewsBoard() = default;
   explicit DepotNewsBoard(std::uint32_t depots) : seen_(depots) {}
 
-  // What this body saw itself (a depot it heard or found dead: one the world or a link vouches for).
+  // What this body saw itself (a depot it heard or found dead: one the world or a link vouches
+  // for).
   void alive(std::uint32_t depot, std::uint32_t tick) { note({depot, tick, true}, true); }
   void dead(std::uint32_t depot, std::uint32_t tick) { note({depot, tick, false}, true); }
   // Evidence from another body; items naming no depot of the scenario are ignored.
