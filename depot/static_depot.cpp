@@ -33,6 +33,12 @@ bool StaticDepot::status_due(std::uint32_t tick) {
   return true;
 }
 
+void StaticDepot::tell_news(std::uint32_t tick, std::vector<DepotNews>& out) {
+  if (!config_.depot_news) return;
+  news_.alive(index_, tick);  // whatever a visitor said of this depot, it lives now
+  news_.news(out);
+}
+
 Command StaticDepot::step(const Sense& s, const Inbox& in, Outbox& out) {
   const double now = s.tick / config_.tick_rate_hz;
   store_.evaporate(now);
@@ -45,14 +51,13 @@ Command StaticDepot::step(const Sense& s, const Inbox& in, Outbox& out) {
       ++deposits_;
     }
   }
-  news_.alive(index_, s.tick);  // whatever a visitor said of this depot, it lives now
   for (const auto& p : in.pheromones) {
     if (p.kind != PheromoneKind::kVisit || p.to != me || !p.request) continue;
     Pheromone reply;
     reply.kind = PheromoneKind::kReply;
     reply.to = p.sender;
     store_.live(now, reply.waypoints);
-    if (config_.depot_news) news_.news(reply.news);
+    tell_news(s.tick, reply.news);
     out.pheromones.push_back(std::move(reply));
     ++replies_;
   }
@@ -62,7 +67,7 @@ Command StaticDepot::step(const Sense& s, const Inbox& in, Outbox& out) {
     st.radius = config_.radius;
     st.load = s.load;
     st.waypoints = static_cast<std::uint32_t>(store_.size());
-    if (config_.depot_news) news_.news(st.news);
+    tell_news(s.tick, st.news);
     out.depot_status.push_back(st);
   }
   Command cmd;  // a static zone does not move

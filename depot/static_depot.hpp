@@ -38,6 +38,8 @@ class StaticDepot {
 
  private:
   bool status_due(std::uint32_t tick);
+  // What visitors told of dead depots, with this one alive at `tick` (radio.depot_news).
+  void tell_news(std::uint32_t tick, std::vector<DepotNews>& out);
 
   std::uint32_t index_;
   DepotConfig config_;
