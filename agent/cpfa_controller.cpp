@@ -13,11 +13,16 @@ constexpr double kWallTurn = 37.5 * kPi / 180.0;  // the research code's turn at
 Activity activity_of(Phase p) {
   switch (p) {
     case Phase::kStart:
-    case Phase::kDeparting: return Activity::kDeparting;
-    case Phase::kSearching: return Activity::kSearching;
-    case Phase::kSurveying: return Activity::kSurveying;
-    case Phase::kReturning: return Activity::kReturning;
-    case Phase::kAtDepot: return Activity::kAtDepot;
+    case Phase::kDeparting:
+      return Activity::kDeparting;
+    case Phase::kSearching:
+      return Activity::kSearching;
+    case Phase::kSurveying:
+      return Activity::kSurveying;
+    case Phase::kReturning:
+      return Activity::kReturning;
+    case Phase::kAtDepot:
+      return Activity::kAtDepot;
   }
   return Activity::kIdle;
 }
@@ -37,12 +42,18 @@ double poisson_cdf(double k, double lambda) {
 
 const char* phase_name(Phase p) {
   switch (p) {
-    case Phase::kStart: return "start";
-    case Phase::kDeparting: return "departing";
-    case Phase::kSearching: return "searching";
-    case Phase::kSurveying: return "surveying";
-    case Phase::kReturning: return "returning";
-    case Phase::kAtDepot: return "at_depot";
+    case Phase::kStart:
+      return "start";
+    case Phase::kDeparting:
+      return "departing";
+    case Phase::kSearching:
+      return "searching";
+    case Phase::kSurveying:
+      return "surveying";
+    case Phase::kReturning:
+      return "returning";
+    case Phase::kAtDepot:
+      return "at_depot";
   }
   return "?";
 }
@@ -64,7 +75,8 @@ RobotConfig robot_config(const Scenario& s) {
   c.avoidance_delay_min = r.avoidance_delay_min_s();
   c.avoidance_delay_max = r.avoidance_delay_max_s();
   c.probability_check_ticks = std::max<std::uint32_t>(
-      1, static_cast<std::uint32_t>(std::lround(s.timing().probability_check_period_s() * c.tick_rate_hz)));
+      1, static_cast<std::uint32_t>(
+             std::lround(s.timing().probability_check_period_s() * c.tick_rate_hz)));
   c.informed_clock_in_steps = s.timing().informed_decay_clock() == scenario::STEPS;
   c.informed_turn = r.informed_turn() == scenario::EQ_5_2 ? InformedTurn::kEq52
                     : s.algorithm() == scenario::CPFA     ? InformedTurn::kCpfaFolder
@@ -79,11 +91,12 @@ RobotConfig robot_config(const Scenario& s) {
   // Half the communication radius: a live depot's status, sent every period, surely reaches
   // there; two periods: one may fall just before the robot came near.
   c.depot_near_m = s.radio().communication_radius_m() / 2;
-  c.depot_silence_ticks = 2 * std::max<std::uint32_t>(
-      1, static_cast<std::uint32_t>(std::lround(s.radio().depot_status_period_s() * c.tick_rate_hz)));
+  c.depot_silence_ticks =
+      2 * std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(
+                                         s.radio().depot_status_period_s() * c.tick_rate_hz)));
   c.depot_news = s.radio().depot_news();
-  c.forage_area = Rect::centred(s.arena().width_m(), s.arena().height_m())
-                      .inset(s.arena().forage_inset_m());
+  c.forage_area =
+      Rect::centred(s.arena().width_m(), s.arena().height_m()).inset(s.arena().forage_inset_m());
   if (s.algorithm() == scenario::MPFA_CENTRAL) {
     // Twice the longest round trip a depot makes to the central depot, from the arena's corner.
     const double corner = std::hypot(s.arena().width_m(), s.arena().height_m()) / 2;
@@ -92,8 +105,8 @@ RobotConfig robot_config(const Scenario& s) {
   }
   for (const auto& o : s.obstacles()) {
     const double hw = o.width_m() / 2 + r.radius_m(), hh = o.height_m() / 2 + r.radius_m();
-    c.obstacles.push_back({o.centre().x() - hw, o.centre().y() - hh, o.centre().x() + hw,
-                           o.centre().y() + hh});
+    c.obstacles.push_back(
+        {o.centre().x() - hw, o.centre().y() - hh, o.centre().x() + hw, o.centre().y() + hh});
   }
   return c;
 }
@@ -312,7 +325,8 @@ bool CpfaController::returning(const Sense& s, Command& cmd, Outbox& out, Motion
   // but not past the longest trip: one that died away stays closed and is taken for dead.
   if (!return_beacon_.open) {
     if (!closed_since_) closed_since_ = tick_;
-    if (config_.closed_patience_ticks > 0 && tick_ - *closed_since_ >= config_.closed_patience_ticks) {
+    if (config_.closed_patience_ticks > 0 &&
+        tick_ - *closed_since_ >= config_.closed_patience_ticks) {
       closed_since_.reset();
       live_.refused(return_depot_, tick_);
       begin_return(s);  // the nearest live depot, or this one again if none is left
@@ -333,8 +347,9 @@ bool CpfaController::returning(const Sense& s, Command& cmd, Outbox& out, Motion
   // sides do not all converge on one point.
   const Vec2 from_centre = pos_ - return_beacon_.position;
   const double d = from_centre.norm();
-  const Vec2 aim = d > 1e-9 ? Vec2(return_beacon_.position + (0.5 * return_beacon_.radius / d) * from_centre)
-                            : return_beacon_.position;
+  const Vec2 aim =
+      d > 1e-9 ? Vec2(return_beacon_.position + (0.5 * return_beacon_.radius / d) * from_centre)
+               : return_beacon_.position;
   m = drive_to(aim);
   return true;
 }
@@ -375,7 +390,6 @@ bool CpfaController::at_depot(const Inbox& in, Motion& m) {
   return true;
 }
 
-
 Command CpfaController::step(const Sense& s, const Inbox& in, Outbox& out) {
   tick_ = s.tick;
   pos_ = s.position;
@@ -396,7 +410,8 @@ Command CpfaController::step(const Sense& s, const Inbox& in, Outbox& out) {
   live_.update(tick_, pos_, s.beacons, in.depot_status);
   // Still holding what it dropped: the depot refused it, so it is dead (though perhaps not yet
   // silent for long). Take it to the nearest depot still believed alive.
-  if (carrying_ && (phase_ == Phase::kAtDepot || phase_ == Phase::kDeparting || phase_ == Phase::kSearching)) {
+  if (carrying_ &&
+      (phase_ == Phase::kAtDepot || phase_ == Phase::kDeparting || phase_ == Phase::kSearching)) {
     if (phase_ == Phase::kAtDepot || phase_ == Phase::kDeparting)
       live_.refused(return_depot_, tick_);
     begin_return(s);
@@ -410,13 +425,21 @@ Command CpfaController::step(const Sense& s, const Inbox& in, Outbox& out) {
         depart_uninformed();
         done = false;
         break;
-      case Phase::kDeparting: done = departing(m); break;
-      case Phase::kSearching: done = searching(s, cmd, m); break;
+      case Phase::kDeparting:
+        done = departing(m);
+        break;
+      case Phase::kSearching:
+        done = searching(s, cmd, m);
+        break;
       case Phase::kSurveying:
         done = surveying(m);
         break;
-      case Phase::kReturning: done = returning(s, cmd, out, m); break;
-      case Phase::kAtDepot: done = at_depot(in, m); break;
+      case Phase::kReturning:
+        done = returning(s, cmd, out, m);
+        break;
+      case Phase::kAtDepot:
+        done = at_depot(in, m);
+        break;
     }
     if (done) break;
     m = {};

@@ -253,7 +253,8 @@ Command DdsaController::step(const Sense& s, const Inbox& in, Outbox& /*out*/) {
   cmd.goal_seq = goal_seq_;
   cmd.goal_remembered = goal_remembered_;
   cmd.goal = target_;
-  cmd.depot = phase_ == DdsaPhase::kReturning || phase_ == DdsaPhase::kAtDepot ? return_depot_ : kNoDepot;
+  cmd.depot =
+      phase_ == DdsaPhase::kReturning || phase_ == DdsaPhase::kAtDepot ? return_depot_ : kNoDepot;
   return cmd;
 }
 

@@ -29,7 +29,8 @@ class LiveDepots {
   // Once per tick: `me` and the beacons in the robot's own (odometry) frame, `heard` this tick's
   // DepotStatus messages.
   template <class Beacons>
-  void update(std::uint32_t tick, const Vec2& me, const Beacons& beacons, const std::vector<DepotStatus>& heard) {
+  void update(std::uint32_t tick, const Vec2& me, const Beacons& beacons,
+              const std::vector<DepotStatus>& heard) {
     for (const auto& d : heard) {
       board_.alive(body_index(d.depot), tick);
       learn(d.news);

@@ -14,8 +14,8 @@ std::variant<CpfaController, DdsaController> make(const Scenario& s, std::uint32
   config.depots = site.depots;
   Rng rng(s.seed(), Stream::kRobot, index);
   if (s.algorithm() == scenario::DDSA)
-    return DdsaController(index, s.robots().count(), config, s.ddsa().gap_m(), site.nest_centre, rng,
-                          site.home_depot);
+    return DdsaController(index, s.robots().count(), config, s.ddsa().gap_m(), site.nest_centre,
+                          rng, site.home_depot);
   return CpfaController(index, foraging_params(s), config, rng, site.home_depot);
 }
 

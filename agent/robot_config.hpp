@@ -35,7 +35,8 @@ struct RobotConfig {
   bool informed_clock_in_steps = false;         // eq. 5.2's t: seconds (false) or search steps
   InformedTurn informed_turn = InformedTurn::kEq52;
   std::uint32_t reply_timeout_ticks = 32;
-  // A depot this near that has said nothing for this long is taken for dead (agent/live_depots.hpp).
+  // A depot this near that has said nothing for this long is taken for dead
+  // (agent/live_depots.hpp).
   double depot_near_m = 1.0;
   std::uint32_t depot_silence_ticks = 64;
   std::uint32_t depots = 0;  // in the layout

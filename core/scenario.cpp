@@ -111,8 +111,8 @@ class YamlToProto {
               const std::string& path) {
     const pb::Reflection* refl = msg->GetReflection();
     if (!v.IsScalar()) {
-      fail(v, path, "expected a single value, got a " +
-                        std::string(v.IsMap() ? "mapping" : "list"));
+      fail(v, path,
+           "expected a single value, got a " + std::string(v.IsMap() ? "mapping" : "list"));
       return;
     }
     const std::string text = v.Scalar();
@@ -212,7 +212,9 @@ class YamlToProto {
 
 // Area a resource needs so that random placement (discs that do not overlap) still succeeds
 // quickly: random sequential packing jams near 55% cover; allow at most 25%.
-double area_per_resource(double radius) { return kPi * radius * radius / 0.25; }
+double area_per_resource(double radius) {
+  return kPi * radius * radius / 0.25;
+}
 
 // The shortest text that reads back as the same double.
 std::string shortest(double d) {
@@ -238,16 +240,36 @@ void emit(YAML::Emitter& out, const pb::Message& msg) {
     if (f->has_presence() && !refl->HasField(msg, f)) continue;
     out << YAML::Key << f->name() << YAML::Value;
     switch (f->cpp_type()) {
-      case pb::FieldDescriptor::CPPTYPE_DOUBLE: out << shortest(refl->GetDouble(msg, f)); break;
-      case pb::FieldDescriptor::CPPTYPE_FLOAT: out << refl->GetFloat(msg, f); break;
-      case pb::FieldDescriptor::CPPTYPE_UINT32: out << refl->GetUInt32(msg, f); break;
-      case pb::FieldDescriptor::CPPTYPE_UINT64: out << refl->GetUInt64(msg, f); break;
-      case pb::FieldDescriptor::CPPTYPE_INT32: out << refl->GetInt32(msg, f); break;
-      case pb::FieldDescriptor::CPPTYPE_INT64: out << refl->GetInt64(msg, f); break;
-      case pb::FieldDescriptor::CPPTYPE_BOOL: out << refl->GetBool(msg, f); break;
-      case pb::FieldDescriptor::CPPTYPE_STRING: out << refl->GetString(msg, f); break;
-      case pb::FieldDescriptor::CPPTYPE_ENUM: out << lower(refl->GetEnum(msg, f)->name()); break;
-      case pb::FieldDescriptor::CPPTYPE_MESSAGE: emit(out, refl->GetMessage(msg, f)); break;
+      case pb::FieldDescriptor::CPPTYPE_DOUBLE:
+        out << shortest(refl->GetDouble(msg, f));
+        break;
+      case pb::FieldDescriptor::CPPTYPE_FLOAT:
+        out << refl->GetFloat(msg, f);
+        break;
+      case pb::FieldDescriptor::CPPTYPE_UINT32:
+        out << refl->GetUInt32(msg, f);
+        break;
+      case pb::FieldDescriptor::CPPTYPE_UINT64:
+        out << refl->GetUInt64(msg, f);
+        break;
+      case pb::FieldDescriptor::CPPTYPE_INT32:
+        out << refl->GetInt32(msg, f);
+        break;
+      case pb::FieldDescriptor::CPPTYPE_INT64:
+        out << refl->GetInt64(msg, f);
+        break;
+      case pb::FieldDescriptor::CPPTYPE_BOOL:
+        out << refl->GetBool(msg, f);
+        break;
+      case pb::FieldDescriptor::CPPTYPE_STRING:
+        out << refl->GetString(msg, f);
+        break;
+      case pb::FieldDescriptor::CPPTYPE_ENUM:
+        out << lower(refl->GetEnum(msg, f)->name());
+        break;
+      case pb::FieldDescriptor::CPPTYPE_MESSAGE:
+        emit(out, refl->GetMessage(msg, f));
+        break;
     }
   }
   out << YAML::EndMap;
@@ -396,8 +418,8 @@ Scenario parse_scenario_yaml(const std::string& text, const std::string& origin)
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw ScenarioError({origin + ":" + std::to_string(e.mark.line + 1) +
-                         ": malformed YAML: " + e.msg});
+    throw ScenarioError(
+        {origin + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg});
   }
   if (root.IsNull())
     throw ScenarioError({origin + ": holds no scenario (the file is empty or only comments)"});
@@ -540,8 +562,8 @@ void apply_overrides(Scenario& s, const Overrides& o) {
     if (auto a = parse_algorithm(*o.algorithm)) {
       s.set_algorithm(*a);
     } else {
-      problems.push_back("--algorithm: unknown algorithm '" + *o.algorithm + "' (one of: " +
-                         join(algorithm_names(), ", ") + ")");
+      problems.push_back("--algorithm: unknown algorithm '" + *o.algorithm +
+                         "' (one of: " + join(algorithm_names(), ", ") + ")");
     }
   }
   if (o.distribution) {
@@ -624,7 +646,7 @@ std::vector<ClusterTier> effective_clusters(const Scenario& s) {
   const std::uint32_t n = r.count();
   switch (r.distribution()) {
     case scenario::PARTIALLY_CLUSTERED: {
-      if (n == 384) return {{8, 16, 4}, {32, 4, 2}, {128, 1, 1}};   // ch. 5.6
+      if (n == 384) return {{8, 16, 4}, {32, 4, 2}, {128, 1, 1}};            // ch. 5.6
       if (n == 128) return {{1, 32, 8}, {2, 16, 4}, {8, 4, 2}, {32, 1, 1}};  // ch. 7.8
       // Otherwise T tiers of sizes 4^(T-1) .. 1, each holding n / T (ch. 3: 64, 16, 4, 1).
       for (std::uint32_t t = 4; t >= 1; --t) {
@@ -887,7 +909,8 @@ std::vector<std::string> validate(const Scenario& s) {
     const double region = a.width_m() / std::sqrt(static_cast<double>(t.regions()));
     need(2 * d.radius_m() < region / 2, "depots.radius_m", "zones do not fit their regions");
   }
-  if (alg == scenario::MPFA_DYNAMIC || alg == scenario::MPFA_GLOBAL_DYNAMIC || alg == scenario::MPFA_CENTRAL)
+  if (alg == scenario::MPFA_DYNAMIC || alg == scenario::MPFA_GLOBAL_DYNAMIC ||
+      alg == scenario::MPFA_CENTRAL)
     positive(d.speed_mps(), "depots.speed_mps");
   if (alg == scenario::MPFA_CENTRAL) {
     need(d.capacity() >= 1, "depots.capacity", "must be at least 1 for mpfa_central");
@@ -908,12 +931,13 @@ std::vector<std::string> validate(const Scenario& s) {
     const double cx = o.centre().x(), cy = o.centre().y();
     const double dx = std::max(0.0, std::abs(cx) - o.width_m() / 2);
     const double dy = std::max(0.0, std::abs(cy) - o.height_m() / 2);
-    need(std::hypot(dx, dy) > d.radius_m() * std::sqrt(std::max<double>(1, d.count())) + r.radius_m() * 4,
+    need(std::hypot(dx, dy) >
+             d.radius_m() * std::sqrt(std::max<double>(1, d.count())) + r.radius_m() * 4,
          f, "covers or crowds the central nest: keep it clear of the arena centre");
   }
 
-  need(s.physics().contact_passes() >= 1 && s.physics().contact_passes() <= 64, "physics.contact_passes",
-       "must lie in [1, 64]");
+  need(s.physics().contact_passes() >= 1 && s.physics().contact_passes() <= 64,
+       "physics.contact_passes", "must lie in [1, 64]");
   positive(s.stop().duration_s(), "stop.duration_s");
   probability(s.stop().collected_fraction(), "stop.collected_fraction");
   need(s.metrics().fraction() > 0 && s.metrics().fraction() <= 1, "metrics.fraction",

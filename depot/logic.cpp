@@ -7,7 +7,8 @@ namespace swarm::depot {
 namespace {
 
 std::variant<StaticDepot, MovingDepot, TransportDepot> make(const Scenario& s, std::uint32_t index,
-                                                            const DepotSiteInfo& site, bool realtime) {
+                                                            const DepotSiteInfo& site,
+                                                            bool realtime) {
   DepotConfig zone = depot_config(s, site.radius);
   zone.staggered_status = realtime;
   zone.depots = site.depots;
@@ -23,7 +24,8 @@ std::variant<StaticDepot, MovingDepot, TransportDepot> make(const Scenario& s, s
     const double patience_s = s.transport().patience_s() > 0
                                   ? s.transport().patience_s()
                                   : 2 * std::sqrt(distance_sq(t.source, t.destination)) / t.speed;
-    t.patience_ticks = static_cast<std::uint32_t>(std::lround(patience_s * s.timing().tick_rate_hz()));
+    t.patience_ticks =
+        static_cast<std::uint32_t>(std::lround(patience_s * s.timing().tick_rate_hz()));
     t.traffic = s.transport().traffic_rules();  // never with ideal transport (validate())
     t.follow_distance = s.robots().collision_sensing_radius_m();
     t.deadlock_ticks = static_cast<std::uint32_t>(std::lround(10 * s.timing().tick_rate_hz()));
@@ -31,9 +33,9 @@ std::variant<StaticDepot, MovingDepot, TransportDepot> make(const Scenario& s, s
     return TransportDepot(index, t);
   }
   const auto alg = s.algorithm();
-  const bool moves = !site.central && (alg == scenario::MPFA_DYNAMIC ||
-                                       alg == scenario::MPFA_GLOBAL_DYNAMIC ||
-                                       alg == scenario::MPFA_CENTRAL);
+  const bool moves =
+      !site.central && (alg == scenario::MPFA_DYNAMIC || alg == scenario::MPFA_GLOBAL_DYNAMIC ||
+                        alg == scenario::MPFA_CENTRAL);
   if (!moves) return StaticDepot(index, zone);
   MovingDepotConfig m;
   m.speed = s.depots().speed_mps();
@@ -49,7 +51,8 @@ std::variant<StaticDepot, MovingDepot, TransportDepot> make(const Scenario& s, s
 
 }  // namespace
 
-DepotLogic::DepotLogic(const Scenario& s, std::uint32_t index, const DepotSiteInfo& site, bool realtime)
+DepotLogic::DepotLogic(const Scenario& s, std::uint32_t index, const DepotSiteInfo& site,
+                       bool realtime)
     : logic_(make(s, index, site, realtime)) {}
 
 }  // namespace swarm::depot

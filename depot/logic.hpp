@@ -54,13 +54,15 @@ DepotSiteInfo site_info(const Layout& l, std::uint32_t j) {
 class DepotLogic {
  public:
   // `realtime`: statuses staggered over the period (DepotConfig::staggered_status).
-  DepotLogic(const Scenario& s, std::uint32_t index, const DepotSiteInfo& site, bool realtime = false);
+  DepotLogic(const Scenario& s, std::uint32_t index, const DepotSiteInfo& site,
+             bool realtime = false);
 
   Command step(const Sense& s, const Inbox& in, Outbox& out) {
     return std::visit([&](auto& d) { return d.step(s, in, out); }, logic_);
   }
   const PheromoneStore& pheromones() const {
-    return std::visit([](const auto& d) -> const PheromoneStore& { return d.pheromones(); }, logic_);
+    return std::visit([](const auto& d) -> const PheromoneStore& { return d.pheromones(); },
+                      logic_);
   }
   const MovingDepot* moving() const { return std::get_if<MovingDepot>(&logic_); }
 

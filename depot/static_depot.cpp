@@ -13,7 +13,8 @@ DepotConfig depot_config(const Scenario& s, double radius) {
   c.tick_rate_hz = s.timing().tick_rate_hz();
   c.decay_rate = foraging_params(s).lambda_pd;
   c.status_period_ticks = std::max<std::uint32_t>(
-      1, static_cast<std::uint32_t>(std::lround(s.radio().depot_status_period_s() * c.tick_rate_hz)));
+      1,
+      static_cast<std::uint32_t>(std::lround(s.radio().depot_status_period_s() * c.tick_rate_hz)));
   c.radius = radius;
   c.depot_news = s.radio().depot_news();
   return c;

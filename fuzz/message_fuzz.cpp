@@ -30,15 +30,24 @@ namespace {
 
 double any_double(FuzzedDataProvider& in) {
   switch (in.ConsumeIntegralInRange<int>(0, 5)) {
-    case 0: return std::nan("");
-    case 1: return in.ConsumeBool() ? INFINITY : -INFINITY;
-    case 2: return in.ConsumeFloatingPointInRange<double>(-2, 2);
-    case 3: return in.ConsumeFloatingPointInRange<double>(-20, 20);
-    default: return in.ConsumeFloatingPoint<double>();
+    case 0:
+      return std::nan("");
+    case 1:
+      return in.ConsumeBool() ? INFINITY : -INFINITY;
+    case 2:
+      return in.ConsumeFloatingPointInRange<double>(-2, 2);
+    case 3:
+      return in.ConsumeFloatingPointInRange<double>(-20, 20);
+    default:
+      return in.ConsumeFloatingPoint<double>();
   }
 }
-Vec2 any_vec(FuzzedDataProvider& in) { return {any_double(in), any_double(in)}; }
-bool bounded(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && v.norm() <= 2 * kMaxCoordinate; }
+Vec2 any_vec(FuzzedDataProvider& in) {
+  return {any_double(in), any_double(in)};
+}
+bool bounded(const Vec2& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y()) && v.norm() <= 2 * kMaxCoordinate;
+}
 
 Command any_command(FuzzedDataProvider& in, std::uint32_t bodies) {
   Command c;
@@ -58,7 +67,8 @@ Command any_command(FuzzedDataProvider& in, std::uint32_t bodies) {
 }
 
 #ifdef SWARM_FUZZ_WORLD
-// A small world's scenario and layout, built once: 2 robots, 2 zones, 30 resources, odometry noise on.
+// A small world's scenario and layout, built once: 2 robots, 2 zones, 30 resources, odometry noise
+// on.
 struct Arena {
   Scenario s;
   world::Layout layout;
@@ -87,7 +97,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   // Validation: whatever it accepts is finite and bounded.
   const Command probe = any_command(in, 8);
-  if (!invalid(probe) && !(std::isfinite(probe.linear_speed) && std::isfinite(probe.angular_speed) && bounded(probe.goal)))
+  if (!invalid(probe) && !(std::isfinite(probe.linear_speed) &&
+                           std::isfinite(probe.angular_speed) && bounded(probe.goal)))
     finding("validate accepted a Command with a non-finite number");
   Pheromone p;
   p.sender_position = any_vec(in);
@@ -95,11 +106,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   p.has_sighting = in.ConsumeBool();
   p.sighting = {any_vec(in), any_double(in), in.ConsumeIntegral<std::uint32_t>()};
   const std::size_t n = in.ConsumeIntegralInRange<std::size_t>(0, 6000);
-  for (std::size_t k = 0; k < n && in.remaining_bytes() > 0; ++k) p.waypoints.push_back({any_vec(in), any_double(in), 1});
+  for (std::size_t k = 0; k < n && in.remaining_bytes() > 0; ++k)
+    p.waypoints.push_back({any_vec(in), any_double(in), 1});
   if (!invalid(p)) {
-    if (!bounded(p.sender_position) || p.waypoints.size() > kMaxWaypoints) finding("validate accepted a bad Pheromone");
+    if (!bounded(p.sender_position) || p.waypoints.size() > kMaxWaypoints)
+      finding("validate accepted a bad Pheromone");
     for (const auto& w : p.waypoints)
-      if (!bounded(w.position) || !(w.strength >= 0 && w.strength <= 1)) finding("validate accepted a bad waypoint");
+      if (!bounded(w.position) || !(w.strength >= 0 && w.strength <= 1))
+        finding("validate accepted a bad waypoint");
   }
   DepotStatus d;
   d.sender_position = any_vec(in);
@@ -110,7 +124,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (std::size_t k = 0; k < items && in.remaining_bytes() > 0; ++k)
     d.news.push_back({in.ConsumeIntegral<std::uint32_t>(), in.ConsumeIntegral<std::uint32_t>(),
                       in.ConsumeBool()});
-  if (!invalid(d) && !(bounded(d.position) && d.radius >= 0)) finding("validate accepted a bad DepotStatus");
+  if (!invalid(d) && !(bounded(d.position) && d.radius >= 0))
+    finding("validate accepted a bad DepotStatus");
   if (!invalid(d))
     for (const auto& item : d.news)
       if (item.tick > d.tick || d.news.size() > kMaxDepotNews)
@@ -125,7 +140,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   s.radio_position = any_vec(in);
   s.heading = any_double(in);
   s.beacons.push_back({0, any_vec(in), any_double(in), true});
-  if (!invalid(s) && !(bounded(s.position) && std::isfinite(s.heading))) finding("validate accepted a bad Sense");
+  if (!invalid(s) && !(bounded(s.position) && std::isfinite(s.heading)))
+    finding("validate accepted a bad Sense");
   Clock c{0, any_double(in), static_cast<RunPhase>(in.ConsumeIntegral<std::uint8_t>())};
   if (!invalid(c) && static_cast<int>(c.phase) > 2) finding("validate accepted an unknown phase");
 
@@ -140,12 +156,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       cmds.clear();
       for (std::size_t k = 0; k < ptrs.size(); ++k) cmds.push_back(any_command(in, 8));
       for (std::size_t k = 0; k < ptrs.size(); ++k) ptrs[k] = in.ConsumeBool() ? &cmds[k] : nullptr;
-      if (in.ConsumeIntegralInRange<int>(0, 15) == 0) w.set_alive(in.ConsumeIntegralInRange<std::size_t>(0, 3), in.ConsumeBool(), "fuzz");
+      if (in.ConsumeIntegralInRange<int>(0, 15) == 0)
+        w.set_alive(in.ConsumeIntegralInRange<std::size_t>(0, 3), in.ConsumeBool(), "fuzz");
       w.step(ptrs);
       Sense out;
       for (std::size_t k = 0; k < ptrs.size(); ++k) {
         w.sense(k, out);
-        if (!std::isfinite(out.position.x()) || !std::isfinite(out.heading)) finding("the world sensed a non-finite pose");
+        if (!std::isfinite(out.position.x()) || !std::isfinite(out.heading))
+          finding("the world sensed a non-finite pose");
       }
     }
     w.finish();
@@ -153,7 +171,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::fprintf(stderr, "%s\n", e.what());
     finding("conservation broke");
   }
-  if (w.metrics().resources_lost || w.metrics().resources_duplicated) finding("the world lost or duplicated");
+  if (w.metrics().resources_lost || w.metrics().resources_duplicated)
+    finding("the world lost or duplicated");
 #endif
   return 0;
 }

@@ -37,14 +37,16 @@ HistoryCheck check_history(const std::vector<std::string>& lines, double hz) {
   std::map<std::uint32_t, std::int64_t> depot_load;
   std::map<std::uint32_t, std::uint32_t> heading;  // robot -> depot it heads for
   std::set<std::uint32_t> dead_robots;
-  std::set<std::pair<std::uint32_t, std::uint32_t>> refused;  // (robot, depot) since it last rejoined
+  std::set<std::pair<std::uint32_t, std::uint32_t>>
+      refused;  // (robot, depot) since it last rejoined
   struct Pending {
     double since_s;
     std::map<std::uint32_t, double> robots;  // robot -> since when it heads for the dead depot
   };
   std::map<std::uint32_t, Pending> pending;  // depot -> robots still heading for it since it died
   auto anomaly = [&](std::size_t n, const std::string& what) {
-    if (c.anomalies.size() < 10) c.anomalies.push_back("line " + std::to_string(n + 1) + ": " + what);
+    if (c.anomalies.size() < 10)
+      c.anomalies.push_back("line " + std::to_string(n + 1) + ": " + what);
   };
   auto turned = [&](std::uint32_t robot, double t_s) {
     for (auto& [depot, p] : pending) {
@@ -72,8 +74,12 @@ HistoryCheck check_history(const std::vector<std::string>& lines, double hz) {
     const double t_s = std::strtod(tok[0].c_str(), nullptr) / hz;
     last_s = std::max(last_s, t_s);
     const std::string& kind = tok[1];
-    auto robot = [&](std::size_t k) { return k < tok.size() ? id_after(tok[k], "robot-") : std::nullopt; };
-    auto depot = [&](std::size_t k) { return k < tok.size() ? id_after(tok[k], "depot-") : std::nullopt; };
+    auto robot = [&](std::size_t k) {
+      return k < tok.size() ? id_after(tok[k], "robot-") : std::nullopt;
+    };
+    auto depot = [&](std::size_t k) {
+      return k < tok.size() ? id_after(tok[k], "depot-") : std::nullopt;
+    };
     auto res = [&](std::size_t k) { return k < tok.size() ? id_after(tok[k], "r") : std::nullopt; };
     if (kind == "place" || kind == "spawn") {
       if (auto id = res(2)) {
@@ -92,7 +98,8 @@ HistoryCheck check_history(const std::vector<std::string>& lines, double hz) {
         ++c.duplicated;
         anomaly(n, "r" + std::to_string(*id) + " picked up but not on the ground");
       }
-      if (carried.count(*r)) anomaly(n, "robot-" + std::to_string(*r) + " picked up while carrying");
+      if (carried.count(*r))
+        anomaly(n, "robot-" + std::to_string(*r) + " picked up while carrying");
       carried[*r] = *id;
     } else if (kind == "drop" || kind == "fault_drop" || kind == "delivery") {
       const auto r = robot(2);
@@ -101,7 +108,8 @@ HistoryCheck check_history(const std::vector<std::string>& lines, double hz) {
       auto it = carried.find(*r);
       if (it == carried.end() || it->second != *id) {
         ++c.duplicated;
-        anomaly(n, "robot-" + std::to_string(*r) + " let go of r" + std::to_string(*id) + " it did not carry");
+        anomaly(n, "robot-" + std::to_string(*r) + " let go of r" + std::to_string(*id) +
+                       " it did not carry");
       } else {
         carried.erase(it);
       }
@@ -130,8 +138,10 @@ HistoryCheck check_history(const std::vector<std::string>& lines, double hz) {
       if (!r) continue;
       const auto d = depot(3);
       turned(*r, t_s);
-      if (d) heading[*r] = *d;
-      else heading.erase(*r);
+      if (d)
+        heading[*r] = *d;
+      else
+        heading.erase(*r);
       // Heading for a depot already dead also counts: until it turns away, it has not re-routed.
       auto it = d ? pending.find(*d) : pending.end();
       if (it != pending.end() && !dead_robots.count(*r) &&
@@ -145,7 +155,8 @@ HistoryCheck check_history(const std::vector<std::string>& lines, double hz) {
       if (tok.size() < 4) continue;
       const std::string& action = tok[2];
       const auto d = depot(3);
-      if (d && (action == "kill" || action == "stop" || action == "restart") && !pending.count(*d)) {
+      if (d && (action == "kill" || action == "stop" || action == "restart") &&
+          !pending.count(*d)) {
         Pending p{t_s, {}};
         for (const auto& [r, h] : heading)
           if (h == *d && !dead_robots.count(r)) p.robots.emplace(r, t_s);
@@ -171,7 +182,8 @@ HistoryCheck check_history(const std::vector<std::string>& lines, double hz) {
       if (auto r = robot(2)) dead_robots.erase(*r);
       if (auto d = depot(2)) {
         close_pending(*d);
-        for (auto it = refused.begin(); it != refused.end();) it = it->second == *d ? refused.erase(it) : std::next(it);
+        for (auto it = refused.begin(); it != refused.end();)
+          it = it->second == *d ? refused.erase(it) : std::next(it);
       }
     } else if (kind == "end") {
       end = tok;
@@ -187,7 +199,8 @@ HistoryCheck check_history(const std::vector<std::string>& lines, double hz) {
   c.carried = carried.size();
   std::int64_t in_depots = 0;
   for (const auto& [d, k] : depot_load) in_depots += k;
-  const std::uint64_t accounted = c.on_ground + c.carried + static_cast<std::uint64_t>(std::max<std::int64_t>(0, in_depots));
+  const std::uint64_t accounted =
+      c.on_ground + c.carried + static_cast<std::uint64_t>(std::max<std::int64_t>(0, in_depots));
   if (accounted < c.placed) c.lost = c.placed - accounted;
   if (accounted > c.placed) c.duplicated += accounted - c.placed;
   c.ended = end.has_value();
@@ -195,10 +208,12 @@ HistoryCheck check_history(const std::vector<std::string>& lines, double hz) {
     c.collected = field(*end, "collected").value_or(0);
     c.held = in_depots > static_cast<std::int64_t>(c.collected) ? in_depots - c.collected : 0;
     const auto held = field(*end, "held");
-    c.agrees_with_world = field(*end, "placed") == c.placed && field(*end, "on_ground") == c.on_ground &&
-                          field(*end, "carried") == c.carried && (!held || *held == c.held) &&
-                          c.collected <= static_cast<std::uint64_t>(std::max<std::int64_t>(0, in_depots));
-    if (!c.agrees_with_world) anomaly(lines.size() - 1, "the world's end counts differ from the replay");
+    c.agrees_with_world =
+        field(*end, "placed") == c.placed && field(*end, "on_ground") == c.on_ground &&
+        field(*end, "carried") == c.carried && (!held || *held == c.held) &&
+        c.collected <= static_cast<std::uint64_t>(std::max<std::int64_t>(0, in_depots));
+    if (!c.agrees_with_world)
+      anomaly(lines.size() - 1, "the world's end counts differ from the replay");
   } else {
     anomaly(lines.size(), "the log has no end line: the run did not finish");
   }
@@ -238,8 +253,10 @@ void add_check(nlohmann::json& j, const HistoryCheck& c, const std::vector<Fault
   j["faults"] = list;
   j["checker"] = to_json(c);
   // The world's own audit and the replay of its history must both find nothing missing.
-  j["resources_lost"] = std::max<std::uint64_t>(j.value("resources_lost", std::uint64_t{0}), c.lost);
-  j["resources_duplicated"] = std::max<std::uint64_t>(j.value("resources_duplicated", std::uint64_t{0}), c.duplicated);
+  j["resources_lost"] =
+      std::max<std::uint64_t>(j.value("resources_lost", std::uint64_t{0}), c.lost);
+  j["resources_duplicated"] =
+      std::max<std::uint64_t>(j.value("resources_duplicated", std::uint64_t{0}), c.duplicated);
   j["max_reroute_s"] = c.max_reroute_s;
 }
 

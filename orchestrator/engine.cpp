@@ -31,9 +31,11 @@ std::vector<Scheduled> in_process_schedule(const Scenario& s) {
   for (std::size_t i = 0; i < faults.size(); ++i) {
     const FaultEvent& f = faults[i];
     if (!is_process_fault(f.action) || f.target.kind == FaultTarget::kWorld)
-      problems.push_back("faults: " + f.describe() + " needs `swarm launch` (network and world faults have no "
+      problems.push_back("faults: " + f.describe() +
+                         " needs `swarm launch` (network and world faults have no "
                          "meaning in one process)");
-    out.push_back({static_cast<std::uint32_t>(std::ceil(f.at_s * hz - 1e-9)), Scheduled::kFault, f, 0});
+    out.push_back(
+        {static_cast<std::uint32_t>(std::ceil(f.at_s * hz - 1e-9)), Scheduled::kFault, f, 0});
   }
   if (!problems.empty()) throw ScenarioError(problems);
   return out;
@@ -70,7 +72,8 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
   const double total_ticks = s.stop().duration_s() * s.timing().tick_rate_hz();
   const auto lease_ticks = static_cast<std::uint32_t>(
       std::max(1.0, std::round(s.radio().liveliness_lease_s() * s.timing().tick_rate_hz())));
-  std::vector<std::uint32_t> epoch(keys.size(), 0);  // deaths so far: a restart due for an earlier death is void
+  std::vector<std::uint32_t> epoch(keys.size(),
+                                   0);  // deaths so far: a restart due for an earlier death is void
   std::size_t next_fault = 0;
   // Applies what is due at tick t; the schedule grows as restarts schedule their return, always
   // for later ticks, so one sort per call keeps the due part in order.
@@ -95,8 +98,12 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
       if (e.what == Scheduled::kRestartDone) {
         if (w.alive(k) || epoch[k] != e.epoch) continue;
         // A new process: fresh logic, the world's truth for its body.
-        if (depot) depots[target.index] = depot::DepotLogic(s, target.index, depot::site_info(layout, target.index));
-        else robots[target.index] = agent::RobotLogic(s, target.index, agent::site_info(layout, target.index));
+        if (depot)
+          depots[target.index] =
+              depot::DepotLogic(s, target.index, depot::site_info(layout, target.index));
+        else
+          robots[target.index] =
+              agent::RobotLogic(s, target.index, agent::site_info(layout, target.index));
         w.set_alive(k, true, "restarted");
         continue;
       }
@@ -122,7 +129,8 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
           if (w.alive(k)) break;
           w.set_alive(k, true, "continued");
           break;
-        default: break;
+        default:
+          break;
       }
     }
   };
@@ -137,8 +145,10 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
       w.sense(i, sense);
       bus.lend(sense);
       if (w.alive(i)) {
-        if (i < robots.size()) transport::step_body(*links[i], robots[i], t, inbox, outbox);
-        else transport::step_body(*links[i], depots[i - robots.size()], t, inbox, outbox);
+        if (i < robots.size())
+          transport::step_body(*links[i], robots[i], t, inbox, outbox);
+        else
+          transport::step_body(*links[i], depots[i - robots.size()], t, inbox, outbox);
       } else {
         links[i]->inbox(sense, inbox);  // a dead body hears nothing: drop what arrived for it
       }

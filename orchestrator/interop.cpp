@@ -93,12 +93,18 @@ DepotStatus sample_status() {
   return {
       32, depot_key(2), 4, {0.5, 0.25}, {-2.5, 2.5}, 0.15, 12, 5, {{0, 30, false}, {1, 31, true}}};
 }
-Pose sample_pose() { return {64, kMe, {1.0, -1.0}, 3.0, Activity::kSearching, true}; }
-Clock sample_clock() { return {1000, 31.25, RunPhase::kRunning}; }
+Pose sample_pose() {
+  return {64, kMe, {1.0, -1.0}, 3.0, Activity::kSearching, true};
+}
+Clock sample_clock() {
+  return {1000, 31.25, RunPhase::kRunning};
+}
 
 // --- field-by-field comparison: the first difference, or empty -------------------------------
 
-std::string diff(const char* what, bool same) { return same ? "" : std::string(what) + " differs"; }
+std::string diff(const char* what, bool same) {
+  return same ? "" : std::string(what) + " differs";
+}
 
 std::string compare(const Sense& a, const Sense& b) {
   if (a.body != b.body || a.tick != b.tick) return "body/tick differ";
@@ -108,22 +114,27 @@ std::string compare(const Sense& a, const Sense& b) {
     return "carrying/density/load differ";
   if (a.resources.size() != b.resources.size()) return "resources length differs";
   for (std::size_t i = 0; i < a.resources.size(); ++i)
-    if (a.resources[i].id != b.resources[i].id || a.resources[i].position != b.resources[i].position)
+    if (a.resources[i].id != b.resources[i].id ||
+        a.resources[i].position != b.resources[i].position)
       return "resources[" + std::to_string(i) + "] differs";
-  if (a.neighbors.size() != b.neighbors.size() || (a.neighbors.size() && a.neighbors[0].offset != b.neighbors[0].offset))
+  if (a.neighbors.size() != b.neighbors.size() ||
+      (a.neighbors.size() && a.neighbors[0].offset != b.neighbors[0].offset))
     return "neighbors differ";
   if (a.proximity.size() != b.proximity.size() ||
       !std::equal(a.proximity.begin(), a.proximity.end(), b.proximity.begin()))
     return "proximity differs";
-  if (a.has_oracle_goal != b.has_oracle_goal || a.oracle_goal != b.oracle_goal) return "oracle_goal differs";
+  if (a.has_oracle_goal != b.has_oracle_goal || a.oracle_goal != b.oracle_goal)
+    return "oracle_goal differs";
   if (a.beacons.size() != b.beacons.size()) return "beacons length differs";
   for (std::size_t i = 0; i < a.beacons.size(); ++i)
-    if (a.beacons[i].depot != b.beacons[i].depot || a.beacons[i].position != b.beacons[i].position ||
+    if (a.beacons[i].depot != b.beacons[i].depot ||
+        a.beacons[i].position != b.beacons[i].position ||
         a.beacons[i].radius != b.beacons[i].radius || a.beacons[i].open != b.beacons[i].open)
       return "beacons[" + std::to_string(i) + "] differs";
   if (a.manifest.size() != b.manifest.size()) return "manifest length differs";
   for (std::size_t i = 0; i < a.manifest.size(); ++i)
-    if (a.manifest[i].sender != b.manifest[i].sender || a.manifest[i].counts[0] != b.manifest[i].counts[0] ||
+    if (a.manifest[i].sender != b.manifest[i].sender ||
+        a.manifest[i].counts[0] != b.manifest[i].counts[0] ||
         a.manifest[i].counts[1] != b.manifest[i].counts[1])
       return "manifest[" + std::to_string(i) + "] differs";
   return "";
@@ -131,8 +142,10 @@ std::string compare(const Sense& a, const Sense& b) {
 
 std::string compare(const Command& a, const Command& b) {
   if (a.body != b.body || a.tick != b.tick) return "body/tick differ";
-  if (a.linear_speed != b.linear_speed || a.angular_speed != b.angular_speed) return "speeds differ";
-  if (a.pickup != b.pickup || a.resource != b.resource || a.drop != b.drop) return "pickup/drop differ";
+  if (a.linear_speed != b.linear_speed || a.angular_speed != b.angular_speed)
+    return "speeds differ";
+  if (a.pickup != b.pickup || a.resource != b.resource || a.drop != b.drop)
+    return "pickup/drop differ";
   if (a.activity != b.activity) return "activity differs";
   if (a.goal_seq != b.goal_seq || a.goal_remembered != b.goal_remembered || a.goal != b.goal)
     return "goal differs";
@@ -157,13 +170,16 @@ bool same(const Waypoint& a, const Waypoint& b) {
 }
 
 std::string compare(const Pheromone& a, const Pheromone& b) {
-  if (a.tick != b.tick || a.sender != b.sender || a.to != b.to || a.seq != b.seq) return "header differs";
+  if (a.tick != b.tick || a.sender != b.sender || a.to != b.to || a.seq != b.seq)
+    return "header differs";
   if (a.sender_position != b.sender_position) return "sender_position differs";
-  if (a.kind != b.kind || a.request != b.request || a.has_sighting != b.has_sighting) return "flags differ";
+  if (a.kind != b.kind || a.request != b.request || a.has_sighting != b.has_sighting)
+    return "flags differ";
   if (!same(a.sighting, b.sighting)) return "sighting differs";
   if (a.waypoints.size() != b.waypoints.size()) return "waypoints length differs";
   for (std::size_t i = 0; i < a.waypoints.size(); ++i)
-    if (!same(a.waypoints[i], b.waypoints[i])) return "waypoints[" + std::to_string(i) + "] differs";
+    if (!same(a.waypoints[i], b.waypoints[i]))
+      return "waypoints[" + std::to_string(i) + "] differs";
   if (!same(a.news, b.news)) return "news differs";
   return "";
 }
@@ -177,7 +193,8 @@ std::string compare(const DepotStatus& a, const DepotStatus& b) {
 }
 std::string compare(const Pose& a, const Pose& b) {
   return diff("Pose", a.tick == b.tick && a.body == b.body && a.position == b.position &&
-                          a.heading == b.heading && a.activity == b.activity && a.carrying == b.carrying);
+                          a.heading == b.heading && a.activity == b.activity &&
+                          a.carrying == b.carrying);
 }
 std::string compare(const Clock& a, const Clock& b) {
   return diff("Clock", a.tick == b.tick && a.sim_time_s == b.sim_time_s && a.phase == b.phase);
@@ -185,7 +202,8 @@ std::string compare(const Clock& a, const Clock& b) {
 
 // --- endpoints per case ------------------------------------------------------------------------
 
-dds::PortSpec spec_for(const std::string& type, bool writer, const std::string& vendor, int domain) {
+dds::PortSpec spec_for(const std::string& type, bool writer, const std::string& vendor,
+                       int domain) {
   dds::PortSpec s;
   dds::parse_vendor(vendor, s.vendor);
   s.domain = domain;
@@ -193,8 +211,10 @@ dds::PortSpec spec_for(const std::string& type, bool writer, const std::string& 
   s.radio_self = kMe;
   if (type == "Sense") (writer ? s.sense_writers : s.sense_readers) = {kMe};
   if (type == "Command") (writer ? s.write_commands : s.read_commands) = true;
-  if (type == "Pheromone" || type == "RangeFilter") (writer ? s.write_replies : s.read_replies) = true;
-  if (type == "DepotStatus" || type == "RangeFilter") (writer ? s.write_depot_status : s.read_depot_status) = true;
+  if (type == "Pheromone" || type == "RangeFilter")
+    (writer ? s.write_replies : s.read_replies) = true;
+  if (type == "DepotStatus" || type == "RangeFilter")
+    (writer ? s.write_depot_status : s.read_depot_status) = true;
   if (type == "Pose") (writer ? s.write_pose : s.read_pose) = true;
   if (type == "Clock") (writer ? s.write_clock : s.read_clock) = true;
   return s;
@@ -207,7 +227,8 @@ struct AddressedAt {
   BodyKey to;
   Vec2 at;
 };
-const AddressedAt kPheromoneAt[] = {{11, kMe, {0.5, -0.5}}, {12, robot_key(8), {0.5, -0.5}}, {13, kMe, {-9, 0}}};
+const AddressedAt kPheromoneAt[] = {
+    {11, kMe, {0.5, -0.5}}, {12, robot_key(8), {0.5, -0.5}}, {13, kMe, {-9, 0}}};
 
 void publish_once(dds::Port& port, const std::string& type) {
   if (type == "Sense") port.write(sample_sense());
@@ -245,8 +266,11 @@ std::string self_exe() {
 
 pid_t spawn_peer(const InteropCase& c, int domain, double seconds) {
   const std::string exe = self_exe();
-  std::vector<std::string> argv{exe, "interop-peer", "--vendor", c.pub, "--type", c.type,
-                                "--domain", std::to_string(domain), "--seconds", std::to_string(seconds)};
+  std::vector<std::string> argv{exe,         "interop-peer",
+                                "--vendor",  c.pub,
+                                "--type",    c.type,
+                                "--domain",  std::to_string(domain),
+                                "--seconds", std::to_string(seconds)};
   if (c.incompatible) argv.push_back("--incompatible");
   std::vector<char*> args;
   for (auto& a : argv) args.push_back(a.data());
@@ -310,9 +334,11 @@ void run_case(InteropCase& c, int domain, double timeout_s) {
     a.clear();
     if (!w.empty()) wrong = w;
     const auto st = port->status();
-    const bool visible = c.incompatible ? st.incompatible_qos > 0 : (received && st.matched_writers > 0);
+    const bool visible =
+        c.incompatible ? st.incompatible_qos > 0 : (received && st.matched_writers > 0);
     if (visible && !settled) settled = SteadyClock::now();
-    if (settled && std::chrono::duration<double>(SteadyClock::now() - *settled).count() >= linger) break;
+    if (settled && std::chrono::duration<double>(SteadyClock::now() - *settled).count() >= linger)
+      break;
   }
   const auto st = port->status();
   port.reset();
@@ -330,13 +356,14 @@ void run_case(InteropCase& c, int domain, double timeout_s) {
     std::set<std::uint32_t> exact;
     for (const auto& [seq, at] : kStatusAt)
       if (status_seqs.count(seq) && within_range(at, {0, 0}, kRadius)) exact.insert(seq);
-    c.passed = received && !status_seqs.count(3) && !pheromone_seqs.count(12) && !pheromone_seqs.count(13) &&
-               exact == std::set<std::uint32_t>{1};
+    c.passed = received && !status_seqs.count(3) && !pheromone_seqs.count(12) &&
+               !pheromone_seqs.count(13) && exact == std::set<std::uint32_t>{1};
     d << "; DepotStatus seqs arrived:";
     for (auto s : status_seqs) d << " " << s;
     d << "; Pheromone seqs arrived:";
     for (auto s : pheromone_seqs) d << " " << s;
-    d << " (expected: 1 and 11 arrive, 3, 12 and 13 never; 2 arrives or not, the exact test drops it)";
+    d << " (expected: 1 and 11 arrive, 3, 12 and 13 never; 2 arrives or not, the exact test drops "
+         "it)";
   } else {
     c.passed = received && st.matched_writers > 0 && wrong.empty();
     if (!wrong.empty()) d << "; " << wrong;
@@ -349,11 +376,20 @@ std::string xml_escape(const std::string& s) {
   std::string o;
   for (char ch : s) {
     switch (ch) {
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '&': o += "&amp;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += ch;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '&':
+        o += "&amp;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += ch;
     }
   }
   return o;
@@ -362,17 +398,22 @@ std::string xml_escape(const std::string& s) {
 }  // namespace
 
 std::vector<InteropCase> run_interop(const InteropOptions& o) {
-  const std::string dir = (std::filesystem::temp_directory_path() / ("swarm-interop-" + std::to_string(getpid()))).string();
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / ("swarm-interop-" + std::to_string(getpid())))
+          .string();
   std::filesystem::create_directories(dir);
   dds::export_config(dds::write_config_files(dir, {}));
   std::vector<InteropCase> cases;
-  for (const char* type : {"Sense", "Command", "Pheromone", "DepotStatus", "Pose", "Clock", "RangeFilter"})
+  for (const char* type :
+       {"Sense", "Command", "Pheromone", "DepotStatus", "Pose", "Clock", "RangeFilter"})
     for (const auto& pub : o.vendors)
       for (const auto& sub : o.vendors)
-        cases.push_back(InteropCase{std::string(type) + " " + pub + "->" + sub, type, pub, sub, false, false, "", 0});
+        cases.push_back(InteropCase{std::string(type) + " " + pub + "->" + sub, type, pub, sub,
+                                    false, false, "", 0});
   for (const auto& pub : o.vendors)
     for (const auto& sub : o.vendors)
-      cases.push_back(InteropCase{"IncompatibleQos " + pub + "->" + sub, "DepotStatus", pub, sub, true, false, "", 0});
+      cases.push_back(InteropCase{"IncompatibleQos " + pub + "->" + sub, "DepotStatus", pub, sub,
+                                  true, false, "", 0});
   int domain = o.base_domain;
   for (auto& c : cases) run_case(c, domain++, o.case_timeout_s);
   std::filesystem::remove_all(dir);
@@ -394,8 +435,8 @@ std::string junit_xml(const std::vector<InteropCase>& cases) {
     << "\" time=\"" << total << "\">\n";
   for (const auto& c : cases) {
     const std::string cls = c.incompatible ? "IncompatibleQos" : c.type;
-    x << "    <testcase classname=\"interop." << cls << "\" name=\"" << c.pub << "->" << c.sub << "\" time=\""
-      << c.seconds << "\">\n";
+    x << "    <testcase classname=\"interop." << cls << "\" name=\"" << c.pub << "->" << c.sub
+      << "\" time=\"" << c.seconds << "\">\n";
     if (!c.passed) x << "      <failure message=\"" << xml_escape(c.detail) << "\"/>\n";
     x << "      <system-out>" << xml_escape(c.detail) << "</system-out>\n";
     x << "    </testcase>\n";
@@ -411,7 +452,8 @@ int interop_peer(const std::string& vendor, const std::string& type, int domain,
   spec.best_effort_writers = incompatible;
   auto port = dds::make_port(spec);
   const auto t0 = SteadyClock::now();
-  while (!g_peer_stop.load() && std::chrono::duration<double>(SteadyClock::now() - t0).count() < seconds) {
+  while (!g_peer_stop.load() &&
+         std::chrono::duration<double>(SteadyClock::now() - t0).count() < seconds) {
     publish_once(*port, type);
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }

@@ -42,18 +42,18 @@ using SteadyClock = std::chrono::steady_clock;
 std::atomic<bool> g_stop{false};
 
 struct Child {
-  std::string name;    // world, robot-3, depot-1
+  std::string name;  // world, robot-3, depot-1
   std::string vendor;
   pid_t pid = -1;
   bool running = false;
-  int status = 0;      // from waitpid
+  int status = 0;  // from waitpid
   double max_rss_mib = 0;
   std::vector<std::string> argv;  // to restart it
   bool faulted = false;           // killed by the fault schedule: its death is no crash
   bool stopped = false;           // SIGSTOPped by the fault schedule
   int restarts = 0;
-  int host = -1;                  // --netns: the host (namespace) it runs in
-  std::vector<std::string> env;   // NAME=VALUE: its DDS configuration
+  int host = -1;                 // --netns: the host (namespace) it runs in
+  std::vector<std::string> env;  // NAME=VALUE: its DDS configuration
 };
 
 // The world's clock as its --clock-fd lines tell it: the tick, and which robots carry.
@@ -65,7 +65,8 @@ struct WorldClock {
   void read_lines() {
     char buf[4096];
     ssize_t n;
-    while (fd >= 0 && (n = read(fd, buf, sizeof buf)) > 0) partial.append(buf, static_cast<std::size_t>(n));
+    while (fd >= 0 && (n = read(fd, buf, sizeof buf)) > 0)
+      partial.append(buf, static_cast<std::size_t>(n));
     std::size_t start = 0, nl;
     while ((nl = partial.find('\n', start)) != std::string::npos) {
       std::istringstream line(partial.substr(start, nl - start));
@@ -170,8 +171,8 @@ std::string describe(int status) {
 // fork + exec into the launch's process group, dying with the launcher (no orphans even if the
 // launcher is killed), output to a log file in the run folder.
 // `ns_fd` >= 0: the child joins that network namespace; `env`: NAME=VALUE set in the child.
-pid_t spawn(const std::vector<std::string>& argv, pid_t group, const std::string& log, int clock_fd = -1,
-            int ns_fd = -1, const std::vector<std::string>& env = {}) {
+pid_t spawn(const std::vector<std::string>& argv, pid_t group, const std::string& log,
+            int clock_fd = -1, int ns_fd = -1, const std::vector<std::string>& env = {}) {
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -197,7 +198,9 @@ pid_t spawn(const std::vector<std::string>& argv, pid_t group, const std::string
 
 }  // namespace
 
-void request_launch_stop() { g_stop.store(true); }
+void request_launch_stop() {
+  g_stop.store(true);
+}
 
 std::string vendor_of(const std::string& mix, std::size_t k) {
   if (mix == "mixed") return k % 2 == 0 ? "fast" : "cyclone";
@@ -222,12 +225,15 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     std::vector<std::string> problems;
     for (const auto& f : faults) {
       if (!is_process_fault(f.action) && o.netns_hosts == 0)
-        problems.push_back("--fault " + f.describe() + ": network faults need swarm launch --netns");
+        problems.push_back("--fault " + f.describe() +
+                           ": network faults need swarm launch --netns");
       else if (f.target.kind == FaultTarget::kWorld && !is_process_fault(f.action))
         problems.push_back("--fault " + f.describe() + ": name the host by a body on it, or all");
       else if (o.mode == "lockstep" && is_process_fault(f.action) && f.action != FaultAction::kKill)
-        problems.push_back("--fault " + f.describe() + ": stop, cont and restart need --mode realtime (in "
-                           "lock-step a body that comes back cannot catch up with the tick it missed)");
+        problems.push_back(
+            "--fault " + f.describe() +
+            ": stop, cont and restart need --mode realtime (in "
+            "lock-step a body that comes back cannot catch up with the tick it missed)");
     }
     if (!problems.empty()) throw ScenarioError(problems);
   }
@@ -239,7 +245,8 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   const int processes = static_cast<int>(layout.robots.size() + layout.depots.size() + 1);
   net.participants = processes;
   if (o.repair_ms < 0 || o.repair_ms > 60000)
-    throw ScenarioError({"--repair-ms: between 1 and 60000 (0: chosen by the network), got " + std::to_string(o.repair_ms)});
+    throw ScenarioError({"--repair-ms: between 1 and 60000 (0: chosen by the network), got " +
+                         std::to_string(o.repair_ms)});
   if (o.netns_hosts == 1 || o.netns_hosts < 0 || o.netns_hosts > 200)
     throw ScenarioError({"--netns-hosts: between 2 and 200, got " + std::to_string(o.netns_hosts)});
   if (processes > transport::dds::max_participants(net))
@@ -251,7 +258,8 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   const double timeout_s = o.timeout_s > 0 ? o.timeout_s : run_timeout_s(scenario, o);
 
   std::string tmpl = o.run_root + "/swarm-launch-XXXXXX";
-  if (mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("cannot create a run folder in " + o.run_root);
+  if (mkdtemp(tmpl.data()) == nullptr)
+    throw std::runtime_error("cannot create a run folder in " + o.run_root);
   const std::string dir = tmpl;
   {
     std::ofstream out(dir + "/scenario.yaml");
@@ -266,19 +274,24 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     int low = 32768, high = 60999;
     std::ifstream("/proc/sys/net/ipv4/ip_local_port_range") >> low >> high;
     if (top >= low)
-      std::fprintf(stderr,
-                   "swarm launch: warning: domain %d uses UDP ports up to %d, inside the ephemeral range "
-                   "(%d-%d): a process whose port another socket holds will fail; domains up to %d stay below\n",
-                   domain, top, low, high, (low - 1 - (transport::dds::discovery_port(net, 0, processes) + 1)) / net.domain_gain);
+      std::fprintf(
+          stderr,
+          "swarm launch: warning: domain %d uses UDP ports up to %d, inside the ephemeral range "
+          "(%d-%d): a process whose port another socket holds will fail; domains up to %d stay "
+          "below\n",
+          domain, top, low, high,
+          (low - 1 - (transport::dds::discovery_port(net, 0, processes) + 1)) / net.domain_gain);
   }
   // Hosts: loopback, or network namespaces each with its own address and DDS configuration.
   std::unique_ptr<Netns> hosts;
   std::vector<std::vector<std::string>> host_env;
-  auto host_of = [&](std::size_t k) { return o.netns_hosts > 0 ? static_cast<int>(k % o.netns_hosts) : -1; };
+  auto host_of = [&](std::size_t k) {
+    return o.netns_hosts > 0 ? static_cast<int>(k % o.netns_hosts) : -1;
+  };
   if (o.netns_hosts > 0) {
     try {
-      hosts = std::make_unique<Netns>(o.netns_hosts, std::to_string(getpid()) + "x" + std::to_string(domain),
-                                      scenario.seed());
+      hosts = std::make_unique<Netns>(
+          o.netns_hosts, std::to_string(getpid()) + "x" + std::to_string(domain), scenario.seed());
     } catch (...) {
       fs::remove_all(dir);
       throw;
@@ -322,7 +335,8 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     write("world", 0, Role::kHub);
     for (int j = 0; j < depots; ++j) write(body_name(depot_key(j)), 1 + j, Role::kHub);
     for (std::size_t i = 0; i < layout.robots.size(); ++i)
-      write(body_name(robot_key(static_cast<std::uint32_t>(i))), 1 + depots + static_cast<int>(i), Role::kRobot);
+      write(body_name(robot_key(static_cast<std::uint32_t>(i))), 1 + depots + static_cast<int>(i),
+            Role::kRobot);
     write("rogue", processes, Role::kRogue);
   } else {
     transport::dds::export_config(transport::dds::write_config_files(dir, net));
@@ -337,8 +351,8 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   clock.fd = clock_pipe[0];
   fcntl(clock.fd, F_SETFL, fcntl(clock.fd, F_GETFL) | O_NONBLOCK);
   auto common = [&](const std::string& vendor) {
-    return std::vector<std::string>{"--scenario", dir + "/scenario.yaml", "--vendor", vendor,
-                                    "--domain", std::to_string(domain), "--mode", o.mode,
+    return std::vector<std::string>{"--scenario",  dir + "/scenario.yaml",   "--vendor", vendor,
+                                    "--domain",    std::to_string(domain),   "--mode",   o.mode,
                                     "--repair-ms", std::to_string(repair_ms)};
   };
   // `slot`: the process's place in the order world, robots, depots, which fixes its vendor in a
@@ -376,9 +390,9 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   pid_t group = 0;
   try {
     group = start("swarm-world", "world",
-                  {"--result", dir + "/result.json", "--ready-timeout", std::to_string(o.ready_timeout_s),
-                   "--events", dir + "/events.log", "--clock-fd", "3", "--realtime-priority",
-                   std::to_string(o.world_fifo_priority)},
+                  {"--result", dir + "/result.json", "--ready-timeout",
+                   std::to_string(o.ready_timeout_s), "--events", dir + "/events.log", "--clock-fd",
+                   "3", "--realtime-priority", std::to_string(o.world_fifo_priority)},
                   0, 0);
     close(clock_pipe[1]);
     clock_pipe[1] = -1;
@@ -391,13 +405,15 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     // then adds its own few pairings to a settled swarm, instead of every depot meeting every robot
     // at once when the depots come last.
     for (std::uint32_t j = 0; j < layout.depots.size(); ++j, pace())
-      start("swarm-depot", body_name(depot_key(j)),
-            {"--index", std::to_string(j), "--ready-timeout", std::to_string(o.ready_timeout_s + 30)},
-            1 + layout.robots.size() + j, group);
+      start(
+          "swarm-depot", body_name(depot_key(j)),
+          {"--index", std::to_string(j), "--ready-timeout", std::to_string(o.ready_timeout_s + 30)},
+          1 + layout.robots.size() + j, group);
     for (std::uint32_t i = 0; i < layout.robots.size(); ++i, pace())
-      start("swarm-agent", body_name(robot_key(i)),
-            {"--index", std::to_string(i), "--ready-timeout", std::to_string(o.ready_timeout_s + 30)},
-            1 + i, group);
+      start(
+          "swarm-agent", body_name(robot_key(i)),
+          {"--index", std::to_string(i), "--ready-timeout", std::to_string(o.ready_timeout_s + 30)},
+          1 + i, group);
   } catch (const std::exception& e) {
     failure = e.what();
   }
@@ -418,7 +434,8 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   std::optional<std::pair<std::uint32_t, SteadyClock::time_point>> world_stopped;
   auto sim_tick = [&]() -> double {
     if (world_stopped)
-      return world_stopped->first + hz * std::chrono::duration<double>(SteadyClock::now() - world_stopped->second).count();
+      return world_stopped->first +
+             hz * std::chrono::duration<double>(SteadyClock::now() - world_stopped->second).count();
     return clock.tick;
   };
   auto apply_fault = [&](const FaultEvent& f) -> bool {  // false: not yet (no robot carries)
@@ -435,8 +452,12 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
       if (name.empty()) return false;
     }
     Child* c = child(name);
-    Applied a{f, name, static_cast<std::uint32_t>(sim_tick()),
-              std::chrono::duration<double>(SteadyClock::now() - t0).count(), c ? c->pid : -1, ""};
+    Applied a{f,
+              name,
+              static_cast<std::uint32_t>(sim_tick()),
+              std::chrono::duration<double>(SteadyClock::now() - t0).count(),
+              c ? c->pid : -1,
+              ""};
     if (!is_process_fault(f.action)) {
       // Between hosts: the host that runs the target, or all of them.
       const int h = f.target.kind == FaultTarget::kAll ? -1 : (c != nullptr ? c->host : -1);
@@ -471,17 +492,18 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
           ++c->restarts;
           c->stopped = false;
           c->faulted = false;
-          c->pid = spawn(c->argv, group, dir + "/" + c->name + ".log", -1, c->host >= 0 ? hosts->fd(c->host) : -1,
-                         c->env);
+          c->pid = spawn(c->argv, group, dir + "/" + c->name + ".log", -1,
+                         c->host >= 0 ? hosts->fd(c->host) : -1, c->env);
           a.note = "new pid " + std::to_string(c->pid);
           break;
         }
-        default: break;
+        default:
+          break;
       }
     }
     std::fprintf(stderr, "swarm launch: fault %s:%s at %.2f s simulated (%.2f s wall)%s%s\n",
-                 fault_action_name(f.action), name.c_str(), a.tick / hz, a.wall_s, a.note.empty() ? "" : ": ",
-                 a.note.c_str());
+                 fault_action_name(f.action), name.c_str(), a.tick / hz, a.wall_s,
+                 a.note.empty() ? "" : ": ", a.note.c_str());
     applied.push_back(a);
     return true;
   };
@@ -539,17 +561,20 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
       rogue_started = true;  // after discovery, so that it cannot be first to claim an id
       start("swarm-rogue", "rogue",
             {"--vendor", o.rogue_vendor, "--domain", std::to_string(domain), "--robots",
-             std::to_string(layout.robots.size()), "--depots", std::to_string(layout.depots.size()), "--seconds",
-             std::to_string(o.rogue_seconds)},
+             std::to_string(layout.robots.size()), "--depots", std::to_string(layout.depots.size()),
+             "--seconds", std::to_string(o.rogue_seconds)},
             1 + layout.robots.size() + layout.depots.size(), group);
     }
-    while (!world_done && next_fault < faults.size() && faults[next_fault].at_s * hz <= sim_tick() + 1e-9) {
+    while (!world_done && next_fault < faults.size() &&
+           faults[next_fault].at_s * hz <= sim_tick() + 1e-9) {
       if (!apply_fault(faults[next_fault])) break;
       ++next_fault;
     }
-    const bool any_body = std::any_of(children.begin(), children.end(),
-                                      [](const Child& c) { return c.running && c.name != "world"; });
-    if (world_done && (!any_body || SteadyClock::now() - *world_done > std::chrono::seconds(10))) break;
+    const bool any_body = std::any_of(children.begin(), children.end(), [](const Child& c) {
+      return c.running && c.name != "world";
+    });
+    if (world_done && (!any_body || SteadyClock::now() - *world_done > std::chrono::seconds(10)))
+      break;
     if (g_stop.load()) {
       failure = "stopped by a signal";
       break;
@@ -622,9 +647,10 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     std::vector<std::pair<std::uint32_t, std::string>> fault_lines;
     for (const auto& a : applied) {
       char line[256];
-      std::snprintf(line, sizeof line, "%u fault %s %s scheduled_s=%g sim_s=%.3f wall_s=%.3f pid=%d", a.tick,
-                    fault_action_name(a.fault.action), a.target.c_str(), a.fault.at_s, a.tick / hz, a.wall_s,
-                    static_cast<int>(a.pid));
+      std::snprintf(line, sizeof line,
+                    "%u fault %s %s scheduled_s=%g sim_s=%.3f wall_s=%.3f pid=%d", a.tick,
+                    fault_action_name(a.fault.action), a.target.c_str(), a.fault.at_s, a.tick / hz,
+                    a.wall_s, static_cast<int>(a.pid));
       fault_lines.emplace_back(a.tick, line);
       fault_history.push_back({{"action", fault_action_name(a.fault.action)},
                                {"target", a.target},
@@ -637,7 +663,8 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     std::size_t k = 0;
     for (const auto& line : events) {
       const auto tick = static_cast<std::uint32_t>(std::strtoul(line.c_str(), nullptr, 10));
-      while (k < fault_lines.size() && fault_lines[k].first <= tick) history.push_back(fault_lines[k++].second);
+      while (k < fault_lines.size() && fault_lines[k].first <= tick)
+        history.push_back(fault_lines[k++].second);
       history.push_back(line);
     }
     while (k < fault_lines.size()) history.push_back(fault_lines[k++].second);
@@ -645,7 +672,8 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
       std::ofstream out(dir + "/history.log");
       for (const auto& line : history) out << line << "\n";
     }
-    if (!o.history_path.empty()) fs::copy_file(dir + "/history.log", o.history_path, fs::copy_options::overwrite_existing);
+    if (!o.history_path.empty())
+      fs::copy_file(dir + "/history.log", o.history_path, fs::copy_options::overwrite_existing);
     add_check(result, check_history(history, hz), faults);
     // What the bodies refused (each prints its counts as it leaves), and what the rogue sent.
     nlohmann::json by_bodies = {
@@ -654,14 +682,15 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
       std::ifstream log(dir + "/" + c.name + ".log");
       for (std::string line; std::getline(log, line);) {
         const auto at = line.find(": rejected forged=");
-        if (c.name == "rogue" && line.find("swarm-rogue: sent") != std::string::npos) result["rogue"] = line;
+        if (c.name == "rogue" && line.find("swarm-rogue: sent") != std::string::npos)
+          result["rogue"] = line;
         if (at == std::string::npos) continue;
         std::istringstream in(line.substr(at + 11));
         for (std::string kv; in >> kv;) {
           const auto eq = kv.find('=');
           if (eq != std::string::npos && by_bodies.contains(kv.substr(0, eq)))
-            by_bodies[kv.substr(0, eq)] = by_bodies[kv.substr(0, eq)].get<std::uint64_t>() +
-                                          std::stoull(kv.substr(eq + 1));
+            by_bodies[kv.substr(0, eq)] =
+                by_bodies[kv.substr(0, eq)].get<std::uint64_t>() + std::stoull(kv.substr(eq + 1));
         }
       }
     }
@@ -680,7 +709,8 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
         if (!line.empty()) logs += "\n  " + c.name + ": " + line;
     }
     if (!o.keep) fs::remove_all(dir);
-    throw std::runtime_error("launch failed: " + failure + (o.keep ? " (run folder " + dir + ")" : "") + logs);
+    throw std::runtime_error("launch failed: " + failure +
+                             (o.keep ? " (run folder " + dir + ")" : "") + logs);
   }
 
   std::map<std::string, int> per_vendor;
@@ -706,20 +736,24 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   result["wall_s"] = wall_s;
   result["domain"] = domain;
   result["timeout_s"] = timeout_s;
-  result["memory_mib"] = {{"world", world_mib},
-                          {"body_median", bodies_mib.empty() ? 0 : bodies_mib[bodies_mib.size() / 2]},
-                          {"body_max", body_max},
-                          {"total", world_mib + body_sum}};
+  result["memory_mib"] = {
+      {"world", world_mib},
+      {"body_median", bodies_mib.empty() ? 0 : bodies_mib[bodies_mib.size() / 2]},
+      {"body_max", body_max},
+      {"total", world_mib + body_sum}};
   result["orphans"] = orphans;
   if (hosts) {
     nlohmann::json placement;
     for (const auto& c : children) placement[c.name] = hosts->name(c.host);
-    result["netns"] = {{"hosts", o.netns_hosts}, {"router", hosts->stats()}, {"placement", placement}};
+    result["netns"] = {
+        {"hosts", o.netns_hosts}, {"router", hosts->stats()}, {"placement", placement}};
   }
   result["shm_leftovers"] = shm_cleanup.removed;
   result["shm_left_alone"] = shm_cleanup.left_alone;
-  if (o.keep) result["run_folder"] = dir;
-  else fs::remove_all(dir);
+  if (o.keep)
+    result["run_folder"] = dir;
+  else
+    fs::remove_all(dir);
   return result;
 }
 

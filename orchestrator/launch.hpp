@@ -34,7 +34,8 @@ struct LaunchOptions {
   std::string rogue_vendor;
   double rogue_seconds = 20;
   // Hosts emulated by network namespaces (0: all on loopback). The world is on host 0, bodies
-  // round-robin; DDS discovers by unicast; network faults (netem, partition, heal) act between them.
+  // round-robin; DDS discovers by unicast; network faults (netem, partition, heal) act between
+  // them.
   int netns_hosts = 0;
   // PortSpec::repair_period of every process (and NetworkConfig::repair_ms of Cyclone's), ms; 0:
   // 1000 on loopback (a datagram is lost only when a receive buffer overflows), 20 across

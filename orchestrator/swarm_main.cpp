@@ -31,8 +31,8 @@ using namespace swarm;
 
 namespace {
 
-constexpr int kExitInvalid = 2;  // bad flags or scenario: nothing ran
-constexpr int kExitLost = 5;     // the history checker found resources lost or counted twice
+constexpr int kExitInvalid = 2;    // bad flags or scenario: nothing ran
+constexpr int kExitLost = 5;       // the history checker found resources lost or counted twice
 constexpr int kExitWorldDied = 6;  // the world was killed: the JSON holds the history up to then
 
 // CLI11's own checks let "-1" wrap into an unsigned flag and print ranges of 300 digits: these
@@ -90,18 +90,21 @@ void add_override_flags(CLI::App* cmd, RunFlags& f) {
       ->check(whole(0, std::numeric_limits<std::uint32_t>::max()));
   cmd->add_option("--duration", f.overrides.duration_s, "simulated seconds (upper bound)")
       ->check(positive());
-  cmd->add_flag("--ideal-transport", f.overrides.ideal_transport,
-                "mpfa_explosion / mpfa_t: delivery depots pass through everything (MPFA*, MPFA_T*)");
-  cmd->add_flag("--traffic-rules", f.overrides.traffic_rules,
-                "mpfa_explosion / mpfa_t: solid delivery depots start on their lanes and queue behind "
-                "a body ahead (transport.traffic_rules)");
+  cmd->add_flag(
+      "--ideal-transport", f.overrides.ideal_transport,
+      "mpfa_explosion / mpfa_t: delivery depots pass through everything (MPFA*, MPFA_T*)");
+  cmd->add_flag(
+      "--traffic-rules", f.overrides.traffic_rules,
+      "mpfa_explosion / mpfa_t: solid delivery depots start on their lanes and queue behind "
+      "a body ahead (transport.traffic_rules)");
 }
 
 void add_fault_flag(CLI::App* cmd, RunFlags& f) {
-  cmd->add_option("--fault", f.faults,
-                  "ACTION:TARGET@SECONDS (simulated), repeatable: kill|stop|cont|restart of depot-N, "
-                  "robot-N or world; with --netns also netem:loss=10%,delay=50ms:all@0, "
-                  "partition:depot-2@40, heal:all@60 (docs/faults.md)");
+  cmd->add_option(
+      "--fault", f.faults,
+      "ACTION:TARGET@SECONDS (simulated), repeatable: kill|stop|cont|restart of depot-N, "
+      "robot-N or world; with --netns also netem:loss=10%,delay=50ms:all@0, "
+      "partition:depot-2@40, heal:all@60 (docs/faults.md)");
 }
 
 Scenario load(const RunFlags& f) {
@@ -164,7 +167,8 @@ int cmd_run(const RunFlags& f) {
     if (r.check && !r.check->ok()) {
       ++unsound;
       std::fprintf(stderr, "swarm run: seed %llu: the history checker failed: %s\n",
-                   static_cast<unsigned long long>(r.scenario.seed()), orchestrator::to_json(*r.check).dump().c_str());
+                   static_cast<unsigned long long>(r.scenario.seed()),
+                   orchestrator::to_json(*r.check).dump().c_str());
     }
     if (r.metrics.time_to_fraction_s) times.push_back(*r.metrics.time_to_fraction_s);
     collected.push_back(r.metrics.resources_collected);
@@ -188,9 +192,9 @@ int cmd_run(const RunFlags& f) {
       const std::size_t k = v.size() / 2;
       return v.size() % 2 ? v[k] : (v[k - 1] + v[k]) / 2;
     };
-    std::printf("median collected %.1f; median time to %.0f%% %.1f s (%zu of %zu runs reached it)\n",
-                median(collected), 100 * s.metrics().fraction(), median(times), times.size(),
-                runs.size());
+    std::printf(
+        "median collected %.1f; median time to %.0f%% %.1f s (%zu of %zu runs reached it)\n",
+        median(collected), 100 * s.metrics().fraction(), median(times), times.size(), runs.size());
   }
   return unsound ? kExitLost : 0;
 }
@@ -212,7 +216,8 @@ int cmd_launch(const LaunchFlags& f) {
       orchestrator::LaunchOptions o = f.options;
       if (!f.run.out_dir.empty()) {
         fs::create_directories(f.run.out_dir);
-        o.history_path = (fs::path(f.run.out_dir) / ("history-s" + std::to_string(r.seed()) + ".log")).string();
+        o.history_path =
+            (fs::path(f.run.out_dir) / ("history-s" + std::to_string(r.seed()) + ".log")).string();
       }
       j = orchestrator::launch(r, o);
     } catch (const ScenarioError&) {
@@ -226,13 +231,14 @@ int cmd_launch(const LaunchFlags& f) {
     if (f.run.json) {
       std::cout << j.dump() << "\n" << std::flush;
     } else {
-      std::printf("seed %llu  %s %s  %zu processes  collected %d  %.0f ticks/s  discovery %.2f s  "
-                  "overruns %llu  late %llu  sha256 %s\n",
-                  static_cast<unsigned long long>(r.seed()), f.options.vendor.c_str(),
-                  f.options.mode.c_str(), j.value("processes", std::size_t{0}),
-                  j.value("resources_collected", 0), j.value("ticks_per_s", 0.0),
-                  j.value("discovery_s", 0.0), j.value("world_overruns", 0ull),
-                  j.value("late_commands", 0ull), j.value("event_log_sha256", std::string()).c_str());
+      std::printf(
+          "seed %llu  %s %s  %zu processes  collected %d  %.0f ticks/s  discovery %.2f s  "
+          "overruns %llu  late %llu  sha256 %s\n",
+          static_cast<unsigned long long>(r.seed()), f.options.vendor.c_str(),
+          f.options.mode.c_str(), j.value("processes", std::size_t{0}),
+          j.value("resources_collected", 0), j.value("ticks_per_s", 0.0),
+          j.value("discovery_s", 0.0), j.value("world_overruns", 0ull),
+          j.value("late_commands", 0ull), j.value("event_log_sha256", std::string()).c_str());
     }
     if (!f.run.out_dir.empty()) {
       fs::create_directories(f.run.out_dir);
@@ -245,11 +251,13 @@ int cmd_launch(const LaunchFlags& f) {
                 << "; the result holds the history up to its death, checked\n";
     } else if (j.contains("checker") && !j["checker"].value("ok", false)) {
       ++unsound;
-      std::cerr << "swarm launch: seed " << r.seed() << ": the history checker failed: " << j["checker"].dump() << "\n";
+      std::cerr << "swarm launch: seed " << r.seed()
+                << ": the history checker failed: " << j["checker"].dump() << "\n";
     }
     if (!j.value("fault_history", nlohmann::json::array()).empty() && !f.run.json)
-      std::printf("  faults %zu  lost %llu  duplicated %llu  max re-route %.2f s\n", j["fault_history"].size(),
-                  j.value("resources_lost", 0ull), j.value("resources_duplicated", 0ull), j.value("max_reroute_s", 0.0));
+      std::printf("  faults %zu  lost %llu  duplicated %llu  max re-route %.2f s\n",
+                  j["fault_history"].size(), j.value("resources_lost", 0ull),
+                  j.value("resources_duplicated", 0ull), j.value("max_reroute_s", 0.0));
   }
   if (failures) return 1;
   if (world_deaths) return kExitWorldDied;
@@ -282,21 +290,25 @@ int cmd_evolve(EvolveFlags& f) {
   const Scenario s = load(f.run);
   if (f.run.overrides.seed) f.options.seed = *f.run.overrides.seed;
   f.options.threads = std::max(1u, f.run.threads);
-  const fs::path out = f.run.out_dir.empty() ? fs::path("evolve-" + s.name()) : fs::path(f.run.out_dir);
+  const fs::path out =
+      f.run.out_dir.empty() ? fs::path("evolve-" + s.name()) : fs::path(f.run.out_dir);
   fs::create_directories(out);
   std::ofstream csv(out / "generations.csv");
   if (!csv) throw std::runtime_error("cannot write " + (out / "generations.csv").string());
   csv << orchestrator::generations_csv_header();
-  std::fprintf(stderr, "swarm evolve: %s, %s, population %u x %u placements, %u to %u generations, %u threads\n",
-               s.name().c_str(), algorithm_name(s.algorithm()).c_str(), f.options.population,
-               f.options.placements, std::min(f.options.min_generations, f.options.max_generations),
-               f.options.max_generations, f.options.threads);
-  const auto result = orchestrator::evolve(s, f.options, [&](const orchestrator::GenerationStats& g) {
-    csv << orchestrator::generations_csv_row(g) << std::flush;
-    if (!f.run.quiet)
-      std::fprintf(stderr, "generation %3u  best %8.4f  mean %8.4f  diversity %.3f  (%.1f s)\n", g.generation,
-                   g.best, g.mean, g.diversity, g.wall_s);
-  });
+  std::fprintf(
+      stderr,
+      "swarm evolve: %s, %s, population %u x %u placements, %u to %u generations, %u threads\n",
+      s.name().c_str(), algorithm_name(s.algorithm()).c_str(), f.options.population,
+      f.options.placements, std::min(f.options.min_generations, f.options.max_generations),
+      f.options.max_generations, f.options.threads);
+  const auto result =
+      orchestrator::evolve(s, f.options, [&](const orchestrator::GenerationStats& g) {
+        csv << orchestrator::generations_csv_row(g) << std::flush;
+        if (!f.run.quiet)
+          std::fprintf(stderr, "generation %3u  best %8.4f  mean %8.4f  diversity %.3f  (%.1f s)\n",
+                       g.generation, g.best, g.mean, g.diversity, g.wall_s);
+      });
   char comment[512];
   std::snprintf(comment, sizeof comment,
                 "swarm evolve %s --algorithm %s --seed %llu --population %u --placements %u%s: "
@@ -308,7 +320,8 @@ int cmd_evolve(EvolveFlags& f) {
                 result.best_fitness, result.generations.size(), result.stop_reason.c_str());
   write_file(out / "best.yaml", orchestrator::parameters_yaml(result.best, comment));
   std::printf("%s\nwritten: %s, %s (use it with `parameters_file: %s` in a scenario)\n", comment,
-              (out / "generations.csv").c_str(), (out / "best.yaml").c_str(), fs::absolute(out / "best.yaml").c_str());
+              (out / "generations.csv").c_str(), (out / "best.yaml").c_str(),
+              fs::absolute(out / "best.yaml").c_str());
   return 0;
 }
 
@@ -324,7 +337,8 @@ struct ExperimentFlags {
 
 int cmd_experiment(ExperimentFlags& f) {
   if (f.list || f.name.empty()) {
-    for (const auto& e : orchestrator::experiments()) std::printf("%-16s %s\n", e.name.c_str(), e.description.c_str());
+    for (const auto& e : orchestrator::experiments())
+      std::printf("%-16s %s\n", e.name.c_str(), e.description.c_str());
     return f.list ? 0 : kExitInvalid;
   }
   auto e = orchestrator::make_experiment(f.name, f.scenarios);
@@ -332,8 +346,9 @@ int cmd_experiment(ExperimentFlags& f) {
   if (f.traffic_rules) e = orchestrator::with_traffic_rules(std::move(e));
   if (f.options.out_dir.empty()) f.options.out_dir = "experiment-" + e.name;
   f.options.progress = !f.quiet;
-  std::fprintf(stderr, "swarm experiment %s: %zu cells x %u replicates on %u threads -> %s\n", e.name.c_str(),
-               e.cells.size(), f.options.replicates, f.options.threads, f.options.out_dir.c_str());
+  std::fprintf(stderr, "swarm experiment %s: %zu cells x %u replicates on %u threads -> %s\n",
+               e.name.c_str(), e.cells.size(), f.options.replicates, f.options.threads,
+               f.options.out_dir.c_str());
   std::cout << orchestrator::run_experiment(e, f.options);
   return 0;
 }
@@ -368,7 +383,8 @@ int main(int argc, char** argv) {
 
   LaunchFlags launch_flags;
   auto* lch = app.add_subcommand(
-      "launch", "run a scenario as one OS process per robot, per depot and for the world, over DDS");
+      "launch",
+      "run a scenario as one OS process per robot, per depot and for the world, over DDS");
   add_override_flags(lch, launch_flags.run);
   add_fault_flag(lch, launch_flags.run);
   lch->add_option("--vendor", launch_flags.options.vendor,
@@ -387,37 +403,44 @@ int main(int argc, char** argv) {
   lch->add_option("--ready-timeout", launch_flags.options.ready_timeout_s,
                   "discovery limit, seconds")
       ->check(whole(1));
-  lch->add_flag("--keep", launch_flags.options.keep, "keep the run folder (logs, DDS configs, result)");
+  lch->add_flag("--keep", launch_flags.options.keep,
+                "keep the run folder (logs, DDS configs, result)");
   lch->add_flag("--multicast-data", launch_flags.options.multicast_data,
                 "Cyclone-only swarms: multicast for data and endpoint discovery too");
   lch->add_option("--discovery", launch_flags.options.discovery,
-                  "roles (each process discovers only the processes it has topics with: robots never meet robots) | "
+                  "roles (each process discovers only the processes it has topics with: robots "
+                  "never meet robots) | "
                   "all (everyone discovers everyone, by multicast); on loopback only")
       ->check(CLI::IsMember({"roles", "all"}))
       ->capture_default_str();
   lch->add_option("--repair-ms", launch_flags.options.repair_ms,
-                  "longest wait of a lost DDS sample for its repair, ms (Fast DDS writers heartbeat this often); "
+                  "longest wait of a lost DDS sample for its repair, ms (Fast DDS writers "
+                  "heartbeat this often); "
                   "0: 1000 on loopback, 100 with --netns");
   lch->add_option("--start-rate", launch_flags.options.start_rate,
                   "body processes started per second (discovery of hundreds is paced)")
       ->check(positive());
   lch->add_option("--world-priority", launch_flags.options.world_fifo_priority,
-                  "real-time mode: SCHED_FIFO priority of the world process where permitted (root or CAP_SYS_NICE), 0: normal "
+                  "real-time mode: SCHED_FIFO priority of the world process where permitted (root "
+                  "or CAP_SYS_NICE), 0: normal "
                   "scheduling; the result's world_scheduling says which it got")
       ->check(CLI::Range(0, 99))
       ->capture_default_str();
-  lch->add_option("--rogue", launch_flags.options.rogue_vendor,
-                  "fast | cyclone: a hostile participant joins once the run has started and sends forged and "
-                  "invalid messages (the rejections are counted in the result)");
+  lch->add_option(
+      "--rogue", launch_flags.options.rogue_vendor,
+      "fast | cyclone: a hostile participant joins once the run has started and sends forged and "
+      "invalid messages (the rejections are counted in the result)");
   lch->add_option("--rogue-seconds", launch_flags.options.rogue_seconds, "how long the rogue sends")
       ->capture_default_str();
   bool netns = false;
-  lch->add_flag("--netns", netns, "run the processes on 3 emulated hosts (network namespaces, unicast discovery)");
+  lch->add_flag("--netns", netns,
+                "run the processes on 3 emulated hosts (network namespaces, unicast discovery)");
   lch->add_option("--netns-hosts", launch_flags.options.netns_hosts,
                   "with --netns: this many hosts")
       ->check(whole(2, 200));
   lch->add_flag("--json", launch_flags.run.json, "one JSON object per run on stdout");
-  lch->add_option("--out", launch_flags.run.out_dir, "append each run's JSON to DIR/launches.jsonl");
+  lch->add_option("--out", launch_flags.run.out_dir,
+                  "append each run's JSON to DIR/launches.jsonl");
 
   std::string junit;
   orchestrator::InteropOptions interop_options;
@@ -431,7 +454,8 @@ int main(int argc, char** argv) {
   int peer_domain = 0;
   double peer_seconds = 30;
   bool peer_incompatible = false;
-  auto* peer = app.add_subcommand("interop-peer", "the publisher side of one interop case (internal)");
+  auto* peer =
+      app.add_subcommand("interop-peer", "the publisher side of one interop case (internal)");
   peer->group("");  // not listed in --help
   peer->add_option("--vendor", peer_vendor)->required();
   peer->add_option("--type", peer_type)->required();
@@ -440,7 +464,8 @@ int main(int argc, char** argv) {
   peer->add_flag("--incompatible", peer_incompatible);
 
   EvolveFlags evolve_flags;
-  auto* evo = app.add_subcommand("evolve", "evolve the 7 parameters for a scenario with the GA of ch. 3.5.1 / 5.5.2");
+  auto* evo = app.add_subcommand(
+      "evolve", "evolve the 7 parameters for a scenario with the GA of ch. 3.5.1 / 5.5.2");
   add_override_flags(evo, evolve_flags.run);
   const auto u32 = std::numeric_limits<std::uint32_t>::max();
   evo->add_option("--population", evolve_flags.options.population, "genomes per generation")
@@ -464,11 +489,13 @@ int main(int argc, char** argv) {
   evo->add_option("--threads", evolve_flags.run.threads,
                   "runs in parallel (results do not depend on it)")
       ->check(whole(1, 4096));
-  evo->add_option("--out", evolve_flags.run.out_dir, "write generations.csv and best.yaml here (default evolve-NAME)");
+  evo->add_option("--out", evolve_flags.run.out_dir,
+                  "write generations.csv and best.yaml here (default evolve-NAME)");
   evo->add_flag("--quiet", evolve_flags.run.quiet, "no progress lines");
 
   ExperimentFlags exp_flags;
-  auto* exq = app.add_subcommand("experiment", "run an experiment set of the dissertation: CSV, statistics, plots");
+  auto* exq = app.add_subcommand(
+      "experiment", "run an experiment set of the dissertation: CSV, statistics, plots");
   exq->add_option("NAME", exp_flags.name, "experiment (see --list)");
   exq->add_flag("--list", exp_flags.list, "name every experiment");
   exq->add_option("--replicates", exp_flags.options.replicates, "runs per cell")
@@ -480,27 +507,36 @@ int main(int argc, char** argv) {
   exq->add_option("--threads", exp_flags.options.threads, "runs in parallel")
       ->check(whole(1, 4096));
   exq->add_option("--out", exp_flags.options.out_dir, "output folder (default experiment-NAME)");
-  exq->add_option("--scenarios", exp_flags.scenarios, "folder of the scenario files")->capture_default_str();
-  exq->add_option("--series", exp_flags.series, "only these series, e.g. 'MPFA*,MPFA_T*' (the ideal ch. 6 variants)")
+  exq->add_option("--scenarios", exp_flags.scenarios, "folder of the scenario files")
+      ->capture_default_str();
+  exq->add_option("--series", exp_flags.series,
+                  "only these series, e.g. 'MPFA*,MPFA_T*' (the ideal ch. 6 variants)")
       ->delimiter(',');
   exq->add_flag("--quiet", exp_flags.quiet, "no progress bar");
-  exq->add_flag("--traffic-rules", exp_flags.traffic_rules,
-                "ch. 6 sets: solid delivery depots start on their lanes and queue (transport.traffic_rules); "
-                "the experiment is named NAME-traffic");
-  exq->add_flag("--resume", exp_flags.options.resume,
-                "keep the runs already in the output folder's runs.csv and run only the missing ones "
-                "(continue a stopped experiment, or add replicates)");
+  exq->add_flag(
+      "--traffic-rules", exp_flags.traffic_rules,
+      "ch. 6 sets: solid delivery depots start on their lanes and queue (transport.traffic_rules); "
+      "the experiment is named NAME-traffic");
+  exq->add_flag(
+      "--resume", exp_flags.options.resume,
+      "keep the runs already in the output folder's runs.csv and run only the missing ones "
+      "(continue a stopped experiment, or add replicates)");
 
   RunFlags compose_flags;
   orchestrator::ComposeOptions compose_options;
-  auto* cmp = app.add_subcommand(
-      "compose", "write a docker-compose.yml: one container per robot, depot and the world (docker/compose.md)");
+  auto* cmp = app.add_subcommand("compose",
+                                 "write a docker-compose.yml: one container per robot, depot and "
+                                 "the world (docker/compose.md)");
   add_override_flags(cmp, compose_flags);
-  cmp->add_option("--out", compose_flags.out_dir, "folder for docker-compose.yml and run/")->required();
-  cmp->add_option("--vendor", compose_options.vendor, "fast | cyclone | mixed")->capture_default_str();
+  cmp->add_option("--out", compose_flags.out_dir, "folder for docker-compose.yml and run/")
+      ->required();
+  cmp->add_option("--vendor", compose_options.vendor, "fast | cyclone | mixed")
+      ->capture_default_str();
   cmp->add_option("--mode", compose_options.mode, "lockstep | realtime")->capture_default_str();
-  cmp->add_option("--subnet", compose_options.subnet, "the compose network (a /24)")->capture_default_str();
-  cmp->add_option("--image", compose_options.image, "image with the binaries (docker/build-image.sh)")
+  cmp->add_option("--subnet", compose_options.subnet, "the compose network (a /24)")
+      ->capture_default_str();
+  cmp->add_option("--image", compose_options.image,
+                  "image with the binaries (docker/build-image.sh)")
       ->capture_default_str();
   cmp->add_option("--domain", compose_options.domain, "DDS domain id")
       ->capture_default_str()
@@ -528,11 +564,13 @@ int main(int argc, char** argv) {
     if (*lch) return cmd_launch(launch_flags);
     if (*iop) return cmd_interop(junit, interop_options);
     if (*peer)
-      return orchestrator::interop_peer(peer_vendor, peer_type, peer_domain, peer_incompatible, peer_seconds);
+      return orchestrator::interop_peer(peer_vendor, peer_type, peer_domain, peer_incompatible,
+                                        peer_seconds);
     if (*chk) return cmd_check(check_path);
     if (*cmp) {
       const Scenario s = load(compose_flags);
-      const std::string file = orchestrator::write_compose(s, compose_options, compose_flags.out_dir);
+      const std::string file =
+          orchestrator::write_compose(s, compose_options, compose_flags.out_dir);
       std::printf("written: %s (%d services)\nrun it:  docker-compose -f %s up\n", file.c_str(),
                   1 + s.robots().count() + s.depots().count(), file.c_str());
       return 0;

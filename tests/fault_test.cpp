@@ -65,8 +65,10 @@ TEST(FaultSchedule, ImpossibleFaultsAreErrorsNamingTheField) {
   add("kill:depot-0@3");  // the only good one
   const std::string p = problems_of(s);
   EXPECT_NE(p.find("faults[0].action: 'explode'"), std::string::npos) << p;
-  EXPECT_NE(p.find("faults[1].target: 'depot-9' does not exist (4 depots)"), std::string::npos) << p;
-  EXPECT_NE(p.find("faults[2].target: 'robot-24' does not exist (24 robots)"), std::string::npos) << p;
+  EXPECT_NE(p.find("faults[1].target: 'depot-9' does not exist (4 depots)"), std::string::npos)
+      << p;
+  EXPECT_NE(p.find("faults[2].target: 'robot-24' does not exist (24 robots)"), std::string::npos)
+      << p;
   EXPECT_NE(p.find("faults[3].target: robot-carrying"), std::string::npos) << p;
   EXPECT_NE(p.find("faults[4].target: 'all' is only for netem and heal"), std::string::npos) << p;
   EXPECT_NE(p.find("faults[5].target: the world cannot be restarted"), std::string::npos) << p;
@@ -292,12 +294,13 @@ std::vector<std::string> lines(const std::string& text) {
 }
 
 TEST(Checker, ASoundHistoryBalances) {
-  const auto c = orchestrator::check_history(lines("0 place r0 1 1\n0 place r1 2 2\n0 place r2 3 3\n"
-                                                   "5 pickup robot-0 r0 1 1 c=0\n9 delivery robot-0 r0 depot-1\n"
-                                                   "10 pickup robot-1 r1 2 2 c=0\n12 fault_drop robot-1 r1 2 2\n"
-                                                   "13 pickup robot-0 r2 3 3 c=0\n"
-                                                   "20 end collected=1 placed=3 on_ground=1 carried=1 held=0\n"),
-                                             32);
+  const auto c = orchestrator::check_history(
+      lines("0 place r0 1 1\n0 place r1 2 2\n0 place r2 3 3\n"
+            "5 pickup robot-0 r0 1 1 c=0\n9 delivery robot-0 r0 depot-1\n"
+            "10 pickup robot-1 r1 2 2 c=0\n12 fault_drop robot-1 r1 2 2\n"
+            "13 pickup robot-0 r2 3 3 c=0\n"
+            "20 end collected=1 placed=3 on_ground=1 carried=1 held=0\n"),
+      32);
   EXPECT_TRUE(c.ok()) << orchestrator::to_json(c).dump();
   EXPECT_EQ(c.picked_up, 3u);
   EXPECT_EQ(c.delivered, 1u);
@@ -307,16 +310,18 @@ TEST(Checker, ASoundHistoryBalances) {
 
 TEST(Checker, CountsLostAndDuplicatedResources) {
   // r1 vanishes (never let go of, but the robot picks up another); r0 is picked up twice.
-  const auto c = orchestrator::check_history(lines("0 place r0 1 1\n0 place r1 2 2\n"
-                                                   "5 pickup robot-0 r0 1 1 c=0\n6 pickup robot-1 r0 1 1 c=0\n"
-                                                   "7 delivery robot-1 r0 depot-0\n"
-                                                   "8 end collected=1 placed=2 on_ground=1 carried=0 held=0\n"),
-                                             32);
+  const auto c = orchestrator::check_history(
+      lines("0 place r0 1 1\n0 place r1 2 2\n"
+            "5 pickup robot-0 r0 1 1 c=0\n6 pickup robot-1 r0 1 1 c=0\n"
+            "7 delivery robot-1 r0 depot-0\n"
+            "8 end collected=1 placed=2 on_ground=1 carried=0 held=0\n"),
+      32);
   EXPECT_FALSE(c.ok());
   EXPECT_GE(c.duplicated, 1u);
   EXPECT_FALSE(c.anomalies.empty());
   const auto lost = orchestrator::check_history(
-      lines("0 place r0 1 1\n0 place r1 2 2\n8 end collected=0 placed=2 on_ground=2 carried=0 held=0\n"
+      lines("0 place r0 1 1\n0 place r1 2 2\n8 end collected=0 placed=2 on_ground=2 carried=0 "
+            "held=0\n"
             "0 place r2 1 1\n"),  // placed after the end line: the world never counted it
       32);
   EXPECT_FALSE(lost.ok());
@@ -326,15 +331,16 @@ TEST(Checker, CountsLostAndDuplicatedResources) {
 }
 
 TEST(Checker, ReRoutingRunsFromTheKillToTheLastRobotTurningAway) {
-  const auto c = orchestrator::check_history(lines("0 place r0 1 1\n"
-                                                   "10 heading robot-0 depot-1\n12 heading robot-1 depot-1\n"
-                                                   "14 heading robot-2 depot-0\n"
-                                                   "32 fault kill depot-1\n"
-                                                   "40 heading robot-3 depot-1\n"  // chose it after the kill
-                                                   "64 heading robot-0 depot-0\n80 heading robot-1 none\n"
-                                                   "96 heading robot-3 depot-0\n"
-                                                   "200 end collected=0 placed=1 on_ground=1 carried=0 held=0\n"),
-                                             32);
+  const auto c = orchestrator::check_history(
+      lines("0 place r0 1 1\n"
+            "10 heading robot-0 depot-1\n12 heading robot-1 depot-1\n"
+            "14 heading robot-2 depot-0\n"
+            "32 fault kill depot-1\n"
+            "40 heading robot-3 depot-1\n"  // chose it after the kill
+            "64 heading robot-0 depot-0\n80 heading robot-1 none\n"
+            "96 heading robot-3 depot-0\n"
+            "200 end collected=0 placed=1 on_ground=1 carried=0 held=0\n"),
+      32);
   EXPECT_TRUE(c.ok());
   EXPECT_EQ(c.reroutes, 3u);
   EXPECT_EQ(c.reroutes_unfinished, 0u);
@@ -342,13 +348,14 @@ TEST(Checker, ReRoutingRunsFromTheKillToTheLastRobotTurningAway) {
 }
 
 TEST(Checker, ARobotStillHeadingForADepotThatRejoinedOutlastedItsDeath) {
-  const auto c = orchestrator::check_history(lines("0 place r0 1 1\n"
-                                                   "10 heading robot-0 depot-1\n12 heading robot-1 depot-2\n"
-                                                   "32 fault stop depot-1\n33 fault kill depot-2\n"
-                                                   "40 refused robot-1 r0 depot-2\n50 refused robot-1 r0 depot-2\n"
-                                                   "64 rejoin depot-1 continued\n"
-                                                   "200 end collected=0 placed=1 on_ground=1 carried=0 held=0\n"),
-                                             32);
+  const auto c = orchestrator::check_history(
+      lines("0 place r0 1 1\n"
+            "10 heading robot-0 depot-1\n12 heading robot-1 depot-2\n"
+            "32 fault stop depot-1\n33 fault kill depot-2\n"
+            "40 refused robot-1 r0 depot-2\n50 refused robot-1 r0 depot-2\n"
+            "64 rejoin depot-1 continued\n"
+            "200 end collected=0 placed=1 on_ground=1 carried=0 held=0\n"),
+      32);
   EXPECT_EQ(c.reroutes, 2u);
   EXPECT_EQ(c.reroutes_outlasted, 1u);   // robot-0: depot-1 came back first
   EXPECT_EQ(c.reroutes_unfinished, 1u);  // robot-1: depot-2 stayed dead
@@ -381,8 +388,9 @@ void expect_conserved(const orchestrator::HistoryCheck& c) {
 Scenario ch5_with_faults() {
   Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
   s.mutable_stop()->set_duration_s(240);
-  for (const char* f : {"kill:depot-1@40", "kill:robot-carrying@50", "kill:depot-3@70", "stop:depot-2@80",
-                        "cont:depot-2@95", "restart:depot-0@120", "stop:robot-5@60", "cont:robot-5@75"})
+  for (const char* f :
+       {"kill:depot-1@40", "kill:robot-carrying@50", "kill:depot-3@70", "stop:depot-2@80",
+        "cont:depot-2@95", "restart:depot-0@120", "stop:robot-5@60", "cont:robot-5@75"})
     *s.add_faults() = parse_fault_flag(f);
   return s;
 }
@@ -583,7 +591,8 @@ TEST(EngineFaults, ForagersOfADepotThatDiesAwayAtTheCentreStopWaitingForIt) {
     }
     if (what == "depot-1") heading_since[who] = t;
   }
-  for (const auto& [who, since] : heading_since) judge(who, since, end_s, " still waits at the end, since ");
+  for (const auto& [who, since] : heading_since)
+    judge(who, since, end_s, " still waits at the end, since ");
   EXPECT_TRUE(died_closed) << "depot-1 was not away when it died: move the fault";
   EXPECT_GT(waits, 0) << "no forager headed for depot-1 after its death: the test shows nothing";
 }
@@ -594,7 +603,8 @@ TEST(EngineFaults, SameFaultsSameSeedSameHistory) {
   EXPECT_EQ(a.metrics.event_log_sha256, b.metrics.event_log_sha256);
   Scenario none = s;
   none.clear_faults();
-  EXPECT_NE(orchestrator::run_in_process(none).metrics.event_log_sha256, a.metrics.event_log_sha256);
+  EXPECT_NE(orchestrator::run_in_process(none).metrics.event_log_sha256,
+            a.metrics.event_log_sha256);
 }
 
 TEST(EngineFaults, NetworkAndWorldFaultsNeedALaunch) {

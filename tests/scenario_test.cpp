@@ -148,8 +148,9 @@ TEST(Scenario, UnknownFieldIsNamedWithItsLine) {
 }
 
 TEST(Scenario, WrongTypesAreNamed) {
-  EXPECT_NE(errors_of("robots: {count: many}").find("robots.count: expected a non-negative integer"),
-            std::string::npos);
+  EXPECT_NE(
+      errors_of("robots: {count: many}").find("robots.count: expected a non-negative integer"),
+      std::string::npos);
   EXPECT_NE(errors_of("arena: {width_m: wide}").find("arena.width_m: expected a finite number"),
             std::string::npos);
   EXPECT_NE(errors_of("resources: {replenish: perhaps}").find("resources.replenish"),
@@ -299,7 +300,8 @@ TEST(ScenarioFuzzFindings, NonScalarKeysHugeAreasAndSubnormalsAreErrors) {
   EXPECT_THROW(parse_scenario_yaml("{[a]: 1}\n", "key.yaml"), ScenarioError);
   EXPECT_THROW(parse_scenario_yaml("robots: {? {x: 1} : 2}\n", "key.yaml"), ScenarioError);
   // 1e20 m: the "at most about N resources" message must not convert an out-of-range double.
-  const Scenario wide = parse_scenario_yaml("arena: {width_m: 1e20, height_m: 1e20}\n", "wide.yaml");
+  const Scenario wide =
+      parse_scenario_yaml("arena: {width_m: 1e20, height_m: 1e20}\n", "wide.yaml");
   EXPECT_NO_THROW(validate(wide));
   // 0x1p-1074 parses without ERANGE, but what to_yaml writes for it (5e-324) would not parse.
   EXPECT_THROW(parse_scenario_yaml("arena: {width_m: 0x1p-1074}\n", "tiny.yaml"), ScenarioError);

@@ -1,16 +1,17 @@
 // world/: layout, placement, Bullet contacts, arbitration, deliveries, odometry error, sensing.
+#include "world/world.hpp"
+
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <random>
 
+#include "tests/world_helpers.hpp"
 #include "world/layout.hpp"
 #include "world/physics.hpp"
 #include "world/placement.hpp"
-#include "world/world.hpp"
-#include "tests/world_helpers.hpp"
 
 namespace swarm::world {
 namespace {
@@ -168,7 +169,7 @@ TEST(Physics, OverlappingRobotsArePushedApartAndWallsHold) {
   for (int i = 0; i < 10; ++i) ph.resolve(p);
   EXPECT_GE(std::sqrt(distance_sq(p[0], p[1])), 0.17 - 1e-3);
   EXPECT_NEAR(p[0].x() + p[1].x(), 0.1, 1e-9);  // pushed symmetrically
-  EXPECT_LE(p[2].x(), 2 - 0.085 + 1e-3);         // out of the wall
+  EXPECT_LE(p[2].x(), 2 - 0.085 + 1e-3);        // out of the wall
   EXPECT_EQ(p[3], Vec2(0.05, 0));
 }
 
@@ -349,7 +350,8 @@ TEST(World, BadCommandsAreRejectedAndCounted) {
   EXPECT_GE(m.commands_missing, 1u);
   Sense s;
   t.w->sense(1, s);
-  EXPECT_NEAR(s.radio_position.x() - 1.0, 0.16 / 32 * std::cos(make_layout(small_scenario()).robots[1].heading), 1e-9);
+  EXPECT_NEAR(s.radio_position.x() - 1.0,
+              0.16 / 32 * std::cos(make_layout(small_scenario()).robots[1].heading), 1e-9);
 }
 
 TEST(World, SensesNeighboursWithinTheCollisionDistanceOnly) {
@@ -388,9 +390,9 @@ TEST(World, OdometryErrorGrowsWithDistanceAndResetsAtAZone) {
   w.sense(0, again);
   EXPECT_EQ(again.position - again.radio_position, se.position - se.radio_position);
   // Beacons are seen in the same (believed) frame, so homing on them still works.
-  EXPECT_NEAR(std::sqrt(distance_sq(again.beacons[0].position - again.position,
-                                    Vec2(l.depots[again.beacons[0].depot].position -
-                                         again.radio_position))),
+  EXPECT_NEAR(std::sqrt(distance_sq(
+                  again.beacons[0].position - again.position,
+                  Vec2(l.depots[again.beacons[0].depot].position - again.radio_position))),
               0.0, 1e-9);
 }
 
@@ -520,9 +522,10 @@ TEST(Layout, TrafficRulesStartDeliveryDepotsAlongTheirLanes) {
   World w(s, plain);
   s.mutable_transport()->set_traffic_rules(true);
   World t(s, l);
-  const std::size_t first = std::find_if(l.depots.begin(), l.depots.end(),
-                                         [](const DepotSite& d) { return d.role == DepotRole::kDelivery; }) -
-                            l.depots.begin();
+  const std::size_t first =
+      std::find_if(l.depots.begin(), l.depots.end(),
+                   [](const DepotSite& d) { return d.role == DepotRole::kDelivery; }) -
+      l.depots.begin();
   std::size_t sensed_plain = 0, sensed = 0;
   for (std::size_t j = first; j < l.depots.size(); ++j) {
     Sense a, b;
@@ -602,7 +605,8 @@ TEST(World, MovingDepotsMoveAtTheirSpeedOnlyWhenTheAlgorithmLetsThem) {
   w.sense(0, se);
   bool seen = false;
   for (const auto& b : se.beacons)
-    if (b.depot == 0) seen = distance_sq(b.position - se.position, w.depot_position(0) - se.radio_position) < 1e-18;
+    if (b.depot == 0)
+      seen = distance_sq(b.position - se.position, w.depot_position(0) - se.radio_position) < 1e-18;
   EXPECT_TRUE(seen);  // robots see the zone where it is now
   // A static algorithm's zones do not move, and the command is counted as rejected.
   Scenario st = small_scenario();
@@ -653,7 +657,8 @@ TEST(World, DeliveryDepotsLoadAtTheirSourceAndCollectAtTheCentre) {
   // Robot 0 brings one resource to its region's zone: held there, not yet collected.
   std::uint32_t first_delivery = 0;
   for (std::uint32_t j = 0; j < l.depots.size(); ++j)
-    if (l.depots[j].role == DepotRole::kDelivery && l.depots[j].source == std::int32_t(l.robots[0].home_depot)) {
+    if (l.depots[j].role == DepotRole::kDelivery &&
+        l.depots[j].source == std::int32_t(l.robots[0].home_depot)) {
       first_delivery = j;
       break;
     }

@@ -52,8 +52,8 @@ bool central_nest(const Scenario& s) {
 }
 
 bool moving_depots(const Scenario& s) {
-  return s.algorithm() == scenario::MPFA_DYNAMIC || s.algorithm() == scenario::MPFA_GLOBAL_DYNAMIC ||
-         s.algorithm() == scenario::MPFA_CENTRAL;
+  return s.algorithm() == scenario::MPFA_DYNAMIC ||
+         s.algorithm() == scenario::MPFA_GLOBAL_DYNAMIC || s.algorithm() == scenario::MPFA_CENTRAL;
 }
 
 namespace {
@@ -70,7 +70,8 @@ Vec2 lane_slot(const Scenario& s, const DepotSite& source, const DepotSite& dest
   const double dock = transport_dock_distance(s, source.radius),
                lane = s.transport().lane_offset_m();
   const double length = std::max(d - dock - transport_dock_distance(s, destination.radius), 0.0);
-  const double apart = std::max(2.5 * s.transport().depot_radius_m(), s.robots().collision_sensing_radius_m() + 0.05);
+  const double apart = std::max(2.5 * s.transport().depot_radius_m(),
+                                s.robots().collision_sensing_radius_m() + 0.05);
   const auto room = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(length / apart));
   const std::uint32_t back = std::min(n, room);
   if (k < back) return source.position + dock * u - lane * right + (k + 0.5) * length / back * u;
@@ -82,7 +83,8 @@ Vec2 ring_slot(const Vec2& centre, double inner, double spacing, std::uint32_t j
   double ring_r = inner;
   std::uint32_t ring = 0;
   while (true) {
-    const auto per_ring = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(kTwoPi * ring_r / spacing));
+    const auto per_ring =
+        std::max<std::uint32_t>(1, static_cast<std::uint32_t>(kTwoPi * ring_r / spacing));
     if (j < per_ring) {
       angle = kTwoPi * j / per_ring + 0.5 * ring;
       return centre + ring_r * unit(angle);
@@ -124,7 +126,8 @@ void transport_layout(const Scenario& s, Layout& l) {
   // Robots take the first ring slots around their zone, the zone's depots the next ones.
   const double r_depot = t.depot_radius_m();
   const double r_robot = s.robots().radius_m();
-  const double spacing = std::max({2.5 * r_depot, 2.5 * r_robot, s.robots().collision_sensing_radius_m() + 0.05});
+  const double spacing =
+      std::max({2.5 * r_depot, 2.5 * r_robot, s.robots().collision_sensing_radius_m() + 0.05});
   // Just outside a zone's rim.
   const auto inner = [&](const DepotSite& zone) {
     return zone.radius + std::max(r_depot, r_robot) + 0.05;
@@ -238,8 +241,8 @@ Layout make_layout(const Scenario& s) {
   const auto& d = s.depots();
   for (const auto& o : s.obstacles()) {
     const double cx = o.centre().x(), cy = o.centre().y();
-    l.obstacles.push_back({cx - o.width_m() / 2, cy - o.height_m() / 2, cx + o.width_m() / 2,
-                           cy + o.height_m() / 2});
+    l.obstacles.push_back(
+        {cx - o.width_m() / 2, cy - o.height_m() / 2, cx + o.width_m() / 2, cy + o.height_m() / 2});
   }
   if (s.algorithm() == scenario::MPFA_EXPLOSION || s.algorithm() == scenario::MPFA_T) {
     transport_layout(s, l);
@@ -255,7 +258,8 @@ Layout make_layout(const Scenario& s) {
   } else if (d.placement() == scenario::EXPLICIT) {
     for (const auto& p : d.positions()) l.depots.push_back({Vec2(p.x(), p.y()), d.radius_m()});
   } else {
-    for (const Vec2& p : uniform_positions(d.count(), l.arena)) l.depots.push_back({p, d.radius_m()});
+    for (const Vec2& p : uniform_positions(d.count(), l.arena))
+      l.depots.push_back({p, d.radius_m()});
   }
   l.zones = static_cast<std::uint32_t>(l.depots.size());
   // Markers stand only at zones that never move (the moving depots of ch. 5 are bare floor).
@@ -289,8 +293,9 @@ Layout make_layout(const Scenario& s) {
     const std::uint32_t home = i % nd;
     double angle = 0;
     RobotStart r;
-    r.position = inside.clamp(ring_slot(l.depots[home].position, l.depots[home].radius + r_robot + 0.05,
-                                        spacing, placed[home]++, angle));
+    r.position =
+        inside.clamp(ring_slot(l.depots[home].position, l.depots[home].radius + r_robot + 0.05,
+                               spacing, placed[home]++, angle));
     r.heading = wrap_angle(angle);
     r.home_depot = home;
     l.robots.push_back(r);

@@ -1,20 +1,19 @@
 // swarm-world: the world server. Owns the physical truth and the clock; in lock-step it waits
 // for every live body's Command each tick, in real time it steps on the wall clock.
-#include <CLI/CLI.hpp>
-
 #include <fcntl.h>
 #include <sched.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <cerrno>
-#include <cmath>
-#include <csignal>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
-#include <mutex>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <mutex>
 #include <thread>
 
 #include "transport/dds/flags.hpp"
@@ -33,7 +32,9 @@ double seconds_since(SteadyClock::time_point t) {
   return std::chrono::duration<double>(SteadyClock::now() - t).count();
 }
 
-double ms_since(SteadyClock::time_point t) { return 1000.0 * seconds_since(t); }
+double ms_since(SteadyClock::time_point t) {
+  return 1000.0 * seconds_since(t);
+}
 
 // Every thread of this process (the DDS stack's receive threads too) to SCHED_FIFO at
 // `priority`; false, and nothing changed, where that is not permitted.
@@ -58,22 +59,27 @@ struct Loop {
 
 int main(int argc, char** argv) {
   CLI::App app{"swarm-world: the world server of a distributed swarm run"};
-  std::string scenario_path, vendor_name = "cyclone", mode_name = "lockstep", result_path, events_path;
+  std::string scenario_path, vendor_name = "cyclone", mode_name = "lockstep", result_path,
+                             events_path;
   int domain = 0, ready_timeout = 120, clock_fd = -1, realtime_priority = 0;
   double stall_timeout = 20;
-  app.add_option("--scenario", scenario_path, "scenario file as run (written by swarm launch)")->required();
+  app.add_option("--scenario", scenario_path, "scenario file as run (written by swarm launch)")
+      ->required();
   app.add_option("--vendor", vendor_name, "fast | cyclone");
   app.add_option("--domain", domain, "DDS domain id");
   app.add_option("--mode", mode_name, "lockstep | realtime");
   app.add_option("--result", result_path, "write the run's summary (JSON) here")->required();
-  app.add_option("--ready-timeout", ready_timeout, "seconds to wait for every body to be discovered");
+  app.add_option("--ready-timeout", ready_timeout,
+                 "seconds to wait for every body to be discovered");
   int repair_ms = 100;
   dds::add_repair_flag(app, repair_ms);
   app.add_option("--events", events_path, "write the event log here, as the run goes");
-  app.add_option("--clock-fd", clock_fd,
-                 "write 'tick T carrying I J ...' lines to this file descriptor (the launcher's fault clock)");
-  app.add_option("--realtime-priority", realtime_priority,
-                 "real-time mode: from tick 0 on, run SCHED_FIFO at this priority where permitted (0: never)");
+  app.add_option(
+      "--clock-fd", clock_fd,
+      "write 'tick T carrying I J ...' lines to this file descriptor (the launcher's fault clock)");
+  app.add_option(
+      "--realtime-priority", realtime_priority,
+      "real-time mode: from tick 0 on, run SCHED_FIFO at this priority where permitted (0: never)");
   app.add_option("--stall-timeout", stall_timeout,
                  "lock-step: seconds without a live body's Command before it is declared dead");
   CLI11_PARSE(app, argc, argv);
@@ -95,17 +101,19 @@ int main(int argc, char** argv) {
     if (clock_fd >= 0) fcntl(clock_fd, F_SETFL, fcntl(clock_fd, F_GETFL) | O_NONBLOCK);
     world::World w(s, layout, wopt);
     const auto& keys = w.bodies();
-    dds::DdsWorldLink link(dds::link_config(s, vendor, domain, mode, std::chrono::milliseconds(repair_ms)), keys);
+    dds::DdsWorldLink link(
+        dds::link_config(s, vendor, domain, mode, std::chrono::milliseconds(repair_ms)), keys);
 
     const auto discovery_start = SteadyClock::now();
     if (!link.handshake(discovery_start + std::chrono::seconds(ready_timeout))) {
-      std::cerr << "swarm-world: discovery timed out: " << link.ready().size() << " of " << keys.size()
-                << " bodies answered\n";
+      std::cerr << "swarm-world: discovery timed out: " << link.ready().size() << " of "
+                << keys.size() << " bodies answered\n";
       return 4;
     }
     const double discovery_s = seconds_since(discovery_start);
     // After discovery, which a FIFO world would slow down by starving the bodies' discovery.
-    const bool fifo = mode == dds::Mode::kRealtime && realtime_priority > 0 && run_fifo(realtime_priority);
+    const bool fifo =
+        mode == dds::Mode::kRealtime && realtime_priority > 0 && run_fifo(realtime_priority);
     link.announce({0, 0.0, RunPhase::kRunning});
 
     std::vector<std::uint32_t> died_at(keys.size(), 0);
@@ -118,13 +126,15 @@ int main(int argc, char** argv) {
       w.set_alive(i, false, why);
       link.release(keys[i]);  // its restarted process will command under a new writer
       loop.dead.push_back(body_name(keys[i]) + ": " + why);
-      std::cerr << "swarm-world: " << body_name(keys[i]) << " " << why << " at tick " << w.tick() << "\n";
+      std::cerr << "swarm-world: " << body_name(keys[i]) << " " << why << " at tick " << w.tick()
+                << "\n";
     };
     // Real time: a body whose Commands answer Senses newer than its death is back (continued
     // after a stop, or restarted); it rejoins with whatever the world still holds for it.
     auto rejoin = [&](std::size_t i) {
       w.set_alive(i, true, "rejoined");
-      std::cerr << "swarm-world: " << body_name(keys[i]) << " rejoined at tick " << w.tick() << "\n";
+      std::cerr << "swarm-world: " << body_name(keys[i]) << " rejoined at tick " << w.tick()
+                << "\n";
     };
     // The event log grows on disk as the run goes: a world killed mid-run leaves what it knew.
     std::ofstream events_out;
@@ -177,7 +187,8 @@ int main(int argc, char** argv) {
     });
     link.on_data([&reactor] { reactor.on_data(); });
     const double hz = s.timing().tick_rate_hz();
-    const auto period = std::chrono::duration_cast<SteadyClock::duration>(std::chrono::duration<double>(1.0 / hz));
+    const auto period =
+        std::chrono::duration_cast<SteadyClock::duration>(std::chrono::duration<double>(1.0 / hz));
     const auto run_start = SteadyClock::now();
     auto scheduled = run_start;
 
@@ -188,7 +199,8 @@ int main(int argc, char** argv) {
         std::lock_guard<std::mutex> lock(reactor.work_mutex());
         link.set_tick(t);
       }
-      if (mode == dds::Mode::kRealtime && SteadyClock::now() - scheduled > std::chrono::seconds(1)) {
+      if (mode == dds::Mode::kRealtime &&
+          SteadyClock::now() - scheduled > std::chrono::seconds(1)) {
         ++loop.pauses;  // stopped (a fault) or starved: go on from now rather than race to catch up
         scheduled = SteadyClock::now();
       }
@@ -200,7 +212,8 @@ int main(int argc, char** argv) {
         std::lock_guard<std::mutex> lock(reactor.work_mutex());
         awaited = t;
         for (std::size_t i = 0; i < keys.size(); ++i) {
-          if (!w.alive(i) && mode == dds::Mode::kLockstep) continue;  // real time: the dead may come back
+          if (!w.alive(i) && mode == dds::Mode::kLockstep)
+            continue;  // real time: the dead may come back
           w.sense(i, sense);
           link.publish(sense);
         }
@@ -228,7 +241,8 @@ int main(int argc, char** argv) {
       } else {
         scheduled += period;
         while (SteadyClock::now() < scheduled)
-          reactor.wait(std::chrono::duration_cast<std::chrono::microseconds>(scheduled - SteadyClock::now()));
+          reactor.wait(std::chrono::duration_cast<std::chrono::microseconds>(scheduled -
+                                                                             SteadyClock::now()));
       }
       std::lock_guard<std::mutex> lock(reactor.work_mutex());
       for (BodyKey k : link.poll()) lost.push_back(k);
@@ -267,7 +281,8 @@ int main(int argc, char** argv) {
     j["discovery_s"] = discovery_s;
     j["loop_wall_s"] = loop_s;
     j["ticks_per_s"] = loop_s > 0 ? w.metrics().ticks / loop_s : 0.0;
-    j["robot_ticks_per_s"] = loop_s > 0 ? layout.robots.size() * double(w.metrics().ticks) / loop_s : 0.0;
+    j["robot_ticks_per_s"] =
+        loop_s > 0 ? layout.robots.size() * double(w.metrics().ticks) / loop_s : 0.0;
     j["world_scheduling"] = fifo ? "fifo" : "other";
     j["world_overruns"] = loop.overruns;
     j["world_pauses"] = loop.pauses;
@@ -276,7 +291,8 @@ int main(int argc, char** argv) {
     j["commands"] = loop.commands;
     auto summary = [](const DurationHistogram& h) {
       auto r = [](double ms) { return std::round(ms * 100) / 100; };
-      return nlohmann::json{{"p50", r(h.quantile_ms(0.5))}, {"p99", r(h.quantile_ms(0.99))}, {"max", r(h.max_ms())}};
+      return nlohmann::json{
+          {"p50", r(h.quantile_ms(0.5))}, {"p99", r(h.quantile_ms(0.99))}, {"max", r(h.max_ms())}};
     };
     // Where a tick's time goes: the world's wake-up delay (real time), sending every Sense,
     // stepping the physics, and each Command's arrival after its tick began.
@@ -284,12 +300,9 @@ int main(int argc, char** argv) {
                       {"step", summary(loop.step)},
                       {"command_delay", summary(link.command_delay())}};
     if (mode == dds::Mode::kRealtime) j["timing_ms"]["start_delay"] = summary(loop.start_delay);
-    j["messages"] = {{"sense", st.senses},
-                     {"command", st.commands},
-                     {"pheromone", st.pheromones},
-                     {"depot_status", st.depot_status},
-                     {"pose", st.poses},
-                     {"discovery_probes", st.probes}};
+    j["messages"] = {{"sense", st.senses},         {"command", st.commands},
+                     {"pheromone", st.pheromones}, {"depot_status", st.depot_status},
+                     {"pose", st.poses},           {"discovery_probes", st.probes}};
     j["dead"] = loop.dead;
     j["lapses_survived"] = lapses.survived();
     j["rejected"] = {{"forged", st.rejected.forged},

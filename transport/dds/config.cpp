@@ -28,10 +28,13 @@ std::string fast_profile_xml(const NetworkConfig& net) {
         <type>UDPv4</type>
         <interfaceWhiteList><address>)"
     << net.interface_address << R"(</address></interfaceWhiteList>
-        <receiveBufferSize>)" << net.socket_buffer_bytes << R"(</receiveBufferSize>
-        <sendBufferSize>)" << net.socket_buffer_bytes << "</sendBufferSize>\n";
+        <receiveBufferSize>)"
+    << net.socket_buffer_bytes << R"(</receiveBufferSize>
+        <sendBufferSize>)"
+    << net.socket_buffer_bytes << "</sendBufferSize>\n";
   if (!net.multicast && net.participant_index < 0)  // participant ids probed on each initial peer
-    x << "        <maxInitialPeersRange>" << net.participants_per_host << "</maxInitialPeersRange>\n";
+    x << "        <maxInitialPeersRange>" << net.participants_per_host
+      << "</maxInitialPeersRange>\n";
   x << R"(      </transport_descriptor>
     </transport_descriptors>
     <participant profile_name="swarm_participant" is_default_profile="true">
@@ -39,7 +42,8 @@ std::string fast_profile_xml(const NetworkConfig& net) {
         <userTransports><transport_id>swarm_udp</transport_id></userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
 )";
-  if (net.participant_index >= 0) x << "        <participantID>" << net.participant_index << "</participantID>\n";
+  if (net.participant_index >= 0)
+    x << "        <participantID>" << net.participant_index << "</participantID>\n";
   // Each announcement goes to every peer (N^2 datagrams per interval): in swarms of more than 64,
   // as for Cyclone, 20 s between them and a 120 s lease instead of Fast DDS's 3 s and 20 s.
   const bool large = net.participants > kSlowHeartbeatParticipants;
@@ -62,7 +66,8 @@ std::string fast_profile_xml(const NetworkConfig& net) {
   x << R"(        </builtin>
         <port>
           <portBase>7400</portBase>
-          <domainIDGain>)" << net.domain_gain << R"(</domainIDGain>
+          <domainIDGain>)"
+    << net.domain_gain << R"(</domainIDGain>
           <participantIDGain>2</participantIDGain>
           <offsetd0>0</offsetd0><offsetd1>10</offsetd1><offsetd2>1</offsetd2><offsetd3>11</offsetd3>
         </port>
@@ -85,7 +90,10 @@ std::string cyclone_config_xml(const NetworkConfig& net) {
     << net.interface_address << "\" multicast=\"" << (net.multicast ? "true" : "false") << R"("/>
       </Interfaces>
       <AllowMulticast>)"
-    << (!net.multicast ? "false" : net.multicast_data ? "true" : "spdp") << R"(</AllowMulticast>
+    << (!net.multicast       ? "false"
+        : net.multicast_data ? "true"
+                             : "spdp")
+    << R"(</AllowMulticast>
     </General>
     <Discovery>
       <!-- Hundreds of participants starting at once starve for CPU: a 10 s lease (the default)
@@ -93,16 +101,20 @@ std::string cyclone_config_xml(const NetworkConfig& net) {
            announcement goes to every peer by unicast as well as to the group (N^2 datagrams per
            interval): 60 s between them in swarms of more than 64. -->
       <LeaseDuration>120 s</LeaseDuration>
-      <SPDPInterval>)" << (net.participants > kSlowHeartbeatParticipants ? 60 : 20) << R"( s</SPDPInterval>
-      <ParticipantIndex>)" << (net.participant_index >= 0 ? "0" : "auto") << R"(</ParticipantIndex>
+      <SPDPInterval>)"
+    << (net.participants > kSlowHeartbeatParticipants ? 60 : 20) << R"( s</SPDPInterval>
+      <ParticipantIndex>)"
+    << (net.participant_index >= 0 ? "0" : "auto") << R"(</ParticipantIndex>
       <MaxAutoParticipantIndex>)"
-    << std::min(max_participants(net) - 1, std::max(net.participants_per_host, 64)) << R"(</MaxAutoParticipantIndex>
+    << std::min(max_participants(net) - 1, std::max(net.participants_per_host, 64))
+    << R"(</MaxAutoParticipantIndex>
 )";
   // Cyclone takes a fixed index only below 120: index 0 on a base moved by the index gives the
   // same ports (with multicast off, the base moves nothing else).
-  x << "      <Ports>\n        <Base>" << 7400 + (net.participant_index >= 0 ? 2 * net.participant_index : 0)
-    << R"(</Base>
-        <DomainGain>)" << net.domain_gain << R"(</DomainGain>
+  x << "      <Ports>\n        <Base>"
+    << 7400 + (net.participant_index >= 0 ? 2 * net.participant_index : 0) << R"(</Base>
+        <DomainGain>)"
+    << net.domain_gain << R"(</DomainGain>
         <ParticipantGain>2</ParticipantGain>
         <MulticastMetaOffset>0</MulticastMetaOffset>
         <UnicastMetaOffset>10</UnicastMetaOffset>
@@ -114,7 +126,8 @@ std::string cyclone_config_xml(const NetworkConfig& net) {
     x << "      <Peers>\n";
     if (net.participant_index >= 0)
       for (int i : net.peer_indices)
-        x << "        <Peer address=\"" << net.interface_address << ":" << discovery_port(net, net.domain, i) << "\"/>\n";
+        x << "        <Peer address=\"" << net.interface_address << ":"
+          << discovery_port(net, net.domain, i) << "\"/>\n";
     else
       for (const auto& p : net.unicast_peers) x << "        <Peer address=\"" << p << "\"/>\n";
     x << "      </Peers>\n";
@@ -126,14 +139,16 @@ std::string cyclone_config_xml(const NetworkConfig& net) {
   // with a hundred participants starting on two cores, those heartbeats and their ACKNACKs were
   // 98% of all RTPS submessages: receive buffers overflowed and discovery never ended.
   if (net.participants > kSlowHeartbeatParticipants) {
-    x << "      <HeartbeatInterval min=\"20 ms\" minsched=\"50 ms\" max=\"8 s\">1 s</HeartbeatInterval>\n";
+    x << "      <HeartbeatInterval min=\"20 ms\" minsched=\"50 ms\" max=\"8 s\">1 "
+         "s</HeartbeatInterval>\n";
   } else if (net.repair_ms > 0) {
     x << "      <HeartbeatInterval min=\"" << std::min(net.repair_ms, 5) << " ms\" minsched=\""
       << net.repair_ms << " ms\" max=\"8 s\">" << net.repair_ms << " ms</HeartbeatInterval>\n"
       << "      <NackDelay>0 ms</NackDelay>\n";
   }
   x << R"(      <SocketReceiveBufferSize min="default" max=")" << net.socket_buffer_bytes << R"(B"/>
-      <SocketSendBufferSize min="default" max=")" << net.socket_buffer_bytes << R"(B"/>
+      <SocketSendBufferSize min="default" max=")"
+    << net.socket_buffer_bytes << R"(B"/>
     </Internal>
   </Domain>
 </CycloneDDS>
@@ -141,9 +156,13 @@ std::string cyclone_config_xml(const NetworkConfig& net) {
   return x.str();
 }
 
-int max_participants(const NetworkConfig& net) { return (net.domain_gain - 12) / 2; }
+int max_participants(const NetworkConfig& net) {
+  return (net.domain_gain - 12) / 2;
+}
 
-int max_domain(const NetworkConfig& net) { return (65535 - 7400) / net.domain_gain - 1; }
+int max_domain(const NetworkConfig& net) {
+  return (65535 - 7400) / net.domain_gain - 1;
+}
 
 int taken_port(const NetworkConfig& net, int domain, int participants) {
   sockaddr_in a{};
@@ -180,7 +199,8 @@ ConfigFiles write_config_files(const std::string& dir, const NetworkConfig& net)
 }
 
 std::vector<std::string> config_env(const ConfigFiles& files) {
-  return {"FASTRTPS_DEFAULT_PROFILES_FILE=" + files.fast_profile, "CYCLONEDDS_URI=file://" + files.cyclone_config};
+  return {"FASTRTPS_DEFAULT_PROFILES_FILE=" + files.fast_profile,
+          "CYCLONEDDS_URI=file://" + files.cyclone_config};
 }
 
 void export_config(const ConfigFiles& files) {

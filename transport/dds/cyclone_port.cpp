@@ -17,10 +17,18 @@ namespace {
 
 constexpr std::uint32_t kTakeBatch = 64;
 
-swarmdds_Vec2 to_c(const Vec2& v) { return {v.x(), v.y()}; }
-Vec2 from_c(const swarmdds_Vec2& v) { return {v.x, v.y}; }
-swarmdds_Waypoint to_c(const Waypoint& w) { return {to_c(w.position), w.strength, w.density}; }
-Waypoint from_c(const swarmdds_Waypoint& w) { return {from_c(w.position), w.strength, w.density}; }
+swarmdds_Vec2 to_c(const Vec2& v) {
+  return {v.x(), v.y()};
+}
+Vec2 from_c(const swarmdds_Vec2& v) {
+  return {v.x, v.y};
+}
+swarmdds_Waypoint to_c(const Waypoint& w) {
+  return {to_c(w.position), w.strength, w.density};
+}
+Waypoint from_c(const swarmdds_Waypoint& w) {
+  return {from_c(w.position), w.strength, w.density};
+}
 swarmdds_DepotNews to_c(const DepotNews& n) {
   return {n.depot, n.tick, n.alive};
 }
@@ -60,7 +68,8 @@ struct CSense {
     s.oracle_goal = to_c(x.oracle_goal);
     for (const auto& r : x.resources) resources.push_back({r.id, to_c(r.position)});
     for (const auto& n : x.neighbors) neighbors.push_back({to_c(n.offset)});
-    for (const auto& b : x.beacons) beacons.push_back({b.depot, to_c(b.position), b.radius, b.open});
+    for (const auto& b : x.beacons)
+      beacons.push_back({b.depot, to_c(b.position), b.radius, b.open});
     proximity.assign(x.proximity.begin(), x.proximity.end());
     for (const auto& m : x.manifest) manifest.push_back({m.sender, m.counts[0], m.counts[1]});
     point(s.resources, resources);
@@ -171,7 +180,8 @@ Pheromone from_c(const swarmdds_Pheromone& p) {
   o.request = p.request;
   o.has_sighting = p.has_sighting;
   o.sighting = from_c(p.sighting);
-  for (std::uint32_t i = 0; i < p.waypoints._length; ++i) o.waypoints.push_back(from_c(p.waypoints._buffer[i]));
+  for (std::uint32_t i = 0; i < p.waypoints._length; ++i)
+    o.waypoints.push_back(from_c(p.waypoints._buffer[i]));
   append_news(p.news, o.news);
   return o;
 }
@@ -193,13 +203,20 @@ DepotStatus from_c(const swarmdds_DepotStatus& d) {
   return o;
 }
 swarmdds_Pose to_c(const Pose& p) {
-  return {p.body, p.tick, to_c(p.position), p.heading, static_cast<swarmdds_Activity>(p.activity), p.carrying};
+  return {
+      p.body,    p.tick, to_c(p.position), p.heading, static_cast<swarmdds_Activity>(p.activity),
+      p.carrying};
 }
 Pose from_c(const swarmdds_Pose& p) {
-  return {p.tick, p.body, from_c(p.position), p.heading, wire_enum<Activity>(p.activity), p.carrying};
+  return {p.tick,    p.body, from_c(p.position), p.heading, wire_enum<Activity>(p.activity),
+          p.carrying};
 }
-swarmdds_Clock to_c(const Clock& c) { return {c.tick, c.sim_time_s, static_cast<swarmdds_RunPhase>(c.phase)}; }
-Clock from_c(const swarmdds_Clock& c) { return {c.tick, c.sim_time_s, wire_enum<RunPhase>(c.phase)}; }
+swarmdds_Clock to_c(const Clock& c) {
+  return {c.tick, c.sim_time_s, static_cast<swarmdds_RunPhase>(c.phase)};
+}
+Clock from_c(const swarmdds_Clock& c) {
+  return {c.tick, c.sim_time_s, wire_enum<RunPhase>(c.phase)};
+}
 
 // The radio filter, read by Cyclone's receive threads: the centre moves atomically.
 struct FilterState {
@@ -217,21 +234,25 @@ struct FilterState {
 
 bool pheromone_filter(const void* sample, void* arg) {
   const auto* p = static_cast<const swarmdds_Pheromone*>(sample);
-  return static_cast<const FilterState*>(arg)->snapshot().pass(p->tick, p->to, from_c(p->sender_position));
+  return static_cast<const FilterState*>(arg)->snapshot().pass(p->tick, p->to,
+                                                               from_c(p->sender_position));
 }
 bool status_filter(const void* sample, void* arg) {
   const auto* d = static_cast<const swarmdds_DepotStatus*>(sample);
-  return static_cast<const FilterState*>(arg)->snapshot().pass(d->tick, kBroadcast, from_c(d->sender_position));
+  return static_cast<const FilterState*>(arg)->snapshot().pass(d->tick, kBroadcast,
+                                                               from_c(d->sender_position));
 }
 
 void check(dds_entity_t e, const std::string& what) {
-  if (e < 0) throw std::runtime_error("Cyclone DDS: cannot create " + what + ": " + dds_strretcode(e));
+  if (e < 0)
+    throw std::runtime_error("Cyclone DDS: cannot create " + what + ": " + dds_strretcode(e));
 }
 
 class CyclonePort final : public Port {
  public:
   explicit CyclonePort(const PortSpec& spec) : spec_(spec) {
-    participant_ = dds_create_participant(static_cast<dds_domainid_t>(spec.domain), nullptr, nullptr);
+    participant_ =
+        dds_create_participant(static_cast<dds_domainid_t>(spec.domain), nullptr, nullptr);
     check(participant_, "a participant");
     filter_.self = spec.radio_self;
     listener_ = dds_create_listener(this);
@@ -246,29 +267,45 @@ class CyclonePort final : public Port {
     // DepotStatus cost an ACKNACK from every robot for every status), and probes repeat.
     const bool rt = spec.realtime;
     for (BodyKey b : spec.sense_writers)
-      sense_writers_[b] = writer(topic(&swarmdds_Sense_desc, sense_topic(b)), rt ? 1 : 8, false, rt, !rt);
+      sense_writers_[b] =
+          writer(topic(&swarmdds_Sense_desc, sense_topic(b)), rt ? 1 : 8, false, rt, !rt);
     for (BodyKey b : spec.sense_readers)
-      sense_readers_.push_back(reader(topic(&swarmdds_Sense_desc, sense_topic(b)), rt ? 1 : 8, false, rt, !rt));
-    if (spec.write_commands) command_writer_ = writer(topic(&swarmdds_Command_desc, kCommandTopic), rt ? 1 : 8, kNone, rt);
-    if (spec.read_commands) command_reader_ = reader(topic(&swarmdds_Command_desc, kCommandTopic), rt ? 1 : 8, kNone, rt);
-    if (spec.write_visits) visit_writer_ = writer(topic(&swarmdds_Pheromone_desc, kVisitTopic), 64, false, false, true);
+      sense_readers_.push_back(
+          reader(topic(&swarmdds_Sense_desc, sense_topic(b)), rt ? 1 : 8, false, rt, !rt));
+    if (spec.write_commands)
+      command_writer_ = writer(topic(&swarmdds_Command_desc, kCommandTopic), rt ? 1 : 8, kNone, rt);
+    if (spec.read_commands)
+      command_reader_ = reader(topic(&swarmdds_Command_desc, kCommandTopic), rt ? 1 : 8, kNone, rt);
+    if (spec.write_visits)
+      visit_writer_ = writer(topic(&swarmdds_Pheromone_desc, kVisitTopic), 64, false, false, true);
     if (spec.read_visits)
-      visit_reader_ = reader(filtered(&swarmdds_Pheromone_desc, kVisitTopic, &pheromone_filter), 64, false, false, true);
-    if (spec.write_replies) reply_writer_ = writer(topic(&swarmdds_Pheromone_desc, kReplyTopic), 64, false, false, true);
+      visit_reader_ = reader(filtered(&swarmdds_Pheromone_desc, kVisitTopic, &pheromone_filter), 64,
+                             false, false, true);
+    if (spec.write_replies)
+      reply_writer_ = writer(topic(&swarmdds_Pheromone_desc, kReplyTopic), 64, false, false, true);
     if (spec.read_replies)
-      reply_reader_ = reader(filtered(&swarmdds_Pheromone_desc, kReplyTopic, &pheromone_filter), 64, false, false, true);
+      reply_reader_ = reader(filtered(&swarmdds_Pheromone_desc, kReplyTopic, &pheromone_filter), 64,
+                             false, false, true);
     if (spec.write_depot_status)
-      status_writer_ = writer(topic(&swarmdds_DepotStatus_desc, kDepotStatusTopic), rt ? 1 : 64, kNone, rt, !rt);
+      status_writer_ =
+          writer(topic(&swarmdds_DepotStatus_desc, kDepotStatusTopic), rt ? 1 : 64, kNone, rt, !rt);
     if (spec.read_depot_status)
       status_reader_ =
-          reader(filtered(&swarmdds_DepotStatus_desc, kDepotStatusTopic, &status_filter), rt ? 1 : 64, kNone, rt, !rt);
-    if (spec.write_pose) pose_writer_ = writer(topic(&swarmdds_Pose_desc, kPoseTopic), 1, false, true);
-    if (spec.read_pose) pose_reader_ = reader(topic(&swarmdds_Pose_desc, kPoseTopic), 1, false, true);
-    if (spec.write_clock) clock_writer_ = writer(topic(&swarmdds_Clock_desc, kClockTopic), 1, false, false, true);
-    if (spec.read_clock) clock_reader_ = reader(topic(&swarmdds_Clock_desc, kClockTopic), 1, false, false, true);
+          reader(filtered(&swarmdds_DepotStatus_desc, kDepotStatusTopic, &status_filter),
+                 rt ? 1 : 64, kNone, rt, !rt);
+    if (spec.write_pose)
+      pose_writer_ = writer(topic(&swarmdds_Pose_desc, kPoseTopic), 1, false, true);
+    if (spec.read_pose)
+      pose_reader_ = reader(topic(&swarmdds_Pose_desc, kPoseTopic), 1, false, true);
+    if (spec.write_clock)
+      clock_writer_ = writer(topic(&swarmdds_Clock_desc, kClockTopic), 1, false, false, true);
+    if (spec.read_clock)
+      clock_reader_ = reader(topic(&swarmdds_Clock_desc, kClockTopic), 1, false, false, true);
     // Liveliness tokens, reliable: best-effort ones lapsed under 10% loss, killing live bodies.
-    if (spec.write_alive) alive_writer_ = writer(topic(&swarmdds_Pose_desc, kAliveTopic), 1, kManual);
-    if (spec.read_alive) alive_reader_ = reader(topic(&swarmdds_Pose_desc, kAliveTopic), 1, kManual);
+    if (spec.write_alive)
+      alive_writer_ = writer(topic(&swarmdds_Pose_desc, kAliveTopic), 1, kManual);
+    if (spec.read_alive)
+      alive_reader_ = reader(topic(&swarmdds_Pose_desc, kAliveTopic), 1, kManual);
   }
 
   ~CyclonePort() override {
@@ -278,11 +315,15 @@ class CyclonePort final : public Port {
 
   void write(const Sense& s) override {
     auto it = sense_writers_.find(s.body);
-    if (it == sense_writers_.end()) throw std::logic_error("no Sense writer for " + body_name(s.body));
+    if (it == sense_writers_.end())
+      throw std::logic_error("no Sense writer for " + body_name(s.body));
     CSense c(s);
     dds_write(it->second, &c.s);
   }
-  void write(const Command& x) override { CCommand c(x); dds_write(command_writer_, &c.c); }
+  void write(const Command& x) override {
+    CCommand c(x);
+    dds_write(command_writer_, &c.c);
+  }
   void write(const Pheromone& x) override {
     const dds_entity_t w = x.kind == PheromoneKind::kVisit ? visit_writer_ : reply_writer_;
     if (w == 0) throw std::logic_error("no writer for this kind of Pheromone");
@@ -293,8 +334,14 @@ class CyclonePort final : public Port {
     CDepotStatus c(x);
     dds_write(status_writer_, &c.d);
   }
-  void write(const Pose& x) override { auto c = to_c(x); dds_write(pose_writer_, &c); }
-  void write(const Clock& x) override { auto c = to_c(x); dds_write(clock_writer_, &c); }
+  void write(const Pose& x) override {
+    auto c = to_c(x);
+    dds_write(pose_writer_, &c);
+  }
+  void write(const Clock& x) override {
+    auto c = to_c(x);
+    dds_write(clock_writer_, &c);
+  }
   void write_alive(const Pose& x) override {
     if (alive_writer_ == 0) throw std::logic_error("no liveliness-token writer");
     auto c = to_c(x);
@@ -312,7 +359,8 @@ class CyclonePort final : public Port {
     if (command_reader_) take<swarmdds_Command>(command_reader_, out.commands, &out.command_from);
     if (visit_reader_) take<swarmdds_Pheromone>(visit_reader_, out.pheromones, &out.pheromone_from);
     if (reply_reader_) take<swarmdds_Pheromone>(reply_reader_, out.pheromones, &out.pheromone_from);
-    if (status_reader_) take<swarmdds_DepotStatus>(status_reader_, out.depot_status, &out.status_from);
+    if (status_reader_)
+      take<swarmdds_DepotStatus>(status_reader_, out.depot_status, &out.status_from);
     if (pose_reader_) take<swarmdds_Pose>(pose_reader_, out.poses, nullptr);
     if (clock_reader_) take<swarmdds_Clock>(clock_reader_, out.clocks, &out.clock_from);
     if (alive_reader_) take<swarmdds_Pose>(alive_reader_, out.alive, &out.alive_from);
@@ -339,14 +387,17 @@ class CyclonePort final : public Port {
   PortStatus status() override {
     PortStatus s;
     s.incompatible_qos = incompatible_.load();
-    for (auto w : writers_) s.matched_readers += static_cast<int>(dds_get_matched_subscriptions(w, nullptr, 0));
-    for (auto r : readers_) s.matched_writers += static_cast<int>(dds_get_matched_publications(r, nullptr, 0));
+    for (auto w : writers_)
+      s.matched_readers += static_cast<int>(dds_get_matched_subscriptions(w, nullptr, 0));
+    for (auto r : readers_)
+      s.matched_writers += static_cast<int>(dds_get_matched_publications(r, nullptr, 0));
     return s;
   }
 
  private:
   static void on_data(dds_entity_t, void* arg) { static_cast<CyclonePort*>(arg)->notify(); }
-  static void on_liveliness(dds_entity_t reader, const dds_liveliness_changed_status_t st, void* arg) {
+  static void on_liveliness(dds_entity_t reader, const dds_liveliness_changed_status_t st,
+                            void* arg) {
     auto* self = static_cast<CyclonePort*>(arg);
     if (reader == self->alive_reader_ && st.not_alive_count_change > 0) {
       std::lock_guard<std::mutex> lock(self->mu_);
@@ -354,10 +405,12 @@ class CyclonePort final : public Port {
     }
     self->notify();
   }
-  static void on_requested_incompatible(dds_entity_t, const dds_requested_incompatible_qos_status_t, void* arg) {
+  static void on_requested_incompatible(dds_entity_t, const dds_requested_incompatible_qos_status_t,
+                                        void* arg) {
     ++static_cast<CyclonePort*>(arg)->incompatible_;
   }
-  static void on_offered_incompatible(dds_entity_t, const dds_offered_incompatible_qos_status_t, void* arg) {
+  static void on_offered_incompatible(dds_entity_t, const dds_offered_incompatible_qos_status_t,
+                                      void* arg) {
     ++static_cast<CyclonePort*>(arg)->incompatible_;
   }
 
@@ -396,26 +449,32 @@ class CyclonePort final : public Port {
   // Robots watch no depot's liveliness: it would heartbeat every robot from every depot, in
   // range or not, four times a lease (agent/live_depots.hpp says how they tell instead).
   enum Liveliness { kNone = 0, kManual = 1 };
-  dds_qos_t* qos(int depth, int liveliness, bool best_effort, bool transient_local, bool writer) const {
+  dds_qos_t* qos(int depth, int liveliness, bool best_effort, bool transient_local,
+                 bool writer) const {
     dds_qos_t* q = dds_create_qos();
     const bool reliable = !best_effort && !(writer && spec_.best_effort_writers);
-    dds_qset_reliability(q, reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT, DDS_SECS(1));
+    dds_qset_reliability(q, reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT,
+                         DDS_SECS(1));
     // Lock-step readers keep all, so that a flood under a body's key (a rogue's) cannot push the
     // body's own sample out of the instance's history before it is taken.
-    if (!writer && !spec_.realtime && depth > 1) dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
-    else dds_qset_history(q, DDS_HISTORY_KEEP_LAST, depth);
-    dds_qset_durability(q, transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
+    if (!writer && !spec_.realtime && depth > 1)
+      dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
+    else
+      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, depth);
+    dds_qset_durability(q,
+                        transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
     dds_qset_resource_limits(q, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
     const dds_data_representation_id_t xcdr1[] = {DDS_DATA_REPRESENTATION_XCDR1};
     dds_qset_data_representation(q, 1, xcdr1);
     // Asserted by the samples (a liveliness token every quarter lease): automatic liveliness
     // would send a participant message to every peer, N^2 in all.
     if (liveliness != kNone)
-      dds_qset_liveliness(q, DDS_LIVELINESS_MANUAL_BY_TOPIC, DDS_MSECS(spec_.liveliness_lease.count()));
+      dds_qset_liveliness(q, DDS_LIVELINESS_MANUAL_BY_TOPIC,
+                          DDS_MSECS(spec_.liveliness_lease.count()));
     return q;
   }
-  dds_entity_t writer(dds_entity_t topic, int depth, int liveliness = kNone, bool best_effort = false,
-                      bool transient_local = false) {
+  dds_entity_t writer(dds_entity_t topic, int depth, int liveliness = kNone,
+                      bool best_effort = false, bool transient_local = false) {
     dds_qos_t* q = qos(depth, liveliness, best_effort, transient_local, true);
     const dds_entity_t w = dds_create_writer(participant_, topic, q, listener_);
     dds_delete_qos(q);
@@ -423,8 +482,8 @@ class CyclonePort final : public Port {
     writers_.push_back(w);
     return w;
   }
-  dds_entity_t reader(dds_entity_t topic, int depth, int liveliness = kNone, bool best_effort = false,
-                      bool transient_local = false) {
+  dds_entity_t reader(dds_entity_t topic, int depth, int liveliness = kNone,
+                      bool best_effort = false, bool transient_local = false) {
     dds_qos_t* q = qos(depth, liveliness, best_effort, transient_local, false);
     const dds_entity_t r = dds_create_reader(participant_, topic, q, listener_);
     dds_delete_qos(q);
@@ -456,10 +515,10 @@ class CyclonePort final : public Port {
   std::map<std::string, dds_entity_t> topics_;
   std::map<BodyKey, dds_entity_t> sense_writers_;
   std::vector<dds_entity_t> sense_readers_;
-  dds_entity_t command_writer_ = 0, visit_writer_ = 0, reply_writer_ = 0, status_writer_ = 0, pose_writer_ = 0,
-               clock_writer_ = 0, alive_writer_ = 0;
-  dds_entity_t command_reader_ = 0, visit_reader_ = 0, reply_reader_ = 0, status_reader_ = 0, pose_reader_ = 0,
-               clock_reader_ = 0, alive_reader_ = 0;
+  dds_entity_t command_writer_ = 0, visit_writer_ = 0, reply_writer_ = 0, status_writer_ = 0,
+               pose_writer_ = 0, clock_writer_ = 0, alive_writer_ = 0;
+  dds_entity_t command_reader_ = 0, visit_reader_ = 0, reply_reader_ = 0, status_reader_ = 0,
+               pose_reader_ = 0, clock_reader_ = 0, alive_reader_ = 0;
   std::vector<dds_entity_t> writers_, readers_;
 
   std::mutex mu_;
@@ -472,6 +531,8 @@ class CyclonePort final : public Port {
 
 }  // namespace
 
-std::unique_ptr<Port> make_cyclone_port(const PortSpec& spec) { return std::make_unique<CyclonePort>(spec); }
+std::unique_ptr<Port> make_cyclone_port(const PortSpec& spec) {
+  return std::make_unique<CyclonePort>(spec);
+}
 
 }  // namespace swarm::transport::dds

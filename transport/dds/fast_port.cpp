@@ -1,5 +1,10 @@
 // Fast DDS 2.9 backend of Port: fastddsgen types, per-topic QoS, a custom content filter for
 // the radio topics (no TypeObject, so Cyclone peers accept our type announcements).
+#include <fastrtps/utils/IPLocator.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdio>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -13,11 +18,6 @@
 #include <fastdds/dds/topic/IContentFilter.hpp>
 #include <fastdds/dds/topic/IContentFilterFactory.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastrtps/utils/IPLocator.h>
-
-#include <atomic>
-#include <condition_variable>
-#include <cstdio>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -39,7 +39,9 @@ using eprosima::fastrtps::types::ReturnCode_t;
   o.y(v.y());
   return o;
 }
-swarm::Vec2 from_fast(const ::swarmdds::Vec2& v) { return {v.x(), v.y()}; }
+swarm::Vec2 from_fast(const ::swarmdds::Vec2& v) {
+  return {v.x(), v.y()};
+}
 
 ::swarmdds::Waypoint to_fast(const Waypoint& w) {
   ::swarmdds::Waypoint o;
@@ -118,9 +120,11 @@ Sense from_fast(const ::swarmdds::Sense& s) {
   o.oracle_goal = from_fast(s.oracle_goal());
   for (const auto& r : s.resources()) o.resources.push_back({r.id(), from_fast(r.position())});
   for (const auto& n : s.neighbors()) o.neighbors.push_back({from_fast(n.offset())});
-  for (const auto& b : s.beacons()) o.beacons.push_back({b.depot(), from_fast(b.position()), b.radius(), b.open()});
+  for (const auto& b : s.beacons())
+    o.beacons.push_back({b.depot(), from_fast(b.position()), b.radius(), b.open()});
   for (double r : s.proximity()) o.proximity.push_back(r);
-  for (const auto& m : s.manifest()) o.manifest.push_back({m.sender(), {m.pheromones(), m.depot_status()}});
+  for (const auto& m : s.manifest())
+    o.manifest.push_back({m.sender(), {m.pheromones(), m.depot_status()}});
   return o;
 }
 
@@ -234,8 +238,12 @@ DepotStatus from_fast(const ::swarmdds::DepotStatus& d) {
   return o;
 }
 Pose from_fast(const ::swarmdds::Pose& p) {
-  return {p.tick(), p.body(), from_fast(p.position()), p.heading(),
-          wire_enum<Activity>(p.activity()), p.carrying()};
+  return {p.tick(),
+          p.body(),
+          from_fast(p.position()),
+          p.heading(),
+          wire_enum<Activity>(p.activity()),
+          p.carrying()};
 }
 
 ::swarmdds::Clock to_fast(const Clock& c) {
@@ -280,7 +288,8 @@ class RadioContentFilter final : public fd::IContentFilter {
   RadioFilter filter_;
 };
 
-using PheromoneFilter = RadioContentFilter<::swarmdds::Pheromone, ::swarmdds::PheromonePubSubType, Pheromone>;
+using PheromoneFilter =
+    RadioContentFilter<::swarmdds::Pheromone, ::swarmdds::PheromonePubSubType, Pheromone>;
 using DepotStatusFilter =
     RadioContentFilter<::swarmdds::DepotStatus, ::swarmdds::DepotStatusPubSubType, DepotStatus>;
 
@@ -368,22 +377,36 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
       sense_writers_[b] = make_writer(topic(sense_topic(b), "swarmdds::Sense"), wq_sense);
     for (BodyKey b : spec.sense_readers)
       sense_readers_.push_back(make_reader(topic(sense_topic(b), "swarmdds::Sense"), rq_sense));
-    if (spec.write_commands) command_writer_ = make_writer(topic(kCommandTopic, "swarmdds::Command"), wq_command);
-    if (spec.read_commands) command_reader_ = make_reader(topic(kCommandTopic, "swarmdds::Command"), rq_command);
-    if (spec.write_visits) visit_writer_ = make_writer(topic(kVisitTopic, "swarmdds::Pheromone"), qos_radio());
-    if (spec.read_visits) visit_reader_ = make_reader(filtered(kVisitTopic, "swarmdds::Pheromone"), rqos_radio());
-    if (spec.write_replies) reply_writer_ = make_writer(topic(kReplyTopic, "swarmdds::Pheromone"), qos_radio());
-    if (spec.read_replies) reply_reader_ = make_reader(filtered(kReplyTopic, "swarmdds::Pheromone"), rqos_radio());
+    if (spec.write_commands)
+      command_writer_ = make_writer(topic(kCommandTopic, "swarmdds::Command"), wq_command);
+    if (spec.read_commands)
+      command_reader_ = make_reader(topic(kCommandTopic, "swarmdds::Command"), rq_command);
+    if (spec.write_visits)
+      visit_writer_ = make_writer(topic(kVisitTopic, "swarmdds::Pheromone"), qos_radio());
+    if (spec.read_visits)
+      visit_reader_ = make_reader(filtered(kVisitTopic, "swarmdds::Pheromone"), rqos_radio());
+    if (spec.write_replies)
+      reply_writer_ = make_writer(topic(kReplyTopic, "swarmdds::Pheromone"), qos_radio());
+    if (spec.read_replies)
+      reply_reader_ = make_reader(filtered(kReplyTopic, "swarmdds::Pheromone"), rqos_radio());
     if (spec.write_depot_status)
-      status_writer_ = make_writer(topic(kDepotStatusTopic, "swarmdds::DepotStatus"), realtime(qos_radio()));
+      status_writer_ =
+          make_writer(topic(kDepotStatusTopic, "swarmdds::DepotStatus"), realtime(qos_radio()));
     if (spec.read_depot_status)
-      status_reader_ = make_reader(filtered(kDepotStatusTopic, "swarmdds::DepotStatus"), realtime(rqos_radio()));
-    if (spec.write_pose) pose_writer_ = make_writer(topic(kPoseTopic, "swarmdds::Pose"), qos_pose());
-    if (spec.read_pose) pose_reader_ = make_reader(topic(kPoseTopic, "swarmdds::Pose"), rqos_pose());
-    if (spec.write_clock) clock_writer_ = make_writer(topic(kClockTopic, "swarmdds::Clock"), qos_clock());
-    if (spec.read_clock) clock_reader_ = make_reader(topic(kClockTopic, "swarmdds::Clock"), rqos_clock());
-    if (spec.write_alive) alive_writer_ = make_writer(topic(kAliveTopic, "swarmdds::Pose"), qos_alive());
-    if (spec.read_alive) alive_reader_ = make_reader(topic(kAliveTopic, "swarmdds::Pose"), rqos_alive());
+      status_reader_ =
+          make_reader(filtered(kDepotStatusTopic, "swarmdds::DepotStatus"), realtime(rqos_radio()));
+    if (spec.write_pose)
+      pose_writer_ = make_writer(topic(kPoseTopic, "swarmdds::Pose"), qos_pose());
+    if (spec.read_pose)
+      pose_reader_ = make_reader(topic(kPoseTopic, "swarmdds::Pose"), rqos_pose());
+    if (spec.write_clock)
+      clock_writer_ = make_writer(topic(kClockTopic, "swarmdds::Clock"), qos_clock());
+    if (spec.read_clock)
+      clock_reader_ = make_reader(topic(kClockTopic, "swarmdds::Clock"), rqos_clock());
+    if (spec.write_alive)
+      alive_writer_ = make_writer(topic(kAliveTopic, "swarmdds::Pose"), qos_alive());
+    if (spec.read_alive)
+      alive_reader_ = make_reader(topic(kAliveTopic, "swarmdds::Pose"), rqos_alive());
   }
 
   ~FastPort() override {
@@ -393,20 +416,33 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
 
   void write(const Sense& s) override {
     auto it = sense_writers_.find(s.body);
-    if (it == sense_writers_.end()) throw std::logic_error("no Sense writer for " + body_name(s.body));
+    if (it == sense_writers_.end())
+      throw std::logic_error("no Sense writer for " + body_name(s.body));
     auto x = to_fast(s);
     it->second->write(&x);
   }
-  void write(const Command& c) override { auto x = to_fast(c); command_writer_->write(&x); }
+  void write(const Command& c) override {
+    auto x = to_fast(c);
+    command_writer_->write(&x);
+  }
   void write(const Pheromone& p) override {
     fd::DataWriter* w = p.kind == PheromoneKind::kVisit ? visit_writer_ : reply_writer_;
     if (w == nullptr) throw std::logic_error("no writer for this kind of Pheromone");
     auto x = to_fast(p);
     w->write(&x);
   }
-  void write(const DepotStatus& d) override { auto x = to_fast(d); status_writer_->write(&x); }
-  void write(const Pose& p) override { auto x = to_fast(p); pose_writer_->write(&x); }
-  void write(const Clock& c) override { auto x = to_fast(c); clock_writer_->write(&x); }
+  void write(const DepotStatus& d) override {
+    auto x = to_fast(d);
+    status_writer_->write(&x);
+  }
+  void write(const Pose& p) override {
+    auto x = to_fast(p);
+    pose_writer_->write(&x);
+  }
+  void write(const Clock& c) override {
+    auto x = to_fast(c);
+    clock_writer_->write(&x);
+  }
   void write_alive(const Pose& p) override {
     if (alive_writer_ == nullptr) throw std::logic_error("no liveliness-token writer");
     auto x = to_fast(p);
@@ -421,10 +457,14 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
       lost_handles_.clear();
     }
     for (auto* r : sense_readers_) take<::swarmdds::Sense>(r, out.senses, &out.sense_from);
-    if (command_reader_) take<::swarmdds::Command>(command_reader_, out.commands, &out.command_from);
-    if (visit_reader_) take<::swarmdds::Pheromone>(visit_reader_, out.pheromones, &out.pheromone_from);
-    if (reply_reader_) take<::swarmdds::Pheromone>(reply_reader_, out.pheromones, &out.pheromone_from);
-    if (status_reader_) take<::swarmdds::DepotStatus>(status_reader_, out.depot_status, &out.status_from);
+    if (command_reader_)
+      take<::swarmdds::Command>(command_reader_, out.commands, &out.command_from);
+    if (visit_reader_)
+      take<::swarmdds::Pheromone>(visit_reader_, out.pheromones, &out.pheromone_from);
+    if (reply_reader_)
+      take<::swarmdds::Pheromone>(reply_reader_, out.pheromones, &out.pheromone_from);
+    if (status_reader_)
+      take<::swarmdds::DepotStatus>(status_reader_, out.depot_status, &out.status_from);
     if (pose_reader_) take<::swarmdds::Pose>(pose_reader_, out.poses, nullptr);
     if (clock_reader_) take<::swarmdds::Clock>(clock_reader_, out.clocks, &out.clock_from);
     if (alive_reader_) take<::swarmdds::Pose>(alive_reader_, out.alive, &out.alive_from);
@@ -453,28 +493,33 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     s.incompatible_qos = incompatible_.load();
     for (auto* w : writers_) {
       fd::PublicationMatchedStatus st;
-      if (w->get_publication_matched_status(st) == ReturnCode_t::RETCODE_OK) s.matched_readers += st.current_count;
+      if (w->get_publication_matched_status(st) == ReturnCode_t::RETCODE_OK)
+        s.matched_readers += st.current_count;
     }
     for (auto* r : readers_) {
       fd::SubscriptionMatchedStatus st;
-      if (r->get_subscription_matched_status(st) == ReturnCode_t::RETCODE_OK) s.matched_writers += st.current_count;
+      if (r->get_subscription_matched_status(st) == ReturnCode_t::RETCODE_OK)
+        s.matched_writers += st.current_count;
     }
     return s;
   }
 
   // Listener callbacks, on Fast DDS's threads.
   void on_data_available(fd::DataReader*) override { notify(); }
-  void on_liveliness_changed(fd::DataReader* reader, const fd::LivelinessChangedStatus& st) override {
+  void on_liveliness_changed(fd::DataReader* reader,
+                             const fd::LivelinessChangedStatus& st) override {
     if (reader == alive_reader_ && st.not_alive_count_change > 0) {
       std::lock_guard<std::mutex> lock(mu_);
       lost_handles_.push_back(st.last_publication_handle);
     }
     notify();
   }
-  void on_requested_incompatible_qos(fd::DataReader*, const fd::RequestedIncompatibleQosStatus&) override {
+  void on_requested_incompatible_qos(fd::DataReader*,
+                                     const fd::RequestedIncompatibleQosStatus&) override {
     ++incompatible_;
   }
-  void on_offered_incompatible_qos(fd::DataWriter*, const fd::OfferedIncompatibleQosStatus&) override {
+  void on_offered_incompatible_qos(fd::DataWriter*,
+                                   const fd::OfferedIncompatibleQosStatus&) override {
     ++incompatible_;
   }
 
@@ -498,9 +543,10 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
 
   fd::TopicDescription* filtered(const std::string& name, const char* type) {
     fd::Topic* base = topic(name, type);
-    auto* cft = participant_->create_contentfilteredtopic(name + "_in_range_" + spec_.name, base, "range",
-                                                          filter_params(filter_), kFilterClass);
-    if (cft == nullptr) throw std::runtime_error("Fast DDS: cannot create the range filter on " + name);
+    auto* cft = participant_->create_contentfilteredtopic(
+        name + "_in_range_" + spec_.name, base, "range", filter_params(filter_), kFilterClass);
+    if (cft == nullptr)
+      throw std::runtime_error("Fast DDS: cannot create the range filter on " + name);
     filtered_topics_.push_back(cft);
     return cft;
   }
@@ -521,8 +567,8 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     q.resource_limits().max_samples = 0;
   }
   void reliability(fd::DataWriterQos& q) const {
-    q.reliability().kind = spec_.best_effort_writers ? fd::BEST_EFFORT_RELIABILITY_QOS
-                                                     : fd::RELIABLE_RELIABILITY_QOS;
+    q.reliability().kind =
+        spec_.best_effort_writers ? fd::BEST_EFFORT_RELIABILITY_QOS : fd::RELIABLE_RELIABILITY_QOS;
   }
   // Sense and the radio topics keep their last samples for late joiners (transient local): a
   // discovery probe written once reaches every reader that matches later.
@@ -561,7 +607,8 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     // A sent sample stays "underway" (NACKs for it ignored) for half the repair period: the
     // default 0 wakes the event thread for every sample to every reliable reader, and each
     // expiry wakes it once per reader.
-    q.reliable_writer_qos().times.nackSupressionDuration = eprosima::fastrtps::Duration_t(repair_s / 2);
+    q.reliable_writer_qos().times.nackSupressionDuration =
+        eprosima::fastrtps::Duration_t(repair_s / 2);
     // A NACK is answered at once (the default waits 5 ms to merge NACKs from several readers).
     q.reliable_writer_qos().times.nackResponseDelay = eprosima::fastrtps::Duration_t(0, 0);
     q.history().kind = fd::KEEP_LAST_HISTORY_QOS;
@@ -595,7 +642,8 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     fd::DataWriterQos q = qos_volatile();
     q.history().depth = 1;
     q.liveliness().kind = fd::MANUAL_BY_TOPIC_LIVELINESS_QOS;
-    q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 1000.0);
+    q.liveliness().lease_duration =
+        eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 1000.0);
     q.liveliness().announcement_period =
         eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 4000.0);
     return q;
@@ -605,7 +653,8 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     q.history().kind = fd::KEEP_LAST_HISTORY_QOS;
     q.history().depth = 1;
     q.liveliness().kind = fd::MANUAL_BY_TOPIC_LIVELINESS_QOS;
-    q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 1000.0);
+    q.liveliness().lease_duration =
+        eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 1000.0);
     return q;
   }
   fd::DataWriterQos qos_radio() const {
@@ -646,16 +695,20 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
   }
 
   fd::DataWriter* make_writer(fd::Topic* t, const fd::DataWriterQos& q) {
-    fd::DataWriter* w = publisher_->create_datawriter(t, q, this, fd::StatusMask::offered_incompatible_qos());
-    if (w == nullptr) throw std::runtime_error("Fast DDS: cannot create a writer on " + t->get_name());
+    fd::DataWriter* w =
+        publisher_->create_datawriter(t, q, this, fd::StatusMask::offered_incompatible_qos());
+    if (w == nullptr)
+      throw std::runtime_error("Fast DDS: cannot create a writer on " + t->get_name());
     writers_.push_back(w);
     return w;
   }
   fd::DataReader* make_reader(fd::TopicDescription* t, const fd::DataReaderQos& q) {
-    fd::StatusMask mask = fd::StatusMask::data_available() << fd::StatusMask::liveliness_changed()
-                                                          << fd::StatusMask::requested_incompatible_qos();
+    fd::StatusMask mask = fd::StatusMask::data_available()
+                          << fd::StatusMask::liveliness_changed()
+                          << fd::StatusMask::requested_incompatible_qos();
     fd::DataReader* r = subscriber_->create_datareader(t, q, this, mask);
-    if (r == nullptr) throw std::runtime_error("Fast DDS: cannot create a reader on " + t->get_name());
+    if (r == nullptr)
+      throw std::runtime_error("Fast DDS: cannot create a reader on " + t->get_name());
     readers_.push_back(r);
     return r;
   }
@@ -673,7 +726,8 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
   // The writer's GUID (16 bytes), folded.
   static WriterId writer_id(const eprosima::fastrtps::rtps::InstanceHandle_t& h) {
     WriterId id = 1469598103934665603ull;  // FNV-1a
-    for (std::size_t i = 0; i < 16; ++i) id = (id ^ static_cast<std::uint8_t>(h.value[i])) * 1099511628211ull;
+    for (std::size_t i = 0; i < 16; ++i)
+      id = (id ^ static_cast<std::uint8_t>(h.value[i])) * 1099511628211ull;
     return id;
   }
 
@@ -700,11 +754,11 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
   std::map<BodyKey, fd::DataWriter*> sense_writers_;
   std::vector<fd::DataReader*> sense_readers_;
   fd::DataWriter *command_writer_ = nullptr, *visit_writer_ = nullptr, *reply_writer_ = nullptr,
-                 *status_writer_ = nullptr,
-                 *pose_writer_ = nullptr, *clock_writer_ = nullptr, *alive_writer_ = nullptr;
+                 *status_writer_ = nullptr, *pose_writer_ = nullptr, *clock_writer_ = nullptr,
+                 *alive_writer_ = nullptr;
   fd::DataReader *command_reader_ = nullptr, *visit_reader_ = nullptr, *reply_reader_ = nullptr,
-                 *status_reader_ = nullptr,
-                 *pose_reader_ = nullptr, *clock_reader_ = nullptr, *alive_reader_ = nullptr;
+                 *status_reader_ = nullptr, *pose_reader_ = nullptr, *clock_reader_ = nullptr,
+                 *alive_reader_ = nullptr;
   std::vector<fd::DataWriter*> writers_;
   std::vector<fd::DataReader*> readers_;
   RadioFilter filter_;
@@ -719,6 +773,8 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
 
 }  // namespace
 
-std::unique_ptr<Port> make_fast_port(const PortSpec& spec) { return std::make_unique<FastPort>(spec); }
+std::unique_ptr<Port> make_fast_port(const PortSpec& spec) {
+  return std::make_unique<FastPort>(spec);
+}
 
 }  // namespace swarm::transport::dds

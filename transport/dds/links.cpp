@@ -14,8 +14,12 @@ namespace {
 
 using Clock_ = std::chrono::steady_clock;
 
-BodyKey sender_of(const Pheromone& p) { return p.sender; }
-BodyKey sender_of(const DepotStatus& d) { return d.depot; }
+BodyKey sender_of(const Pheromone& p) {
+  return p.sender;
+}
+BodyKey sender_of(const DepotStatus& d) {
+  return d.depot;
+}
 
 template <class T>
 void sort_by_sender(std::vector<T>& v) {
@@ -27,7 +31,9 @@ void sort_by_sender(std::vector<T>& v) {
 
 }  // namespace
 
-const char* mode_name(Mode m) { return m == Mode::kLockstep ? "lockstep" : "realtime"; }
+const char* mode_name(Mode m) {
+  return m == Mode::kLockstep ? "lockstep" : "realtime";
+}
 
 bool parse_mode(const std::string& s, Mode& out) {
   if (s == "lockstep") {
@@ -132,8 +138,10 @@ void DdsBodyLink::absorb(Arrivals& a) {
   Rejections& bad = stats_.rejected;
   for (std::size_t k = 0; k < a.clocks.size(); ++k) {
     const Clock& c = a.clocks[k];
-    if (invalid(c)) ++bad.invalid;
-    else if (!world_clock_.accept(0, a.clock_from[k], false, false)) ++bad.forged;
+    if (invalid(c))
+      ++bad.invalid;
+    else if (!world_clock_.accept(0, a.clock_from[k], false, false))
+      ++bad.forged;
     else {
       if (!heard_clock_) joined_running_ = c.phase == RunPhase::kRunning;
       heard_clock_ = true;
@@ -168,11 +176,16 @@ void DdsBodyLink::absorb(Arrivals& a) {
   auto radio_ok = [&](BodyKey sender, bool peer, const char* why_invalid, std::uint32_t tick,
                       WriterBindings& bindings, WriterId writer) {
     const bool hello = tick == kHelloTick;
-    if (!peer) ++bad.unknown;
-    else if (why_invalid) ++bad.invalid;
-    else if (!hello && (tick < consumed_below_ || (newest_tick_ > 0 && tick > newest_tick_ + 64))) ++bad.out_of_time;
-    else if (!bindings.accept(sender, writer, hello, rebind)) ++bad.forged;
-    else return true;
+    if (!peer)
+      ++bad.unknown;
+    else if (why_invalid)
+      ++bad.invalid;
+    else if (!hello && (tick < consumed_below_ || (newest_tick_ > 0 && tick > newest_tick_ + 64)))
+      ++bad.out_of_time;
+    else if (!bindings.accept(sender, writer, hello, rebind))
+      ++bad.forged;
+    else
+      return true;
     return false;
   };
   for (std::size_t k = 0; k < a.pheromones.size(); ++k) {
@@ -227,14 +240,17 @@ void DdsBodyLink::probe() {
   // Backing off: the radio topics are transient local, so a probe also reaches the readers that
   // match later, each with every earlier probe still in the history; repeats only cover losses.
   // At a fixed 1 s, 200 robots' 16 depots alone would send 6,400 a second (2 topics x 200 readers).
-  probe_interval_ = std::clamp(2 * probe_interval_, config_.probe_period, LinkConfig::kProbeBackoff * config_.probe_period);
+  probe_interval_ = std::clamp(2 * probe_interval_, config_.probe_period,
+                               LinkConfig::kProbeBackoff * config_.probe_period);
   hello_radio();
   if (is_depot(self_)) hello_status();
   ++stats_.probes;
-  if (probe_interval_ == LinkConfig::kProbeBackoff * config_.probe_period)  // a slow discovery explains itself
-    std::fprintf(stderr, "%s: discovery: heard %zu/%zu radio peers, %zu/%zu depot beacons, world %s\n",
-                 body_name(self_).c_str(), heard_radio_.size(), radio_peers_.size(), heard_status_.size(),
-                 status_peers_.size(), world_probed_ ? "yes" : "not yet");
+  if (probe_interval_ ==
+      LinkConfig::kProbeBackoff * config_.probe_period)  // a slow discovery explains itself
+    std::fprintf(stderr,
+                 "%s: discovery: heard %zu/%zu radio peers, %zu/%zu depot beacons, world %s\n",
+                 body_name(self_).c_str(), heard_radio_.size(), radio_peers_.size(),
+                 heard_status_.size(), status_peers_.size(), world_probed_ ? "yes" : "not yet");
   if (ready) send_ready();  // again, in case the world missed it
 }
 
@@ -288,7 +304,9 @@ void DdsBodyLink::poll() {
   probe();
 }
 
-void DdsBodyLink::wait(std::chrono::microseconds timeout) { port_->wait(timeout); }
+void DdsBodyLink::wait(std::chrono::microseconds timeout) {
+  port_->wait(timeout);
+}
 
 std::optional<std::uint32_t> DdsBodyLink::newest_sense() const {
   if (senses_.empty()) return std::nullopt;
@@ -309,12 +327,14 @@ bool DdsBodyLink::inbox(const Sense& sense, Inbox& inbox) {
     // where I am now.
     for (auto it = pheromones_.begin(); it != pheromones_.end() && it->first < sense.tick;) {
       for (auto& p : it->second)
-        if (within_range(p.sender_position, sense.radio_position, r)) inbox.pheromones.push_back(std::move(p));
+        if (within_range(p.sender_position, sense.radio_position, r))
+          inbox.pheromones.push_back(std::move(p));
       it = pheromones_.erase(it);
     }
     for (auto it = status_.begin(); it != status_.end() && it->first < sense.tick;) {
       for (auto& d : it->second)
-        if (within_range(d.sender_position, sense.radio_position, r)) inbox.depot_status.push_back(d);
+        if (within_range(d.sender_position, sense.radio_position, r))
+          inbox.depot_status.push_back(d);
       it = status_.erase(it);
     }
   } else if (sense.tick > 0) {
@@ -328,8 +348,10 @@ bool DdsBodyLink::inbox(const Sense& sense, Inbox& inbox) {
     auto& st = status_[prev];
     for (const auto& m : sense.manifest) {
       std::uint32_t have_p = 0, have_s = 0;
-      for (const auto& p : ph) have_p += p.sender == m.sender && within_range(p.sender_position, me, r);
-      for (const auto& d : st) have_s += d.depot == m.sender && within_range(d.sender_position, me, r);
+      for (const auto& p : ph)
+        have_p += p.sender == m.sender && within_range(p.sender_position, me, r);
+      for (const auto& d : st)
+        have_s += d.depot == m.sender && within_range(d.sender_position, me, r);
       if (have_p < m.counts[0] || have_s < m.counts[1]) return false;
     }
     for (auto& p : ph)
@@ -348,8 +370,8 @@ bool DdsBodyLink::inbox(const Sense& sense, Inbox& inbox) {
   return true;
 }
 
-std::optional<FilterBox> next_filter_box(const LinkConfig& config, const std::optional<FilterBox>& current,
-                                         const Vec2& at) {
+std::optional<FilterBox> next_filter_box(const LinkConfig& config,
+                                         const std::optional<FilterBox>& current, const Vec2& at) {
   const double slack = config.filter_slack, half = config.communication_radius + slack;
   // A box on the arena's centre (the origin) that covers the arena is set once, there.
   if (config.arena_half_extent > 0 && half >= config.arena_half_extent) {
@@ -477,9 +499,12 @@ std::vector<BodyKey> DdsWorldLink::poll() {
   // release); a token under a bound body's id from another writer is forged.
   for (std::size_t k = 0; k < scratch_.alive.size(); ++k) {
     const BodyKey body = scratch_.alive[k].body;
-    if (!known_.count(body)) ++bad.unknown;
-    else if (!alive_.accept(body, scratch_.alive_from[k], false, false)) ++bad.forged;
-    else ++tokens_[body];
+    if (!known_.count(body))
+      ++bad.unknown;
+    else if (!alive_.accept(body, scratch_.alive_from[k], false, false))
+      ++bad.forged;
+    else
+      ++tokens_[body];
   }
   settle_rebinds(bad, {&commanders_, &alive_});
   std::vector<BodyKey> lost;
@@ -489,9 +514,13 @@ std::vector<BodyKey> DdsWorldLink::poll() {
   return lost;
 }
 
-void DdsWorldLink::wait(std::chrono::microseconds timeout) { port_->wait(timeout); }
+void DdsWorldLink::wait(std::chrono::microseconds timeout) {
+  port_->wait(timeout);
+}
 
-void DdsWorldLink::announce(const Clock& c) { port_->write(c); }
+void DdsWorldLink::announce(const Clock& c) {
+  port_->write(c);
+}
 
 bool DdsWorldLink::handshake(std::chrono::steady_clock::time_point deadline) {
   auto last = Clock_::now() - config_.probe_period;

@@ -36,7 +36,7 @@ struct LinkConfig {
   // reader to filter out senders beyond the radius, which the exact test drops anyway.
   double arena_half_extent = 0;
   std::chrono::milliseconds repair_period{100};  // PortSpec::repair_period
-  std::uint32_t pose_period_ticks = 32;  // Pose telemetry, 0: never
+  std::uint32_t pose_period_ticks = 32;          // Pose telemetry, 0: never
   std::chrono::milliseconds liveliness_lease{2000};
   std::chrono::milliseconds probe_period{200};  // discovery probes while not all peers are heard
   static constexpr int kProbeBackoff = 16;      // their spacing doubles up to this many periods
@@ -51,8 +51,8 @@ struct FilterBox {
   Vec2 centre;
   double half = 0;
 };
-std::optional<FilterBox> next_filter_box(const LinkConfig& config, const std::optional<FilterBox>& current,
-                                         const Vec2& at);
+std::optional<FilterBox> next_filter_box(const LinkConfig& config,
+                                         const std::optional<FilterBox>& current, const Vec2& at);
 
 // What a link refused to use, by reason (docs/faults.md: bad input).
 struct Rejections {
@@ -149,13 +149,13 @@ class DdsBodyLink final : public BodyLink {
   bool heard_clock_ = false;
   // The world's writers (Sense, Clock) and the radio senders', as bound.
   WriterBindings world_sense_, world_clock_, radio_senders_, status_senders_;
-  std::uint32_t newest_tick_ = 0;    // the newest Sense tick held
+  std::uint32_t newest_tick_ = 0;     // the newest Sense tick held
   std::uint32_t consumed_below_ = 0;  // radio messages stamped earlier were already delivered
 
-  std::map<std::uint32_t, Sense> senses_;                   // by tick
-  std::map<std::uint32_t, Vec2> radio_positions_;            // mine, by tick
-  std::map<std::uint32_t, std::vector<Pheromone>> pheromones_;   // by stamped tick
-  std::map<std::uint32_t, std::vector<DepotStatus>> status_;     // by stamped tick
+  std::map<std::uint32_t, Sense> senses_;                       // by tick
+  std::map<std::uint32_t, Vec2> radio_positions_;               // mine, by tick
+  std::map<std::uint32_t, std::vector<Pheromone>> pheromones_;  // by stamped tick
+  std::map<std::uint32_t, std::vector<DepotStatus>> status_;    // by stamped tick
   std::optional<FilterBox> filter_box_;
   std::uint32_t seq_ = 0;
   Arrivals scratch_;
