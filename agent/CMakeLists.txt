@@ -4,4 +4,4 @@ target_link_libraries(swarm_agent PUBLIC swarm_core)
 
 # swarm-agent: one robot per process.
 add_executable(swarm-agent main.cpp)
-target_link_libraries(swarm-agent PRIVATE swarm_agent swarm_world swarm_dds CLI11::CLI11)
+target_link_libraries(swarm-agent PRIVATE swarm_agent swarm_dds CLI11::CLI11)

@@ -6,7 +6,7 @@
 #include "agent/logic.hpp"
 #include "transport/dds/flags.hpp"
 #include "transport/dds/node.hpp"
-#include "world/layout.hpp"
+#include "core/layout.hpp"
 
 using namespace swarm;
 namespace dds = swarm::transport::dds;
@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   try {
     const Scenario s = load_scenario_file(scenario_path);
     check(s);
-    const world::Layout layout = world::make_layout(s);
+    const Layout layout = make_layout(s);
     if (index >= layout.robots.size()) {
       std::cerr << "swarm-agent: --index " << index << " but the scenario has " << layout.robots.size() << " robots\n";
       return 2;

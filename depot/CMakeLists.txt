@@ -4,4 +4,4 @@ target_link_libraries(swarm_depot PUBLIC swarm_core)
 
 # swarm-depot: one depot per process.
 add_executable(swarm-depot main.cpp)
-target_link_libraries(swarm-depot PRIVATE swarm_depot swarm_world swarm_dds CLI11::CLI11)
+target_link_libraries(swarm-depot PRIVATE swarm_depot swarm_dds CLI11::CLI11)

@@ -26,7 +26,7 @@ struct DepotSiteInfo {
   std::uint32_t depots = 0;  // how many depots the layout has
 };
 
-// From a layout (world::Layout or anything shaped like it). Before ch. 6 depots [0, zones) are
+// From a layout (Layout or anything shaped like it). Before ch. 6 depots [0, zones) are
 // zones and any after them the central depot; in ch. 6 delivery depots carry their route.
 template <class Layout>
 DepotSiteInfo site_info(const Layout& l, std::uint32_t j) {

@@ -6,7 +6,7 @@
 #include "depot/logic.hpp"
 #include "transport/dds/flags.hpp"
 #include "transport/dds/node.hpp"
-#include "world/layout.hpp"
+#include "core/layout.hpp"
 
 using namespace swarm;
 namespace dds = swarm::transport::dds;
@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   try {
     const Scenario s = load_scenario_file(scenario_path);
     check(s);
-    const world::Layout layout = world::make_layout(s);
+    const Layout layout = make_layout(s);
     if (index >= layout.depots.size()) {
       std::cerr << "swarm-depot: --index " << index << " but the scenario has " << layout.depots.size() << " depots\n";
       return 2;

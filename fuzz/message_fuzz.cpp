@@ -15,7 +15,7 @@
 #include "core/depot_news.hpp"
 #include "core/validate.hpp"
 #ifdef SWARM_FUZZ_WORLD
-#include "world/layout.hpp"
+#include "core/layout.hpp"
 #include "world/world.hpp"
 #endif
 
@@ -71,7 +71,7 @@ Command any_command(FuzzedDataProvider& in, std::uint32_t bodies) {
 // on.
 struct Arena {
   Scenario s;
-  world::Layout layout;
+  Layout layout;
   Arena() {
     s = default_scenario();
     s.set_algorithm(scenario::MPFA_STATIC);
@@ -82,7 +82,7 @@ struct Arena {
     s.mutable_noise()->set_odometry_error(0.2);
     s.mutable_stop()->set_duration_s(60);
     check(s);
-    layout = world::make_layout(s);
+    layout = make_layout(s);
   }
 };
 #endif

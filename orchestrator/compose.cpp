@@ -8,7 +8,7 @@
 #include "core/messages.hpp"
 #include "orchestrator/launch.hpp"
 #include "transport/dds/config.hpp"
-#include "world/layout.hpp"
+#include "core/layout.hpp"
 
 namespace swarm::orchestrator {
 namespace fs = std::filesystem;
@@ -28,7 +28,7 @@ std::string write_compose(const Scenario& scenario, const ComposeOptions& o, con
     problems.push_back("--subnet: '" + o.subnet + "' is not an a.b.c.0/24 network");
   if (scenario.faults_size() > 0)
     problems.push_back("faults: a compose run has no fault schedule; use docker kill/stop (or swarm launch)");
-  const world::Layout layout = world::make_layout(scenario);
+  const Layout layout = make_layout(scenario);
   if (layout.robots.size() > 150 || layout.depots.size() > 80)
     problems.push_back("robots.count / depots.count: a /24 network holds at most 150 robots and 80 depots");
   if (!problems.empty()) throw ScenarioError(problems);

@@ -46,7 +46,7 @@ std::vector<Scheduled> in_process_schedule(const Scenario& s) {
 RunResult run_in_process(const Scenario& s, const RunOptions& options) {
   check(s);
   const auto t0 = std::chrono::steady_clock::now();
-  const world::Layout layout = world::make_layout(s);
+  const Layout layout = make_layout(s);
   std::vector<Scheduled> schedule = in_process_schedule(s);
   world::WorldOptions wopt;
   wopt.keep_event_lines = options.keep_event_lines || !schedule.empty();

@@ -12,7 +12,7 @@
 #include "core/scenario.hpp"
 #include "orchestrator/checker.hpp"
 #include "transport/inproc_bus.hpp"
-#include "world/layout.hpp"
+#include "core/layout.hpp"
 #include "world/world.hpp"
 
 namespace swarm::orchestrator {
@@ -42,7 +42,7 @@ struct RunResult {
   std::vector<world::RobotView> robots;
   std::vector<DepotView> depots;
   std::vector<Vec2> resources_on_ground;
-  world::Layout layout;
+  Layout layout;
   std::vector<FaultEvent> faults;     // the scenario's schedule, as run
   std::optional<HistoryCheck> check;  // the history checker's verdict (runs with faults or a log)
 };

@@ -31,7 +31,7 @@
 #include "orchestrator/shm.hpp"
 #include "transport/dds/config.hpp"
 #include "transport/dds/node_exit.hpp"
-#include "world/layout.hpp"
+#include "core/layout.hpp"
 
 namespace swarm::orchestrator {
 namespace fs = std::filesystem;
@@ -219,7 +219,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     throw ScenarioError({"--vendor: '" + o.vendor + "' is not fast, cyclone or mixed"});
   if (o.mode != "lockstep" && o.mode != "realtime")
     throw ScenarioError({"--mode: '" + o.mode + "' is not lockstep or realtime"});
-  const world::Layout layout = world::make_layout(scenario);
+  const Layout layout = make_layout(scenario);
   const std::vector<FaultEvent> faults = fault_schedule(scenario);
   {
     std::vector<std::string> problems;

@@ -22,7 +22,7 @@
 #include "orchestrator/interop.hpp"
 #include "orchestrator/launch.hpp"
 #include "orchestrator/report.hpp"
-#include "world/layout.hpp"
+#include "core/layout.hpp"
 #include "world/placement.hpp"
 #include "world/world.hpp"
 
@@ -356,7 +356,7 @@ int cmd_experiment(ExperimentFlags& f) {
 int cmd_check(const std::string& path) {
   Scenario s = load_scenario_file(path);
   check(s);
-  world::make_layout(s);  // the bodies fit where they start (throws PlacementError)
+  make_layout(s);  // the bodies fit where they start (throws PlacementError)
   std::cout << to_yaml(with_effective_parameters(s));
   return 0;
 }
@@ -580,7 +580,7 @@ int main(int argc, char** argv) {
   } catch (const ScenarioError& e) {
     std::cerr << "swarm: " << e.what() << "\n";
     return kExitInvalid;
-  } catch (const world::PlacementError& e) {
+  } catch (const PlacementError& e) {
     std::cerr << "swarm: invalid scenario: " << e.what() << "\n";
     return kExitInvalid;
   } catch (const std::invalid_argument& e) {

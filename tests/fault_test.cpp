@@ -213,7 +213,7 @@ using world::testing::small_scenario;
 
 TEST(WorldFaults, AKilledRobotDropsWhatItCarriesWhereItStands) {
   const Scenario s = small_scenario();
-  world::Layout l = world::make_layout(s);
+  Layout l = make_layout(s);
   world::World probe(s, l);
   const Vec2 r0 = probe.resources()[0].position;
   l.robots[0].position = r0 + Vec2(0.05, 0);
@@ -252,11 +252,11 @@ TEST(WorldFaults, AKilledRobotDropsWhatItCarriesWhereItStands) {
 
 TEST(WorldFaults, ADeadDepotTakesNoDeliveryAndTheRobotKeepsItsLoad) {
   Scenario s = small_scenario();
-  world::Layout l = world::make_layout(s);
+  Layout l = make_layout(s);
   world::World probe(s, l);
   // Robot 0 starts beside resource 0, picks it up and drives into zone 0.
   const Vec2 zone = l.depots[0].position;
-  world::Layout l2 = l;
+  Layout l2 = l;
   l2.robots[0].position = probe.resources()[0].position + Vec2(0.05, 0);
   world::World w2(s, l2);
   const std::size_t depot0 = w2.robot_count();

@@ -18,7 +18,7 @@ TEST(Manifest, EqualsWhatTheBusDeliversEveryTick) {
   s.mutable_stop()->set_duration_s(240);
   s.mutable_parameters()->set_rate_of_laying_pheromone(0);  // plenty of radio traffic
   s.mutable_radio()->set_communication_radius_m(3.0);       // depots hear robots not at them
-  const world::Layout layout = world::make_layout(s);
+  const Layout layout = make_layout(s);
   world::WorldOptions opt;
   opt.radio_manifests = true;
   world::World w(s, layout, opt);

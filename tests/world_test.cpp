@@ -9,7 +9,7 @@
 #include <random>
 
 #include "tests/world_helpers.hpp"
-#include "world/layout.hpp"
+#include "core/layout.hpp"
 #include "world/physics.hpp"
 #include "world/placement.hpp"
 

@@ -1,5 +1,5 @@
 # world/: ground truth (Bullet bodies, resources, sensing, arbitration, metrics, invariants).
-add_library(swarm_world STATIC world.cpp physics.cpp grid_broadphase.cpp resources.cpp placement.cpp layout.cpp
+add_library(swarm_world STATIC world.cpp physics.cpp grid_broadphase.cpp resources.cpp placement.cpp
             event_log.cpp summary.cpp)
 target_link_libraries(swarm_world PUBLIC swarm_core nlohmann_json::nlohmann_json PRIVATE bullet_float64)
 

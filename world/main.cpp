@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
     check(s);
     dds::install_stop_handler();
     std::signal(SIGPIPE, SIG_IGN);  // the launcher's clock pipe may close first
-    const world::Layout layout = world::make_layout(s);
+    const Layout layout = make_layout(s);
     world::WorldOptions wopt;
     wopt.radio_manifests = mode == dds::Mode::kLockstep;
     wopt.keep_event_lines = !events_path.empty();

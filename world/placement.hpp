@@ -7,15 +7,10 @@
 
 #include "core/rng.hpp"
 #include "core/scenario.hpp"
-#include "world/layout.hpp"
+#include "core/layout.hpp"
 #include "core/spatial_grid.hpp"
 
 namespace swarm::world {
-
-class PlacementError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // Accepts positions that are inside the usable area, at least two radii from every placed
 // resource and clear of every collection zone (the research code's IsOutOfBounds rules).

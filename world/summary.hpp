@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/scenario.hpp"
-#include "world/layout.hpp"
+#include "core/layout.hpp"
 #include "world/world.hpp"
 
 namespace swarm::world {

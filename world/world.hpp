@@ -13,7 +13,7 @@
 #include "core/rng.hpp"
 #include "core/scenario.hpp"
 #include "world/event_log.hpp"
-#include "world/layout.hpp"
+#include "core/layout.hpp"
 #include "world/physics.hpp"
 #include "world/resources.hpp"
 

@@ -1,13 +1,15 @@
-// Where things stand at tick 0: arena, collection zones and robot start poses.
+// Where things stand at tick 0: arena, collection zones and robot start poses. Pure: the world,
+// the bodies and the launcher all lay a scenario out the same way.
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include "core/geometry.hpp"
 #include "core/scenario.hpp"
 
-namespace swarm::world {
+namespace swarm {
 
 // A zone takes searching robots' deliveries. Only depots deliver to a hub (ch. 6) or to a
 // central depot (mpfa_central, ch. 6). A delivery depot carries resources between zones.
@@ -41,6 +43,12 @@ struct RobotStart {
   Rect region;
 };
 
+// The bodies do not fit where the scenario puts them (start rings, resources): says what.
+class PlacementError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 struct Layout {
   Rect arena;
   Rect forage_area;  // arena minus the forage inset: where robots aim
@@ -63,4 +71,4 @@ Layout make_layout(const Scenario& s);
 // Centres of a near-square grid of `count` equal cells filling `area`.
 std::vector<Vec2> uniform_positions(std::uint32_t count, const Rect& area);
 
-}  // namespace swarm::world
+}  // namespace swarm

@@ -1,5 +1,5 @@
 // Depot layouts (uniform grid, explicit, CPFA central nest) and robot start rings.
-#include "world/layout.hpp"
+#include "core/layout.hpp"
 
 #include <cmath>
 #include <optional>
@@ -9,9 +9,8 @@
 #include "core/rng.hpp"
 #include "core/spatial_grid.hpp"
 #include "core/transport_network.hpp"
-#include "world/placement.hpp"
 
-namespace swarm::world {
+namespace swarm {
 
 std::vector<Vec2> uniform_positions(std::uint32_t count, const Rect& area) {
   std::vector<Vec2> out;
@@ -304,4 +303,4 @@ Layout make_layout(const Scenario& s) {
   return l;
 }
 
-}  // namespace swarm::world
+}  // namespace swarm
