@@ -5,10 +5,11 @@
 #include <sstream>
 #include <vector>
 
+#include "core/layout.hpp"
 #include "core/messages.hpp"
 #include "orchestrator/launch.hpp"
 #include "transport/dds/config.hpp"
-#include "core/layout.hpp"
+#include "transport/dds/process_args.hpp"
 
 namespace swarm::orchestrator {
 namespace fs = std::filesystem;
@@ -34,23 +35,37 @@ std::string write_compose(const Scenario& scenario, const ComposeOptions& o, con
   if (!problems.empty()) throw ScenarioError(problems);
   const std::string prefix = net.substr(0, last_dot + 1);
 
+  namespace dds = transport::dds;
   struct Service {
-    std::string name, exe, ip, vendor;
-    std::vector<std::string> extra;
+    std::string name, ip;
+    dds::ProcessArgs args;
+  };
+  // What each container's process starts with; `slot` fixes its vendor in a mixed swarm.
+  auto args_of = [&](dds::Role role, std::size_t slot) {
+    auto a = dds::ProcessArgs::of(role);
+    dds::parse_vendor(vendor_of(o.vendor, slot), a.vendor);
+    dds::parse_mode(o.mode, a.mode);
+    a.scenario = "/run/swarm/scenario.yaml";
+    a.domain = o.domain;
+    a.ready_timeout_s = role == dds::Role::kWorld ? o.ready_timeout_s : o.ready_timeout_s + 30;
+    return a;
   };
   std::vector<Service> services;
   std::size_t k = 0;
-  services.push_back({"world", "swarm-world", prefix + "10", vendor_of(o.vendor, k++),
-                      {"--result", "/run/swarm/result.json", "--events", "/run/swarm/events.log", "--ready-timeout",
-                       std::to_string(o.ready_timeout_s)}});
-  for (std::uint32_t i = 0; i < layout.robots.size(); ++i)
-    services.push_back({body_name(robot_key(i)), "swarm-agent", prefix + std::to_string(100 + i),
-                        vendor_of(o.vendor, k++),
-                        {"--index", std::to_string(i), "--ready-timeout", std::to_string(o.ready_timeout_s + 30)}});
-  for (std::uint32_t j = 0; j < layout.depots.size(); ++j)
-    services.push_back({body_name(depot_key(j)), "swarm-depot", prefix + std::to_string(20 + j),
-                        vendor_of(o.vendor, k++),
-                        {"--index", std::to_string(j), "--ready-timeout", std::to_string(o.ready_timeout_s + 30)}});
+  auto world = args_of(dds::Role::kWorld, k++);
+  world.result = "/run/swarm/result.json";
+  world.events = "/run/swarm/events.log";
+  services.push_back({"world", prefix + "10", world});
+  for (std::uint32_t i = 0; i < layout.robots.size(); ++i) {
+    auto robot = args_of(dds::Role::kRobot, k++);
+    robot.index = i;
+    services.push_back({body_name(robot_key(i)), prefix + std::to_string(100 + i), robot});
+  }
+  for (std::uint32_t j = 0; j < layout.depots.size(); ++j) {
+    auto depot = args_of(dds::Role::kDepot, k++);
+    depot.index = j;
+    services.push_back({body_name(depot_key(j)), prefix + std::to_string(20 + j), depot});
+  }
 
   const fs::path run = fs::path(dir) / "run";
   fs::create_directories(run);
@@ -82,9 +97,8 @@ std::string write_compose(const Scenario& scenario, const ComposeOptions& o, con
     y << "  " << s.name << ":\n"
       << "    image: " << o.image << "\n"
       << "    hostname: " << s.name << "\n"
-      << "    command: [\"" << s.exe << "\", \"--scenario\", \"/run/swarm/scenario.yaml\", \"--vendor\", \"" << s.vendor
-      << "\", \"--domain\", \"" << o.domain << "\", \"--mode\", \"" << o.mode << "\"";
-    for (const auto& a : s.extra) y << ", \"" << a << "\"";
+      << "    command: [\"" << dds::executable_of(s.args.role) << "\"";
+    for (const auto& a : s.args.to_argv()) y << ", \"" << a << "\"";
     y << "]\n"
       << "    environment:\n"
       << "      FASTRTPS_DEFAULT_PROFILES_FILE: /run/swarm/dds/" << s.name << "/fastdds.xml\n"

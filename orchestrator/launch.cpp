@@ -5,6 +5,7 @@
 #include <fcntl.h>
 #include <sched.h>
 #include <signal.h>
+#include <spdlog/spdlog.h>
 #include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -20,18 +21,19 @@
 #include <map>
 #include <optional>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 #include <thread>
 
 #include "core/faults.hpp"
+#include "core/layout.hpp"
 #include "core/messages.hpp"
 #include "orchestrator/checker.hpp"
 #include "orchestrator/netns.hpp"
 #include "orchestrator/shm.hpp"
 #include "transport/dds/config.hpp"
 #include "transport/dds/node_exit.hpp"
-#include "core/layout.hpp"
+#include "transport/dds/process_args.hpp"
+#include "transport/dds/process_records.hpp"
 
 namespace swarm::orchestrator {
 namespace fs = std::filesystem;
@@ -54,34 +56,6 @@ struct Child {
   int restarts = 0;
   int host = -1;                 // --netns: the host (namespace) it runs in
   std::vector<std::string> env;  // NAME=VALUE: its DDS configuration
-};
-
-// The world's clock as its --clock-fd lines tell it: the tick, and which robots carry.
-struct WorldClock {
-  int fd = -1;
-  std::string partial;
-  std::uint32_t tick = 0;
-  std::vector<std::uint32_t> carrying;
-  void read_lines() {
-    char buf[4096];
-    ssize_t n;
-    while (fd >= 0 && (n = read(fd, buf, sizeof buf)) > 0)
-      partial.append(buf, static_cast<std::size_t>(n));
-    std::size_t start = 0, nl;
-    while ((nl = partial.find('\n', start)) != std::string::npos) {
-      std::istringstream line(partial.substr(start, nl - start));
-      std::string word;
-      std::uint32_t t = 0;
-      if (line >> word >> t && word == "tick") {
-        tick = t;
-        carrying.clear();
-        line >> word;  // "carrying"
-        for (std::uint32_t i; line >> i;) carrying.push_back(i);
-      }
-      start = nl + 1;
-    }
-    partial.erase(0, start);
-  }
 };
 
 std::string self_dir() {
@@ -160,6 +134,16 @@ std::string shortest_seconds(double s) {
   char b[32];
   std::snprintf(b, sizeof b, "%.2f", s);
   return b;
+}
+
+// The last `n` non-empty lines of a file (none if it cannot be read).
+std::vector<std::string> last_lines(const std::string& path, std::size_t n) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) lines.push_back(line);
+  if (lines.size() > n) lines.erase(lines.begin(), lines.end() - static_cast<std::ptrdiff_t>(n));
+  return lines;
 }
 
 std::string describe(int status) {
@@ -274,11 +258,9 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     int low = 32768, high = 60999;
     std::ifstream("/proc/sys/net/ipv4/ip_local_port_range") >> low >> high;
     if (top >= low)
-      std::fprintf(
-          stderr,
-          "swarm launch: warning: domain %d uses UDP ports up to %d, inside the ephemeral range "
-          "(%d-%d): a process whose port another socket holds will fail; domains up to %d stay "
-          "below\n",
+      spdlog::warn(
+          "domain {} uses UDP ports up to {}, inside the ephemeral range ({}-{}): a process "
+          "whose port another socket holds will fail; domains up to {} stay below",
           domain, top, low, high,
           (low - 1 - (transport::dds::discovery_port(net, 0, processes) + 1)) / net.domain_gain);
   }
@@ -347,32 +329,39 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   // The world tells its simulated clock on a pipe: faults are scheduled in simulated seconds.
   int clock_pipe[2] = {-1, -1};
   if (pipe2(clock_pipe, O_CLOEXEC) != 0) throw std::runtime_error("cannot create the clock pipe");
-  WorldClock clock;
-  clock.fd = clock_pipe[0];
-  fcntl(clock.fd, F_SETFL, fcntl(clock.fd, F_GETFL) | O_NONBLOCK);
-  auto common = [&](const std::string& vendor) {
-    return std::vector<std::string>{"--scenario",  dir + "/scenario.yaml",   "--vendor", vendor,
-                                    "--domain",    std::to_string(domain),   "--mode",   o.mode,
-                                    "--repair-ms", std::to_string(repair_ms)};
+  transport::dds::ClockReader clock(clock_pipe[0]);
+  fcntl(clock.fd(), F_SETFL, fcntl(clock.fd(), F_GETFL) | O_NONBLOCK);
+  // What a child starts with: the run's shared settings, then its role's own.
+  namespace dds = transport::dds;
+  auto process_args = [&](dds::Role role, const std::string& name, std::size_t slot) {
+    auto a = dds::ProcessArgs::of(role);
+    dds::parse_vendor(role == dds::Role::kRogue ? o.rogue_vendor : vendor_of(o.vendor, slot),
+                      a.vendor);
+    dds::parse_mode(o.mode, a.mode);
+    a.scenario = dir + "/scenario.yaml";
+    a.domain = domain;
+    a.repair_ms = repair_ms;
+    a.ready_timeout_s = role == dds::Role::kWorld ? o.ready_timeout_s : o.ready_timeout_s + 30;
+    if (role != dds::Role::kWorld) a.counters = dir + "/" + name + ".counters.json";
+    a.log_level = o.log_level;
+    a.log_file = dir + "/" + name + ".log";
+    return a;
   };
   // `slot`: the process's place in the order world, robots, depots, which fixes its vendor in a
   // mixed swarm and its host with --netns, whatever order the processes start in.
-  auto start = [&](const std::string& exe, const std::string& name, std::vector<std::string> extra,
-                   std::size_t slot, pid_t group) {
-    const std::string vendor = exe == "swarm-rogue" ? o.rogue_vendor : vendor_of(o.vendor, slot);
-    std::vector<std::string> argv{bin + "/" + exe};
-    if (exe != "swarm-rogue")
-      for (auto& a : common(vendor)) argv.push_back(a);
-    for (auto& a : extra) argv.push_back(a);
+  auto start = [&](const dds::ProcessArgs& a, const std::string& name, std::size_t slot,
+                   pid_t group) {
+    std::vector<std::string> argv{bin + "/" + dds::executable_of(a.role)};
+    for (auto& x : a.to_argv()) argv.push_back(x);
     Child c;
     c.name = name;
-    c.vendor = vendor;
+    c.vendor = dds::vendor_name(a.vendor);
     c.running = true;
     c.argv = argv;
     const int h = host_of(slot);
     c.host = h;
     c.env = h >= 0 ? host_env[h] : scoped ? scoped_env.at(name) : std::vector<std::string>{};
-    c.pid = spawn(argv, group, dir + "/" + name + ".log", name == "world" ? clock_pipe[1] : -1,
+    c.pid = spawn(argv, group, dir + "/" + name + ".stderr", name == "world" ? clock_pipe[1] : -1,
                   h >= 0 ? hosts->fd(h) : -1, c.env);
     children.push_back(c);
     return c.pid;
@@ -389,11 +378,12 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   nlohmann::json result;
   pid_t group = 0;
   try {
-    group = start("swarm-world", "world",
-                  {"--result", dir + "/result.json", "--ready-timeout",
-                   std::to_string(o.ready_timeout_s), "--events", dir + "/events.log", "--clock-fd",
-                   "3", "--realtime-priority", std::to_string(o.world_fifo_priority)},
-                  0, 0);
+    auto world = process_args(dds::Role::kWorld, "world", 0);
+    world.result = dir + "/result.json";
+    world.events = dir + "/events.log";
+    world.clock_fd = 3;  // spawn() puts the clock pipe there
+    world.realtime_priority = o.world_fifo_priority;
+    group = start(world, "world", 0, 0);
     close(clock_pipe[1]);
     clock_pipe[1] = -1;
     const auto gap = std::chrono::duration<double>(1.0 / std::max(1.0, o.start_rate));
@@ -404,16 +394,18 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     // Depots before robots: the world and the depots discover everyone, so each robot that starts
     // then adds its own few pairings to a settled swarm, instead of every depot meeting every robot
     // at once when the depots come last.
-    for (std::uint32_t j = 0; j < layout.depots.size(); ++j, pace())
-      start(
-          "swarm-depot", body_name(depot_key(j)),
-          {"--index", std::to_string(j), "--ready-timeout", std::to_string(o.ready_timeout_s + 30)},
-          1 + layout.robots.size() + j, group);
-    for (std::uint32_t i = 0; i < layout.robots.size(); ++i, pace())
-      start(
-          "swarm-agent", body_name(robot_key(i)),
-          {"--index", std::to_string(i), "--ready-timeout", std::to_string(o.ready_timeout_s + 30)},
-          1 + i, group);
+    for (std::uint32_t j = 0; j < layout.depots.size(); ++j, pace()) {
+      const std::string name = body_name(depot_key(j));
+      auto depot = process_args(dds::Role::kDepot, name, 1 + layout.robots.size() + j);
+      depot.index = j;
+      start(depot, name, 1 + layout.robots.size() + j, group);
+    }
+    for (std::uint32_t i = 0; i < layout.robots.size(); ++i, pace()) {
+      const std::string name = body_name(robot_key(i));
+      auto robot = process_args(dds::Role::kRobot, name, 1 + i);
+      robot.index = i;
+      start(robot, name, 1 + i, group);
+    }
   } catch (const std::exception& e) {
     failure = e.what();
   }
@@ -436,13 +428,13 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     if (world_stopped)
       return world_stopped->first +
              hz * std::chrono::duration<double>(SteadyClock::now() - world_stopped->second).count();
-    return clock.tick;
+    return clock.latest().tick;
   };
   auto apply_fault = [&](const FaultEvent& f) -> bool {  // false: not yet (no robot carries)
     std::string name = f.target.name();
     if (f.target.kind == FaultTarget::kRobot && f.target.index == FaultTarget::kCarrying) {
       name.clear();
-      for (std::uint32_t i : clock.carrying) {
+      for (std::uint32_t i : clock.latest().carrying) {
         const Child* c = child(body_name(robot_key(i)));
         if (c != nullptr && c->running && !c->faulted && !c->stopped) {
           name = c->name;
@@ -476,7 +468,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
         case FaultAction::kStop:
           c->stopped = true;
           kill(c->pid, SIGSTOP);
-          if (name == "world") world_stopped = {clock.tick, SteadyClock::now()};
+          if (name == "world") world_stopped = {clock.latest().tick, SteadyClock::now()};
           break;
         case FaultAction::kCont:
           c->stopped = false;
@@ -492,7 +484,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
           ++c->restarts;
           c->stopped = false;
           c->faulted = false;
-          c->pid = spawn(c->argv, group, dir + "/" + c->name + ".log", -1,
+          c->pid = spawn(c->argv, group, dir + "/" + c->name + ".stderr", -1,
                          c->host >= 0 ? hosts->fd(c->host) : -1, c->env);
           a.note = "new pid " + std::to_string(c->pid);
           break;
@@ -501,9 +493,9 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
           break;
       }
     }
-    std::fprintf(stderr, "swarm launch: fault %s:%s at %.2f s simulated (%.2f s wall)%s%s\n",
-                 fault_action_name(f.action), name.c_str(), a.tick / hz, a.wall_s,
-                 a.note.empty() ? "" : ": ", a.note.c_str());
+    spdlog::info("fault {}:{} at {:.2f} s simulated ({:.2f} s wall){}{}",
+                 fault_action_name(f.action), name, a.tick / hz, a.wall_s,
+                 a.note.empty() ? "" : ": ", a.note);
     applied.push_back(a);
     return true;
   };
@@ -514,13 +506,12 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     FaultEvent f;
     f.action = FaultAction::kKill;
     if (auto t = parse_fault_target(c.name)) f.target = *t;
-    f.at_s = clock.tick / hz;
-    applied.push_back({f, c.name, clock.tick,
+    f.at_s = clock.latest().tick / hz;
+    applied.push_back({f, c.name, clock.latest().tick,
                        std::chrono::duration<double>(SteadyClock::now() - t0).count(), c.pid,
                        "external: " + describe(status)});
-    std::fprintf(stderr, "swarm launch: %s was killed from outside (%s) at %.2f s simulated%s\n",
-                 c.name.c_str(), describe(status).c_str(), f.at_s,
-                 c.name == "world" ? "" : ": the run goes on");
+    spdlog::warn("{} was killed from outside ({}) at {:.2f} s simulated{}", c.name,
+                 describe(status), f.at_s, c.name == "world" ? "" : ": the run goes on");
   };
   bool rogue_started = false;
   // Watch: reap, sample memory, apply faults; the run ends when the world exits.
@@ -547,7 +538,8 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
           if (!clean && c.faulted)
             world_death =
                 std::string(outside ? "killed from outside: " : "killed by the fault schedule: ") +
-                describe(status) + " at " + shortest_seconds(clock.tick / hz) + " s simulated";
+                describe(status) + " at " + shortest_seconds(clock.latest().tick / hz) +
+                " s simulated";
           else if (!clean)
             failure = "the world stopped: " + describe(status) + " (see its log)";
         } else if (!clean && !world_done && !c.faulted) {
@@ -556,14 +548,15 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
       }
     }
     if (!failure.empty() || !world_death.empty()) break;
-    clock.read_lines();
-    if (!o.rogue_vendor.empty() && !rogue_started && clock.tick > 0) {
+    clock.read();
+    if (!o.rogue_vendor.empty() && !rogue_started && clock.latest().tick > 0) {
       rogue_started = true;  // after discovery, so that it cannot be first to claim an id
-      start("swarm-rogue", "rogue",
-            {"--vendor", o.rogue_vendor, "--domain", std::to_string(domain), "--robots",
-             std::to_string(layout.robots.size()), "--depots", std::to_string(layout.depots.size()),
-             "--seconds", std::to_string(o.rogue_seconds)},
-            1 + layout.robots.size() + layout.depots.size(), group);
+      const std::size_t slot = 1 + layout.robots.size() + layout.depots.size();
+      auto rogue = process_args(dds::Role::kRogue, "rogue", slot);
+      rogue.robots = static_cast<std::uint32_t>(layout.robots.size());
+      rogue.depots = static_cast<std::uint32_t>(layout.depots.size());
+      rogue.seconds = o.rogue_seconds;
+      start(rogue, "rogue", slot, group);
     }
     while (!world_done && next_fault < faults.size() &&
            faults[next_fault].at_s * hz <= sim_tick() + 1e-9) {
@@ -595,7 +588,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   observe_shm();
 
   // Teardown: TERM (each process deletes its participant), then KILL whatever is left.
-  if (clock.fd >= 0) close(clock.fd);
+  clock.close();
   if (group > 0) {
     kill(-group, SIGCONT);  // a stopped process cannot hear TERM
     kill(-group, SIGTERM);
@@ -624,7 +617,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   if (failure.empty()) {
     std::ifstream in(dir + "/result.json");
     if (!in && !world_death.empty()) {
-      result = partial_result(scenario, clock.tick, hz);  // a killed world writes none
+      result = partial_result(scenario, clock.latest().tick, hz);  // a killed world writes none
     } else if (!in) {
       failure = "the world wrote no result";
     } else {
@@ -675,39 +668,31 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     if (!o.history_path.empty())
       fs::copy_file(dir + "/history.log", o.history_path, fs::copy_options::overwrite_existing);
     add_check(result, check_history(history, hz), faults);
-    // What the bodies refused (each prints its counts as it leaves), and what the rogue sent.
-    nlohmann::json by_bodies = {
-        {"forged", 0}, {"invalid", 0}, {"unknown", 0}, {"out_of_time", 0}, {"before_rebind", 0}};
+    // What the bodies refused and what the rogue sent: the counters each wrote as it left (a
+    // process killed outright writes none).
+    transport::dds::Rejections by_bodies;
     for (const auto& c : children) {
-      std::ifstream log(dir + "/" + c.name + ".log");
-      for (std::string line; std::getline(log, line);) {
-        const auto at = line.find(": rejected forged=");
-        if (c.name == "rogue" && line.find("swarm-rogue: sent") != std::string::npos)
-          result["rogue"] = line;
-        if (at == std::string::npos) continue;
-        std::istringstream in(line.substr(at + 11));
-        for (std::string kv; in >> kv;) {
-          const auto eq = kv.find('=');
-          if (eq != std::string::npos && by_bodies.contains(kv.substr(0, eq)))
-            by_bodies[kv.substr(0, eq)] =
-                by_bodies[kv.substr(0, eq)].get<std::uint64_t>() + std::stoull(kv.substr(eq + 1));
-        }
-      }
+      std::ifstream in(dir + "/" + c.name + ".counters.json");
+      if (c.name == "world" || !in) continue;
+      const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+      const auto counters = transport::dds::body_counters(text);
+      if (c.name == "rogue")
+        result["rogue"] = {{"sent", counters.sent}, {"rounds", counters.rounds}};
+      by_bodies += counters.rejected;
     }
-    result["rejected_by_bodies"] = by_bodies;
+    result["rejected_by_bodies"] = transport::dds::rejections_json(by_bodies);
     result["fault_history"] = fault_history;
     result["faults_pending"] = faults.size() - next_fault;  // scheduled after the run ended
     if (!world_death.empty()) result["world_died"] = world_death;
   }
   const double wall_s = std::chrono::duration<double>(SteadyClock::now() - t0).count();
   if (!failure.empty()) {
+    // What each process said last on stderr (its warnings and errors, and what else printed
+    // there: a crash, a vendor library).
     std::string logs;
-    for (const auto& c : children) {
-      std::ifstream log(dir + "/" + c.name + ".log");
-      std::string line;
-      for (int n = 0; n < 3 && std::getline(log, line); ++n)
-        if (!line.empty()) logs += "\n  " + c.name + ": " + line;
-    }
+    for (const auto& c : children)
+      for (const auto& line : last_lines(dir + "/" + c.name + ".stderr", 3))
+        logs += "\n  " + c.name + ": " + line;
     if (!o.keep) fs::remove_all(dir);
     throw std::runtime_error("launch failed: " + failure +
                              (o.keep ? " (run folder " + dir + ")" : "") + logs);

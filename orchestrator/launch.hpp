@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/scenario.hpp"
+#include "transport/dds/process_args.hpp"
 
 namespace swarm::orchestrator {
 
@@ -41,6 +42,9 @@ struct LaunchOptions {
   // 1000 on loopback (a datagram is lost only when a receive buffer overflows), 20 across
   // namespaces, where faults emulate loss (docs/distributed.md has the measured trade-off).
   int repair_ms = 0;
+  // Every process logs at this level to NAME.log in the run folder (--keep keeps it); what it
+  // prints on stderr (warnings, errors, a crash) goes to NAME.stderr beside it.
+  transport::dds::LogLevel log_level = transport::dds::LogLevel::kInfo;
 };
 
 // Runs one scenario (its seed) as processes, with its fault schedule (docs/faults.md); returns

@@ -3,8 +3,9 @@
 // writers), invalid ones (NaN and infinite numbers, over-speed commands, unknown enums, huge
 // lists), unknown ids, ticks from the past and the far future, and floods. World and depots
 // must reject and count all of it; a lock-step run's result must not change.
-#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -14,6 +15,9 @@
 #include <thread>
 
 #include "transport/dds/port.hpp"
+#include "transport/dds/process_args.hpp"
+#include "transport/dds/process_log.hpp"
+#include "transport/dds/process_records.hpp"
 
 using namespace swarm;
 namespace dds = swarm::transport::dds;
@@ -24,25 +28,17 @@ std::atomic<bool> g_stop{false};
 
 int main(int argc, char** argv) {
   CLI::App app{"swarm-rogue: a participant that sends garbage into a running swarm (robustness tests)"};
-  std::string vendor_name = "cyclone";
-  int domain = 0;
-  std::uint32_t robots = 1, depots = 1;
-  double seconds = 10, rate = 200;
-  app.add_option("--vendor", vendor_name, "fast | cyclone");
-  app.add_option("--domain", domain, "DDS domain id of the swarm")->required();
-  app.add_option("--robots", robots, "robots in the swarm (ids to forge)");
-  app.add_option("--depots", depots, "depots in the swarm (ids to forge)");
-  app.add_option("--seconds", seconds, "how long to keep sending (wall clock)");
-  app.add_option("--rate", rate, "rounds per second; each round sends one of every kind");
+  auto args = dds::ProcessArgs::of(dds::Role::kRogue);
+  args.add_to(app);
   CLI11_PARSE(app, argc, argv);
-  dds::Vendor vendor;
-  if (!dds::parse_vendor(vendor_name, vendor)) {
-    std::cerr << "swarm-rogue: --vendor is fast or cyclone\n";
-    return 2;
-  }
+  const dds::Vendor vendor = args.vendor;
+  const int domain = args.domain;
+  const std::uint32_t robots = args.robots, depots = args.depots;
+  const double seconds = args.seconds, rate = args.rate;
   std::signal(SIGTERM, [](int) { g_stop.store(true); });
   std::signal(SIGINT, [](int) { g_stop.store(true); });
   try {
+    dds::start_log("rogue", args);
     dds::PortSpec spec;
     spec.vendor = vendor;
     spec.domain = domain;
@@ -162,11 +158,16 @@ int main(int argc, char** argv) {
       next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
       std::this_thread::sleep_until(next);
     }
-    std::fprintf(stderr, "swarm-rogue: sent %llu messages in %llu rounds\n", static_cast<unsigned long long>(sent),
-                 static_cast<unsigned long long>(round));
+    spdlog::info("sent {} messages in {} rounds", sent, round);
+    dds::BodyCounters counters;
+    counters.body = "rogue";
+    counters.sent = sent;
+    counters.rounds = round;
+    if (!dds::write_counters(args.counters, counters))
+      spdlog::error("cannot write {}", args.counters);
     return 0;
   } catch (const std::exception& e) {
-    std::cerr << "swarm-rogue: " << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 1;
   }
 }

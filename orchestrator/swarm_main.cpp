@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "core/faults.hpp"
+#include "core/layout.hpp"
 #include "core/scenario.hpp"
 #include "orchestrator/batch.hpp"
 #include "orchestrator/compose.hpp"
@@ -22,7 +23,7 @@
 #include "orchestrator/interop.hpp"
 #include "orchestrator/launch.hpp"
 #include "orchestrator/report.hpp"
-#include "core/layout.hpp"
+#include "transport/dds/process_log.hpp"
 #include "world/placement.hpp"
 #include "world/world.hpp"
 
@@ -416,7 +417,7 @@ int main(int argc, char** argv) {
   lch->add_option("--repair-ms", launch_flags.options.repair_ms,
                   "longest wait of a lost DDS sample for its repair, ms (Fast DDS writers "
                   "heartbeat this often); "
-                  "0: 1000 on loopback, 100 with --netns");
+                  "0: 1000 on loopback, 20 with --netns");
   lch->add_option("--start-rate", launch_flags.options.start_rate,
                   "body processes started per second (discovery of hundreds is paced)")
       ->check(positive());
@@ -548,6 +549,9 @@ int main(int argc, char** argv) {
   auto* chk = app.add_subcommand("check", "validate a scenario and print it with every default");
   chk->add_option("SCENARIO", check_path, "scenario file (YAML)")->required();
 
+  transport::dds::LogLevel log_level = transport::dds::LogLevel::kInfo;
+  for (auto* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    transport::dds::add_log_level_flag(*sub, log_level);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -559,7 +563,9 @@ int main(int argc, char** argv) {
     return kExitInvalid;
   }
   if (netns && launch_flags.options.netns_hosts == 0) launch_flags.options.netns_hosts = 3;
+  launch_flags.options.log_level = log_level;
   try {
+    transport::dds::start_log("swarm", log_level);
     if (*run) return cmd_run(run_flags);
     if (*lch) return cmd_launch(launch_flags);
     if (*iop) return cmd_interop(junit, interop_options);

@@ -39,6 +39,14 @@ add_executable(links_test links_test.cpp)
 target_link_libraries(links_test PRIVATE swarm_dds GTest::gtest GTest::gtest_main)
 gtest_discover_tests(links_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
 
+# The launcher/process contract: ProcessArgs round trips and the records (no participants).
+add_executable(process_contract_test process_contract_test.cpp)
+target_link_libraries(process_contract_test PRIVATE swarm_dds GTest::gtest GTest::gtest_main)
+gtest_discover_tests(process_contract_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
+add_test(NAME process_flags_in_one_place
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/process_flags_test.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(process_flags_in_one_place PROPERTIES TIMEOUT 60)
+
 # The two system-call shortcuts every DDS executable carries (transport/dds/fast_syscalls.cpp).
 add_executable(syscall_shortcuts_test syscall_shortcuts_test.cpp $<TARGET_OBJECTS:swarm_fast_syscalls>)
 target_link_libraries(syscall_shortcuts_test PRIVATE ${CMAKE_DL_LIBS} GTest::gtest GTest::gtest_main)

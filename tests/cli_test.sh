@@ -81,7 +81,8 @@ if "$SWARM" compose "$SRC/scenarios/ch5-small.yaml" --out "$TMP/compose" --vendo
    [ "$(grep -c 'image: swarm-emulator:latest' "$TMP/compose/docker-compose.yml")" -eq 11 ] &&
    [ "$(grep -c 'ipv4_address: 172.28.0.' "$TMP/compose/docker-compose.yml")" -eq 11 ] &&
    [ -f "$TMP/compose/run/dds/depot-1/cyclonedds.xml" ] && [ -f "$TMP/compose/run/scenario.yaml" ] &&
-   grep -q '"swarm-agent", "--scenario"' "$TMP/compose/docker-compose.yml" &&
+   grep -q 'command: \["swarm-agent", .*"--scenario", "/run/swarm/scenario.yaml"' "$TMP/compose/docker-compose.yml" &&
+   grep -q 'command: \["swarm-agent", .*"--index", "7"' "$TMP/compose/docker-compose.yml" &&
    grep -q '<Peer address="172.28.0.21"/>' "$TMP/compose/run/dds/robot-0/cyclonedds.xml"; then
   echo "ok   compose"
 else

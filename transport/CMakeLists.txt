@@ -30,8 +30,12 @@ target_link_libraries(swarm_dds_fast PRIVATE swarm_core swarm_fastdds_types)
 add_library(swarm_dds_cyclone STATIC dds/cyclone_port.cpp)
 target_link_libraries(swarm_dds_cyclone PRIVATE swarm_core swarm_cyclone_types CycloneDDS::ddsc)
 
-add_library(swarm_dds STATIC dds/port.cpp dds/links.cpp dds/config.cpp)
-target_link_libraries(swarm_dds PUBLIC swarm_transport PRIVATE swarm_dds_fast swarm_dds_cyclone)
+# The process contract (ProcessArgs, the records) lives here too: it names vendors and modes.
+add_library(swarm_dds STATIC dds/port.cpp dds/links.cpp dds/config.cpp dds/process_args.cpp
+            dds/process_records.cpp dds/process_log.cpp)
+target_link_libraries(swarm_dds PUBLIC swarm_transport CLI11::CLI11 nlohmann_json::nlohmann_json
+                      spdlog::spdlog
+                      PRIVATE swarm_dds_fast swarm_dds_cyclone)
 
 # Shortcuts for two no-op system calls Debian's Fast DDS makes per sample (see the file). They
 # must be in each executable to interpose on libc, so every target linking swarm_dds gets the

@@ -2,6 +2,7 @@
 // for every live body's Command each tick, in real time it steps on the wall clock.
 #include <fcntl.h>
 #include <sched.h>
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -12,12 +13,13 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <mutex>
 #include <thread>
 
-#include "transport/dds/flags.hpp"
 #include "transport/dds/node.hpp"
+#include "transport/dds/process_args.hpp"
+#include "transport/dds/process_log.hpp"
+#include "transport/dds/process_records.hpp"
 #include "world/lapses.hpp"
 #include "world/summary.hpp"
 #include "world/world.hpp"
@@ -59,61 +61,37 @@ struct Loop {
 
 int main(int argc, char** argv) {
   CLI::App app{"swarm-world: the world server of a distributed swarm run"};
-  std::string scenario_path, vendor_name = "cyclone", mode_name = "lockstep", result_path,
-                             events_path;
-  int domain = 0, ready_timeout = 120, clock_fd = -1, realtime_priority = 0;
-  double stall_timeout = 20;
-  app.add_option("--scenario", scenario_path, "scenario file as run (written by swarm launch)")
-      ->required();
-  app.add_option("--vendor", vendor_name, "fast | cyclone");
-  app.add_option("--domain", domain, "DDS domain id");
-  app.add_option("--mode", mode_name, "lockstep | realtime");
-  app.add_option("--result", result_path, "write the run's summary (JSON) here")->required();
-  app.add_option("--ready-timeout", ready_timeout,
-                 "seconds to wait for every body to be discovered");
-  int repair_ms = 100;
-  dds::add_repair_flag(app, repair_ms);
-  app.add_option("--events", events_path, "write the event log here, as the run goes");
-  app.add_option(
-      "--clock-fd", clock_fd,
-      "write 'tick T carrying I J ...' lines to this file descriptor (the launcher's fault clock)");
-  app.add_option(
-      "--realtime-priority", realtime_priority,
-      "real-time mode: from tick 0 on, run SCHED_FIFO at this priority where permitted (0: never)");
-  app.add_option("--stall-timeout", stall_timeout,
-                 "lock-step: seconds without a live body's Command before it is declared dead");
+  auto args = dds::ProcessArgs::of(dds::Role::kWorld);
+  args.add_to(app);
   CLI11_PARSE(app, argc, argv);
-  dds::Vendor vendor;
-  dds::Mode mode;
-  if (!dds::parse_vendor(vendor_name, vendor) || !dds::parse_mode(mode_name, mode)) {
-    std::cerr << "swarm-world: --vendor is fast or cyclone, --mode lockstep or realtime\n";
-    return 2;
-  }
+  const dds::Mode mode = args.mode;
+  int clock_fd = args.clock_fd;
   try {
-    const Scenario s = load_scenario_file(scenario_path);
+    dds::start_log("world", args);
+    const Scenario s = load_scenario_file(args.scenario);
     check(s);
     dds::install_stop_handler();
     std::signal(SIGPIPE, SIG_IGN);  // the launcher's clock pipe may close first
     const Layout layout = make_layout(s);
     world::WorldOptions wopt;
     wopt.radio_manifests = mode == dds::Mode::kLockstep;
-    wopt.keep_event_lines = !events_path.empty();
+    wopt.keep_event_lines = !args.events.empty();
     if (clock_fd >= 0) fcntl(clock_fd, F_SETFL, fcntl(clock_fd, F_GETFL) | O_NONBLOCK);
     world::World w(s, layout, wopt);
     const auto& keys = w.bodies();
-    dds::DdsWorldLink link(
-        dds::link_config(s, vendor, domain, mode, std::chrono::milliseconds(repair_ms)), keys);
+    dds::DdsWorldLink link(dds::link_config(s, args), keys);
 
     const auto discovery_start = SteadyClock::now();
-    if (!link.handshake(discovery_start + std::chrono::seconds(ready_timeout))) {
-      std::cerr << "swarm-world: discovery timed out: " << link.ready().size() << " of "
-                << keys.size() << " bodies answered\n";
+    if (!link.handshake(discovery_start + std::chrono::seconds(args.ready_timeout_s))) {
+      spdlog::error("discovery timed out: {} of {} bodies answered", link.ready().size(),
+                    keys.size());
       return 4;
     }
     const double discovery_s = seconds_since(discovery_start);
+    spdlog::info("discovery: {} bodies in {:.2f} s", keys.size(), discovery_s);
     // After discovery, which a FIFO world would slow down by starving the bodies' discovery.
-    const bool fifo =
-        mode == dds::Mode::kRealtime && realtime_priority > 0 && run_fifo(realtime_priority);
+    const bool fifo = mode == dds::Mode::kRealtime && args.realtime_priority > 0 &&
+                      run_fifo(args.realtime_priority);
     link.announce({0, 0.0, RunPhase::kRunning});
 
     std::vector<std::uint32_t> died_at(keys.size(), 0);
@@ -126,19 +104,17 @@ int main(int argc, char** argv) {
       w.set_alive(i, false, why);
       link.release(keys[i]);  // its restarted process will command under a new writer
       loop.dead.push_back(body_name(keys[i]) + ": " + why);
-      std::cerr << "swarm-world: " << body_name(keys[i]) << " " << why << " at tick " << w.tick()
-                << "\n";
+      spdlog::warn("{} {}: declared dead", body_name(keys[i]), why);
     };
     // Real time: a body whose Commands answer Senses newer than its death is back (continued
     // after a stop, or restarted); it rejoins with whatever the world still holds for it.
     auto rejoin = [&](std::size_t i) {
       w.set_alive(i, true, "rejoined");
-      std::cerr << "swarm-world: " << body_name(keys[i]) << " rejoined at tick " << w.tick()
-                << "\n";
+      spdlog::info("{} rejoined", body_name(keys[i]));
     };
     // The event log grows on disk as the run goes: a world killed mid-run leaves what it knew.
     std::ofstream events_out;
-    if (!events_path.empty()) events_out.open(events_path);
+    if (!args.events.empty()) events_out.open(args.events);
     std::size_t events_written = 0;
     auto write_events = [&] {
       const auto& lines = w.events().lines();
@@ -150,10 +126,10 @@ int main(int argc, char** argv) {
     auto report_clock = [&](std::uint32_t t) {
       write_events();
       if (clock_fd < 0 || t % 4 != 0) return;
-      std::string line = "tick " + std::to_string(t) + " carrying";
+      dds::ClockRecord r{t, {}};
       for (std::uint32_t i = 0; i < w.robot_count(); ++i)
-        if (w.alive(i) && w.carrying(i)) line += " " + std::to_string(i);
-      line += "\n";
+        if (w.alive(i) && w.carrying(i)) r.carrying.push_back(i);
+      const std::string line = dds::to_line(r);
       if (write(clock_fd, line.data(), line.size()) < 0 && errno == EPIPE) clock_fd = -1;
     };
     auto index_of = [&](BodyKey k) {
@@ -194,6 +170,7 @@ int main(int argc, char** argv) {
 
     while (!w.finished() && !dds::stop_requested()) {
       const std::uint32_t t = w.tick();
+      dds::set_log_tick(t);
       report_clock(t);
       {
         std::lock_guard<std::mutex> lock(reactor.work_mutex());
@@ -227,7 +204,7 @@ int main(int argc, char** argv) {
             for (BodyKey k : link.poll()) lost.push_back(k);
             judge_lapses(lost);
             if (complete(t) || dds::stop_requested()) break;
-            if (seconds_since(tick_start) > stall_timeout) {
+            if (seconds_since(tick_start) > args.stall_timeout_s) {
               for (std::size_t i = 0; i < keys.size(); ++i)
                 if (w.alive(i) && link.command(keys[i], t) == nullptr) {
                   mark_dead(i, "sent no command");
@@ -268,6 +245,8 @@ int main(int argc, char** argv) {
     reactor.close();
     link.on_data(nullptr);
     const double loop_s = seconds_since(run_start);
+    spdlog::info("the run is over: {} ticks in {:.1f} s, {} collected", w.tick(), loop_s,
+                 w.metrics().resources_collected);
     w.finish();
     for (int k = 0; k < 5; ++k) {  // the bodies leave when they hear it; say it a few times
       link.announce({w.tick(), w.sim_time(), RunPhase::kFinished});
@@ -277,7 +256,7 @@ int main(int argc, char** argv) {
     nlohmann::json j = world::run_summary(s, layout, w.metrics());
     const auto& st = link.stats();
     j["mode"] = dds::mode_name(mode);
-    j["world_vendor"] = dds::vendor_name(vendor);
+    j["world_vendor"] = dds::vendor_name(args.vendor);
     j["discovery_s"] = discovery_s;
     j["loop_wall_s"] = loop_s;
     j["ticks_per_s"] = loop_s > 0 ? w.metrics().ticks / loop_s : 0.0;
@@ -305,18 +284,14 @@ int main(int argc, char** argv) {
                      {"pose", st.poses},           {"discovery_probes", st.probes}};
     j["dead"] = loop.dead;
     j["lapses_survived"] = lapses.survived();
-    j["rejected"] = {{"forged", st.rejected.forged},
-                     {"invalid", st.rejected.invalid},
-                     {"unknown", st.rejected.unknown},
-                     {"out_of_time", st.rejected.out_of_time},
-                     {"before_rebind", st.rejected.before_rebind}};
+    j["rejected"] = dds::rejections_json(st.rejected);
     j["stopped"] = dds::stop_requested().load();
     write_events();
-    std::ofstream out(result_path);
+    std::ofstream out(args.result);
     out << j.dump(2) << "\n";
     return dds::stop_requested() ? 3 : 0;
   } catch (const std::exception& e) {
-    std::cerr << "swarm-world: " << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 1;
   }
 }

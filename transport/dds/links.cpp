@@ -1,6 +1,8 @@
 // DDS links: discovery probes, per-tick completeness from the world's manifests, stamping.
 #include "transport/dds/links.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <initializer_list>
@@ -247,10 +249,9 @@ void DdsBodyLink::probe() {
   ++stats_.probes;
   if (probe_interval_ ==
       LinkConfig::kProbeBackoff * config_.probe_period)  // a slow discovery explains itself
-    std::fprintf(stderr,
-                 "%s: discovery: heard %zu/%zu radio peers, %zu/%zu depot beacons, world %s\n",
-                 body_name(self_).c_str(), heard_radio_.size(), radio_peers_.size(),
-                 heard_status_.size(), status_peers_.size(), world_probed_ ? "yes" : "not yet");
+    spdlog::info("discovery: heard {}/{} radio peers, {}/{} depot beacons, world {}",
+                 heard_radio_.size(), radio_peers_.size(), heard_status_.size(),
+                 status_peers_.size(), world_probed_ ? "yes" : "not yet");
   if (ready) send_ready();  // again, in case the world missed it
 }
 

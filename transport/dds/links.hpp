@@ -64,6 +64,15 @@ struct Rejections {
   // that arrived before its hello, not forgeries (moved out of `forged` when the hello comes).
   std::uint64_t before_rebind = 0;
   std::uint64_t total() const { return forged + invalid + unknown + out_of_time + before_rebind; }
+  bool operator==(const Rejections&) const = default;
+  Rejections& operator+=(const Rejections& o) {
+    forged += o.forged;
+    invalid += o.invalid;
+    unknown += o.unknown;
+    out_of_time += o.out_of_time;
+    before_rebind += o.before_rebind;
+    return *this;
+  }
 };
 
 struct LinkStats {

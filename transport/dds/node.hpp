@@ -2,6 +2,8 @@
 // every tick, in order; real time: the newest Sense), until the world says the run is over.
 #pragma once
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -9,7 +11,6 @@
 #include <condition_variable>
 #include <csignal>
 #include <cstdint>
-#include <cstdio>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -17,6 +18,9 @@
 #include "core/scenario.hpp"
 #include "transport/dds/links.hpp"
 #include "transport/dds/node_exit.hpp"
+#include "transport/dds/process_args.hpp"
+#include "transport/dds/process_log.hpp"
+#include "transport/dds/process_records.hpp"
 
 namespace swarm::transport::dds {
 
@@ -51,6 +55,10 @@ inline LinkConfig link_config(const Scenario& s, Vendor vendor, int domain, Mode
   const auto bodies = s.robots().count() + s.depots().count();
   c.probe_period = std::chrono::milliseconds(std::clamp<std::uint32_t>(15 * bodies, 300, 1000));
   return c;
+}
+
+inline LinkConfig link_config(const Scenario& s, const ProcessArgs& a) {
+  return link_config(s, a.vendor, a.domain, a.mode, std::chrono::milliseconds(a.repair_ms));
 }
 
 // Lets a process react on the DDS receive thread without ever blocking it: the thread does the
@@ -123,12 +131,14 @@ NodeExit run_body(DdsBodyLink& link, Logic& logic, Mode mode, std::chrono::secon
     while (true) {
       if (mode == Mode::kLockstep) {
         if (!step_body(link, logic, s->tick, s->inbox, s->outbox)) break;
+        set_log_tick(s->tick);
         ++s->tick;
       } else {
         auto newest = link.newest_sense();
         if (!newest || (s->acted && *newest <= s->tick)) break;
         if (!step_body(link, logic, *newest, s->inbox, s->outbox)) break;
         s->tick = *newest;
+        set_log_tick(s->tick);
         s->acted = true;
       }
     }
@@ -155,15 +165,22 @@ NodeExit run_body(DdsBodyLink& link, Logic& logic, Mode mode, std::chrono::secon
   }
   reactor->close();
   link.on_data(nullptr);
-  const Rejections& r = link.stats().rejected;  // the launcher sums these from the logs
-  std::fprintf(
-      stderr,
-      "%s: rejected forged=%llu invalid=%llu unknown=%llu out_of_time=%llu before_rebind=%llu\n",
-      body_name(link.key()).c_str(), static_cast<unsigned long long>(r.forged),
-      static_cast<unsigned long long>(r.invalid), static_cast<unsigned long long>(r.unknown),
-      static_cast<unsigned long long>(r.out_of_time),
-      static_cast<unsigned long long>(r.before_rebind));
   return result;
+}
+
+// A robot's or depot's process around run_body: its counters go to the launcher as a record
+// (--counters), and to its log for people.
+template <class Logic>
+NodeExit run_body_process(DdsBodyLink& link, Logic& logic, const ProcessArgs& args) {
+  spdlog::info("{} over {}, {}, domain {}: waiting for the world", args.scenario,
+               vendor_name(args.vendor), mode_name(args.mode), args.domain);
+  const NodeExit exit =
+      run_body(link, logic, args.mode, std::chrono::seconds(args.ready_timeout_s));
+  const BodyCounters counters{body_name(link.key()), link.stats().rejected};
+  spdlog::info("leaving: {}; samples rejected: {}", node_exit_name(exit),
+               rejections_json(counters.rejected).dump());
+  if (!write_counters(args.counters, counters)) spdlog::error("cannot write {}", args.counters);
+  return exit;
 }
 
 }  // namespace swarm::transport::dds

@@ -1,0 +1,152 @@
+// The launcher/process contract: ProcessArgs written by the launcher read back the same by each
+// process main, and the records processes hand back (the world's clock, the bodies' counters).
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+
+#include "transport/dds/process_args.hpp"
+#include "transport/dds/process_records.hpp"
+
+namespace dds = swarm::transport::dds;
+using dds::ProcessArgs;
+using dds::Role;
+
+namespace {
+
+// Every field of the role set away from its default.
+ProcessArgs unusual(Role r) {
+  ProcessArgs a = ProcessArgs::of(r);
+  a.vendor = dds::Vendor::kFast;
+  a.domain = 17;
+  a.log_level = dds::LogLevel::kDebug;
+  a.log_file = "/tmp/run dir/a log.txt";  // spaces survive: argv, not a shell line
+  if (r != Role::kWorld) a.counters = "/tmp/run/x.counters.json";
+  if (r == Role::kRogue) {
+    a.robots = 24;
+    a.depots = 4;
+    a.seconds = 12.5;
+    a.rate = 0.1;  // not exact in binary: must still read back bit for bit
+    return a;
+  }
+  a.scenario = "/tmp/run/scenario.yaml";
+  a.mode = dds::Mode::kRealtime;
+  a.repair_ms = 20;
+  a.ready_timeout_s = 150;
+  if (r == Role::kWorld) {
+    a.result = "/tmp/run/result.json";
+    a.events = "/tmp/run/events.log";
+    a.clock_fd = 3;
+    a.realtime_priority = 10;
+    a.stall_timeout_s = 2.0 / 3.0;
+  } else {
+    a.index = 23;
+  }
+  return a;
+}
+
+bool has(const std::vector<std::string>& argv, const std::string& flag) {
+  return std::find(argv.begin(), argv.end(), flag) != argv.end();
+}
+
+}  // namespace
+
+TEST(ProcessArgs, EveryRoleReadsBackWhatTheLauncherWrote) {
+  for (Role r : {Role::kWorld, Role::kRobot, Role::kDepot, Role::kRogue}) {
+    const ProcessArgs a = unusual(r);
+    EXPECT_EQ(ProcessArgs::parse(r, a.to_argv()), a) << dds::executable_of(r);
+    EXPECT_NE(a, ProcessArgs::of(r)) << "the test must move fields off their defaults";
+    const ProcessArgs d = ProcessArgs::of(r);  // defaults too (a compose file writes them)
+    if (r == Role::kRogue) continue;           // the rogue's domain is required
+    ProcessArgs with_scenario = d;
+    with_scenario.scenario = "s.yaml";
+    if (r == Role::kWorld) with_scenario.result = "r.json";
+    EXPECT_EQ(ProcessArgs::parse(r, with_scenario.to_argv()), with_scenario);
+  }
+}
+
+TEST(ProcessArgs, EachRoleWritesOnlyItsOwnFlags) {
+  const auto world = unusual(Role::kWorld).to_argv();
+  const auto robot = unusual(Role::kRobot).to_argv();
+  const auto rogue = unusual(Role::kRogue).to_argv();
+  EXPECT_TRUE(has(world, "--clock-fd"));
+  EXPECT_FALSE(has(world, "--index"));
+  EXPECT_FALSE(has(world, "--counters"));
+  EXPECT_TRUE(has(robot, "--index"));
+  EXPECT_FALSE(has(robot, "--result"));
+  EXPECT_FALSE(has(rogue, "--scenario"));
+  EXPECT_TRUE(has(rogue, "--robots"));
+  // A flag of another role is refused, not ignored.
+  auto robot_with_result = robot;
+  robot_with_result.insert(robot_with_result.end(), {"--result", "x.json"});
+  EXPECT_THROW(ProcessArgs::parse(Role::kRobot, robot_with_result), CLI::ParseError);
+}
+
+TEST(ProcessArgs, BadValuesAreRefusedByName) {
+  auto argv = unusual(Role::kRobot).to_argv();
+  auto bad = argv;
+  *(std::find(bad.begin(), bad.end(), "--vendor") + 1) = "opendds";
+  try {
+    ProcessArgs::parse(Role::kRobot, bad);
+    FAIL() << "an unknown vendor was accepted";
+  } catch (const CLI::ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("opendds"), std::string::npos) << e.what();
+  }
+  bad = argv;
+  *(std::find(bad.begin(), bad.end(), "--repair-ms") + 1) = "0";
+  EXPECT_THROW(ProcessArgs::parse(Role::kRobot, bad), CLI::ParseError);
+  bad = argv;
+  bad.erase(std::find(bad.begin(), bad.end(), "--index"),
+            std::find(bad.begin(), bad.end(), "--index") + 2);
+  EXPECT_THROW(ProcessArgs::parse(Role::kRobot, bad), CLI::ParseError);  // --index is required
+}
+
+TEST(ClockRecord, LinesReadBackAndAnythingElseIsIgnored) {
+  const dds::ClockRecord r{4096, {0, 5, 23}};
+  const std::string line = dds::to_line(r);
+  ASSERT_EQ(line.back(), '\n');
+  EXPECT_EQ(dds::clock_record(line.substr(0, line.size() - 1)), r);
+  EXPECT_FALSE(dds::clock_record("tick 4 carrying 1 2"));  // the old text form
+  EXPECT_FALSE(dds::clock_record("{\"tick\": -1, \"carrying\": []}"));
+  EXPECT_FALSE(dds::clock_record("{\"tick\": 4, \"carrying\": [\"robot-1\"]}"));
+  EXPECT_FALSE(dds::clock_record(""));
+}
+
+TEST(ClockRecord, TheReaderTakesLinesSplitAcrossReads) {
+  int fds[2];
+  ASSERT_EQ(pipe2(fds, O_NONBLOCK), 0);
+  dds::ClockReader reader(fds[0]);
+  const std::string a = dds::to_line({8, {1}}), b = dds::to_line({12, {}});
+  const std::string both = a + b;
+  ASSERT_EQ(write(fds[1], both.data(), a.size() + 3), static_cast<ssize_t>(a.size() + 3));
+  reader.read();
+  EXPECT_EQ(reader.latest(), (dds::ClockRecord{8, {1}}));  // the second line is not complete
+  ASSERT_EQ(write(fds[1], both.data() + a.size() + 3, b.size() - 3),
+            static_cast<ssize_t>(b.size() - 3));
+  reader.read();
+  EXPECT_EQ(reader.latest().tick, 12u);
+  EXPECT_TRUE(reader.latest().carrying.empty());
+  reader.close();
+  close(fds[1]);
+}
+
+TEST(BodyCounters, ReadBackAndMalformedOnesSayWhatIsWrong) {
+  dds::BodyCounters c;
+  c.body = "depot-3";
+  c.rejected.forged = 1;
+  c.rejected.invalid = 2;
+  c.rejected.unknown = 3;
+  c.rejected.out_of_time = 4;
+  c.rejected.before_rebind = 5;
+  c.sent = 6;
+  c.rounds = 7;
+  EXPECT_EQ(dds::body_counters(dds::to_json(c)), c);
+  try {
+    dds::body_counters("{\"body\": \"robot-1\", \"rejected\": {\"forged\": 1}}");
+    FAIL() << "counters without every reason were accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("invalid"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(dds::body_counters("robot-1: rejected forged=1"), std::runtime_error);
+}

@@ -1,0 +1,164 @@
+#include "transport/dds/process_args.hpp"
+
+#include <charconv>
+#include <map>
+
+namespace swarm::transport::dds {
+namespace {
+
+const std::map<std::string, Vendor> kVendors{{"fast", Vendor::kFast},
+                                             {"cyclone", Vendor::kCyclone}};
+const std::map<std::string, Mode> kModes{{"lockstep", Mode::kLockstep},
+                                         {"realtime", Mode::kRealtime}};
+const std::map<std::string, LogLevel> kLogLevels{
+    {"trace", LogLevel::kTrace}, {"debug", LogLevel::kDebug}, {"info", LogLevel::kInfo},
+    {"warn", LogLevel::kWarn},   {"error", LogLevel::kError}, {"off", LogLevel::kOff}};
+
+template <class Map, class Value>
+std::string name_in(const Map& names, Value v) {
+  for (const auto& [name, value] : names)
+    if (value == v) return name;
+  return "?";
+}
+
+// The shortest text that reads back as the same double.
+std::string exact(double v) {
+  char b[32];
+  const auto r = std::to_chars(b, b + sizeof b, v);
+  return std::string(b, r.ptr);
+}
+
+bool is_body(Role r) {
+  return r == Role::kRobot || r == Role::kDepot;
+}
+
+}  // namespace
+
+const char* executable_of(Role r) {
+  switch (r) {
+    case Role::kWorld:
+      return "swarm-world";
+    case Role::kRobot:
+      return "swarm-agent";
+    case Role::kDepot:
+      return "swarm-depot";
+    case Role::kRogue:
+      return "swarm-rogue";
+  }
+  return "?";
+}
+
+const char* log_level_name(LogLevel l) {
+  static const std::string names[] = {"trace", "debug", "info", "warn", "error", "off"};
+  return names[static_cast<int>(l)].c_str();
+}
+
+CLI::Option* add_log_level_flag(CLI::App& app, LogLevel& level) {
+  return app.add_option("--log-level", level, "how much is logged (default info)")
+      ->transform(CLI::CheckedTransformer(kLogLevels).description(""))
+      ->type_name("trace|debug|info|warn|error|off");
+}
+
+ProcessArgs ProcessArgs::of(Role r) {
+  ProcessArgs a;
+  a.role = r;
+  if (r == Role::kWorld) a.ready_timeout_s = 120;
+  return a;
+}
+
+void ProcessArgs::add_to(CLI::App& app) {
+  app.add_option("--vendor", vendor, "DDS vendor of this process (default cyclone)")
+      ->transform(CLI::CheckedTransformer(kVendors).description(""))
+      ->type_name("fast|cyclone");
+  app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 232));
+  add_log_level_flag(app, log_level);
+  app.add_option("--log-file", log_file,
+                 "also log to this file (rotated at 8 MiB; warnings and errors always go to "
+                 "stderr too)");
+  if (role != Role::kWorld)
+    app.add_option("--counters", counters,
+                   "write this process's counters (JSON, transport/dds/process_records.hpp) here "
+                   "as it leaves");
+  if (role == Role::kRogue) {
+    app.get_option("--domain")->required();
+    app.add_option("--robots", robots, "robots in the swarm (ids to forge)");
+    app.add_option("--depots", depots, "depots in the swarm (ids to forge)");
+    app.add_option("--seconds", seconds, "how long to keep sending (wall clock)");
+    app.add_option("--rate", rate, "rounds per second; each round sends one of every kind");
+    return;
+  }
+  app.add_option("--scenario", scenario, "scenario file as run (written by swarm launch)")
+      ->required();
+  app.add_option("--mode", mode, "lock-step or real time (default lockstep)")
+      ->transform(CLI::CheckedTransformer(kModes).description(""))
+      ->type_name("lockstep|realtime");
+  app.add_option("--repair-ms", repair_ms,
+                 "longest wait of a lost DDS sample for its repair, ms (writers heartbeat this "
+                 "often; swarm launch passes 1000 on loopback, 20 across namespaces)")
+      ->check(CLI::Range(1, 60000))
+      ->capture_default_str();
+  app.add_option("--ready-timeout", ready_timeout_s,
+                 role == Role::kWorld ? "seconds to wait for every body to be discovered"
+                                      : "seconds to wait for the world")
+      ->capture_default_str();
+  if (is_body(role)) {
+    app.add_option("--index", index,
+                   role == Role::kRobot ? "robot index (robot-N)" : "depot index (depot-N)")
+        ->required();
+    return;
+  }
+  app.add_option("--result", result, "write the run's summary (JSON) here")->required();
+  app.add_option("--events", events, "write the event log here, as the run goes");
+  app.add_option("--clock-fd", clock_fd,
+                 "write the simulated clock (ClockRecord lines, transport/dds/process_records.hpp) "
+                 "to this file descriptor (the launcher's fault clock)");
+  app.add_option("--realtime-priority", realtime_priority,
+                 "real-time mode: from tick 0 on, run SCHED_FIFO at this priority where "
+                 "permitted (0: never)");
+  app.add_option("--stall-timeout", stall_timeout_s,
+                 "lock-step: seconds without a live body's Command before it is declared dead");
+}
+
+std::vector<std::string> ProcessArgs::to_argv() const {
+  std::vector<std::string> a{"--vendor",    name_in(kVendors, vendor),
+                             "--domain",    std::to_string(domain),
+                             "--log-level", name_in(kLogLevels, log_level)};
+  auto add = [&a](const char* flag, const std::string& value) {
+    a.push_back(flag);
+    a.push_back(value);
+  };
+  if (!log_file.empty()) add("--log-file", log_file);
+  if (role != Role::kWorld && !counters.empty()) add("--counters", counters);
+  if (role == Role::kRogue) {
+    add("--robots", std::to_string(robots));
+    add("--depots", std::to_string(depots));
+    add("--seconds", exact(seconds));
+    add("--rate", exact(rate));
+    return a;
+  }
+  add("--scenario", scenario);
+  add("--mode", name_in(kModes, mode));
+  add("--repair-ms", std::to_string(repair_ms));
+  add("--ready-timeout", std::to_string(ready_timeout_s));
+  if (is_body(role)) {
+    add("--index", std::to_string(index));
+    return a;
+  }
+  add("--result", result);
+  if (!events.empty()) add("--events", events);
+  if (clock_fd >= 0) add("--clock-fd", std::to_string(clock_fd));
+  add("--realtime-priority", std::to_string(realtime_priority));
+  add("--stall-timeout", exact(stall_timeout_s));
+  return a;
+}
+
+ProcessArgs ProcessArgs::parse(Role r, const std::vector<std::string>& argv) {
+  ProcessArgs a = of(r);
+  CLI::App app;
+  a.add_to(app);
+  std::vector<std::string> reversed(argv.rbegin(), argv.rend());  // CLI11 takes them backwards
+  app.parse(reversed);
+  return a;
+}
+
+}  // namespace swarm::transport::dds

@@ -1,0 +1,64 @@
+// What a world, robot, depot or rogue process is started with: the one place its command-line
+// flags are spelled. The mains parse it (add_to), the launcher, compose and netns write it
+// (to_argv); parse(to_argv(a)) == a for every role.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "transport/dds/links.hpp"
+#include "transport/dds/port.hpp"
+
+namespace swarm::transport::dds {
+
+enum class Role : std::uint8_t { kWorld, kRobot, kDepot, kRogue };
+// swarm-world, swarm-agent, swarm-depot, swarm-rogue: the executable of a role.
+const char* executable_of(Role r);
+
+enum class LogLevel : std::uint8_t { kTrace, kDebug, kInfo, kWarn, kError, kOff };
+const char* log_level_name(LogLevel l);
+// --log-level, as every process and every `swarm` subcommand takes it.
+CLI::Option* add_log_level_flag(CLI::App& app, LogLevel& level);
+
+struct ProcessArgs {
+  Role role = Role::kRobot;
+  // Every role but the rogue.
+  std::string scenario;  // the scenario file as run (written by the launcher)
+  Vendor vendor = Vendor::kCyclone;
+  Mode mode = Mode::kLockstep;
+  int domain = 0;
+  int repair_ms = 100;       // PortSpec::repair_period; the launcher picks it for its network
+  int ready_timeout_s = 60;  // discovery limit (the world's counts every body; 120 by default)
+  LogLevel log_level = LogLevel::kInfo;
+  std::string log_file;  // "": stderr only
+  // Robots, depots and the rogue: write a BodyCounters record here as it leaves ("": none).
+  std::string counters;
+  // Robots and depots.
+  std::uint32_t index = 0;  // robot-N, depot-N
+  // The world.
+  std::string result;           // its summary (JSON)
+  std::string events;           // the event log, as the run goes ("": none)
+  int clock_fd = -1;            // ClockRecord lines to the launcher on this descriptor
+  int realtime_priority = 0;    // real time: SCHED_FIFO from tick 0 where permitted (0: never)
+  double stall_timeout_s = 20;  // lock-step: a body silent this long is declared dead
+  // The rogue.
+  std::uint32_t robots = 1, depots = 1;  // ids it forges
+  double seconds = 10;                   // how long it sends (wall clock)
+  double rate = 200;                     // rounds per second
+
+  // The defaults of a role (the world waits 120 s for discovery, the bodies 60).
+  static ProcessArgs of(Role r);
+  // Declares this role's flags on `app`, bound to this object's fields.
+  void add_to(CLI::App& app);
+  // The flags that start this process (not the executable), defaults included.
+  std::vector<std::string> to_argv() const;
+  // For tests and tools: `argv` (without the executable) parsed as add_to would; throws
+  // CLI::ParseError.
+  static ProcessArgs parse(Role r, const std::vector<std::string>& argv);
+
+  bool operator==(const ProcessArgs&) const = default;
+};
+
+}  // namespace swarm::transport::dds

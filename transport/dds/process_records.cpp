@@ -1,0 +1,98 @@
+#include "transport/dds/process_records.hpp"
+
+#include <unistd.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+namespace swarm::transport::dds {
+
+nlohmann::json rejections_json(const Rejections& r) {
+  return {{"forged", r.forged},
+          {"invalid", r.invalid},
+          {"unknown", r.unknown},
+          {"out_of_time", r.out_of_time},
+          {"before_rebind", r.before_rebind}};
+}
+
+namespace {
+
+Rejections rejections_of(const nlohmann::json& j) {
+  Rejections r;
+  r.forged = j.at("forged").get<std::uint64_t>();
+  r.invalid = j.at("invalid").get<std::uint64_t>();
+  r.unknown = j.at("unknown").get<std::uint64_t>();
+  r.out_of_time = j.at("out_of_time").get<std::uint64_t>();
+  r.before_rebind = j.at("before_rebind").get<std::uint64_t>();
+  return r;
+}
+
+}  // namespace
+
+std::string to_line(const ClockRecord& r) {
+  return nlohmann::json{{"tick", r.tick}, {"carrying", r.carrying}}.dump() + "\n";
+}
+
+std::optional<ClockRecord> clock_record(const std::string& line) {
+  const auto j = nlohmann::json::parse(line, nullptr, false);
+  if (!j.is_object() || !j.contains("tick") || !j["tick"].is_number_unsigned() ||
+      !j.contains("carrying") || !j["carrying"].is_array())
+    return std::nullopt;
+  ClockRecord r;
+  r.tick = j["tick"].get<std::uint32_t>();
+  for (const auto& i : j["carrying"]) {
+    if (!i.is_number_unsigned()) return std::nullopt;
+    r.carrying.push_back(i.get<std::uint32_t>());
+  }
+  return r;
+}
+
+void ClockReader::read() {
+  char buf[4096];
+  ssize_t n;
+  while (fd_ >= 0 && (n = ::read(fd_, buf, sizeof buf)) > 0)
+    partial_.append(buf, static_cast<std::size_t>(n));
+  std::size_t start = 0, nl;
+  while ((nl = partial_.find('\n', start)) != std::string::npos) {
+    if (auto r = clock_record(partial_.substr(start, nl - start))) latest_ = std::move(*r);
+    start = nl + 1;
+  }
+  partial_.erase(0, start);
+}
+
+void ClockReader::close() {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+}
+
+std::string to_json(const BodyCounters& c) {
+  return nlohmann::json{{"body", c.body},
+                        {"rejected", rejections_json(c.rejected)},
+                        {"sent", c.sent},
+                        {"rounds", c.rounds}}
+      .dump();
+}
+
+BodyCounters body_counters(const std::string& json) {
+  try {
+    const auto j = nlohmann::json::parse(json);
+    BodyCounters c;
+    c.body = j.at("body").get<std::string>();
+    c.rejected = rejections_of(j.at("rejected"));
+    c.sent = j.at("sent").get<std::uint64_t>();
+    c.rounds = j.at("rounds").get<std::uint64_t>();
+    return c;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(std::string("body counters: ") + e.what());
+  }
+}
+
+bool write_counters(const std::string& path, const BodyCounters& c) {
+  if (path.empty()) return true;
+  std::ofstream out(path);
+  out << to_json(c) << "\n";
+  return static_cast<bool>(out);
+}
+
+}  // namespace swarm::transport::dds

@@ -1,0 +1,58 @@
+// Records a process hands its launcher: the world's clock as the run goes (one JSON object per
+// line on --clock-fd) and each body's and the rogue's counters as it leaves (one JSON object in
+// its --counters file). Written and read by this code only: logs are for people, records for
+// programs.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "transport/dds/links.hpp"
+
+namespace swarm::transport::dds {
+
+// The world's simulated clock, every few ticks: the launcher schedules faults on it and
+// resolves robot-carrying from it.
+struct ClockRecord {
+  std::uint32_t tick = 0;
+  std::vector<std::uint32_t> carrying;  // robots that carry a resource at `tick`, ascending
+  bool operator==(const ClockRecord&) const = default;
+};
+std::string to_line(const ClockRecord& r);  // JSON, ending in a newline
+// One line of to_line (without its newline); nothing for anything else.
+std::optional<ClockRecord> clock_record(const std::string& line);
+
+// Reads ClockRecord lines off a non-blocking descriptor as they come; keeps the newest.
+class ClockReader {
+ public:
+  explicit ClockReader(int fd) : fd_(fd) {}
+  void read();  // whatever has arrived; returns at once
+  const ClockRecord& latest() const { return latest_; }
+  int fd() const { return fd_; }
+  void close();
+
+ private:
+  int fd_;
+  std::string partial_;
+  ClockRecord latest_;
+};
+
+// What a robot, a depot or the rogue counted, written as it leaves.
+struct BodyCounters {
+  std::string body;                    // robot-3, depot-1, rogue
+  Rejections rejected;                 // samples it refused, by reason
+  std::uint64_t sent = 0, rounds = 0;  // the rogue: messages and rounds it sent
+  bool operator==(const BodyCounters&) const = default;
+};
+std::string to_json(const BodyCounters& c);
+// {"forged": ..., "invalid": ..., "unknown": ..., "out_of_time": ..., "before_rebind": ...}
+nlohmann::json rejections_json(const Rejections& r);
+// Throws std::runtime_error naming what is wrong.
+BodyCounters body_counters(const std::string& json);
+// Writes `c` to `path` (nothing when path is empty); false when it cannot.
+bool write_counters(const std::string& path, const BodyCounters& c);
+
+}  // namespace swarm::transport::dds
