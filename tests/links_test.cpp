@@ -1,10 +1,11 @@
 // The DDS links' pure decisions, without participants: where a receiver's DDS filter box goes.
+#include "transport/dds/links.hpp"
+
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <random>
-
-#include "transport/dds/links.hpp"
 
 using namespace swarm;
 using namespace swarm::transport::dds;
@@ -130,3 +131,20 @@ TEST(WriterBindings, InventedWritersCannotGrowTheLedger) {
 }
 
 }  // namespace swarm::transport::dds
+
+// DDS topic names allow letters, digits and '_' only (Fast DDS refuses others on some entities).
+TEST(TopicNames, AreBuiltFromBodyNamesWithoutHyphens) {
+  using namespace swarm;
+  namespace dds = swarm::transport::dds;
+  EXPECT_EQ(dds::sense_topic(robot_key(3)), "swarm_sense_robot_3");  // unchanged on the wire
+  EXPECT_EQ(dds::sense_topic(depot_key(12)), "swarm_sense_depot_12");
+  EXPECT_EQ(dds::topic_name("swarm_depot_status_in_range", "robot-1"),
+            "swarm_depot_status_in_range_robot_1");
+  for (const std::string name :
+       {dds::sense_topic(robot_key(0)), dds::topic_name(dds::kVisitTopic, "depot-7"),
+        std::string(dds::kCommandTopic), std::string(dds::kReplyTopic),
+        std::string(dds::kDepotStatusTopic), std::string(dds::kPoseTopic),
+        std::string(dds::kClockTopic), std::string(dds::kAliveTopic)})
+    for (char ch : name)
+      EXPECT_TRUE(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_') << name;
+}

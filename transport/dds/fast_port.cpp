@@ -543,8 +543,9 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
 
   fd::TopicDescription* filtered(const std::string& name, const char* type) {
     fd::Topic* base = topic(name, type);
-    auto* cft = participant_->create_contentfilteredtopic(
-        name + "_in_range_" + spec_.name, base, "range", filter_params(filter_), kFilterClass);
+    auto* cft =
+        participant_->create_contentfilteredtopic(topic_name(name + "_in_range", spec_.name), base,
+                                                  "range", filter_params(filter_), kFilterClass);
     if (cft == nullptr)
       throw std::runtime_error("Fast DDS: cannot create the range filter on " + name);
     filtered_topics_.push_back(cft);

@@ -1,6 +1,8 @@
 // Vendor-neutral parts of the Port seam: names, the arrivals buffer, the factory.
 #include "transport/dds/port.hpp"
 
+#include <cctype>
+
 namespace swarm::transport::dds {
 
 const char* vendor_name(Vendor v) { return v == Vendor::kFast ? "fast" : "cyclone"; }
@@ -17,10 +19,15 @@ bool parse_vendor(const std::string& name, Vendor& out) {
   return false;
 }
 
+std::string topic_name(const std::string& base, const std::string& part) {
+  std::string name = base + "_" + part;
+  for (char& ch : name)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_') ch = '_';
+  return name;
+}
+
 std::string sense_topic(BodyKey body) {
-  // Topic names allow letters, digits and underscores only.
-  return std::string(is_depot(body) ? "swarm_sense_depot_" : "swarm_sense_robot_") +
-         std::to_string(body_index(body));
+  return topic_name("swarm_sense", body_name(body));  // swarm_sense_robot_3
 }
 
 void Arrivals::clear() {

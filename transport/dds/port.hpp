@@ -21,6 +21,9 @@ bool parse_vendor(const std::string& name, Vendor& out);
 // Topic names: one Sense topic per body (directed, so no reader sees another body's Sense),
 // one topic per other message type. Type names are "swarmdds::<Struct>" for both vendors.
 std::string sense_topic(BodyKey body);
+// Every topic name built from parts: `base` + "_" + `part`, with each character a DDS topic name
+// does not allow (anything but letters, digits and '_': the '-' of "robot-3") made '_'.
+std::string topic_name(const std::string& base, const std::string& part);
 inline constexpr const char* kCommandTopic = "swarm_command";
 // Pheromone messages travel on two directed topics, so that a robot's visit reaches depots only
 // and a depot's reply robots only (one shared topic would match every writer with every reader).
