@@ -6,22 +6,28 @@
 #include <optional>
 #include <vector>
 
+#include "agent/live_depots.hpp"
+#include "agent/motion.hpp"
+#include "agent/robot_config.hpp"
 #include "core/geometry.hpp"
 #include "core/messages.hpp"
 #include "core/params.hpp"
 #include "core/rng.hpp"
 #include "core/scenario.hpp"
-#include "agent/live_depots.hpp"
-#include "agent/motion.hpp"
-#include "agent/robot_config.hpp"
 
 namespace swarm::agent {
 
 // POIS(k, lambda) = exp(-lambda) sum_{i=0..floor(k)} lambda^i / i!  (eq. 5.3)
 double poisson_cdf(double k, double lambda);
 
-
-enum class Phase : std::uint8_t { kStart, kDeparting, kSearching, kSurveying, kReturning, kAtDepot };
+enum class Phase : std::uint8_t {
+  kStart,
+  kDeparting,
+  kSearching,
+  kSurveying,
+  kReturning,
+  kAtDepot
+};
 const char* phase_name(Phase p);
 
 class CpfaController {
@@ -50,7 +56,8 @@ class CpfaController {
     return (tick_ + config_.clock_start) % config_.probability_check_ticks == 0;
   }
   bool moving_phase() const {
-    return phase_ == Phase::kDeparting || phase_ == Phase::kSearching || phase_ == Phase::kReturning;
+    return phase_ == Phase::kDeparting || phase_ == Phase::kSearching ||
+           phase_ == Phase::kReturning;
   }
   Motion drive_to(const Vec2& target) const;
   Motion rotate(double& remaining) const;
@@ -86,8 +93,8 @@ class CpfaController {
   bool carrying_ = false;
   bool pickup_pending_ = false;
 
-  Vec2 target_{0, 0};           // trip target (departing)
-  bool informed_trip_ = false;  // travelling to a remembered place
+  Vec2 target_{0, 0};                           // trip target (departing)
+  bool informed_trip_ = false;                  // travelling to a remembered place
   std::optional<std::uint32_t> trip_deadline_;  // when an informed trip gives up arriving
   std::uint32_t goal_seq_ = 0;
   bool goal_remembered_ = false;

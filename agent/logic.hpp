@@ -14,9 +14,9 @@ namespace swarm::agent {
 // What a robot knows a priori about its place in the layout.
 struct RobotSiteInfo {
   std::uint32_t home_depot = 0;
-  Vec2 nest_centre{0, 0};        // the DDSA's spirals are centred here
-  std::optional<Rect> region;    // ch. 6: the robot forages only here, delivers only home
-  std::uint32_t depots = 0;      // how many depots the layout has (their indices: 0..depots-1)
+  Vec2 nest_centre{0, 0};      // the DDSA's spirals are centred here
+  std::optional<Rect> region;  // ch. 6: the robot forages only here, delivers only home
+  std::uint32_t depots = 0;    // how many depots the layout has (their indices: 0..depots-1)
 };
 
 template <class Layout>

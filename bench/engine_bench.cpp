@@ -61,7 +61,9 @@ void run(benchmark::State& state, const Scenario& s) {
   state.counters["us_per_robot_tick"] = 1e6 * loop_s / robot_ticks;
 }
 
-void BM_Ch5Set1_24Robots(benchmark::State& state) { run(state, ch5_set1()); }
+void BM_Ch5Set1_24Robots(benchmark::State& state) {
+  run(state, ch5_set1());
+}
 void BM_Ch6Density(benchmark::State& state) {
   run(state, ch6_density(static_cast<std::uint32_t>(state.range(0)), 20));
 }
@@ -73,8 +75,14 @@ void BM_Ch6DensityProximity(benchmark::State& state) {
 
 BENCHMARK(BM_Ch5Set1_24Robots)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 // This VM's neighbours make single runs vary by 30% or more: five of each, and read the medians.
-BENCHMARK(BM_Ch6Density)->Arg(100)->Arg(1000)->Arg(5000)->Unit(benchmark::kMillisecond)->Iterations(1)
-    ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Ch6Density)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Arg(5000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 BENCHMARK(BM_Ch6DensityProximity)
     ->Arg(1000)
     ->Unit(benchmark::kMillisecond)

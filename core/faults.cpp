@@ -8,7 +8,8 @@
 namespace swarm {
 namespace {
 
-constexpr const char* kActionNames[] = {"kill", "stop", "cont", "restart", "netem", "partition", "heal"};
+constexpr const char* kActionNames[] = {"kill",  "stop",      "cont", "restart",
+                                        "netem", "partition", "heal"};
 
 std::optional<double> number_with_unit(const std::string& v, const std::string& unit) {
   if (v.size() <= unit.size() || v.compare(v.size() - unit.size(), unit.size(), unit) != 0)
@@ -33,7 +34,9 @@ std::optional<std::uint32_t> index_after(const std::string& s, const std::string
 
 }  // namespace
 
-const char* fault_action_name(FaultAction a) { return kActionNames[static_cast<int>(a)]; }
+const char* fault_action_name(FaultAction a) {
+  return kActionNames[static_cast<int>(a)];
+}
 
 std::optional<FaultAction> parse_fault_action(const std::string& s) {
   for (int i = 0; i < 7; ++i)
@@ -89,8 +92,9 @@ std::optional<Netem> parse_netem(const std::string& s, std::string& error) {
       return std::nullopt;
     }
     if (!x) {
-      error = "'" + item + "': " + key + (key == "delay" || key == "jitter" ? " takes milliseconds, e.g. 50ms"
-                                                                          : " takes a percentage in [0, 100], e.g. 10%");
+      error = "'" + item + "': " + key +
+              (key == "delay" || key == "jitter" ? " takes milliseconds, e.g. 50ms"
+                                                 : " takes a percentage in [0, 100], e.g. 10%");
       return std::nullopt;
     }
     any = true;
@@ -108,10 +112,14 @@ std::optional<Netem> parse_netem(const std::string& s, std::string& error) {
 
 std::string FaultTarget::name() const {
   switch (kind) {
-    case kRobot: return index == kCarrying ? "robot-carrying" : body_name(robot_key(index));
-    case kDepot: return body_name(depot_key(index));
-    case kWorld: return "world";
-    case kAll: return "all";
+    case kRobot:
+      return index == kCarrying ? "robot-carrying" : body_name(robot_key(index));
+    case kDepot:
+      return body_name(depot_key(index));
+    case kWorld:
+      return "world";
+    case kAll:
+      return "all";
   }
   return "?";
 }
@@ -166,24 +174,28 @@ std::vector<FaultEvent> fault_schedule(const Scenario& s, std::vector<std::strin
     FaultEvent e;
     const auto action = parse_fault_action(f.action());
     if (!action) {
-      fail(at + ".action", "'" + f.action() + "' is not kill, stop, cont, restart, netem, partition or heal");
+      fail(at + ".action",
+           "'" + f.action() + "' is not kill, stop, cont, restart, netem, partition or heal");
       continue;
     }
     e.action = *action;
     const auto target = parse_fault_target(f.target());
     if (!target) {
-      fail(at + ".target", "'" + f.target() + "' is not robot-N, robot-carrying, depot-N, world or all");
+      fail(at + ".target",
+           "'" + f.target() + "' is not robot-N, robot-carrying, depot-N, world or all");
       continue;
     }
     e.target = *target;
     bool ok = true;
     if (target->kind == FaultTarget::kRobot && target->index != FaultTarget::kCarrying &&
         target->index >= s.robots().count()) {
-      fail(at + ".target", "'" + f.target() + "' does not exist (" + std::to_string(s.robots().count()) + " robots)");
+      fail(at + ".target", "'" + f.target() + "' does not exist (" +
+                               std::to_string(s.robots().count()) + " robots)");
       ok = false;
     }
     if (target->kind == FaultTarget::kDepot && target->index >= s.depots().count()) {
-      fail(at + ".target", "'" + f.target() + "' does not exist (" + std::to_string(s.depots().count()) + " depots)");
+      fail(at + ".target", "'" + f.target() + "' does not exist (" +
+                               std::to_string(s.depots().count()) + " depots)");
       ok = false;
     }
     const bool network_wide = e.action == FaultAction::kNetem || e.action == FaultAction::kHeal;
@@ -192,8 +204,11 @@ std::vector<FaultEvent> fault_schedule(const Scenario& s, std::vector<std::strin
       ok = false;
     }
     if (target->kind == FaultTarget::kRobot && target->index == FaultTarget::kCarrying &&
-        e.action != FaultAction::kKill && e.action != FaultAction::kStop && e.action != FaultAction::kRestart) {
-      fail(at + ".target", "robot-carrying names whoever carries when the fault is due: only for kill, stop, restart");
+        e.action != FaultAction::kKill && e.action != FaultAction::kStop &&
+        e.action != FaultAction::kRestart) {
+      fail(at + ".target",
+           "robot-carrying names whoever carries when the fault is due: only for kill, stop, "
+           "restart");
       ok = false;
     }
     if (target->kind == FaultTarget::kWorld && e.action == FaultAction::kRestart) {
@@ -220,7 +235,8 @@ std::vector<FaultEvent> fault_schedule(const Scenario& s, std::vector<std::strin
     e.at_s = f.at_s();
     if (ok) out.push_back(e);
   }
-  std::stable_sort(out.begin(), out.end(), [](const FaultEvent& a, const FaultEvent& b) { return a.at_s < b.at_s; });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const FaultEvent& a, const FaultEvent& b) { return a.at_s < b.at_s; });
   return out;
 }
 

@@ -16,12 +16,16 @@ enum class FaultAction : std::uint8_t { kKill, kStop, kCont, kRestart, kNetem, k
 const char* fault_action_name(FaultAction a);
 std::optional<FaultAction> parse_fault_action(const std::string& s);
 // Faults on a process (the others act on the network between namespaces).
-inline bool is_process_fault(FaultAction a) { return a <= FaultAction::kRestart; }
+inline bool is_process_fault(FaultAction a) {
+  return a <= FaultAction::kRestart;
+}
 
 // tc netem settings on the links between namespaces.
 struct Netem {
   double delay_ms = 0, jitter_ms = 0, loss_pct = 0, duplicate_pct = 0;
-  bool empty() const { return delay_ms == 0 && jitter_ms == 0 && loss_pct == 0 && duplicate_pct == 0; }
+  bool empty() const {
+    return delay_ms == 0 && jitter_ms == 0 && loss_pct == 0 && duplicate_pct == 0;
+  }
   std::string tc_args() const;  // "delay 50ms 5ms loss 10% duplicate 1%"
   std::string flag() const;     // "delay=50ms,jitter=5ms,loss=10%,duplicate=1%"
 };
@@ -51,6 +55,7 @@ scenario::Fault parse_fault_flag(const std::string& flag);
 
 // The scenario's faults, checked against its robots and depots, sorted by time (stable).
 // Problems are appended to `problems`, each naming faults[i].field.
-std::vector<FaultEvent> fault_schedule(const Scenario& s, std::vector<std::string>* problems = nullptr);
+std::vector<FaultEvent> fault_schedule(const Scenario& s,
+                                       std::vector<std::string>* problems = nullptr);
 
 }  // namespace swarm

@@ -13,9 +13,13 @@ inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kTwoPi = 2.0 * kPi;
 
 // Wraps an angle to [-pi, pi]; std::remainder is exact, so the result is the same everywhere.
-inline double wrap_angle(double a) { return std::remainder(a, kTwoPi); }
+inline double wrap_angle(double a) {
+  return std::remainder(a, kTwoPi);
+}
 
-inline Vec2 unit(double theta) { return {std::cos(theta), std::sin(theta)}; }
+inline Vec2 unit(double theta) {
+  return {std::cos(theta), std::sin(theta)};
+}
 
 inline double distance_sq(const Vec2& a, const Vec2& b) {
   const double dx = a.x() - b.x();

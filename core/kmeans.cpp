@@ -39,7 +39,8 @@ std::vector<Vec2> kmeans_pp_seed(const std::vector<Vec2>& points, std::uint32_t 
       pick = rng.below(n);
     }
     centres.push_back(points[pick]);
-    for (std::size_t i = 0; i < n; ++i) d2[i] = std::min(d2[i], distance_sq(points[i], points[pick]));
+    for (std::size_t i = 0; i < n; ++i)
+      d2[i] = std::min(d2[i], distance_sq(points[i], points[pick]));
   }
   return centres;
 }

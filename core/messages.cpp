@@ -23,19 +23,27 @@ std::vector<RadioSend> count_sends(const std::vector<Pheromone>& pheromones,
   if (!status.empty())
     slot(kBroadcast).counts[static_cast<int>(Topic::kDepotStatus)] +=
         static_cast<std::uint16_t>(status.size());
-  std::sort(out.begin(), out.end(), [](const RadioSend& a, const RadioSend& b) { return a.to < b.to; });
+  std::sort(out.begin(), out.end(),
+            [](const RadioSend& a, const RadioSend& b) { return a.to < b.to; });
   return out;
 }
 
 const char* activity_name(Activity a) {
   switch (a) {
-    case Activity::kIdle: return "idle";
-    case Activity::kDeparting: return "departing";
-    case Activity::kSearching: return "searching";
-    case Activity::kSurveying: return "surveying";
-    case Activity::kReturning: return "returning";
-    case Activity::kAtDepot: return "at_depot";
-    case Activity::kAvoiding: return "avoiding";
+    case Activity::kIdle:
+      return "idle";
+    case Activity::kDeparting:
+      return "departing";
+    case Activity::kSearching:
+      return "searching";
+    case Activity::kSurveying:
+      return "surveying";
+    case Activity::kReturning:
+      return "returning";
+    case Activity::kAtDepot:
+      return "at_depot";
+    case Activity::kAvoiding:
+      return "avoiding";
   }
   return "?";
 }

@@ -15,10 +15,18 @@ namespace swarm {
 using BodyKey = std::uint32_t;
 inline constexpr BodyKey kDepotKeyBase = 1u << 20;
 inline constexpr BodyKey kBroadcast = 0xFFFFFFFFu;
-inline constexpr BodyKey robot_key(std::uint32_t index) { return index; }
-inline constexpr BodyKey depot_key(std::uint32_t index) { return kDepotKeyBase + index; }
-inline constexpr bool is_depot(BodyKey k) { return k >= kDepotKeyBase && k < 0xFFFF0000u; }
-inline constexpr std::uint32_t body_index(BodyKey k) { return is_depot(k) ? k - kDepotKeyBase : k; }
+inline constexpr BodyKey robot_key(std::uint32_t index) {
+  return index;
+}
+inline constexpr BodyKey depot_key(std::uint32_t index) {
+  return kDepotKeyBase + index;
+}
+inline constexpr bool is_depot(BodyKey k) {
+  return k >= kDepotKeyBase && k < 0xFFFF0000u;
+}
+inline constexpr std::uint32_t body_index(BodyKey k) {
+  return is_depot(k) ? k - kDepotKeyBase : k;
+}
 std::string body_name(BodyKey k);  // "robot-3", "depot-1"
 
 // Radio topics whose delivery is complete by construction (the world's manifests count them).
@@ -119,7 +127,7 @@ struct Command {
   bool goal_remembered = false;
   Vec2 goal{0, 0};
   std::uint32_t depot = kNoDepot;  // the depot a returning robot heads for (the world logs changes)
-  std::vector<RadioSend> sends;  // filled by the Bus from the tick's radio messages
+  std::vector<RadioSend> sends;    // filled by the Bus from the tick's radio messages
 };
 
 struct Waypoint {

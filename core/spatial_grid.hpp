@@ -18,8 +18,7 @@ namespace swarm {
 // (indices), one cell each.
 class CellGrid {
  public:
-  CellGrid(const Rect& bounds, double min_cell, int max_cells_per_side = 512)
-      : bounds_(bounds) {
+  CellGrid(const Rect& bounds, double min_cell, int max_cells_per_side = 512) : bounds_(bounds) {
     const double span = std::max(bounds.width(), bounds.height());
     cell_ = std::max(min_cell, span / max_cells_per_side);
     nx_ = std::max(1, static_cast<int>(std::ceil(bounds.width() / cell_)));
@@ -37,7 +36,8 @@ class CellGrid {
   }
   void remove(std::uint32_t id, const Vec2& p) {
     const std::size_t c = index(p);
-    for (std::int32_t* link = &head_[c]; *link >= 0; link = &next_[static_cast<std::size_t>(*link)]) {
+    for (std::int32_t* link = &head_[c]; *link >= 0;
+         link = &next_[static_cast<std::size_t>(*link)]) {
       if (*link == static_cast<std::int32_t>(id)) {
         *link = next_[id];
         next_[id] = -1;
@@ -56,13 +56,18 @@ class CellGrid {
       for (int x = x0; x <= x1; ++x) {
         const std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
         if (!(occupied_[c / 64] >> (c % 64) & 1)) continue;
-        for (std::int32_t i = head_[c]; i >= 0; i = next_[static_cast<std::size_t>(i)]) f(static_cast<std::uint32_t>(i));
+        for (std::int32_t i = head_[c]; i >= 0; i = next_[static_cast<std::size_t>(i)])
+          f(static_cast<std::uint32_t>(i));
       }
   }
 
  private:
-  int cx(double x) const { return std::clamp(static_cast<int>((x - bounds_.min_x) / cell_), 0, nx_ - 1); }
-  int cy(double y) const { return std::clamp(static_cast<int>((y - bounds_.min_y) / cell_), 0, ny_ - 1); }
+  int cx(double x) const {
+    return std::clamp(static_cast<int>((x - bounds_.min_x) / cell_), 0, nx_ - 1);
+  }
+  int cy(double y) const {
+    return std::clamp(static_cast<int>((y - bounds_.min_y) / cell_), 0, ny_ - 1);
+  }
   std::size_t index(const Vec2& p) const {
     return static_cast<std::size_t>(cy(p.y())) * nx_ + cx(p.x());
   }
@@ -71,15 +76,14 @@ class CellGrid {
   double cell_ = 1;
   int nx_ = 1, ny_ = 1;
   std::vector<std::int32_t> head_;
-  std::vector<std::int32_t> next_;  // by id
+  std::vector<std::int32_t> next_;       // by id
   std::vector<std::uint64_t> occupied_;  // a bit per cell: it has ids
 };
 
 // Linked-list cells rebuilt from scratch each tick (robots move every tick).
 class MovingGrid {
  public:
-  MovingGrid(const Rect& bounds, double min_cell, int max_cells_per_side = 128)
-      : bounds_(bounds) {
+  MovingGrid(const Rect& bounds, double min_cell, int max_cells_per_side = 128) : bounds_(bounds) {
     const double span = std::max(bounds.width(), bounds.height());
     cell_ = std::max(min_cell, span / max_cells_per_side);
     nx_ = std::max(1, static_cast<int>(std::ceil(bounds.width() / cell_)));
@@ -108,8 +112,12 @@ class MovingGrid {
   }
 
  private:
-  int cx(double x) const { return std::clamp(static_cast<int>((x - bounds_.min_x) / cell_), 0, nx_ - 1); }
-  int cy(double y) const { return std::clamp(static_cast<int>((y - bounds_.min_y) / cell_), 0, ny_ - 1); }
+  int cx(double x) const {
+    return std::clamp(static_cast<int>((x - bounds_.min_x) / cell_), 0, nx_ - 1);
+  }
+  int cy(double y) const {
+    return std::clamp(static_cast<int>((y - bounds_.min_y) / cell_), 0, ny_ - 1);
+  }
   std::size_t index(const Vec2& p) const {
     return static_cast<std::size_t>(cy(p.y())) * nx_ + cx(p.x());
   }

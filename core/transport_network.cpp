@@ -136,7 +136,8 @@ double zone_capacity(const NetworkSpec& spec, std::uint32_t level) {
   if (!spec.scale_capacity) return spec.base_capacity;
   // Ch. 6.6.4: C grows by a*b per level towards the centre, a = sqrt(b) the route growth, so
   // every zone needs the same number of depots (4, 32, 256, 2048 for b = 4).
-  const std::uint64_t factor = static_cast<std::uint64_t>(spec.branching) * grid_factor(spec.branching);
+  const std::uint64_t factor =
+      static_cast<std::uint64_t>(spec.branching) * grid_factor(spec.branching);
   return spec.base_capacity * static_cast<double>(ipow(factor, levels - level));
 }
 
@@ -145,7 +146,8 @@ std::uint32_t delivery_depots(const NetworkSpec& spec) {
   const std::uint32_t levels = network_levels(spec);
   if (levels == 0) return 0;  // one region: the collection zone is the central one
   if (const Table62Row* row = find_table_6_2_row(spec)) return row->delivery_depots;
-  if (spec.scale_capacity) return spec.branching * collection_zones_eq_6_2(spec.regions, spec.branching);
+  if (spec.scale_capacity)
+    return spec.branching * collection_zones_eq_6_2(spec.regions, spec.branching);
   // Eq. 6.1's N_d^i is proportional to b^L d_i and d_i doubles (x m) per level up, so with one
   // depot per leaf zone: sum_{k<L} N_r m^k.
   const std::uint32_t m = grid_factor(spec.branching);
@@ -180,7 +182,8 @@ std::uint32_t region_of(const NetworkSpec& spec, const Vec2& p) {
   const std::uint32_t b = spec.branching, m = grid_factor(b);
   const auto side = static_cast<std::int64_t>(ipow(m, levels));
   auto cell = [side](double v, double extent) {
-    const auto c = static_cast<std::int64_t>(std::floor((v + extent / 2) / extent * static_cast<double>(side)));
+    const auto c = static_cast<std::int64_t>(
+        std::floor((v + extent / 2) / extent * static_cast<double>(side)));
     return static_cast<std::uint64_t>(std::clamp<std::int64_t>(c, 0, side - 1));
   };
   const std::uint64_t cx = cell(p.x(), spec.arena_width_m), cy = cell(p.y(), spec.arena_height_m);
@@ -198,8 +201,10 @@ std::vector<std::uint32_t> apportion(const std::vector<double>& weights, std::ui
   const std::size_t n = weights.size();
   std::vector<std::uint32_t> out(n, minimum);
   for (double w : weights)
-    if (!(w >= 0) || !std::isfinite(w)) throw std::invalid_argument("weights must be finite and >= 0");
-  if (n == 0 || static_cast<std::uint64_t>(total) <= static_cast<std::uint64_t>(minimum) * n) return out;
+    if (!(w >= 0) || !std::isfinite(w))
+      throw std::invalid_argument("weights must be finite and >= 0");
+  if (n == 0 || static_cast<std::uint64_t>(total) <= static_cast<std::uint64_t>(minimum) * n)
+    return out;
 
   std::vector<bool> pinned(n, false);
   std::vector<double> quota(n, 0);
@@ -213,7 +218,8 @@ std::vector<std::uint32_t> apportion(const std::vector<double>& weights, std::ui
     for (std::size_t i = 0; i < n; ++i) {
       if (pinned[i]) continue;
       // All-zero weights share equally: there is nothing else to go by.
-      const double share = weight_sum > 0 ? weights[i] / weight_sum : 1.0 / static_cast<double>(free_count);
+      const double share =
+          weight_sum > 0 ? weights[i] / weight_sum : 1.0 / static_cast<double>(free_count);
       quota[i] = static_cast<double>(remaining) * share;
     }
     for (std::size_t i = 0; i < n; ++i) {

@@ -15,12 +15,12 @@ namespace swarm::network {
 // In both networks the last N_r zones are the leaf zones, in region order (see region_centres).
 struct Zone {
   std::uint32_t index = 0;
-  std::int32_t parent = -1;   // -1 for the root (central zone)
-  std::uint32_t level = 0;    // 0 = root/central; leaves are at L (hierarchical) or 1 (explosion)
+  std::int32_t parent = -1;  // -1 for the root (central zone)
+  std::uint32_t level = 0;   // 0 = root/central; leaves are at L (hierarchical) or 1 (explosion)
   Vec2 position{0, 0};
-  double capacity = 0;        // resources a depot of this zone carries; 0 at the root (no depots)
-  std::uint32_t depots = 0;   // delivery depots that shuttle from this zone to its parent
-  double route_m = 0;         // distance to the parent (hierarchical) or the centre (explosion)
+  double capacity = 0;       // resources a depot of this zone carries; 0 at the root (no depots)
+  std::uint32_t depots = 0;  // delivery depots that shuttle from this zone to its parent
+  double route_m = 0;        // distance to the parent (hierarchical) or the centre (explosion)
 };
 
 struct NetworkSpec {
@@ -76,8 +76,8 @@ Rect region_rect(const NetworkSpec& spec, std::uint32_t region);
 // The region containing p (points outside the arena go to the nearest region).
 std::uint32_t region_of(const NetworkSpec& spec, const Vec2& p);
 // Index in `network` (either kind, built for `regions` regions) of the leaf zone of `region`.
-inline std::uint32_t leaf_zone_index(const std::vector<Zone>& network,
-                                     std::uint32_t regions, std::uint32_t region) {
+inline std::uint32_t leaf_zone_index(const std::vector<Zone>& network, std::uint32_t regions,
+                                     std::uint32_t region) {
   return static_cast<std::uint32_t>(network.size()) - regions + region;
 }
 

@@ -16,7 +16,8 @@ std::optional<Vec2> weighted_centroid(const std::vector<Waypoint>& points) {
   return Vec2(sum / weight);
 }
 
-MovingDepot::MovingDepot(std::uint32_t index, const DepotConfig& zone, const MovingDepotConfig& config)
+MovingDepot::MovingDepot(std::uint32_t index, const DepotConfig& zone,
+                         const MovingDepotConfig& config)
     : index_(index), zone_(index, zone), config_(config), tick_rate_hz_(zone.tick_rate_hz) {}
 
 std::vector<Waypoint> MovingDepot::sightings(double now_s) const {
@@ -41,7 +42,8 @@ Command MovingDepot::step(const Sense& s, const Inbox& in, Outbox& out) {
   const double now = s.tick / tick_rate_hz_;
 
   if (config_.capacity > 0) {
-    const bool at_centre = within_range(s.position, config_.central, config_.central_radius * (1 - 1e-9));
+    const bool at_centre =
+        within_range(s.position, config_.central, config_.central_radius * (1 - 1e-9));
     switch (trip_) {
       case Trip::kForaging:
         if (s.load >= config_.capacity) {

@@ -17,7 +17,7 @@ enum class Steering : std::uint8_t {
 };
 
 struct MovingDepotConfig {
-  double speed = 0.032;           // m/s while following the resources (0.001 m per tick)
+  double speed = 0.032;  // m/s while following the resources (0.001 m per tick)
   Steering steering = Steering::kSightings;
   // mpfa_central: when it holds `capacity` resources the depot carries them to the central
   // depot and back; capacity 0 disables this.

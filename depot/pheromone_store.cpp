@@ -16,9 +16,10 @@ double PheromoneStore::strength(double laid_s, double now_s) const {
 }
 
 void PheromoneStore::evaporate(double now_s) {
-  entries_.erase(std::remove_if(entries_.begin(), entries_.end(),
-                                [&](const Entry& e) { return strength(e.laid_s, now_s) < kThreshold; }),
-                 entries_.end());
+  entries_.erase(
+      std::remove_if(entries_.begin(), entries_.end(),
+                     [&](const Entry& e) { return strength(e.laid_s, now_s) < kThreshold; }),
+      entries_.end());
 }
 
 void PheromoneStore::live(double now_s, std::vector<Waypoint>& out) const {

@@ -13,8 +13,8 @@ namespace swarm::depot {
 
 struct DepotConfig {
   double tick_rate_hz = 32;
-  double decay_rate = 0.02451;              // lambda_pd
-  std::uint32_t status_period_ticks = 32;   // DepotStatus heartbeat
+  double decay_rate = 0.02451;             // lambda_pd
+  std::uint32_t status_period_ticks = 32;  // DepotStatus heartbeat
   double radius = 0.25;
   // Real time: each depot sends its status at its own phase of the period, and on the first tick
   // it acts on at or after it (it may skip ticks). Otherwise every depot at tick % period == 0,

@@ -7,12 +7,18 @@ namespace swarm::depot {
 
 const char* haul_name(Haul h) {
   switch (h) {
-    case Haul::kLoading: return "loading";
-    case Haul::kCrossingOut: return "crossing_out";
-    case Haul::kDelivering: return "delivering";
-    case Haul::kUnloading: return "unloading";
-    case Haul::kCrossingBack: return "crossing_back";
-    case Haul::kReturning: return "returning";
+    case Haul::kLoading:
+      return "loading";
+    case Haul::kCrossingOut:
+      return "crossing_out";
+    case Haul::kDelivering:
+      return "delivering";
+    case Haul::kUnloading:
+      return "unloading";
+    case Haul::kCrossingBack:
+      return "crossing_back";
+    case Haul::kReturning:
+      return "returning";
   }
   return "?";
 }
@@ -53,8 +59,12 @@ bool TransportDepot::blocked_ahead(const Sense& s) const {
   return false;
 }
 
-Vec2 TransportDepot::load_point() const { return dock_source_ - config_.lane_offset * normal_; }
-Vec2 TransportDepot::unload_point() const { return dock_destination_ + config_.lane_offset * normal_; }
+Vec2 TransportDepot::load_point() const {
+  return dock_source_ - config_.lane_offset * normal_;
+}
+Vec2 TransportDepot::unload_point() const {
+  return dock_destination_ + config_.lane_offset * normal_;
+}
 
 Command TransportDepot::step(const Sense& s, const Inbox&, Outbox&) {
   // Crossed over: on the far side of the route's centre line, whatever pushed it along.
@@ -70,7 +80,8 @@ Command TransportDepot::step(const Sense& s, const Inbox&, Outbox&) {
   // Docked: near enough the dock for the world to transfer; others queueing there push a depot
   // about, so an exact point is not required.
   auto docked = [&](const Vec2& dock) {
-    return distance_sq(s.position, dock) <= std::pow(config_.lane_offset + config_.arrival_tolerance, 2);
+    return distance_sq(s.position, dock) <=
+           std::pow(config_.lane_offset + config_.arrival_tolerance, 2);
   };
   // Each phase ends on arrival (or a full load); a changed phase is handled in the same tick.
   for (int pass = 0; pass < 3; ++pass) {

@@ -35,7 +35,14 @@ struct TransportConfig {
 
 // Lanes: out along S + off n -> D + off n, back along D - off n -> S - off n (n the outbound
 // right normal, S and D the docks at the two zones' rims), crossing over at each dock.
-enum class Haul : std::uint8_t { kLoading, kCrossingOut, kDelivering, kUnloading, kCrossingBack, kReturning };
+enum class Haul : std::uint8_t {
+  kLoading,
+  kCrossingOut,
+  kDelivering,
+  kUnloading,
+  kCrossingBack,
+  kReturning
+};
 const char* haul_name(Haul h);
 
 class TransportDepot {

@@ -44,8 +44,8 @@ bool guarded(const char* stage, F&& f, bool scenario_error_allowed) {
       finding(stage, std::string("unexpected ScenarioError: ") + e.what());
     return false;
   } catch (const std::exception& e) {
-    finding(stage, std::string("exception of undocumented type ") + typeid(e).name() + ": " +
-                       e.what());
+    finding(stage,
+            std::string("exception of undocumented type ") + typeid(e).name() + ": " + e.what());
   } catch (...) {
     finding(stage, "exception not derived from std::exception");
   }
@@ -57,12 +57,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
 
   swarm::Scenario s;
-  if (!guarded("parse_scenario_yaml(input)",
-               [&] { s = swarm::parse_scenario_yaml(text, "fuzz"); }, true))
+  if (!guarded(
+          "parse_scenario_yaml(input)", [&] { s = swarm::parse_scenario_yaml(text, "fuzz"); },
+          true))
     return 0;  // rejected with the documented error: fine
 
   std::vector<std::string> problems;
-  guarded("validate(parsed)", [&] { problems = swarm::validate(s); }, false);
+  guarded(
+      "validate(parsed)", [&] { problems = swarm::validate(s); }, false);
   bool threw = false;
   try {
     swarm::check(s);
@@ -72,15 +74,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       finding("check(parsed)", "check() problems differ from validate():\n" + lines(e.problems()) +
                                    "validate():\n" + lines(problems));
   } catch (const std::exception& e) {
-    finding("check(parsed)", std::string("exception of undocumented type ") + typeid(e).name() +
-                                 ": " + e.what());
+    finding("check(parsed)",
+            std::string("exception of undocumented type ") + typeid(e).name() + ": " + e.what());
   }
   if (threw != !problems.empty())
     finding("check(parsed)", "check() threw " + std::string(threw ? "" : "nothing ") +
                                  "but validate() listed:\n" + lines(problems));
 
   std::string yaml1;
-  guarded("to_yaml(parsed)", [&] { yaml1 = swarm::to_yaml(s); }, false);
+  guarded(
+      "to_yaml(parsed)", [&] { yaml1 = swarm::to_yaml(s); }, false);
 
   swarm::Scenario s2;
   try {
@@ -91,13 +94,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                 "\n--- to_yaml:\n" + yaml1);
   }
   std::string yaml2;
-  guarded("to_yaml(reparsed)", [&] { yaml2 = swarm::to_yaml(s2); }, false);
+  guarded(
+      "to_yaml(reparsed)", [&] { yaml2 = swarm::to_yaml(s2); }, false);
   if (yaml1 != yaml2)
-    finding("round trip", "to_yaml differs after a re-parse\n--- first:\n" + yaml1 +
-                              "--- second:\n" + yaml2);
+    finding("round trip",
+            "to_yaml differs after a re-parse\n--- first:\n" + yaml1 + "--- second:\n" + yaml2);
 
   std::vector<std::string> problems2;
-  guarded("validate(reparsed)", [&] { problems2 = swarm::validate(s2); }, false);
+  guarded(
+      "validate(reparsed)", [&] { problems2 = swarm::validate(s2); }, false);
   if (problems2 != problems)
     finding("round trip", "validate() differs after a re-parse:\n" + lines(problems) +
                               "--- after:\n" + lines(problems2));

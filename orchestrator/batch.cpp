@@ -94,8 +94,8 @@ void run_batch(const std::vector<Scenario>& runs, const BatchOptions& options,
                      static_cast<int>(frac * 100), finished.load(), n);
       } else if (now - last_line >= std::chrono::seconds(30)) {
         last_line = now;
-        std::fprintf(stderr, "%3d%%  %zu/%zu runs  %.0f s\n", static_cast<int>(frac * 100), finished.load(), n,
-                     std::chrono::duration<double>(now - start).count());
+        std::fprintf(stderr, "%3d%%  %zu/%zu runs  %.0f s\n", static_cast<int>(frac * 100),
+                     finished.load(), n, std::chrono::duration<double>(now - start).count());
       }
       std::fflush(stderr);
     }

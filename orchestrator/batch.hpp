@@ -10,7 +10,7 @@ namespace swarm::orchestrator {
 
 struct BatchOptions {
   unsigned threads = 1;
-  RunOptions run;           // progress is managed by the batch
+  RunOptions run;             // progress is managed by the batch
   bool progress_bar = false;  // on stderr: a bar on a terminal, else a line every 30 s
 };
 

@@ -4,10 +4,9 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/faults.hpp"
 
@@ -19,11 +18,11 @@ struct HistoryCheck {
   std::uint64_t delivered = 0;  // drops robots made into a depot
   std::uint64_t collected = 0;  // as the world's end line says (reached a final depot)
   std::uint64_t on_ground = 0, carried = 0, held = 0;  // at the end; held: in depots, not collected
-  std::uint64_t lost = 0;        // placed but nowhere at the end
+  std::uint64_t lost = 0;                              // placed but nowhere at the end
   std::uint64_t duplicated = 0;  // a resource taken from where it was not, or more than placed
   std::vector<std::string> anomalies;  // the first few, as "line N: what"
-  bool ended = false;            // the log has its end line
-  bool agrees_with_world = false;  // the end line's counts equal the replay's
+  bool ended = false;                  // the log has its end line
+  bool agrees_with_world = false;      // the end line's counts equal the replay's
   std::uint64_t faults = 0;
   std::uint64_t deaths = 0, rejoins = 0;  // bodies the world found dead, and found back
   // Re-routing: from a depot's kill or stop to the last robot heading for it turning away. A

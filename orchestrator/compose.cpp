@@ -14,7 +14,8 @@
 namespace swarm::orchestrator {
 namespace fs = std::filesystem;
 
-std::string write_compose(const Scenario& scenario, const ComposeOptions& o, const std::string& dir) {
+std::string write_compose(const Scenario& scenario, const ComposeOptions& o,
+                          const std::string& dir) {
   check(scenario);
   std::vector<std::string> problems;
   if (o.vendor != "fast" && o.vendor != "cyclone" && o.vendor != "mixed")
@@ -24,14 +25,16 @@ std::string write_compose(const Scenario& scenario, const ComposeOptions& o, con
   const auto slash = o.subnet.find('/');
   const std::string net = o.subnet.substr(0, slash);
   const auto last_dot = net.rfind('.');
-  if (slash == std::string::npos || o.subnet.substr(slash) != "/24" || last_dot == std::string::npos ||
-      net.substr(last_dot) != ".0")
+  if (slash == std::string::npos || o.subnet.substr(slash) != "/24" ||
+      last_dot == std::string::npos || net.substr(last_dot) != ".0")
     problems.push_back("--subnet: '" + o.subnet + "' is not an a.b.c.0/24 network");
   if (scenario.faults_size() > 0)
-    problems.push_back("faults: a compose run has no fault schedule; use docker kill/stop (or swarm launch)");
+    problems.push_back(
+        "faults: a compose run has no fault schedule; use docker kill/stop (or swarm launch)");
   const Layout layout = make_layout(scenario);
   if (layout.robots.size() > 150 || layout.depots.size() > 80)
-    problems.push_back("robots.count / depots.count: a /24 network holds at most 150 robots and 80 depots");
+    problems.push_back(
+        "robots.count / depots.count: a /24 network holds at most 150 robots and 80 depots");
   if (!problems.empty()) throw ScenarioError(problems);
   const std::string prefix = net.substr(0, last_dot + 1);
 
@@ -88,10 +91,13 @@ std::string write_compose(const Scenario& scenario, const ComposeOptions& o, con
   std::ostringstream y;
   y << "# Written by `swarm compose` for scenario '" << scenario.name() << "' (" << services.size()
     << " services, vendor " << o.vendor << ", " << o.mode << ").\n"
-    << "# Build the image first (docker/build-image.sh), then: docker-compose -f docker-compose.yml up\n"
-    << "# The world writes run/result.json and run/events.log; docker/compose.md explains the layout.\n"
+    << "# Build the image first (docker/build-image.sh), then: docker-compose -f "
+       "docker-compose.yml up\n"
+    << "# The world writes run/result.json and run/events.log; docker/compose.md explains the "
+       "layout.\n"
     << "version: \"2.4\"\n"
-    << "networks:\n  swarm:\n    driver: bridge\n    ipam:\n      config:\n        - subnet: " << o.subnet << "\n"
+    << "networks:\n  swarm:\n    driver: bridge\n    ipam:\n      config:\n        - subnet: "
+    << o.subnet << "\n"
     << "services:\n";
   for (const auto& s : services) {
     y << "  " << s.name << ":\n"

@@ -9,12 +9,14 @@
 namespace swarm::orchestrator {
 
 struct ComposeOptions {
-  std::string vendor = "cyclone";       // fast | cyclone | mixed
-  std::string mode = "realtime";        // lockstep | realtime
-  std::string subnet = "172.28.0.0/24";  // a /24 of the compose network: world .10, depots .20+, robots .100+
+  std::string vendor = "cyclone";  // fast | cyclone | mixed
+  std::string mode = "realtime";   // lockstep | realtime
+  std::string subnet =
+      "172.28.0.0/24";  // a /24 of the compose network: world .10, depots .20+, robots .100+
   std::string image = "swarm-emulator:latest";
   int domain = 0;
-  int ready_timeout_s = 90;  // must cover the time `docker-compose up` takes to start every container
+  int ready_timeout_s =
+      90;  // must cover the time `docker-compose up` takes to start every container
 };
 
 // Writes `dir`/docker-compose.yml and `dir`/run/ (scenario.yaml, dds/<service>/ configs; the

@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "core/faults.hpp"
+#include "core/layout.hpp"
 #include "core/messages.hpp"
 #include "core/scenario.hpp"
 #include "orchestrator/checker.hpp"
 #include "transport/inproc_bus.hpp"
-#include "core/layout.hpp"
 #include "world/world.hpp"
 
 namespace swarm::orchestrator {

@@ -32,7 +32,8 @@ ForagingParams to_params(const Genome& g) {
 }
 
 Genome from_params(const ForagingParams& p) {
-  return {p.p_switch_to_search, p.p_give_up, p.sigma, p.lambda_id, p.lambda_sf, p.lambda_lp, p.lambda_pd};
+  return {p.p_switch_to_search, p.p_give_up, p.sigma,    p.lambda_id,
+          p.lambda_sf,          p.lambda_lp, p.lambda_pd};
 }
 
 void set_parameters(Scenario& s, const Genome& g) {
@@ -100,7 +101,8 @@ double diversity(const std::vector<Genome>& population) {
 namespace {
 
 double fitness_of(const RunResult& r) {
-  return r.metrics.sim_seconds > 0 ? 60.0 * r.metrics.resources_collected / r.metrics.sim_seconds : 0;
+  return r.metrics.sim_seconds > 0 ? 60.0 * r.metrics.resources_collected / r.metrics.sim_seconds
+                                   : 0;
 }
 
 // The placements of generation g: every genome meets the same ones (common random numbers).
@@ -149,7 +151,8 @@ EvolveResult evolve(const Scenario& s, const EvolveOptions& o,
       }
     }
     std::vector<double> fitness(population.size(), 0.0);
-    run_batch(runs, bo, [&](std::size_t i, RunResult& r) { fitness[i / o.placements] += fitness_of(r); });
+    run_batch(runs, bo,
+              [&](std::size_t i, RunResult& r) { fitness[i / o.placements] += fitness_of(r); });
     for (auto& f : fitness) f /= o.placements;
 
     const std::size_t best = static_cast<std::size_t>(
@@ -212,8 +215,8 @@ std::string generations_csv_header() {
 std::string generations_csv_row(const GenerationStats& g) {
   std::ostringstream out;
   out.precision(10);
-  out << g.generation << "," << g.best << "," << g.mean << "," << g.worst << "," << g.diversity << ","
-      << g.wall_s;
+  out << g.generation << "," << g.best << "," << g.mean << "," << g.worst << "," << g.diversity
+      << "," << g.wall_s;
   for (double v : g.best_genome) out << "," << v;
   return out.str() + "\n";
 }

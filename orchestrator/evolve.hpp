@@ -15,13 +15,14 @@
 namespace swarm::orchestrator {
 
 inline constexpr std::size_t kGenes = 7;
-using Genome = std::array<double, kGenes>;  // p_s, p_r, sigma, lambda_id, lambda_sf, lambda_lp, lambda_pd
+using Genome =
+    std::array<double, kGenes>;  // p_s, p_r, sigma, lambda_id, lambda_sf, lambda_lp, lambda_pd
 
 // Table 5.1: the domain of each gene and how the first population draws it.
 struct Gene {
-  const char* name;   // the scenario field
-  double max;         // D: the domain is [0, max]; mutation sd is 0.02 D
-  double exp_mean;    // > 0: drawn from an exponential with this mean, else uniform on [0, max]
+  const char* name;  // the scenario field
+  double max;        // D: the domain is [0, max]; mutation sd is 0.02 D
+  double exp_mean;   // > 0: drawn from an exponential with this mean, else uniform on [0, max]
 };
 const std::array<Gene, kGenes>& genes();
 

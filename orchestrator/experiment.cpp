@@ -21,7 +21,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const scenario::Distribution kThree[] = {scenario::RANDOM, scenario::PARTIALLY_CLUSTERED, scenario::CLUSTERED};
+const scenario::Distribution kThree[] = {scenario::RANDOM, scenario::PARTIALLY_CLUSTERED,
+                                         scenario::CLUSTERED};
 const scenario::Algorithm kCh5[] = {scenario::CPFA, scenario::MPFA_STATIC, scenario::MPFA_DYNAMIC,
                                     scenario::MPFA_GLOBAL_STATIC, scenario::MPFA_GLOBAL_DYNAMIC};
 
@@ -35,7 +36,8 @@ Scenario with_table(Scenario s, const std::string& dir, const std::string& table
   return s;
 }
 
-Scenario with(Scenario s, scenario::Algorithm a, scenario::Distribution d = scenario::DISTRIBUTION_UNSPECIFIED) {
+Scenario with(Scenario s, scenario::Algorithm a,
+              scenario::Distribution d = scenario::DISTRIBUTION_UNSPECIFIED) {
   s.set_algorithm(a);
   if (d != scenario::DISTRIBUTION_UNSPECIFIED) {
     s.mutable_resources()->set_distribution(d);
@@ -44,7 +46,8 @@ Scenario with(Scenario s, scenario::Algorithm a, scenario::Distribution d = scen
   return s;
 }
 
-void add(Experiment& e, const std::string& group, const std::string& series, const Scenario& s, double x = 0) {
+void add(Experiment& e, const std::string& group, const std::string& series, const Scenario& s,
+         double x = 0) {
   e.cells.push_back({group + "/" + series, group, series, x, s});
 }
 
@@ -54,14 +57,17 @@ void ch5_cells(Experiment& e, const Scenario& base, const std::string& prefix = 
     const std::string g = prefix + distribution_name(d);
     for (auto a : kCh5) add(e, g, algorithm_name(a), with(base, a, d));
     for (auto a : kCh5)
-      if (a != scenario::MPFA_DYNAMIC) e.comparisons.push_back({g + "/mpfa_dynamic", g + "/" + algorithm_name(a)});
+      if (a != scenario::MPFA_DYNAMIC)
+        e.comparisons.push_back({g + "/mpfa_dynamic", g + "/" + algorithm_name(a)});
   }
 }
 
 void ch6_cells(Experiment& e, const std::string& dir, int set, const std::vector<int>& regions) {
   e.metric = Metric::kCollected;
   e.x_name = "arena_m2";
-  const char* variants[][2] = {{"mpfa_explosion", "MPFA"}, {"mpfa_t", "MPFA_T"}, {"mpfa_explosion", "MPFA*"},
+  const char* variants[][2] = {{"mpfa_explosion", "MPFA"},
+                               {"mpfa_t", "MPFA_T"},
+                               {"mpfa_explosion", "MPFA*"},
                                {"mpfa_t", "MPFA_T*"}};
   for (int r : regions) {
     const Scenario s = file(dir, "ch6-set" + std::to_string(set) + "-r" + std::to_string(r));
@@ -92,14 +98,17 @@ Experiment only_series(Experiment e, const std::vector<std::string>& series) {
     if (std::find(known.begin(), known.end(), s) == known.end()) {
       std::string list;
       for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-      throw std::invalid_argument("--series: " + e.name + " has no series '" + s + "' (it has " + list + ")");
+      throw std::invalid_argument("--series: " + e.name + " has no series '" + s + "' (it has " +
+                                  list + ")");
     }
   std::vector<Cell> cells;
   for (auto& c : e.cells)
-    if (std::find(series.begin(), series.end(), c.series) != series.end()) cells.push_back(std::move(c));
+    if (std::find(series.begin(), series.end(), c.series) != series.end())
+      cells.push_back(std::move(c));
   e.cells = std::move(cells);
   auto kept = [&](const std::string& label) {
-    return std::any_of(e.cells.begin(), e.cells.end(), [&](const Cell& c) { return c.label == label; });
+    return std::any_of(e.cells.begin(), e.cells.end(),
+                       [&](const Cell& c) { return c.label == label; });
   };
   std::vector<Comparison> cmp;
   for (const auto& c : e.comparisons)
@@ -113,7 +122,8 @@ Experiment with_traffic_rules(Experiment e) {
   e.description += "; solid delivery depots under traffic rules";
   for (auto& c : e.cells) {
     const auto alg = c.scenario.algorithm();
-    if ((alg == scenario::MPFA_T || alg == scenario::MPFA_EXPLOSION) && !c.scenario.transport().ideal())
+    if ((alg == scenario::MPFA_T || alg == scenario::MPFA_EXPLOSION) &&
+        !c.scenario.transport().ideal())
       c.scenario.mutable_transport()->set_traffic_rules(true);
   }
   return e;
@@ -128,7 +138,8 @@ const std::vector<ExperimentInfo>& experiments() {
       {"ch5-set1-noise", "set 1 with odometry error e = 0.4 (ch. 5.6.1)"},
       {"ch5-set2", "Table 5.2 set 2: arena 10, 12, 14, 16 m, 24 robots, partially clustered"},
       {"ch5-set3", "Table 5.2 set 3: 50 x 50 m, 96 robots, 3 distributions"},
-      {"ch5-set4", "Table 5.2 set 4 / ch. 5.7.5: MPFA_dynamic with central delivery vs a CPFA of 28"},
+      {"ch5-set4",
+       "Table 5.2 set 4 / ch. 5.7.5: MPFA_dynamic with central delivery vs a CPFA of 28"},
       {"ch6-set1", "Table 6.2 Set I: MPFA, MPFA_T and ideal variants, 4 to 64 regions (slopes)"},
       {"ch6-set2", "Table 6.2 Set II: depot speed ~ A^(1/6), 16 and 256 regions (slopes)"},
       {"ch6-set3", "Table 6.2 Set III: scaled capacity, 4 to 256 regions (slopes)"},
@@ -142,10 +153,13 @@ Experiment make_experiment(const std::string& name, const std::string& dir) {
   e.name = name;
   for (const auto& i : experiments())
     if (i.name == name) e.description = i.description;
-  if (e.description.empty()) throw std::invalid_argument("unknown experiment '" + name + "' (see --list)");
+  if (e.description.empty())
+    throw std::invalid_argument("unknown experiment '" + name + "' (see --list)");
   if (name == "ch3") {
     e.metric = Metric::kCollected;
-    e.claim = "8 nests collect 13% / 19% / 27% more than the CPFA (random / partially clustered / clustered)";
+    e.claim =
+        "8 nests collect 13% / 19% / 27% more than the CPFA (random / partially clustered / "
+        "clustered)";
     const std::pair<const char*, const char*> nests[] = {
         {"ch3-mpfa-2nests", "mpfa_2"}, {"ch3-mpfa", "mpfa_4"}, {"ch3-mpfa-8nests", "mpfa_8"}};
     for (auto d : kThree) {
@@ -162,9 +176,11 @@ Experiment make_experiment(const std::string& name, const std::string& dir) {
     e.x_name = scal ? "robots" : "targets";
     e.claim = scal ? "MPFA per-robot efficiency up to 66% above the CPFA at 64 robots"
                    : "the MPFA's advantage grows with the number of targets";
-    const std::vector<int> sizes = scal ? std::vector<int>{4, 8, 16, 32, 64} : std::vector<int>{128, 256, 512, 1024, 2048};
+    const std::vector<int> sizes =
+        scal ? std::vector<int>{4, 8, 16, 32, 64} : std::vector<int>{128, 256, 512, 1024, 2048};
     for (int n : sizes) {
-      const Scenario s = file(dir, std::string(scal ? "ch4-scalability-r" : "ch4-adaptation-t") + std::to_string(n));
+      const Scenario s = file(
+          dir, std::string(scal ? "ch4-scalability-r" : "ch4-adaptation-t") + std::to_string(n));
       const std::string g = (scal ? "r" : "t") + std::to_string(n);
       add(e, g, "cpfa", with(s, scenario::CPFA), n);
       add(e, g, "mpfa_static", with(s, scenario::MPFA_STATIC), n);
@@ -252,28 +268,33 @@ std::string fmt(double v, int digits = 4) {
   return b;
 }
 
-const char* kPalette[] = {"#c6dbef", "#9ecae1", "#6baed6", "#3182bd", "#08519c", "#fdae6b", "#e6550d"};
+const char* kPalette[] = {"#c6dbef", "#9ecae1", "#6baed6", "#3182bd",
+                          "#08519c", "#fdae6b", "#e6550d"};
 
 // Notched box plots, grouped (Fig. 5.7).
 std::string boxplot_svg(const Experiment& e, const std::map<std::string, BoxStats>& box,
-                        const std::vector<std::string>& groups, const std::vector<std::string>& series) {
+                        const std::vector<std::string>& groups,
+                        const std::vector<std::string>& series) {
   double lo = 1e300, hi = -1e300;
   for (const auto& [k, b] : box) {
     lo = std::min(lo, b.min);
     hi = std::max(hi, b.max);
   }
   if (!(hi > lo)) hi = lo + 1;
-  const double W = 120.0 + groups.size() * (series.size() * 28 + 30), H = 420, top = 40, bottom = 360;
+  const double W = 120.0 + groups.size() * (series.size() * 28 + 30), H = 420, top = 40,
+               bottom = 360;
   auto Y = [&](double v) { return bottom - (v - lo) / (hi - lo) * (bottom - top); };
   std::ostringstream s;
   s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
-    << "' font-family='sans-serif' font-size='11'>\n<rect width='100%' height='100%' fill='white'/>\n";
+    << "' font-family='sans-serif' font-size='11'>\n<rect width='100%' height='100%' "
+       "fill='white'/>\n";
   s << "<text x='10' y='20' font-size='13'>" << e.name << ": "
     << (e.metric == Metric::kCollected ? "resources collected" : "time to collect the fraction (s)")
     << " (notches: ~95% interval of the median)</text>\n";
   for (int t = 0; t <= 5; ++t) {
     const double v = lo + (hi - lo) * t / 5;
-    s << "<line x1='70' x2='" << W - 10 << "' y1='" << Y(v) << "' y2='" << Y(v) << "' stroke='#eee'/>"
+    s << "<line x1='70' x2='" << W - 10 << "' y1='" << Y(v) << "' y2='" << Y(v)
+      << "' stroke='#eee'/>"
       << "<text x='5' y='" << Y(v) + 4 << "'>" << fmt(v, 3) << "</text>\n";
   }
   double x = 80;
@@ -285,28 +306,31 @@ std::string boxplot_svg(const Experiment& e, const std::map<std::string, BoxStat
       const BoxStats& b = it->second;
       const double cx = x + 12, w = 10;
       const double nl = std::max(b.notch_low, b.q1), nh = std::min(b.notch_high, b.q3);
-      s << "<line x1='" << cx << "' x2='" << cx << "' y1='" << Y(b.max) << "' y2='" << Y(b.min) << "' stroke='#333'/>\n";
-      s << "<polygon fill='" << kPalette[k % 7] << "' stroke='#333' points='" << cx - w << "," << Y(b.q3) << " "
-        << cx + w << "," << Y(b.q3) << " " << cx + w << "," << Y(nh) << " " << cx + w / 2 << "," << Y(b.median)
-        << " " << cx + w << "," << Y(nl) << " " << cx + w << "," << Y(b.q1) << " " << cx - w << "," << Y(b.q1)
-        << " " << cx - w << "," << Y(nl) << " " << cx - w / 2 << "," << Y(b.median) << " " << cx - w << ","
-        << Y(nh) << "'/>\n";
-      s << "<line x1='" << cx - w / 2 << "' x2='" << cx + w / 2 << "' y1='" << Y(b.median) << "' y2='"
-        << Y(b.median) << "' stroke='black' stroke-width='2'/>\n";
+      s << "<line x1='" << cx << "' x2='" << cx << "' y1='" << Y(b.max) << "' y2='" << Y(b.min)
+        << "' stroke='#333'/>\n";
+      s << "<polygon fill='" << kPalette[k % 7] << "' stroke='#333' points='" << cx - w << ","
+        << Y(b.q3) << " " << cx + w << "," << Y(b.q3) << " " << cx + w << "," << Y(nh) << " "
+        << cx + w / 2 << "," << Y(b.median) << " " << cx + w << "," << Y(nl) << " " << cx + w << ","
+        << Y(b.q1) << " " << cx - w << "," << Y(b.q1) << " " << cx - w << "," << Y(nl) << " "
+        << cx - w / 2 << "," << Y(b.median) << " " << cx - w << "," << Y(nh) << "'/>\n";
+      s << "<line x1='" << cx - w / 2 << "' x2='" << cx + w / 2 << "' y1='" << Y(b.median)
+        << "' y2='" << Y(b.median) << "' stroke='black' stroke-width='2'/>\n";
       x += 28;
     }
     s << "<text x='" << gx << "' y='" << bottom + 18 << "'>" << g << "</text>\n";
     x += 30;
   }
   for (std::size_t k = 0; k < series.size(); ++k)
-    s << "<rect x='" << 80 + k * 110 << "' y='" << H - 30 << "' width='12' height='12' fill='" << kPalette[k % 7]
-      << "' stroke='#333'/><text x='" << 96 + k * 110 << "' y='" << H - 20 << "'>" << series[k] << "</text>\n";
+    s << "<rect x='" << 80 + k * 110 << "' y='" << H - 30 << "' width='12' height='12' fill='"
+      << kPalette[k % 7] << "' stroke='#333'/><text x='" << 96 + k * 110 << "' y='" << H - 20
+      << "'>" << series[k] << "</text>\n";
   s << "</svg>\n";
   return s.str();
 }
 
 // log2 metric against log2 x per series, with the fitted lines (Fig. 6.3).
-std::string loglog_svg(const Experiment& e, const std::map<std::string, std::vector<std::pair<double, double>>>& pts,
+std::string loglog_svg(const Experiment& e,
+                       const std::map<std::string, std::vector<std::pair<double, double>>>& pts,
                        const std::map<std::string, Fit>& fits) {
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   for (const auto& [k, v] : pts)
@@ -320,28 +344,32 @@ std::string loglog_svg(const Experiment& e, const std::map<std::string, std::vec
   auto Y = [&](double v) { return B - (v - y0) / (y1 - y0) * (B - T); };
   std::ostringstream s;
   s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
-    << "' font-family='sans-serif' font-size='11'>\n<rect width='100%' height='100%' fill='white'/>\n"
-    << "<text x='10' y='20' font-size='13'>" << e.name << ": log2 " << (e.metric == Metric::kCollected ? "collected" : "time")
-    << " vs log2 " << e.x_name << "</text>\n<rect x='" << L << "' y='" << T << "' width='" << R - L << "' height='"
-    << B - T << "' fill='none' stroke='#999'/>\n";
+    << "' font-family='sans-serif' font-size='11'>\n<rect width='100%' height='100%' "
+       "fill='white'/>\n"
+    << "<text x='10' y='20' font-size='13'>" << e.name << ": log2 "
+    << (e.metric == Metric::kCollected ? "collected" : "time") << " vs log2 " << e.x_name
+    << "</text>\n<rect x='" << L << "' y='" << T << "' width='" << R - L << "' height='" << B - T
+    << "' fill='none' stroke='#999'/>\n";
   std::size_t k = 0;
   for (const auto& [series, v] : pts) {
     const char* c = kPalette[(k + 2) % 7];
-    for (const auto& [x, y] : v) s << "<circle cx='" << X(x) << "' cy='" << Y(y) << "' r='2' fill='" << c << "'/>\n";
+    for (const auto& [x, y] : v)
+      s << "<circle cx='" << X(x) << "' cy='" << Y(y) << "' r='2' fill='" << c << "'/>\n";
     const Fit& f = fits.at(series);
-    s << "<line x1='" << X(x0) << "' y1='" << Y(f.intercept + f.slope * x0) << "' x2='" << X(x1) << "' y2='"
-      << Y(f.intercept + f.slope * x1) << "' stroke='" << c << "' stroke-width='2'/>\n"
-      << "<text x='" << L + 10 << "' y='" << T + 16 + 14 * k << "' fill='" << c << "'>" << series << ": slope "
-      << fmt(f.slope, 2) << ", r2 " << fmt(f.r2, 2) << "</text>\n";
+    s << "<line x1='" << X(x0) << "' y1='" << Y(f.intercept + f.slope * x0) << "' x2='" << X(x1)
+      << "' y2='" << Y(f.intercept + f.slope * x1) << "' stroke='" << c << "' stroke-width='2'/>\n"
+      << "<text x='" << L + 10 << "' y='" << T + 16 + 14 * k << "' fill='" << c << "'>" << series
+      << ": slope " << fmt(f.slope, 2) << ", r2 " << fmt(f.r2, 2) << "</text>\n";
     ++k;
   }
-  s << "<text x='" << L << "' y='" << B + 18 << "'>" << fmt(x0, 3) << "</text><text x='" << R - 20 << "' y='" << B + 18
-    << "'>" << fmt(x1, 3) << "</text></svg>\n";
+  s << "<text x='" << L << "' y='" << B + 18 << "'>" << fmt(x0, 3) << "</text><text x='" << R - 20
+    << "' y='" << B + 18 << "'>" << fmt(x1, 3) << "</text></svg>\n";
   return s.str();
 }
 
 // Mean collected per minute per cell (Fig. 3.4).
-std::string per_minute_svg(const Experiment& e, const std::map<std::string, std::vector<double>>& curves) {
+std::string per_minute_svg(const Experiment& e,
+                           const std::map<std::string, std::vector<double>>& curves) {
   double ymax = 1, n = 1;
   for (const auto& [k, v] : curves) {
     for (double y : v) ymax = std::max(ymax, y);
@@ -350,18 +378,24 @@ std::string per_minute_svg(const Experiment& e, const std::map<std::string, std:
   const double W = 640, H = 440, L = 50, R = 620, T = 40, B = 380;
   std::ostringstream s;
   s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
-    << "' font-family='sans-serif' font-size='11'>\n<rect width='100%' height='100%' fill='white'/>\n"
-    << "<text x='10' y='20' font-size='13'>" << e.name << ": mean resources collected per minute</text>\n"
-    << "<rect x='" << L << "' y='" << T << "' width='" << R - L << "' height='" << B - T << "' fill='none' stroke='#999'/>\n"
-    << "<text x='5' y='" << T + 4 << "'>" << fmt(ymax, 3) << "</text><text x='" << R - 40 << "' y='" << B + 18
-    << "'>minute " << n << "</text>\n";
+    << "' font-family='sans-serif' font-size='11'>\n<rect width='100%' height='100%' "
+       "fill='white'/>\n"
+    << "<text x='10' y='20' font-size='13'>" << e.name
+    << ": mean resources collected per minute</text>\n"
+    << "<rect x='" << L << "' y='" << T << "' width='" << R - L << "' height='" << B - T
+    << "' fill='none' stroke='#999'/>\n"
+    << "<text x='5' y='" << T + 4 << "'>" << fmt(ymax, 3) << "</text><text x='" << R - 40 << "' y='"
+    << B + 18 << "'>minute " << n << "</text>\n";
   std::size_t k = 0;
   for (const auto& [label, v] : curves) {
     const char* c = kPalette[(k + 1) % 7];
     s << "<polyline fill='none' stroke='" << c << "' stroke-width='1.5' points='";
-    for (std::size_t i = 0; i < v.size(); ++i) s << L + (i + 0.5) / n * (R - L) << "," << B - v[i] / ymax * (B - T) << " ";
+    for (std::size_t i = 0; i < v.size(); ++i)
+      s << L + (i + 0.5) / n * (R - L) << "," << B - v[i] / ymax * (B - T) << " ";
     s << "'/>\n";
-    if (k < 24) s << "<text x='" << L + 8 << "' y='" << T + 14 + 12 * k << "' fill='" << c << "'>" << label << "</text>\n";
+    if (k < 24)
+      s << "<text x='" << L + 8 << "' y='" << T + 14 + 12 * k << "' fill='" << c << "'>" << label
+        << "</text>\n";
     ++k;
   }
   s << "</svg>\n";
@@ -392,14 +426,16 @@ struct Earlier {
   std::map<std::pair<std::string, std::uint64_t>, Run> runs;
 };
 
-Earlier read_earlier(const fs::path& path, const std::string& header, const std::string& experiment) {
+Earlier read_earlier(const fs::path& path, const std::string& header,
+                     const std::string& experiment) {
   Earlier out;
   std::ifstream in(path);
   if (!in) return out;  // nothing to resume: every run is new
   std::string first;
   std::getline(in, first);
   if (first + "\n" != header)
-    throw std::invalid_argument(path.string() + " has other columns than this version writes; move it away, "
+    throw std::invalid_argument(path.string() +
+                                " has other columns than this version writes; move it away, "
                                 "or run without --resume");
   const auto names = split(header.substr(0, header.size() - 1), ',');
   const auto seed_col = std::find(names.begin(), names.end(), "seed") - names.begin();
@@ -409,8 +445,9 @@ Earlier read_earlier(const fs::path& path, const std::string& header, const std:
     if (line.empty()) continue;
     const auto f = split(line, ',');
     if (!f.empty() && f[0] != experiment)
-      throw std::invalid_argument(path.string() + " line " + std::to_string(n) + " is a run of " + f[0] + ", not of " +
-                                  experiment + "; resume into that experiment's own folder");
+      throw std::invalid_argument(path.string() + " line " + std::to_string(n) + " is a run of " +
+                                  f[0] + ", not of " + experiment +
+                                  "; resume into that experiment's own folder");
     try {
       if (f.size() != names.size()) throw std::invalid_argument("columns");
       Earlier::Run r;
@@ -419,8 +456,9 @@ Earlier read_earlier(const fs::path& path, const std::string& header, const std:
         if (!m.empty()) r.per_minute.push_back(std::stod(m));
       out.runs.emplace(std::make_pair(f[1], std::stoull(f[seed_col])), std::move(r));
     } catch (const std::exception&) {
-      throw std::invalid_argument(path.string() + " line " + std::to_string(n) + " is not a run row (" +
-                                  std::to_string(f.size()) + " of " + std::to_string(names.size()) + " columns)");
+      throw std::invalid_argument(path.string() + " line " + std::to_string(n) +
+                                  " is not a run row (" + std::to_string(f.size()) + " of " +
+                                  std::to_string(names.size()) + " columns)");
     }
     out.lines.push_back(line);
   }
@@ -439,7 +477,8 @@ std::string run_experiment(const Experiment& e, const ExperimentOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   fs::create_directories(o.out_dir);
   const fs::path csv_path = fs::path(o.out_dir) / "runs.csv";
-  const std::string header = "experiment,cell,group,series,x,metric,collected_per_minute," + csv_header();
+  const std::string header =
+      "experiment,cell,group,series,x,metric,collected_per_minute," + csv_header();
   const Earlier earlier = o.resume ? read_earlier(csv_path, header, e.name) : Earlier{};
 
   std::map<std::string, std::vector<double>> values, minutes;
@@ -478,30 +517,35 @@ std::string run_experiment(const Experiment& e, const ExperimentOptions& o) {
   run_batch(runs, bo, [&](std::size_t i, RunResult& r) {
     const Cell& c = *cell_of[i];
     const double v = metric_of(e.metric, r);
-    std::vector<double> per(r.metrics.collected_per_minute.begin(), r.metrics.collected_per_minute.end());
+    std::vector<double> per(r.metrics.collected_per_minute.begin(),
+                            r.metrics.collected_per_minute.end());
     count(c, v, per);
     std::string per_text;
     for (double m : per) per_text += (per_text.empty() ? "" : " ") + exact(m);
-    csv << e.name << "," << c.label << "," << c.group << "," << c.series << "," << c.x << "," << exact(v) << ","
-        << per_text << "," << csv_row(r) << std::flush;  // a long experiment stopped half-way keeps its runs
+    csv << e.name << "," << c.label << "," << c.group << "," << c.series << "," << c.x << ","
+        << exact(v) << "," << per_text << "," << csv_row(r)
+        << std::flush;  // a long experiment stopped half-way keeps its runs
   });
 
-  const std::vector<std::string> groups = distinct(e, &Cell::group), series = distinct(e, &Cell::series);
+  const std::vector<std::string> groups = distinct(e, &Cell::group),
+                                 series = distinct(e, &Cell::series);
   std::map<std::string, BoxStats> box;
   std::ostringstream summary, report;
   summary << "cell,group,series,x,n,median,q1,q3,notch_low,notch_high,mean,min,max\n";
   const char* unit = e.metric == Metric::kCollected ? "collected" : "time to fraction (s)";
-  report << "# " << e.name << ": " << e.description << "\n\n" << o.replicates << " replicates per cell, seeds "
-         << o.seed << "..." << o.seed + o.replicates - 1 << ". The dissertation: " << e.claim << ".\n\n| cell | n | median "
-         << unit << " | q1 | q3 | notch |\n|---|---|---|---|---|---|\n";
+  report << "# " << e.name << ": " << e.description << "\n\n"
+         << o.replicates << " replicates per cell, seeds " << o.seed << "..."
+         << o.seed + o.replicates - 1 << ". The dissertation: " << e.claim
+         << ".\n\n| cell | n | median " << unit
+         << " | q1 | q3 | notch |\n|---|---|---|---|---|---|\n";
   for (const auto& c : e.cells) {
     const BoxStats b = box_stats(values[c.label]);
     box[c.label] = b;
-    summary << c.label << "," << c.group << "," << c.series << "," << c.x << "," << b.n << "," << b.median << "," << b.q1
-            << "," << b.q3 << "," << b.notch_low << "," << b.notch_high << "," << b.mean << "," << b.min << "," << b.max
-            << "\n";
-    report << "| " << c.label << " | " << b.n << " | " << fmt(b.median) << " | " << fmt(b.q1) << " | " << fmt(b.q3)
-           << " | " << fmt(b.notch_low) << "-" << fmt(b.notch_high) << " |\n";
+    summary << c.label << "," << c.group << "," << c.series << "," << c.x << "," << b.n << ","
+            << b.median << "," << b.q1 << "," << b.q3 << "," << b.notch_low << "," << b.notch_high
+            << "," << b.mean << "," << b.min << "," << b.max << "\n";
+    report << "| " << c.label << " | " << b.n << " | " << fmt(b.median) << " | " << fmt(b.q1)
+           << " | " << fmt(b.q3) << " | " << fmt(b.notch_low) << "-" << fmt(b.notch_high) << " |\n";
   }
   std::ofstream(fs::path(o.out_dir) / "summary.csv") << summary.str();
 
@@ -512,10 +556,10 @@ std::string run_experiment(const Experiment& e, const ExperimentOptions& o) {
     const auto mw = mann_whitney(values[cmp.a], values[cmp.b]);
     const double ma = box[cmp.a].median, mb = box[cmp.b].median;
     const double diff = mb != 0 ? 100 * (ma / mb - 1) : 0;
-    tests << cmp.a << "," << cmp.b << "," << ma << "," << mb << "," << diff << "," << mw.u << "," << mw.z << "," << mw.p
-          << "\n";
-    report << "| " << cmp.a << " vs " << cmp.b << " | " << fmt(ma) << " vs " << fmt(mb) << " | " << fmt(diff, 2)
-           << "% | " << fmt(mw.p, 2) << " |\n";
+    tests << cmp.a << "," << cmp.b << "," << ma << "," << mb << "," << diff << "," << mw.u << ","
+          << mw.z << "," << mw.p << "\n";
+    report << "| " << cmp.a << " vs " << cmp.b << " | " << fmt(ma) << " vs " << fmt(mb) << " | "
+           << fmt(diff, 2) << "% | " << fmt(mw.p, 2) << " |\n";
   }
   std::ofstream(fs::path(o.out_dir) / "tests.csv") << tests.str();
   std::ofstream(fs::path(o.out_dir) / "boxplot.svg") << boxplot_svg(e, box, groups, series);
@@ -536,7 +580,8 @@ std::string run_experiment(const Experiment& e, const ExperimentOptions& o) {
         if (c.series != sname) continue;
         std::size_t zeros = 0;
         for (double v : values[c.label]) {
-          if (v <= 0 || c.x <= 0) {  // log of 0: a run that collected nothing is left out, and said so
+          if (v <= 0 ||
+              c.x <= 0) {  // log of 0: a run that collected nothing is left out, and said so
             ++zeros;
             continue;
           }
@@ -544,23 +589,29 @@ std::string run_experiment(const Experiment& e, const ExperimentOptions& o) {
           ys.push_back(std::log2(v));
           pts[sname].push_back({xs.back(), ys.back()});
         }
-        if (zeros) left_cells += (left_cells.empty() ? " (" : ", ") + std::to_string(zeros) + " of " + c.group;
+        if (zeros)
+          left_cells +=
+              (left_cells.empty() ? " (" : ", ") + std::to_string(zeros) + " of " + c.group;
         left_out += zeros;
       }
       if (!left_cells.empty()) left_cells += ")";
       const Fit f = least_squares(xs, ys);
       fits[sname] = f;
-      slopes << sname << "," << f.slope << "," << f.intercept << "," << f.r2 << "," << f.n << "," << left_out << "\n";
-      report << "| " << sname << " | " << fmt(f.slope, 3) << " | " << fmt(f.r2, 3) << " | " << f.n << " | " << left_out
-             << left_cells << " |\n";
+      slopes << sname << "," << f.slope << "," << f.intercept << "," << f.r2 << "," << f.n << ","
+             << left_out << "\n";
+      report << "| " << sname << " | " << fmt(f.slope, 3) << " | " << fmt(f.r2, 3) << " | " << f.n
+             << " | " << left_out << left_cells << " |\n";
     }
     std::ofstream(fs::path(o.out_dir) / "slopes.csv") << slopes.str();
     std::ofstream(fs::path(o.out_dir) / "loglog.svg") << loglog_svg(e, pts, fits);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  report << "\n" << runs.size() << " runs in " << fmt(wall, 3) << " s wall on " << bo.threads << " threads"
-         << (resumed ? ", " + std::to_string(resumed) + " more read from an earlier runs.csv" : std::string())
-         << ". Files: runs.csv, summary.csv, tests.csv" << (e.x_name.empty() ? "" : ", slopes.csv, loglog.svg")
+  report << "\n"
+         << runs.size() << " runs in " << fmt(wall, 3) << " s wall on " << bo.threads << " threads"
+         << (resumed ? ", " + std::to_string(resumed) + " more read from an earlier runs.csv"
+                     : std::string())
+         << ". Files: runs.csv, summary.csv, tests.csv"
+         << (e.x_name.empty() ? "" : ", slopes.csv, loglog.svg")
          << ", boxplot.svg, per_minute.svg.\n";
   std::ofstream(fs::path(o.out_dir) / "report.md") << report.str();
   return report.str();

@@ -13,8 +13,8 @@ namespace swarm::orchestrator {
 enum class Metric { kTimeToFraction, kCollected };
 
 struct Cell {
-  std::string label;  // unique, e.g. "partially_clustered/mpfa_dynamic"
-  std::string group;  // cells compared side by side (a distribution, a size, ...)
+  std::string label;   // unique, e.g. "partially_clustered/mpfa_dynamic"
+  std::string group;   // cells compared side by side (a distribution, a size, ...)
   std::string series;  // the algorithm (variant), the line of a scaling plot
   double x = 0;        // scaling sets: arena area or swarm size
   Scenario scenario;

@@ -11,12 +11,12 @@
 namespace swarm::orchestrator {
 
 struct InteropCase {
-  std::string name;       // "Pheromone fast->cyclone"
-  std::string type;       // Sense, Command, Pheromone, DepotStatus, Pose, Clock, RangeFilter
-  std::string pub, sub;   // vendors
+  std::string name;           // "Pheromone fast->cyclone"
+  std::string type;           // Sense, Command, Pheromone, DepotStatus, Pose, Clock, RangeFilter
+  std::string pub, sub;       // vendors
   bool incompatible = false;  // expect incompatible QoS, no data
   bool passed = false;
-  std::string detail;     // what was observed
+  std::string detail;  // what was observed
   double seconds = 0;
 };
 

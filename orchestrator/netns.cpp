@@ -44,7 +44,8 @@ void run(const std::vector<std::string>& argv, bool must = true) {
   if (must && (err != 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)) {
     std::string cmd;
     for (const auto& a : argv) cmd += (cmd.empty() ? "" : " ") + a;
-    throw std::runtime_error("--netns: '" + cmd + "' failed" + (err ? std::string(": ") + std::strerror(err) : ""));
+    throw std::runtime_error("--netns: '" + cmd + "' failed" +
+                             (err ? std::string(": ") + std::strerror(err) : ""));
   }
 }
 
@@ -68,7 +69,9 @@ struct Packet {
   std::uint64_t seq;
   int to;
   std::vector<std::uint8_t> bytes;
-  bool operator>(const Packet& o) const { return release > o.release || (release == o.release && seq > o.seq); }
+  bool operator>(const Packet& o) const {
+    return release > o.release || (release == o.release && seq > o.seq);
+  }
 };
 
 }  // namespace
@@ -81,9 +84,12 @@ struct Netns::Host {
   std::uint64_t sent = 0, delivered = 0, lost = 0, partitioned = 0, duplicated = 0, foreign = 0;
 };
 
-Netns::Netns(int hosts, const std::string& tag, std::uint64_t seed) : rng_(seed * 0x9E3779B97F4A7C15ull + 1) {
-  if (geteuid() != 0) throw std::runtime_error("--netns needs root (network namespaces and TUN devices)");
-  if (access("/dev/net/tun", R_OK | W_OK) != 0) throw std::runtime_error("--netns needs /dev/net/tun");
+Netns::Netns(int hosts, const std::string& tag, std::uint64_t seed)
+    : rng_(seed * 0x9E3779B97F4A7C15ull + 1) {
+  if (geteuid() != 0)
+    throw std::runtime_error("--netns needs root (network namespaces and TUN devices)");
+  if (access("/dev/net/tun", R_OK | W_OK) != 0)
+    throw std::runtime_error("--netns needs /dev/net/tun");
   if (hosts < 2 || hosts > 200) throw std::runtime_error("--netns-hosts: between 2 and 200");
   remove_stale();
   const int self = open("/proc/self/ns/net", O_RDONLY | O_CLOEXEC);
@@ -97,7 +103,8 @@ Netns::Netns(int hosts, const std::string& tag, std::uint64_t seed) : rng_(seed 
       Host& host = *hosts_.back();
       host.ns_fd = open(("/run/netns/" + host.name).c_str(), O_RDONLY | O_CLOEXEC);
       if (host.ns_fd < 0 || setns(host.ns_fd, CLONE_NEWNET) != 0)
-        throw std::runtime_error("--netns: cannot enter " + host.name + ": " + std::strerror(errno));
+        throw std::runtime_error("--netns: cannot enter " + host.name + ": " +
+                                 std::strerror(errno));
       // The TUN device is made inside the host's namespace; its fd stays ours.
       host.tun_fd = open("/dev/net/tun", O_RDWR | O_NONBLOCK | O_CLOEXEC);
       ifreq ifr{};
@@ -106,7 +113,9 @@ Netns::Netns(int hosts, const std::string& tag, std::uint64_t seed) : rng_(seed 
       const bool ok = host.tun_fd >= 0 && ioctl(host.tun_fd, TUNSETIFF, &ifr) == 0;
       const int why = errno;
       setns(self, CLONE_NEWNET);
-      if (!ok) throw std::runtime_error("--netns: cannot create a TUN device in " + host.name + ": " + std::strerror(why));
+      if (!ok)
+        throw std::runtime_error("--netns: cannot create a TUN device in " + host.name + ": " +
+                                 std::strerror(why));
       run({"ip", "-n", host.name, "link", "set", "lo", "up"});
       run({"ip", "-n", host.name, "addr", "add", address(i) + "/24", "dev", kTun});
       run({"ip", "-n", host.name, "link", "set", kTun, "up"});
@@ -134,9 +143,15 @@ Netns::~Netns() {
   }
 }
 
-const std::string& Netns::name(int host) const { return hosts_.at(host)->name; }
-std::string Netns::address(int host) const { return "10.231.0." + std::to_string(host + 1); }
-int Netns::fd(int host) const { return hosts_.at(host)->ns_fd; }
+const std::string& Netns::name(int host) const {
+  return hosts_.at(host)->name;
+}
+std::string Netns::address(int host) const {
+  return "10.231.0." + std::to_string(host + 1);
+}
+int Netns::fd(int host) const {
+  return hosts_.at(host)->ns_fd;
+}
 
 void Netns::set_netem(int host, const Netem& n) {
   std::lock_guard<std::mutex> lock(mu_);
@@ -155,10 +170,14 @@ nlohmann::json Netns::stats() const {
   auto& self = const_cast<Netns&>(*this);
   std::lock_guard<std::mutex> lock(self.mu_);
   for (const auto& h : hosts_)
-    out.push_back({{"host", h->name},      {"sent", h->sent},
-                   {"delivered", h->delivered}, {"lost", h->lost},
-                   {"partitioned", h->partitioned}, {"duplicated", h->duplicated},
-                   {"netem", h->netem.tc_args()}, {"cut", h->cut}});
+    out.push_back({{"host", h->name},
+                   {"sent", h->sent},
+                   {"delivered", h->delivered},
+                   {"lost", h->lost},
+                   {"partitioned", h->partitioned},
+                   {"duplicated", h->duplicated},
+                   {"netem", h->netem.tc_args()},
+                   {"cut", h->cut}});
   return out;
 }
 
@@ -179,7 +198,8 @@ void Netns::route() {
   while (!stop_.load()) {
     int timeout_ms = 20;
     if (!queue.empty()) {
-      const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(queue.top().release - Clock::now());
+      const auto wait =
+          std::chrono::duration_cast<std::chrono::milliseconds>(queue.top().release - Clock::now());
       timeout_ms = static_cast<int>(std::clamp<long long>(wait.count(), 0, 20));
     }
     poll(fds.data(), fds.size(), timeout_ms);
@@ -213,8 +233,8 @@ void Netns::route() {
         from.duplicated += copies - 1;
         for (int c = 0; c < copies; ++c) {
           const double ms = std::max(0.0, ne.delay_ms + ne.jitter_ms * (2 * uniform() - 1));
-          queue.push({Clock::now() + std::chrono::microseconds(static_cast<long long>(ms * 1000)), seq++, to,
-                      std::vector<std::uint8_t>(buf.begin(), buf.begin() + n)});
+          queue.push({Clock::now() + std::chrono::microseconds(static_cast<long long>(ms * 1000)),
+                      seq++, to, std::vector<std::uint8_t>(buf.begin(), buf.begin() + n)});
         }
       }
     }

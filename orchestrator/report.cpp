@@ -1,23 +1,37 @@
 // JSON, CSV and SVG views of a run.
 #include "orchestrator/report.hpp"
 
-#include "world/summary.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
+#include "world/summary.hpp"
+
 namespace swarm::orchestrator {
 namespace {
 
 // Field order of the CSV; the JSON carries these and a few lists.
-const char* const kScalarFields[] = {
-    "scenario",         "algorithm",          "distribution",        "seed",
-    "robots",           "depots",             "resources_placed",    "resources_collected",
-    "sim_seconds",      "ticks",              "time_to_fraction_s",  "fraction",
-    "collision_s",      "search_s",           "travel_s",            "resources_lost",
-    "resources_duplicated", "event_log_sha256", "wall_s",            "robot_ticks_per_s"};
+const char* const kScalarFields[] = {"scenario",
+                                     "algorithm",
+                                     "distribution",
+                                     "seed",
+                                     "robots",
+                                     "depots",
+                                     "resources_placed",
+                                     "resources_collected",
+                                     "sim_seconds",
+                                     "ticks",
+                                     "time_to_fraction_s",
+                                     "fraction",
+                                     "collision_s",
+                                     "search_s",
+                                     "travel_s",
+                                     "resources_lost",
+                                     "resources_duplicated",
+                                     "event_log_sha256",
+                                     "wall_s",
+                                     "robot_ticks_per_s"};
 
 std::string csv_cell(const nlohmann::json& v) {
   if (v.is_null()) return "";
@@ -110,7 +124,8 @@ std::string arena_svg(const RunResult& r) {
   }
   const double rr = std::max(1.2, 0.05 * scale);
   for (const auto& p : r.resources_on_ground)
-    o << "<circle cx='" << X(p.x()) << "' cy='" << Y(p.y()) << "' r='" << rr << "' fill='black'/>\n";
+    o << "<circle cx='" << X(p.x()) << "' cy='" << Y(p.y()) << "' r='" << rr
+      << "' fill='black'/>\n";
   for (const auto& d : r.depots)
     o << "<circle cx='" << X(d.position.x()) << "' cy='" << Y(d.position.y()) << "' r='"
       << d.radius * scale << "' fill='none' stroke='red' stroke-width='2.5'/>\n";
@@ -122,8 +137,8 @@ std::string arena_svg(const RunResult& r) {
   const auto& m = r.metrics;
   o << "<text x='8' y='" << H + 26 << "' font-family='sans-serif' font-size='14'>"
     << r.scenario.name() << " | " << algorithm_name(r.scenario.algorithm()) << " | seed "
-    << r.scenario.seed() << " | t = " << m.sim_seconds << " s | collected "
-    << m.resources_collected << " / " << m.resources_placed
+    << r.scenario.seed() << " | t = " << m.sim_seconds << " s | collected " << m.resources_collected
+    << " / " << m.resources_placed
     << " | red: zones, black: resources left, lines: pheromone waypoints</text>\n";
   o << "</svg>\n";
   return o.str();

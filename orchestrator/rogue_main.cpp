@@ -27,7 +27,8 @@ std::atomic<bool> g_stop{false};
 }
 
 int main(int argc, char** argv) {
-  CLI::App app{"swarm-rogue: a participant that sends garbage into a running swarm (robustness tests)"};
+  CLI::App app{
+      "swarm-rogue: a participant that sends garbage into a running swarm (robustness tests)"};
   auto args = dds::ProcessArgs::of(dds::Role::kRogue);
   args.add_to(app);
   CLI11_PARSE(app, argc, argv);
@@ -50,11 +51,13 @@ int main(int argc, char** argv) {
     spec.read_clock = spec.read_pose = true;
     // The shortest lease matches every reader's requested one (an offered lease longer than the
     // requested is incompatible QoS, and the rogue would never be heard).
-    spec.liveliness_lease = std::chrono::milliseconds(100);  // to stamp forgeries with the swarm's current tick
+    spec.liveliness_lease =
+        std::chrono::milliseconds(100);  // to stamp forgeries with the swarm's current tick
     auto port = dds::make_port(spec);
     dds::Arrivals in;
     std::uint32_t tick = 0;
-    const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+    const double nan = std::numeric_limits<double>::quiet_NaN(),
+                 inf = std::numeric_limits<double>::infinity();
     std::uint64_t sent = 0, round = 0;
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     const auto period = std::chrono::duration<double>(1.0 / std::max(1.0, rate));
@@ -67,7 +70,8 @@ int main(int argc, char** argv) {
       const BodyKey robot = robot_key(static_cast<std::uint32_t>(round % robots));
       const BodyKey depot = depot_key(static_cast<std::uint32_t>(round % depots));
       const double bad = round % 2 ? nan : inf;
-      // Commands: another robot's id, NaN, over-speed, unknown activity, unknown id, past and future.
+      // Commands: another robot's id, NaN, over-speed, unknown activity, unknown id, past and
+      // future.
       Command c;
       c.body = robot;
       c.tick = tick + 1;
@@ -139,7 +143,8 @@ int main(int argc, char** argv) {
       port->write(s);
       Clock k{tick, 1e9, round % 2 ? RunPhase::kFinished : static_cast<RunPhase>(9)};
       port->write(k);
-      // Liveliness tokens in a robot's name and an unknown one's: the rogue's lapse must kill nobody.
+      // Liveliness tokens in a robot's name and an unknown one's: the rogue's lapse must kill
+      // nobody.
       Pose token;
       token.tick = tick;
       token.body = robot;

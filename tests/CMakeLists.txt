@@ -46,6 +46,9 @@ gtest_discover_tests(process_contract_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEO
 add_test(NAME process_flags_in_one_place
          COMMAND ${CMAKE_SOURCE_DIR}/tests/process_flags_test.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(process_flags_in_one_place PROPERTIES TIMEOUT 60)
+# The tree keeps its declared style (.clang-format): skipped (77) without clang-format.
+add_test(NAME clang_format COMMAND ${CMAKE_SOURCE_DIR}/tests/format_test.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(clang_format PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 
 # The two system-call shortcuts every DDS executable carries (transport/dds/fast_syscalls.cpp).
 add_executable(syscall_shortcuts_test syscall_shortcuts_test.cpp $<TARGET_OBJECTS:swarm_fast_syscalls>)

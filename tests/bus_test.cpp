@@ -53,8 +53,8 @@ TEST(InprocBus, LentSenseIsReadInPlaceAndNeverServedForAnotherBody) {
 TEST(InprocBus, BroadcastsReachOnlyBodiesInRangeOfTheSendersSensePosition) {
   const BodyKey a = robot_key(0), near = robot_key(1), far = robot_key(2), zone = depot_key(0);
   transport::InprocBus bus({a, near, far, zone}, 1.0, Rect::centred(10, 10));
-  std::vector<Sense> s = {sense_of(a, 3, {0, 0}), sense_of(near, 3, {0.99, 0}), sense_of(far, 3, {1.01, 0}),
-                          sense_of(zone, 3, {0, -0.5})};
+  std::vector<Sense> s = {sense_of(a, 3, {0, 0}), sense_of(near, 3, {0.99, 0}),
+                          sense_of(far, 3, {1.01, 0}), sense_of(zone, 3, {0, -0.5})};
   for (const auto& x : s) bus.lend(x);  // each buffer outlives the tick
   broadcast(bus, a, s[0]);
   bus.end_tick(3);

@@ -145,7 +145,7 @@ TEST(Controller, AtTheZoneDropsLaysPheromoneAndUsesSiteFidelity) {
   EXPECT_NEAR(visit.waypoints[0].position.x(), 2.0, 1e-12);
   EXPECT_EQ(visit.waypoints[0].density, 4u);
   EXPECT_FALSE(visit.has_sighting);  // the pheromone carries the find to a dynamic depot
-  EXPECT_FALSE(visit.request);  // site fidelity: no need for the depot's list
+  EXPECT_FALSE(visit.request);       // site fidelity: no need for the depot's list
   EXPECT_EQ(d.c.phase(), Phase::kDeparting);
   EXPECT_TRUE(d.c.informed_trip());
   EXPECT_TRUE(c.goal_remembered);

@@ -105,7 +105,7 @@ TEST(DurationHistogram, QuantilesToTheBucketAndTheTrueMaximum) {
   DurationHistogram h;
   EXPECT_EQ(h.quantile_ms(0.5), 0.0);
   for (int i = 1; i <= 100; ++i) h.add(i * 0.5 + 0.05);  // 0.55 .. 50.05 ms, mid-bucket
-  h.add(5000);                                     // beyond the last bucket: counted, kept as max
+  h.add(5000);  // beyond the last bucket: counted, kept as max
   EXPECT_EQ(h.count(), 101u);
   EXPECT_NEAR(h.quantile_ms(0.5), 25.6, 1e-9);   // the 51st value, 25.55 ms: bucket [25.5, 25.6)
   EXPECT_NEAR(h.quantile_ms(0.99), 50.1, 1e-9);  // the 100th, 50.05 ms: bucket [50.0, 50.1)

@@ -27,18 +27,23 @@ TEST(DdsConfig, CycloneHeartbeatsAndAnnouncementsSlowOnlyInLargeSwarms) {
 TEST(DdsConfig, FastAnnouncementsSlowOnlyInLargeSwarms) {
   NetworkConfig net;
   net.participants = kSlowHeartbeatParticipants;
-  EXPECT_NE(fast_profile_xml(net).find("<leaseAnnouncement><sec>3</sec></leaseAnnouncement>"), std::string::npos);
-  EXPECT_NE(fast_profile_xml(net).find("<leaseDuration><sec>20</sec></leaseDuration>"), std::string::npos);
+  EXPECT_NE(fast_profile_xml(net).find("<leaseAnnouncement><sec>3</sec></leaseAnnouncement>"),
+            std::string::npos);
+  EXPECT_NE(fast_profile_xml(net).find("<leaseDuration><sec>20</sec></leaseDuration>"),
+            std::string::npos);
   net.participants = kSlowHeartbeatParticipants + 1;
-  EXPECT_NE(fast_profile_xml(net).find("<leaseAnnouncement><sec>20</sec></leaseAnnouncement>"), std::string::npos);
-  EXPECT_NE(fast_profile_xml(net).find("<leaseDuration><sec>120</sec></leaseDuration>"), std::string::npos);
+  EXPECT_NE(fast_profile_xml(net).find("<leaseAnnouncement><sec>20</sec></leaseAnnouncement>"),
+            std::string::npos);
+  EXPECT_NE(fast_profile_xml(net).find("<leaseDuration><sec>120</sec></leaseDuration>"),
+            std::string::npos);
 }
 
 // Cyclone creates a participant only if it parses the whole file (it refuses unknown or malformed
 // elements), so this checks the XML, not a string.
 // Creates a Cyclone participant on `domain` from the files written for `net`.
 void expect_cyclone_accepts(const NetworkConfig& net, int domain) {
-  const auto dir = std::filesystem::temp_directory_path() / ("swarm-dds-config-" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("swarm-dds-config-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   export_config(write_config_files(dir.string(), net));
   PortSpec spec;
@@ -72,15 +77,18 @@ TEST(DdsConfig, FixedIndexAnnouncesOnlyToNamedPeers) {
   EXPECT_NE(cyc.find("<Base>" + std::to_string(7400 + 280) + "</Base>"), std::string::npos);
   EXPECT_NE(cyc.find("<AllowMulticast>false</AllowMulticast>"), std::string::npos);
   for (int i : {0, 1, 16})
-    EXPECT_NE(cyc.find("<Peer address=\"127.0.0.1:" + std::to_string(discovery_port(net, 3, i)) + "\"/>"),
-              std::string::npos);
+    EXPECT_NE(
+        cyc.find("<Peer address=\"127.0.0.1:" + std::to_string(discovery_port(net, 3, i)) + "\"/>"),
+        std::string::npos);
   EXPECT_EQ(cyc.find(":" + std::to_string(discovery_port(net, 3, 2)) + "\""), std::string::npos);
   const std::string fast = fast_profile_xml(net);
   EXPECT_NE(fast.find("<participantID>140</participantID>"), std::string::npos);
-  EXPECT_NE(fast.find("<avoid_builtin_multicast>true</avoid_builtin_multicast>"), std::string::npos);
+  EXPECT_NE(fast.find("<avoid_builtin_multicast>true</avoid_builtin_multicast>"),
+            std::string::npos);
   EXPECT_EQ(fast.find("maxInitialPeersRange"), std::string::npos);
   for (int i : {0, 1, 16})
-    EXPECT_NE(fast.find("<port>" + std::to_string(discovery_port(net, 3, i)) + "</port>"), std::string::npos);
+    EXPECT_NE(fast.find("<port>" + std::to_string(discovery_port(net, 3, i)) + "</port>"),
+              std::string::npos);
 
   net.domain = 24;  // no test launches there; its ports stay below the ephemeral range
   expect_cyclone_accepts(net, 24);

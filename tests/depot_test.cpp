@@ -4,8 +4,8 @@
 #include <cmath>
 #include <set>
 
-#include "depot/pheromone_store.hpp"
 #include "depot/dynamic_depot.hpp"
+#include "depot/pheromone_store.hpp"
 #include "depot/static_depot.hpp"
 #include "depot/transport_depot.hpp"
 
@@ -111,7 +111,8 @@ TEST(StaticDepot, StaggeredStatusKeepsItsPeriodAtItsOwnPhase) {
     }
     ASSERT_EQ(sent.size(), 10u) << "depot " << j;
     phases.insert(j == 3 ? sent[0] % 32 - 1 : sent[0] % 32);  // depot 3: its phase, one tick late
-    for (std::size_t k = 1; k < sent.size(); ++k) EXPECT_EQ(sent[k] - sent[k - 1], 32u) << "depot " << j;
+    for (std::size_t k = 1; k < sent.size(); ++k)
+      EXPECT_EQ(sent[k] - sent[k - 1], 32u) << "depot " << j;
     if (j == 3) {
       EXPECT_EQ(sent[0], (3 * 13) % 32 + 1u);  // the next tick it acts on
     }
@@ -129,7 +130,8 @@ TEST(MovingDepot, WeightedCentroidOfKnownSightings) {
   EXPECT_FALSE(weighted_centroid({}).has_value());
 }
 
-Pheromone sighting_visit(BodyKey from, Vec2 where, std::uint32_t c, std::vector<Waypoint> laid = {}) {
+Pheromone sighting_visit(BodyKey from, Vec2 where, std::uint32_t c,
+                         std::vector<Waypoint> laid = {}) {
   Pheromone p = visit(from, depot_key(0), false, std::move(laid));
   p.has_sighting = true;
   p.sighting = {where, 1.0, c};
@@ -300,7 +302,7 @@ TEST(TransportDepot, TrafficRulesQueueOnTheReturnLaneOnly) {
   EXPECT_EQ(c.linear_speed, 0);
   EXPECT_TRUE(d.queued());
   s.neighbors.clear();
-  s.neighbors.push_back({Vec2(0.2, 0)});   // behind
+  s.neighbors.push_back({Vec2(0.2, 0)});       // behind
   s.neighbors.push_back({Vec2(-0.1, -0.24)});  // beside, on the outbound lane
   c = d.step(s, in, out);
   EXPECT_GT(c.linear_speed, 0);

@@ -78,10 +78,11 @@ TEST(Directions, Chapter5StaticAndDynamicDepotsAreFasterThanTheCpfaAndDynamicTha
     const double dyn = median_of(s, scenario::MPFA_DYNAMIC, d, time88);
     const double gs = median_of(s, scenario::MPFA_GLOBAL_STATIC, d, time88);
     const double gd = median_of(s, scenario::MPFA_GLOBAL_DYNAMIC, d, time88);
-    std::printf("  %-20s CPFA %7.1f  static %7.1f  dynamic %7.1f (%.0f%% faster than the CPFA, %+.0f%% vs "
-                "static)  global static %7.1f  global dynamic %7.1f\n",
-                distribution_name(d).c_str(), cpfa, st, dyn, 100 * (1 - dyn / cpfa), 100 * (1 - dyn / st), gs,
-                gd);
+    std::printf(
+        "  %-20s CPFA %7.1f  static %7.1f  dynamic %7.1f (%.0f%% faster than the CPFA, %+.0f%% vs "
+        "static)  global static %7.1f  global dynamic %7.1f\n",
+        distribution_name(d).c_str(), cpfa, st, dyn, 100 * (1 - dyn / cpfa), 100 * (1 - dyn / st),
+        gs, gd);
     EXPECT_LT(st, cpfa) << distribution_name(d);
     EXPECT_LT(dyn, cpfa) << distribution_name(d);
     EXPECT_LT(dyn, st) << distribution_name(d);
@@ -97,15 +98,19 @@ TEST(Directions, Chapter5OnUniformResourcesDynamicDepotsWithTheirEvolvedSetBeatS
   s.set_seed(1001);
   auto evolved = [&](const char* algorithm) {
     Scenario e = s;
-    *e.mutable_parameters() = load_scenario_file(std::string(SWARM_SOURCE_DIR "/scenarios/params/ch5-set1-random-") +
-                                                 algorithm + ".yaml")
-                                  .parameters();
+    *e.mutable_parameters() =
+        load_scenario_file(std::string(SWARM_SOURCE_DIR "/scenarios/params/ch5-set1-random-") +
+                           algorithm + ".yaml")
+            .parameters();
     return e;
   };
-  const double st = median_of(evolved("mpfa_static"), scenario::MPFA_STATIC, scenario::RANDOM, time88);
-  const double dyn = median_of(evolved("mpfa_dynamic"), scenario::MPFA_DYNAMIC, scenario::RANDOM, time88);
-  std::printf("ch. 5 set 1, random, evolved sets, seeds 1001-%u: static %7.1f  dynamic %7.1f (%+.1f%%)\n",
-              1000 + kReplicates, st, dyn, 100 * (dyn / st - 1));
+  const double st =
+      median_of(evolved("mpfa_static"), scenario::MPFA_STATIC, scenario::RANDOM, time88);
+  const double dyn =
+      median_of(evolved("mpfa_dynamic"), scenario::MPFA_DYNAMIC, scenario::RANDOM, time88);
+  std::printf(
+      "ch. 5 set 1, random, evolved sets, seeds 1001-%u: static %7.1f  dynamic %7.1f (%+.1f%%)\n",
+      1000 + kReplicates, st, dyn, 100 * (dyn / st - 1));
   EXPECT_LT(dyn, st);
 }
 
@@ -122,8 +127,10 @@ TEST(Directions, Chapter5CentralDeliveryIsFasterThanACpfaOf28Robots) {
   for (auto d : kDistributions) {
     const double cpfa = median_of(cell(d, "cpfa_28"), scenario::CPFA, d, time88);
     const double central = median_of(cell(d, "mpfa_central"), scenario::MPFA_CENTRAL, d, time88);
-    std::printf("  %-20s CPFA (28 robots) %7.1f s  MPFA dynamic + central delivery %7.1f s (%.0f%% faster)\n",
-                distribution_name(d).c_str(), cpfa, central, 100 * (1 - central / cpfa));
+    std::printf(
+        "  %-20s CPFA (28 robots) %7.1f s  MPFA dynamic + central delivery %7.1f s (%.0f%% "
+        "faster)\n",
+        distribution_name(d).c_str(), cpfa, central, 100 * (1 - central / cpfa));
     EXPECT_LT(central, cpfa) << distribution_name(d);
   }
 }
@@ -133,9 +140,10 @@ TEST(Directions, Chapter7DdsaCollectsMoreThanTheCpfaWithoutNoise) {
   auto collected = [](const RunResult& r) { return double(r.metrics.resources_collected); };
   const double cpfa = median_of(s, scenario::CPFA, scenario::DISTRIBUTION_UNSPECIFIED, collected);
   const double ddsa = median_of(s, scenario::DDSA, scenario::DISTRIBUTION_UNSPECIFIED, collected);
-  std::printf("ch. 7 configuration 1 (4 robots, 128 cubes, 20 min), median collected over %u runs: "
-              "CPFA %.1f  DDSA %.1f (%+.0f%%; the text's Gazebo runs: +18%%)\n",
-              kReplicates, cpfa, ddsa, 100 * (ddsa / cpfa - 1));
+  std::printf(
+      "ch. 7 configuration 1 (4 robots, 128 cubes, 20 min), median collected over %u runs: "
+      "CPFA %.1f  DDSA %.1f (%+.0f%%; the text's Gazebo runs: +18%%)\n",
+      kReplicates, cpfa, ddsa, 100 * (ddsa / cpfa - 1));
   EXPECT_GT(ddsa, cpfa);
 }
 

@@ -1,12 +1,13 @@
 // The whole engine, for real (Bullet world, controllers, depots, inproc Bus): determinism,
 // thread independence, conservation, pheromones stored where the decentralized model says.
+#include "orchestrator/engine.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <set>
 
 #include "orchestrator/batch.hpp"
-#include "orchestrator/engine.hpp"
 #include "orchestrator/report.hpp"
 
 namespace swarm::orchestrator {
@@ -42,7 +43,8 @@ TEST(Engine, ResultsDoNotDependOnTheThreadCount) {
   });
   BatchOptions b2;
   b2.threads = 2;
-  run_batch(runs, b2, [&](std::size_t, RunResult& r) { two.push_back(r.metrics.event_log_sha256); });
+  run_batch(runs, b2,
+            [&](std::size_t, RunResult& r) { two.push_back(r.metrics.event_log_sha256); });
   EXPECT_EQ(one, two);
   EXPECT_EQ(std::set<std::string>(one.begin(), one.end()).size(), 4u);  // seeds differ
 }
@@ -57,7 +59,8 @@ TEST(Engine, EveryDistributionAndAlgorithmConservesResources) {
       const auto r = run_in_process(s);
       EXPECT_EQ(r.metrics.resources_lost, 0u);
       EXPECT_EQ(r.metrics.resources_duplicated, 0u);
-      EXPECT_GT(r.metrics.resources_collected, 0u) << algorithm_name(a) << " " << distribution_name(d);
+      EXPECT_GT(r.metrics.resources_collected, 0u)
+          << algorithm_name(a) << " " << distribution_name(d);
       std::uint64_t per_zone = 0;
       for (auto z : r.metrics.collected_per_zone) per_zone += z;
       EXPECT_EQ(per_zone, r.metrics.resources_collected);
@@ -77,7 +80,8 @@ TEST(Engine, EveryShippedScenarioRunsAndConserves) {
     s.mutable_stop()->set_duration_s(20);
     // Every algorithm on every shipped scenario (ch. 5 set 1 "works with every algorithm").
     for (int k = 1; k < scenario::Algorithm_descriptor()->value_count(); ++k) {
-      const auto a = static_cast<scenario::Algorithm>(scenario::Algorithm_descriptor()->value(k)->number());
+      const auto a =
+          static_cast<scenario::Algorithm>(scenario::Algorithm_descriptor()->value(k)->number());
       s.set_algorithm(a);
       SCOPED_TRACE(e.path().string() + " " + algorithm_name(a));
       ASSERT_TRUE(validate(s).empty()) << validate(s)[0];
@@ -125,11 +129,10 @@ TEST(Engine, StopsWhenTheFractionIsCollected) {
 TEST(Report, JsonCarriesTheDocumentedFields) {
   const auto r = run_in_process(ch5(30));
   const auto j = summary_json(r);
-  for (const char* k :
-       {"scenario", "algorithm", "seed", "robots", "depots", "resources_placed",
-        "resources_collected", "sim_seconds", "ticks", "time_to_fraction_s", "collision_s",
-        "search_s", "travel_s", "resources_lost", "resources_duplicated", "event_log_sha256",
-        "wall_s", "robot_ticks_per_s"})
+  for (const char* k : {"scenario", "algorithm", "seed", "robots", "depots", "resources_placed",
+                        "resources_collected", "sim_seconds", "ticks", "time_to_fraction_s",
+                        "collision_s", "search_s", "travel_s", "resources_lost",
+                        "resources_duplicated", "event_log_sha256", "wall_s", "robot_ticks_per_s"})
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_TRUE(j["time_to_fraction_s"].is_null());
   EXPECT_EQ(j["ticks"], 960);

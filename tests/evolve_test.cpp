@@ -1,12 +1,12 @@
 // The GA: its operators on hand-made genomes, determinism of a whole evolution for a seed and
 // any thread count, evolved parameters against random ones, and the parameters file.
+#include "orchestrator/evolve.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-
-#include "orchestrator/evolve.hpp"
 
 namespace swarm::orchestrator {
 namespace {
@@ -49,8 +49,8 @@ TEST(Ga, MutationMovesBySdTimesTheDomainAndStaysInIt) {
       moved = std::max(moved, std::abs(h[i] - before[i]) / genes()[i].max);
     }
   }
-  EXPECT_GT(moved, 0.02);   // sd 0.02 D: some moves beyond one sd
-  EXPECT_LT(moved, 0.2);    // but not ten
+  EXPECT_GT(moved, 0.02);  // sd 0.02 D: some moves beyond one sd
+  EXPECT_LT(moved, 0.2);   // but not ten
 }
 
 TEST(Ga, RouletteFavoursTheFitAndIsUniformWithoutFitness) {
@@ -140,8 +140,8 @@ TEST(Evolve, EvolvedParametersBeatRandomOnesOnTheirScenario) {
   std::vector<double> random;
   for (int k = 0; k < 9; ++k) random.push_back(score(random_genome(rng)));
   std::sort(random.begin(), random.end());
-  std::printf("evolved %.3f per minute; random genomes: median %.3f, best %.3f\n", evolved, random[4],
-              random.back());
+  std::printf("evolved %.3f per minute; random genomes: median %.3f, best %.3f\n", evolved,
+              random[4], random.back());
   EXPECT_GT(evolved, random[4]);
 }
 

@@ -25,7 +25,8 @@ std::vector<Vec2> four_blobs(std::uint64_t seed) {
   Rng r(seed);
   std::vector<Vec2> p;
   for (int i = 0; i < 50; ++i)
-    for (const Vec2& c : kBlobCentres) p.emplace_back(c.x() + r.normal(0, 0.5), c.y() + r.normal(0, 0.5));
+    for (const Vec2& c : kBlobCentres)
+      p.emplace_back(c.x() + r.normal(0, 0.5), c.y() + r.normal(0, 0.5));
   return p;
 }
 

@@ -19,7 +19,7 @@ TEST(LapseJudge, BodyHeardAgainSurvives) {
   judge.lapsed(1, tokens[1], t0);
   EXPECT_TRUE(judge.judge(heard, t0 + 500ms).empty());  // within a lease: still suspect
   EXPECT_TRUE(judge.any_suspect());
-  ++tokens[1];                                          // a token after the lapse
+  ++tokens[1];  // a token after the lapse
   EXPECT_TRUE(judge.judge(heard, t0 + 900ms).empty());
   EXPECT_FALSE(judge.any_suspect());
   EXPECT_EQ(judge.survived(), 1u);

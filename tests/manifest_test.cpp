@@ -25,8 +25,8 @@ TEST(Manifest, EqualsWhatTheBusDeliversEveryTick) {
   transport::InprocBus bus(w.bodies(), s.radio().communication_radius_m(), layout.arena);
   std::vector<agent::CpfaController> robots;
   for (std::uint32_t i = 0; i < layout.robots.size(); ++i)
-    robots.emplace_back(i, foraging_params(s), agent::robot_config(s), Rng(s.seed(), Stream::kRobot, i),
-                        layout.robots[i].home_depot);
+    robots.emplace_back(i, foraging_params(s), agent::robot_config(s),
+                        Rng(s.seed(), Stream::kRobot, i), layout.robots[i].home_depot);
   std::vector<depot::StaticDepot> depots;
   for (std::uint32_t j = 0; j < layout.depots.size(); ++j)
     depots.emplace_back(j, depot::depot_config(s, layout.depots[j].radius));

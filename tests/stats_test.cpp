@@ -1,4 +1,6 @@
 // The statistics and the experiment runner: known values, and a small experiment's files.
+#include "orchestrator/stats.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 #include <iterator>
 
 #include "orchestrator/experiment.hpp"
-#include "orchestrator/stats.hpp"
 
 namespace swarm::orchestrator {
 namespace {
@@ -74,8 +75,8 @@ TEST(Experiment, WritesRunsStatisticsTestsAndPlots) {
   o.progress = false;
   o.out_dir = (std::filesystem::temp_directory_path() / "swarm-experiment-test").string();
   const std::string report = run_experiment(e, o);
-  for (const char* f : {"runs.csv", "summary.csv", "tests.csv", "slopes.csv", "boxplot.svg", "loglog.svg",
-                        "per_minute.svg", "report.md"})
+  for (const char* f : {"runs.csv", "summary.csv", "tests.csv", "slopes.csv", "boxplot.svg",
+                        "loglog.svg", "per_minute.svg", "report.md"})
     EXPECT_TRUE(std::filesystem::file_size(std::filesystem::path(o.out_dir) / f) > 0) << f;
   std::ifstream runs(std::filesystem::path(o.out_dir) / "runs.csv");
   std::size_t lines = 0;
@@ -89,7 +90,8 @@ TEST(Experiment, OnlySeriesKeepsThoseCellsAndTheirComparisons) {
   const Experiment all = make_experiment("ch6-set2", SWARM_SOURCE_DIR "/scenarios");
   const Experiment ideal = only_series(all, {"MPFA*", "MPFA_T*"});
   ASSERT_EQ(ideal.cells.size(), all.cells.size() / 2);
-  for (const auto& c : ideal.cells) EXPECT_TRUE(c.series == "MPFA*" || c.series == "MPFA_T*") << c.label;
+  for (const auto& c : ideal.cells)
+    EXPECT_TRUE(c.series == "MPFA*" || c.series == "MPFA_T*") << c.label;
   ASSERT_FALSE(ideal.comparisons.empty());
   for (const auto& c : ideal.comparisons) EXPECT_NE(c.a.find('*'), std::string::npos) << c.a;
   try {
@@ -179,7 +181,8 @@ TEST(Experiment, ResumeReadsTheFileAndRefusesAForeignOne) {
     run_experiment(e, o);
     ADD_FAILURE() << "a runs.csv of other columns must be refused";
   } catch (const std::invalid_argument& err) {
-    EXPECT_NE(std::string(err.what()).find((dir / "runs.csv").string()), std::string::npos) << err.what();
+    EXPECT_NE(std::string(err.what()).find((dir / "runs.csv").string()), std::string::npos)
+        << err.what();
   }
   EXPECT_EQ(slurp(dir / "runs.csv"), foreign);
   std::filesystem::remove_all(dir);
@@ -191,10 +194,14 @@ TEST(Experiment, SlopesSayWhichRunsCollectedNothing) {
   std::vector<Cell> cells;
   for (auto& c : e.cells) {
     if (c.series != "MPFA_T*") continue;
-    if (c.group == "r4") c.scenario.mutable_stop()->set_duration_s(120);
-    else if (c.group == "r16") c.scenario.mutable_stop()->set_duration_s(600);  // loads reach the centre
-    else if (c.group == "r64") c.scenario.mutable_stop()->set_duration_s(1);  // nothing reaches the centre
-    else continue;
+    if (c.group == "r4")
+      c.scenario.mutable_stop()->set_duration_s(120);
+    else if (c.group == "r16")
+      c.scenario.mutable_stop()->set_duration_s(600);  // loads reach the centre
+    else if (c.group == "r64")
+      c.scenario.mutable_stop()->set_duration_s(1);  // nothing reaches the centre
+    else
+      continue;
     cells.push_back(c);
   }
   ASSERT_EQ(cells.size(), 3u);

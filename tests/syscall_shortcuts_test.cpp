@@ -2,6 +2,7 @@
 // of the process (Fast DDS among them) call them instead of libc's.
 #include <dlfcn.h>
 #include <errno.h>
+#include <gtest/gtest.h>
 #include <linux/filter.h>
 #include <linux/seccomp.h>
 #include <sys/prctl.h>
@@ -10,8 +11,6 @@
 #include <sys/time.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include <array>
 #include <cstddef>
@@ -134,15 +133,17 @@ TEST(SyscallShortcuts, TheShortcutsNeverEnterTheKernel) {
     errno = 0;
     if (setsockopt(s, SOL_SOCKET, SO_SNDTIMEO, &day, sizeof day) != -1 || errno != EDOM) _exit(4);
     errno = 0;
-    if (setsockopt(s, SOL_SOCKET, SO_SNDTIMEO, &valid, sizeof valid) != -1 || errno != EPERM) _exit(5);
+    if (setsockopt(s, SOL_SOCKET, SO_SNDTIMEO, &valid, sizeof valid) != -1 || errno != EPERM)
+      _exit(5);
     _exit(0);
   }
   int status = 0;
   ASSERT_EQ(waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFEXITED(status));
   if (WEXITSTATUS(status) == 77) GTEST_SKIP() << "no seccomp here";
-  EXPECT_EQ(WEXITSTATUS(status), 0) << "2: filter ineffective, 3: gettid reached the kernel, "
-                                       "4: the EDOM shortcut reached it, 5: a valid timeout did not";
+  EXPECT_EQ(WEXITSTATUS(status), 0)
+      << "2: filter ineffective, 3: gettid reached the kernel, "
+         "4: the EDOM shortcut reached it, 5: a valid timeout did not";
 }
 
 }  // namespace

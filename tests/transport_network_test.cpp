@@ -41,10 +41,11 @@ TEST(Table62, RowsAreConsistentWithTheText) {
   ASSERT_EQ(table_6_2().size(), 11u);
   for (const Table62Row& r : table_6_2()) {
     SCOPED_TRACE("set " + std::to_string(r.set) + " N_r " + std::to_string(r.regions));
-    EXPECT_EQ(r.searching_robots, 4 * r.regions);                      // N_s = 4 N_r
+    EXPECT_EQ(r.searching_robots, 4 * r.regions);  // N_s = 4 N_r
     EXPECT_EQ(r.total_robots, r.searching_robots + r.delivery_depots);
     EXPECT_EQ(r.resources, static_cast<std::uint32_t>(r.arena_side_m * r.arena_side_m));  // 1/m^2
-    EXPECT_DOUBLE_EQ(r.region_length_m * r.region_length_m * r.regions, r.arena_side_m * r.arena_side_m);
+    EXPECT_DOUBLE_EQ(r.region_length_m * r.region_length_m * r.regions,
+                     r.arena_side_m * r.arena_side_m);
     EXPECT_EQ(r.mpfa_zones, r.regions == 1 ? 1u : r.regions + 1);
     // The table's MPFA_T column counts the central zone, eq. 6.2's N_c does not.
     EXPECT_EQ(r.mpfa_t_zones, collection_zones_eq_6_2(r.regions) + 1);
@@ -53,7 +54,8 @@ TEST(Table62, RowsAreConsistentWithTheText) {
       EXPECT_EQ(r.delivery_depots, 4 * collection_zones_eq_6_2(r.regions));  // 4 N_c
     }
     if (r.set == 2) {  // v_d = 0.16 A^(1/6)
-      EXPECT_NEAR(r.delivery_velocity_mps, 0.16 * std::pow(r.arena_side_m * r.arena_side_m, 1.0 / 6), 1e-12);
+      EXPECT_NEAR(r.delivery_velocity_mps,
+                  0.16 * std::pow(r.arena_side_m * r.arena_side_m, 1.0 / 6), 1e-12);
     }
   }
 }
@@ -92,7 +94,7 @@ TEST(Table62, FallbackDepotCountsOffTheTable) {
   s.scale_capacity = true;
   EXPECT_EQ(delivery_depots(s), 80u);  // 4 N_c
   s.total_delivery_depots = 7;
-  EXPECT_EQ(delivery_depots(s), 7u);   // given wins
+  EXPECT_EQ(delivery_depots(s), 7u);  // given wins
   s.regions = 1;
   s.total_delivery_depots = 0;
   EXPECT_EQ(delivery_depots(s), 0u);
@@ -102,7 +104,8 @@ TEST(Hierarchical, SixteenRegionsSetI) {
   const auto z = hierarchical_network(derived_spec(row(1, 16)));  // 16 x 16 m, l = 4
   ASSERT_EQ(z.size(), 21u);
   const std::vector<int> parent = {-1, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3, 4, 4, 4, 4};
-  const std::vector<unsigned> level = {0, 1, 1, 1, 1, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2};
+  const std::vector<unsigned> level = {0, 1, 1, 1, 1, 2, 2, 2, 2, 2, 2,
+                                       2, 2, 2, 2, 2, 2, 2, 2, 2, 2};
   for (std::size_t i = 0; i < z.size(); ++i) {
     EXPECT_EQ(z[i].index, i);
     EXPECT_EQ(z[i].parent, parent[i]) << i;
@@ -121,7 +124,7 @@ TEST(Hierarchical, SixteenRegionsSetI) {
   expect_at(z[6], -2, -6);
   expect_at(z[7], -6, -2);
   expect_at(z[8], -2, -2);
-  expect_at(z[9], 2, -6);   // first child of zone 2
+  expect_at(z[9], 2, -6);  // first child of zone 2
   expect_at(z[20], 6, 6);
 }
 
@@ -142,8 +145,14 @@ TEST(Hierarchical, SixtyFourRegionsSetIII) {
     const unsigned want_level = i == 0 ? 0 : i <= 4 ? 1 : i <= 20 ? 2 : 3;
     const int want_parent = i == 0 ? -1 : static_cast<int>((i - 1) / 4);
     // 4 * (b sqrt b)^(levels above the leaves): 256, 32, 4.
-    const double want_capacity = want_level == 0 ? 0 : want_level == 1 ? 256 : want_level == 2 ? 32 : 4;
-    const double want_route = want_level == 0 ? 0 : want_level == 1 ? 10 * kSqrt2 : want_level == 2 ? 5 * kSqrt2 : 2.5 * kSqrt2;
+    const double want_capacity = want_level == 0   ? 0
+                                 : want_level == 1 ? 256
+                                 : want_level == 2 ? 32
+                                                   : 4;
+    const double want_route = want_level == 0   ? 0
+                              : want_level == 1 ? 10 * kSqrt2
+                              : want_level == 2 ? 5 * kSqrt2
+                                                : 2.5 * kSqrt2;
     EXPECT_EQ(z[i].level, want_level) << i;
     EXPECT_EQ(z[i].parent, want_parent) << i;
     EXPECT_DOUBLE_EQ(z[i].capacity, want_capacity) << i;
@@ -259,7 +268,8 @@ TEST(Explosion, AtLeastOneDepotPerZone) {
   s.total_delivery_depots = 20;  // inner quotas 0.59 are pinned to 1, the rest re-shared
   auto z = explosion_network(s);
   std::map<long, std::uint32_t> by_distance;
-  for (std::size_t i = 1; i < z.size(); ++i) by_distance[std::lround(z[i].route_m * z[i].route_m)] = z[i].depots;
+  for (std::size_t i = 1; i < z.size(); ++i)
+    by_distance[std::lround(z[i].route_m * z[i].route_m)] = z[i].depots;
   EXPECT_EQ(by_distance[8], 1u);
   EXPECT_EQ(by_distance[40], 1u);
   EXPECT_EQ(by_distance[72], 2u);
@@ -318,8 +328,8 @@ TEST(Regions, CentresRectsAndLookupAgree) {
 TEST(Apportion, LargestRemainderWithMinimum) {
   EXPECT_EQ(apportion({1, 1, 1}, 10), (std::vector<std::uint32_t>{4, 3, 3}));  // tie: lower index
   EXPECT_EQ(apportion({0, 1, 3}, 8), (std::vector<std::uint32_t>{1, 2, 5}));
-  EXPECT_EQ(apportion({1, 2}, 1), (std::vector<std::uint32_t>{1, 1}));          // minimum wins
-  EXPECT_EQ(apportion({0, 0}, 5), (std::vector<std::uint32_t>{3, 2}));          // equal shares
+  EXPECT_EQ(apportion({1, 2}, 1), (std::vector<std::uint32_t>{1, 1}));  // minimum wins
+  EXPECT_EQ(apportion({0, 0}, 5), (std::vector<std::uint32_t>{3, 2}));  // equal shares
   EXPECT_EQ(apportion({1, 3}, 4, 0), (std::vector<std::uint32_t>{1, 3}));
   EXPECT_TRUE(apportion({}, 5).empty());
   EXPECT_THROW(apportion({-1, 1}, 5), std::invalid_argument);

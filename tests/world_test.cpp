@@ -8,8 +8,8 @@
 #include <map>
 #include <random>
 
-#include "tests/world_helpers.hpp"
 #include "core/layout.hpp"
+#include "tests/world_helpers.hpp"
 #include "world/physics.hpp"
 #include "world/placement.hpp"
 

@@ -30,7 +30,8 @@ class InprocBus::Body final : public BodyLink {
   const Sense* sense(std::uint32_t tick) override {
     if (!slot_.has_sense || slot_.sense_tick != tick) return nullptr;
     // A lent buffer may since hold another body's Sense (a dead body does not send).
-    if (slot_.lent) return slot_.lent->body == slot_.key && slot_.lent->tick == tick ? slot_.lent : nullptr;
+    if (slot_.lent)
+      return slot_.lent->body == slot_.key && slot_.lent->tick == tick ? slot_.lent : nullptr;
     return slot_.copy.get();
   }
   bool inbox(const Sense&, Inbox& inbox) override {
@@ -121,11 +122,17 @@ InprocBus::Body& InprocBus::at(BodyKey key) {
   return bodies_[i];
 }
 
-InprocBus::Slot& InprocBus::slot(BodyKey key) { return at(key).slot(); }
+InprocBus::Slot& InprocBus::slot(BodyKey key) {
+  return at(key).slot();
+}
 
-BodyLink& InprocBus::body(BodyKey key) { return at(key); }
+BodyLink& InprocBus::body(BodyKey key) {
+  return at(key);
+}
 
-WorldLink& InprocBus::world() { return *world_link_; }
+WorldLink& InprocBus::world() {
+  return *world_link_;
+}
 
 void InprocBus::end_tick(std::uint32_t tick) {
   // Addressed messages reach one receiver; broadcasts every body in range. Senders ran in key
@@ -158,7 +165,8 @@ void InprocBus::end_tick(std::uint32_t tick) {
     // Only robots receive DepotStatus: index them by position once, then visit only those near
     // each sender (the exact test below decides).
     receiver_positions_.resize(robots_);
-    for (std::size_t i = 0; i < robots_; ++i) receiver_positions_[i] = bodies_[i].slot().radio_position;
+    for (std::size_t i = 0; i < robots_; ++i)
+      receiver_positions_[i] = bodies_[i].slot().radio_position;
     receivers_.rebuild(receiver_positions_);
     for (const auto& d : pending_status_) {
       if (d.tick != tick) continue;

@@ -47,7 +47,7 @@ class InprocBus {
   double radius_;
   std::vector<Pheromone> pending_pheromones_;
   std::vector<DepotStatus> pending_status_;
-  MovingGrid receivers_;               // robots by radio position, for broadcasts
+  MovingGrid receivers_;  // robots by radio position, for broadcasts
   std::vector<Vec2> receiver_positions_;
   Stats stats_;
 };

@@ -25,7 +25,9 @@ double extent(const btBroadphaseProxy* p) {
 
 // Removes the pairs whose boxes no longer overlap.
 struct StalePairs final : btOverlapCallback {
-  bool processOverlap(btBroadphasePair& pair) override { return !overlap(pair.m_pProxy0, pair.m_pProxy1); }
+  bool processOverlap(btBroadphasePair& pair) override {
+    return !overlap(pair.m_pProxy0, pair.m_pProxy1);
+  }
 };
 
 }  // namespace
@@ -38,8 +40,9 @@ GridBroadphase::GridBroadphase(const btVector3& world_min, const btVector3& worl
 
 GridBroadphase::~GridBroadphase() = default;
 
-btBroadphaseProxy* GridBroadphase::createProxy(const btVector3& aabb_min, const btVector3& aabb_max, int,
-                                               void* user, int group, int mask, btDispatcher*) {
+btBroadphaseProxy* GridBroadphase::createProxy(const btVector3& aabb_min, const btVector3& aabb_max,
+                                               int, void* user, int group, int mask,
+                                               btDispatcher*) {
   auto p = std::make_unique<Proxy>(aabb_min, aabb_max, user, group, mask);
   p->m_uniqueId = next_uid_++;
   proxies_.push_back(std::move(p));
@@ -48,12 +51,13 @@ btBroadphaseProxy* GridBroadphase::createProxy(const btVector3& aabb_min, const 
 
 void GridBroadphase::destroyProxy(btBroadphaseProxy* proxy, btDispatcher* dispatcher) {
   pairs_->removeOverlappingPairsContainingProxy(proxy, dispatcher);
-  const auto it = std::find_if(proxies_.begin(), proxies_.end(), [&](const auto& p) { return p.get() == proxy; });
+  const auto it = std::find_if(proxies_.begin(), proxies_.end(),
+                               [&](const auto& p) { return p.get() == proxy; });
   if (it != proxies_.end()) proxies_.erase(it);
 }
 
-void GridBroadphase::setAabb(btBroadphaseProxy* proxy, const btVector3& aabb_min, const btVector3& aabb_max,
-                             btDispatcher*) {
+void GridBroadphase::setAabb(btBroadphaseProxy* proxy, const btVector3& aabb_min,
+                             const btVector3& aabb_max, btDispatcher*) {
   const auto differs = [](const btVector3& a, const btVector3& b) {
     return a.x() != b.x() || a.y() != b.y() || a.z() != b.z();
   };
@@ -63,7 +67,8 @@ void GridBroadphase::setAabb(btBroadphaseProxy* proxy, const btVector3& aabb_min
   proxy->m_aabbMax = aabb_max;
 }
 
-void GridBroadphase::getAabb(btBroadphaseProxy* proxy, btVector3& aabb_min, btVector3& aabb_max) const {
+void GridBroadphase::getAabb(btBroadphaseProxy* proxy, btVector3& aabb_min,
+                             btVector3& aabb_max) const {
   aabb_min = proxy->m_aabbMin;
   aabb_max = proxy->m_aabbMax;
 }
@@ -76,7 +81,8 @@ void GridBroadphase::rayTest(const btVector3&, const btVector3&, btBroadphaseRay
 void GridBroadphase::aabbTest(const btVector3& aabb_min, const btVector3& aabb_max,
                               btBroadphaseAabbCallback& callback) {
   for (const auto& p : proxies_)
-    if (TestAabbAgainstAabb2(aabb_min, aabb_max, p->m_aabbMin, p->m_aabbMax)) callback.process(p.get());
+    if (TestAabbAgainstAabb2(aabb_min, aabb_max, p->m_aabbMin, p->m_aabbMax))
+      callback.process(p.get());
 }
 
 void GridBroadphase::getBroadphaseAabb(btVector3& aabb_min, btVector3& aabb_max) const {
@@ -133,8 +139,12 @@ void GridBroadphase::calculateOverlappingPairs(btDispatcher* dispatcher) {
   cell_moved_.assign(cells, 0);
   for (std::size_t k = 0; k < grid_.size(); ++k) {
     const Proxy* p = grid_[k];
-    boxes_[cursor_[cell_index_[k]]++] = {p->m_aabbMin.x(), p->m_aabbMin.y(), p->m_aabbMax.x(), p->m_aabbMax.y(),
-                                         static_cast<std::uint32_t>(k), p->moved};
+    boxes_[cursor_[cell_index_[k]]++] = {p->m_aabbMin.x(),
+                                         p->m_aabbMin.y(),
+                                         p->m_aabbMax.x(),
+                                         p->m_aabbMax.y(),
+                                         static_cast<std::uint32_t>(k),
+                                         p->moved};
     if (p->moved) cell_moved_[cell_index_[k]] = 1;
   }
   // Two bodies whose boxes did not change overlap as they did, and their pair is in the cache
@@ -179,12 +189,14 @@ void GridBroadphase::calculateOverlappingPairs(btDispatcher* dispatcher) {
       const int from = cell_start_[cell_of(lo, 0) + nx_ * y];
       const int to = cell_start_[cell_of(hi, 0) + nx_ * y + 1];
       for (int j = from; j < to; ++j)
-        if ((am || boxes_[j].moved) && overlap(wide_[a], grid_[boxes_[j].k])) hits_.push_back(boxes_[j].k);
+        if ((am || boxes_[j].moved) && overlap(wide_[a], grid_[boxes_[j].k]))
+          hits_.push_back(boxes_[j].k);
     }
     std::sort(hits_.begin(), hits_.end());
     for (std::uint32_t k : hits_) pairs_->addOverlappingPair(wide_[a], grid_[k]);
     for (std::size_t b = a + 1; b < wide_.size(); ++b)
-      if ((am || wide_[b]->moved) && overlap(wide_[a], wide_[b])) pairs_->addOverlappingPair(wide_[a], wide_[b]);
+      if ((am || wide_[b]->moved) && overlap(wide_[a], wide_[b]))
+        pairs_->addOverlappingPair(wide_[a], wide_[b]);
   }
   for (const auto& p : proxies_) p->moved = false;
 }

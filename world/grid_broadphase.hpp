@@ -19,15 +19,17 @@ class GridBroadphase final : public btBroadphaseInterface {
   GridBroadphase(const btVector3& world_min, const btVector3& world_max, double wide);
   ~GridBroadphase() override;
 
-  btBroadphaseProxy* createProxy(const btVector3& aabb_min, const btVector3& aabb_max, int shape_type,
-                                 void* user, int group, int mask, btDispatcher* dispatcher) override;
+  btBroadphaseProxy* createProxy(const btVector3& aabb_min, const btVector3& aabb_max,
+                                 int shape_type, void* user, int group, int mask,
+                                 btDispatcher* dispatcher) override;
   void destroyProxy(btBroadphaseProxy* proxy, btDispatcher* dispatcher) override;
   void setAabb(btBroadphaseProxy* proxy, const btVector3& aabb_min, const btVector3& aabb_max,
                btDispatcher* dispatcher) override;
   void getAabb(btBroadphaseProxy* proxy, btVector3& aabb_min, btVector3& aabb_max) const override;
   void rayTest(const btVector3& from, const btVector3& to, btBroadphaseRayCallback& callback,
                const btVector3& aabb_min, const btVector3& aabb_max) override;
-  void aabbTest(const btVector3& aabb_min, const btVector3& aabb_max, btBroadphaseAabbCallback& callback) override;
+  void aabbTest(const btVector3& aabb_min, const btVector3& aabb_max,
+                btBroadphaseAabbCallback& callback) override;
   void calculateOverlappingPairs(btDispatcher* dispatcher) override;
   btOverlappingPairCache* getOverlappingPairCache() override { return pairs_.get(); }
   const btOverlappingPairCache* getOverlappingPairCache() const override { return pairs_.get(); }
@@ -53,7 +55,7 @@ class GridBroadphase final : public btBroadphaseInterface {
   };
   std::vector<int> cell_start_, cursor_, cell_index_;
   std::vector<std::uint8_t> cell_moved_;  // a moved body has its centre here
-  std::vector<Box> boxes_;  // grid bodies' boxes in cell order
+  std::vector<Box> boxes_;                // grid bodies' boxes in cell order
   std::vector<Proxy*> grid_, wide_;
   std::vector<std::uint32_t> hits_;  // grid bodies overlapping one wide body
 };

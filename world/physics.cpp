@@ -1,8 +1,8 @@
 // Bullet collision world for planar discs and walls, with a positional contact response.
 #include "world/physics.hpp"
 
-#include <btBulletCollisionCommon.h>
 #include <LinearMath/btQuickprof.h>
+#include <btBulletCollisionCommon.h>
 
 #include <algorithm>
 #include <cmath>
@@ -49,7 +49,7 @@ struct Physics::Impl {
   btCollisionWorld world{&dispatcher, broadphase.get(), &config};
   std::vector<std::unique_ptr<btCollisionObject>> walls;
   std::map<double, std::unique_ptr<btSphereShape>> shapes;  // by radius
-  std::vector<std::unique_ptr<btCollisionObject>> bodies;  // by handle; null: not solid
+  std::vector<std::unique_ptr<btCollisionObject>> bodies;   // by handle; null: not solid
   std::vector<Vec2> correction;
   std::vector<Vec2> placed;  // where Bullet holds each body now (NaN: never placed by resolve)
   std::unique_ptr<btBoxShape> shape_x, shape_y;  // walls along x (top, bottom) and along y
@@ -59,13 +59,15 @@ struct Physics::Impl {
 Physics::Physics(const Rect& arena) : impl_(std::make_unique<Impl>(arena)) {
   disable_bullet_profiler();
   impl_->world.setForceUpdateAllAabbs(false);  // only active (moved) bodies get new boxes
-  const double t = 0.05;  // wall half-thickness
+  const double t = 0.05;                       // wall half-thickness
   const double w = arena.width(), h = arena.height();
   impl_->shape_x = std::make_unique<btBoxShape>(btVector3(w / 2 + 2 * t, t, 0.5));
   impl_->shape_y = std::make_unique<btBoxShape>(btVector3(t, h / 2 + 2 * t, 0.5));
   const double cx = (arena.min_x + arena.max_x) / 2, cy = (arena.min_y + arena.max_y) / 2;
-  const btVector3 origins[4] = {{cx, arena.max_y + t, 0}, {cx, arena.min_y - t, 0},
-                                {arena.min_x - t, cy, 0}, {arena.max_x + t, cy, 0}};
+  const btVector3 origins[4] = {{cx, arena.max_y + t, 0},
+                                {cx, arena.min_y - t, 0},
+                                {arena.min_x - t, cy, 0},
+                                {arena.max_x + t, cy, 0}};
   for (int i = 0; i < 4; ++i) {
     auto o = std::make_unique<btCollisionObject>();
     o->setCollisionShape(i < 2 ? impl_->shape_x.get() : impl_->shape_y.get());
@@ -111,7 +113,9 @@ void Physics::add_wall(btCollisionShape* shape, const Vec2& centre) {
   impl_->walls.push_back(std::move(o));
 }
 
-std::size_t Physics::size() const { return impl_->bodies.size(); }
+std::size_t Physics::size() const {
+  return impl_->bodies.size();
+}
 
 std::size_t Physics::add_disc(const Vec2& p, double radius, bool solid) {
   const std::size_t handle = impl_->bodies.size();

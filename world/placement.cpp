@@ -8,13 +8,16 @@ namespace swarm::world {
 
 Placer::Placer(const Rect& usable, double radius, const std::vector<DepotSite>& zones,
                const std::vector<Rect>& obstacles)
-    : usable_(usable), radius_(radius), zones_(zones), obstacles_(obstacles), grid_(usable, 2 * radius) {}
+    : usable_(usable),
+      radius_(radius),
+      zones_(zones),
+      obstacles_(obstacles),
+      grid_(usable, 2 * radius) {}
 
 bool Placer::free(const Vec2& p) const {
   if (!usable_.contains(p)) return false;
   for (const auto& z : zones_)
-    if (distance_sq(p, z.position) < std::pow(z.resource_free_radius() + radius_, 2))
-      return false;
+    if (distance_sq(p, z.position) < std::pow(z.resource_free_radius() + radius_, 2)) return false;
   // Clear of obstacles by two diameters, so that a robot can reach the resource.
   for (const auto& o : obstacles_)
     if (o.inset(-4 * radius_).contains(p)) return false;
@@ -33,7 +36,8 @@ void Placer::add(const Vec2& p) {
 
 bool Placer::random_point(Rng& rng, int attempts, Vec2& out) const {
   for (int i = 0; i < attempts; ++i) {
-    const Vec2 p(rng.uniform(usable_.min_x, usable_.max_x), rng.uniform(usable_.min_y, usable_.max_y));
+    const Vec2 p(rng.uniform(usable_.min_x, usable_.max_x),
+                 rng.uniform(usable_.min_y, usable_.max_y));
     if (free(p)) {
       out = p;
       return true;
@@ -91,7 +95,8 @@ void place_tiers(Placer& placer, const std::vector<ClusterTier>& tiers, double s
     for (std::uint32_t c = 0; c < tier.count; ++c) {
       bool placed = false;
       for (int a = 0; a < kAttempts && !placed; ++a) {
-        const Vec2 corner(rng.uniform(u.min_x, u.max_x - span_x), rng.uniform(u.min_y, u.max_y - span_y));
+        const Vec2 corner(rng.uniform(u.min_x, u.max_x - span_x),
+                          rng.uniform(u.min_y, u.max_y - span_y));
         auto cells = grid_cells(corner, tier.size, tier.columns, spacing);
         if (!all_free(placer, cells)) continue;
         for (const auto& p : cells) {
@@ -167,10 +172,18 @@ std::vector<Vec2> place_resources(const Scenario& s, const Layout& layout, Rng& 
         for (std::uint32_t i = 0; i < k; ++i) {
           const double along = -half + i * spacing;
           switch (wall) {
-            case 0: cells.emplace_back(along, ey); break;
-            case 1: cells.emplace_back(-ex, along); break;
-            case 2: cells.emplace_back(-along, -ey); break;
-            default: cells.emplace_back(ex, -along); break;
+            case 0:
+              cells.emplace_back(along, ey);
+              break;
+            case 1:
+              cells.emplace_back(-ex, along);
+              break;
+            case 2:
+              cells.emplace_back(-along, -ey);
+              break;
+            default:
+              cells.emplace_back(ex, -along);
+              break;
           }
         }
         place_fixed(placer, cells, out, "resources.edge_inset_m");

@@ -5,9 +5,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/layout.hpp"
 #include "core/rng.hpp"
 #include "core/scenario.hpp"
-#include "core/layout.hpp"
 #include "core/spatial_grid.hpp"
 
 namespace swarm::world {

@@ -16,7 +16,8 @@ nlohmann::json run_summary(const Scenario& s, const Layout& layout, const WorldM
   j["resources_collected"] = m.resources_collected;
   j["sim_seconds"] = m.sim_seconds;
   j["ticks"] = m.ticks;
-  j["time_to_fraction_s"] = m.time_to_fraction_s ? nlohmann::json(*m.time_to_fraction_s) : nlohmann::json();
+  j["time_to_fraction_s"] =
+      m.time_to_fraction_s ? nlohmann::json(*m.time_to_fraction_s) : nlohmann::json();
   j["fraction"] = s.metrics().fraction();
   j["collision_s"] = m.collision_s();
   j["search_s"] = m.search_s();

@@ -3,8 +3,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/scenario.hpp"
 #include "core/layout.hpp"
+#include "core/scenario.hpp"
 #include "world/world.hpp"
 
 namespace swarm::world {

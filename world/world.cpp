@@ -69,7 +69,7 @@ struct World::Depot {
   double radius = 0;
   std::uint32_t load = 0;  // resources held here now (delivered, not carried on to the centre)
   DepotRole role = DepotRole::kZone;
-  bool open = true;  // takes robots' deliveries (closed while travelling to the central depot)
+  bool open = true;   // takes robots' deliveries (closed while travelling to the central depot)
   bool final = true;  // resources arriving here are collected
   std::int32_t source = -1, destination = -1;  // delivery depots' route
   double capacity = 0, speed = 0;
@@ -82,9 +82,9 @@ World::World(const Scenario& s, const Layout& layout, WorldOptions options)
       options_(options),
       hz_(s.timing().tick_rate_hz()),
       max_ticks_(static_cast<std::uint32_t>(std::llround(s.stop().duration_s() * hz_))),
-      field_(layout.arena, std::max({s.robots().density_radius_m(),
-                                     s.robots().resource_sensing_radius_m(),
-                                     2 * s.resources().radius_m()})),
+      field_(layout.arena,
+             std::max({s.robots().density_radius_m(), s.robots().resource_sensing_radius_m(),
+                       2 * s.resources().radius_m()})),
       physics_(layout.arena),
       robot_grid_(layout.arena, std::max(s.robots().collision_sensing_radius_m(), 0.05)),
       replenish_rng_(s.seed(), Stream::kReplenish, 0),
@@ -130,7 +130,8 @@ World::World(const Scenario& s, const Layout& layout, WorldOptions options)
   const auto alg = s.algorithm();
   global_ = alg == scenario::MPFA_GLOBAL_STATIC || alg == scenario::MPFA_GLOBAL_DYNAMIC;
   // validate() refuses traffic rules with ideal transport: only solid depots obey them.
-  traffic_rules_ = (alg == scenario::MPFA_T || alg == scenario::MPFA_EXPLOSION) && s.transport().traffic_rules();
+  traffic_rules_ =
+      (alg == scenario::MPFA_T || alg == scenario::MPFA_EXPLOSION) && s.transport().traffic_rules();
   if (global_) {
     // Global information (only these two algorithms): k-means++ then Lloyd on the true
     // positions; the static variant's zones start there, the dynamic one's move there.
@@ -153,8 +154,8 @@ World::World(const Scenario& s, const Layout& layout, WorldOptions options)
         std::ceil(s.stop().collected_fraction() * metrics_.resources_initial - 1e-9));
 
   events_.add(0, "start", "algorithm=%s robots=%zu depots=%zu resources=%u seed=%llu",
-              algorithm_name(s.algorithm()).c_str(), robots_.size(), depots_.size(),
-              field_.size(), static_cast<unsigned long long>(s.seed()));
+              algorithm_name(s.algorithm()).c_str(), robots_.size(), depots_.size(), field_.size(),
+              static_cast<unsigned long long>(s.seed()));
   for (std::uint32_t id = 0; id < field_.size(); ++id)
     events_.add(0, "place", "r%u %.6f %.6f", id, field_[id].position.x(), field_[id].position.y());
   rebuild_robot_grid();
@@ -228,7 +229,8 @@ void World::sense(std::size_t index, Sense& out) const {
     out.load = d.load;
     out.has_oracle_goal = global_ && index - robots_.size() < oracle_goals_.size();
     out.oracle_goal = out.has_oracle_goal ? oracle_goals_[index - robots_.size()] : Vec2(0, 0);
-    if (traffic_rules_ && d.role == DepotRole::kDelivery) add_neighbors(index - robots_.size(), out);
+    if (traffic_rules_ && d.role == DepotRole::kDelivery)
+      add_neighbors(index - robots_.size(), out);
     return;
   }
   const Robot& r = robots_[index];
@@ -246,15 +248,20 @@ void World::sense(std::size_t index, Sense& out) const {
   if (r.activity == Activity::kSearching) {  // the resource sensor is on while searching
     NearestK<decltype(out.resources)::capacity()> near;
     field_.for_each_within(r.position, cfg.resource_sensing_radius_m(),
-                           [&](std::uint32_t id, double d2) { near.offer({d2, id}); });
-    for (const auto& n : near) out.resources.push_back({n.id, field_[n.id].position + r.odometry_error});
+                           [&](std::uint32_t id, double d2) {
+                             near.offer({d2, id});
+                           });
+    for (const auto& n : near)
+      out.resources.push_back({n.id, field_[n.id].position + r.odometry_error});
   }
   {
     NearestK<decltype(out.neighbors)::capacity()> near;
     const double rc = cfg.collision_sensing_radius_m();
     // Robots and solid delivery depots (ch. 6), which robots avoid alike.
     for_each_solid_within(r.position, static_cast<std::uint32_t>(index),
-                          [&](double d2, std::uint32_t j) { near.offer({d2, j}); });
+                          [&](double d2, std::uint32_t j) {
+                            near.offer({d2, j});
+                          });
     // Obstacles are sensed like robots, at their nearest point (ch. 7 configuration 2).
     for (std::uint32_t k = 0; k < layout_.obstacles.size(); ++k) {
       const Vec2 q = layout_.obstacles[k].clamp(r.position);
@@ -262,8 +269,9 @@ void World::sense(std::size_t index, Sense& out) const {
       if (d2 <= rc * rc) near.offer({d2, kObstacleBase + k});
     }
     for (const auto& n : near) {
-      const Vec2 at = n.id >= kObstacleBase ? layout_.obstacles[n.id - kObstacleBase].clamp(r.position)
-                                            : grid_point(n.id);
+      const Vec2 at = n.id >= kObstacleBase
+                          ? layout_.obstacles[n.id - kObstacleBase].clamp(r.position)
+                          : grid_point(n.id);
       out.neighbors.push_back({at - r.position});
     }
   }
@@ -275,7 +283,8 @@ void World::sense(std::size_t index, Sense& out) const {
       const std::uint32_t j = layout_.robots[index].home_depot;
       near.offer({distance_sq(depots_[j].position, r.position), j});
     } else if (zone_ids_.size() <= out.beacons.capacity()) {
-      for (std::uint32_t j : zone_ids_) near.offer({distance_sq(depots_[j].position, r.position), j});
+      for (std::uint32_t j : zone_ids_)
+        near.offer({distance_sq(depots_[j].position, r.position), j});
     } else {
       if (r.beacons_epoch != depot_epoch_ ||
           distance_sq(r.position, r.beacons_anchor) > kBeaconSlack * kBeaconSlack)
@@ -348,7 +357,8 @@ void World::refresh_beacon_candidates(const Robot& r) const {
   const double reach = kth + 2 * kBeaconSlack;
   r.beacon_candidates.clear();
   depot_grid_->for_each_near(r.position, reach, [&](std::uint32_t j) {
-    if (distance_sq(depots_[j].position, r.position) <= reach * reach) r.beacon_candidates.push_back(j);
+    if (distance_sq(depots_[j].position, r.position) <= reach * reach)
+      r.beacon_candidates.push_back(j);
   });
   r.beacons_anchor = r.position;
   r.beacons_epoch = depot_epoch_;
@@ -377,8 +387,10 @@ void World::apply_robot(std::uint32_t i, const Command* cmd) {
   if (heading_to != r.heading_to) {
     // The history the checker measures re-routing by (a depot's death to robots turning away).
     r.heading_to = heading_to;
-    if (heading_to == kNoDepot) events_.add(tick_, "heading", "robot-%u none", i);
-    else events_.add(tick_, "heading", "robot-%u depot-%u", i, heading_to);
+    if (heading_to == kNoDepot)
+      events_.add(tick_, "heading", "robot-%u none", i);
+    else
+      events_.add(tick_, "heading", "robot-%u depot-%u", i, heading_to);
   }
 
   if (cmd->goal_seq != r.goal_seq) {
@@ -442,8 +454,8 @@ void World::apply_robot(std::uint32_t i, const Command* cmd) {
   }
 
   const double v = std::clamp(cmd->linear_speed, 0.0, cfg.forward_speed_mps());
-  const double w = std::clamp(cmd->angular_speed, -cfg.rotation_speed_radps(),
-                              cfg.rotation_speed_radps());
+  const double w =
+      std::clamp(cmd->angular_speed, -cfg.rotation_speed_radps(), cfg.rotation_speed_radps());
   if (v != cmd->linear_speed || w != cmd->angular_speed) ++metrics_.commands_rejected;
   r.position += (v / hz_) * unit(r.heading);
   r.heading = wrap_angle(r.heading + w / hz_);
@@ -466,7 +478,8 @@ bool World::apply_depot(std::uint32_t j, const Command* cmd) {
     return move_depot(d, *cmd, d.speed, true);
   }
   // In transit to or from the central depot (mpfa_central), a zone takes no deliveries.
-  const bool transit = cmd->activity == Activity::kDeparting || cmd->activity == Activity::kReturning;
+  const bool transit =
+      cmd->activity == Activity::kDeparting || cmd->activity == Activity::kReturning;
   const bool movable = moving_ && d.role == DepotRole::kZone;
   if (d.open == transit && movable) {
     d.open = !transit;
@@ -486,7 +499,8 @@ bool World::apply_depot(std::uint32_t j, const Command* cmd) {
       break;
     }
   }
-  const double vmax = transit ? scenario_.depots().transport_speed_mps() : scenario_.depots().speed_mps();
+  const double vmax =
+      transit ? scenario_.depots().transport_speed_mps() : scenario_.depots().speed_mps();
   return move_depot(d, *cmd, vmax, movable);
 }
 
@@ -552,7 +566,8 @@ void World::record_delivery(std::uint32_t depot) {
 void World::collect(std::uint32_t n) {
   metrics_.resources_collected += n;
   const std::size_t minute = static_cast<std::size_t>(tick_ / (60.0 * hz_));
-  if (metrics_.collected_per_minute.size() <= minute) metrics_.collected_per_minute.resize(minute + 1, 0);
+  if (metrics_.collected_per_minute.size() <= minute)
+    metrics_.collected_per_minute.resize(minute + 1, 0);
   metrics_.collected_per_minute[minute] += n;
   if (!metrics_.time_to_fraction_s && metrics_.resources_collected >= target_collected_)
     metrics_.time_to_fraction_s = (tick_ + 1) / hz_;
@@ -584,7 +599,8 @@ void World::step(const std::vector<const Command*>& commands) {
     last_sent_.clear();
     last_radio_positions_.resize(keys_.size());
     for (std::size_t i = 0; i < keys_.size(); ++i) {
-      const Vec2 at = i < robots_.size() ? robots_[i].position : depots_[i - robots_.size()].position;
+      const Vec2 at =
+          i < robots_.size() ? robots_[i].position : depots_[i - robots_.size()].position;
       last_radio_positions_[i] = at;
       const Command* c = i < commands.size() ? commands[i] : nullptr;
       if (c != nullptr && !c->sends.empty()) last_sent_.push_back({keys_[i], at, c->sends});
@@ -592,8 +608,10 @@ void World::step(const std::vector<const Command*>& commands) {
   }
   const std::uint32_t collected_before = metrics_.resources_collected;
   for (std::uint32_t i = 0; i < robots_.size(); ++i) {
-    if (robots_[i].alive) apply_robot(i, i < commands.size() ? commands[i] : nullptr);
-    else robots_[i].activity = Activity::kIdle;
+    if (robots_[i].alive)
+      apply_robot(i, i < commands.size() ? commands[i] : nullptr);
+    else
+      robots_[i].activity = Activity::kIdle;
   }
   bool depots_moved = false;
   for (std::uint32_t j = 0; j < depots_.size(); ++j) {
@@ -637,7 +655,8 @@ void World::step(const std::vector<const Command*>& commands) {
   ++tick_;
   metrics_.ticks = tick_;
   metrics_.sim_seconds = tick_ / hz_;
-  if (tick_ >= max_ticks_ || (stop_collected_ > 0 && metrics_.resources_collected >= stop_collected_))
+  if (tick_ >= max_ticks_ ||
+      (stop_collected_ > 0 && metrics_.resources_collected >= stop_collected_))
     finished_ = true;
 }
 
@@ -663,16 +682,14 @@ void World::check_conservation() {
         "tick " + std::to_string(tick_) + ": conservation failed: placed " +
         std::to_string(metrics_.resources_placed) + ", on ground " + std::to_string(c.on_ground) +
         ", carried " + std::to_string(c.carried) + " (robots say " +
-        std::to_string(carried_by_robots) + "), held " + std::to_string(c.held) +
-        ", delivered " + std::to_string(c.delivered) + " (depots say " +
-        std::to_string(delivered) + ")");
+        std::to_string(carried_by_robots) + "), held " + std::to_string(c.held) + ", delivered " +
+        std::to_string(c.delivered) + " (depots say " + std::to_string(delivered) + ")");
 }
 
 void World::finish() {
   const ResourceCounts c = field_.recount();
-  metrics_.resources_lost = c.total() < metrics_.resources_placed
-                                ? metrics_.resources_placed - c.total()
-                                : 0;
+  metrics_.resources_lost =
+      c.total() < metrics_.resources_placed ? metrics_.resources_placed - c.total() : 0;
   metrics_.resources_duplicated =
       c.total() > metrics_.resources_placed ? c.total() - metrics_.resources_placed : 0;
   std::uint64_t in_depots = 0;
@@ -719,19 +736,31 @@ bool World::alive(std::size_t index) const {
   return index < keys_.size() && depots_[index - robots_.size()].alive;
 }
 
-bool World::carrying(std::uint32_t robot) const { return robot < robots_.size() && robots_[robot].carrying; }
+bool World::carrying(std::uint32_t robot) const {
+  return robot < robots_.size() && robots_[robot].carrying;
+}
 
-void World::note(const char* kind, const std::string& text) { events_.add(tick_, kind, "%s", text.c_str()); }
+void World::note(const char* kind, const std::string& text) {
+  events_.add(tick_, kind, "%s", text.c_str());
+}
 
-std::size_t World::robot_count() const { return robots_.size(); }
+std::size_t World::robot_count() const {
+  return robots_.size();
+}
 
-Vec2 World::depot_position(std::uint32_t j) const { return depots_[j].position; }
+Vec2 World::depot_position(std::uint32_t j) const {
+  return depots_[j].position;
+}
 
-std::uint32_t World::depot_load(std::uint32_t j) const { return depots_[j].load; }
+std::uint32_t World::depot_load(std::uint32_t j) const {
+  return depots_[j].load;
+}
 
 // Where the robot grid put body j: a compact copy of the positions (16 bytes each rather than a
 // whole Robot), which the neighbour queries of thousands of robots read at random.
-Vec2 World::grid_point(std::uint32_t j) const { return grid_points_[j]; }
+Vec2 World::grid_point(std::uint32_t j) const {
+  return grid_points_[j];
+}
 
 void World::rebuild_robot_grid() {
   grid_points_.assign(positions_.begin(), positions_.begin() + robots_.size());

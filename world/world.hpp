@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "core/layout.hpp"
 #include "core/messages.hpp"
 #include "core/rng.hpp"
 #include "core/scenario.hpp"
 #include "world/event_log.hpp"
-#include "core/layout.hpp"
 #include "world/physics.hpp"
 #include "world/resources.hpp"
 
@@ -47,13 +47,14 @@ struct WorldMetrics {
   std::vector<std::uint32_t> collected_per_zone;
   std::uint64_t resources_lost = 0;
   std::uint64_t resources_duplicated = 0;
-  std::uint64_t contacts = 0;            // penetrating contacts Bullet reported
-  std::uint64_t commands_rejected = 0;   // not finite, or out of bounds
-  std::uint64_t commands_missing = 0;    // a live body sent none for a tick
-  std::uint64_t pickups_refused = 0;     // lost the arbitration or out of reach
-  std::uint64_t drops_refused = 0;       // a drop in the zone of a dead depot: the robot keeps it
+  std::uint64_t contacts = 0;           // penetrating contacts Bullet reported
+  std::uint64_t commands_rejected = 0;  // not finite, or out of bounds
+  std::uint64_t commands_missing = 0;   // a live body sent none for a tick
+  std::uint64_t pickups_refused = 0;    // lost the arbitration or out of reach
+  std::uint64_t drops_refused = 0;      // a drop in the zone of a dead depot: the robot keeps it
   std::uint64_t deaths = 0, rejoins = 0;
-  std::uint64_t central_deliveries = 0;  // mpfa_central: resources full depots carried to the centre
+  std::uint64_t central_deliveries =
+      0;  // mpfa_central: resources full depots carried to the centre
   std::uint64_t central_trips = 0;
   std::uint64_t delivery_trips = 0;  // ch. 6: loads delivery depots unloaded
   std::string event_log_sha256;
@@ -160,7 +161,7 @@ class World {
   std::uint64_t depot_epoch_ = 0;
   bool moving_ = false;  // this algorithm's zones move
   std::uint32_t contact_passes_ = 1;
-  bool global_ = false;  // mpfa_global_*: the world tells depots the k-means centroids
+  bool global_ = false;         // mpfa_global_*: the world tells depots the k-means centroids
   bool traffic_rules_ = false;  // ch. 6: solid delivery depots sense the bodies around them
   std::vector<Vec2> oracle_goals_;
   std::vector<std::uint32_t> zone_ids_;      // depots robots deliver to (role kZone)

@@ -18,8 +18,8 @@ struct NetworkConfig {
   // aborts (a statistics assertion) when it sends to a Cyclone multicast locator: only for
   // swarms without Fast DDS participants.
   bool multicast_data = false;
-  std::vector<std::string> unicast_peers;       // with multicast off: where to look for peers
-  int participants_per_host = 64;               // unicast: port range probed per peer
+  std::vector<std::string> unicast_peers;  // with multicast off: where to look for peers
+  int participants_per_host = 64;          // unicast: port range probed per peer
   // >= 0: this participant's fixed index (its ports), and it announces itself by unicast only to
   // `peer_indices` on interface_address (ports of `domain`): a participant then meets only the
   // participants it or they name, not everyone.

@@ -47,13 +47,19 @@ Fn next(std::atomic<Fn>& slot, const char* name) {
   }
   return f;
 }
-SyscallFn next_syscall() { return next(real_syscall, "syscall"); }
-SetsockoptFn next_setsockopt() { return next(real_setsockopt, "setsockopt"); }
+SyscallFn next_syscall() {
+  return next(real_syscall, "syscall");
+}
+SetsockoptFn next_setsockopt() {
+  return next(real_setsockopt, "setsockopt");
+}
 
 // Off (zero-initialized) until static initialization reads the environment: before that, every
 // call goes to libc unchanged.
 std::atomic<bool> shortcuts{false};
-bool shortcuts_on() { return shortcuts.load(std::memory_order_relaxed); }
+bool shortcuts_on() {
+  return shortcuts.load(std::memory_order_relaxed);
+}
 
 thread_local pid_t cached_tid = 0;  // 0: not asked yet (no thread has id 0)
 
@@ -90,7 +96,8 @@ extern "C" int setsockopt(int fd, int level, int name, const void* value, sockle
       shortcuts_on()) {
     timeval tv;
     std::memcpy(&tv, value, sizeof tv);
-    if (tv.tv_usec < 0 || tv.tv_usec >= 1000000) {  // the kernel's own check (sock_copy_user_timeval)
+    if (tv.tv_usec < 0 ||
+        tv.tv_usec >= 1000000) {  // the kernel's own check (sock_copy_user_timeval)
       errno = EDOM;
       return -1;
     }

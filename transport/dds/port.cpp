@@ -5,7 +5,9 @@
 
 namespace swarm::transport::dds {
 
-const char* vendor_name(Vendor v) { return v == Vendor::kFast ? "fast" : "cyclone"; }
+const char* vendor_name(Vendor v) {
+  return v == Vendor::kFast ? "fast" : "cyclone";
+}
 
 bool parse_vendor(const std::string& name, Vendor& out) {
   if (name == "fast" || name == "fastdds") {

@@ -42,9 +42,9 @@ inline constexpr const char* kAliveTopic = "swarm_alive";
 struct PortSpec {
   Vendor vendor = Vendor::kCyclone;
   int domain = 0;
-  std::string name;                      // participant name, e.g. "robot-3"
-  std::vector<BodyKey> sense_writers;    // world
-  std::vector<BodyKey> sense_readers;    // a body: its own key
+  std::string name;                    // participant name, e.g. "robot-3"
+  std::vector<BodyKey> sense_writers;  // world
+  std::vector<BodyKey> sense_readers;  // a body: its own key
   bool write_commands = false, read_commands = false;
   bool write_visits = false, read_visits = false;    // Pheromone, kind visit: robots -> depots
   bool write_replies = false, read_replies = false;  // Pheromone, kind reply: depots -> robots
@@ -90,7 +90,8 @@ struct Arrivals {
   std::vector<Pose> poses;
   std::vector<Clock> clocks;
   std::vector<Pose> alive;  // liveliness tokens
-  std::vector<WriterId> sense_from, command_from, pheromone_from, status_from, clock_from, alive_from;
+  std::vector<WriterId> sense_from, command_from, pheromone_from, status_from, clock_from,
+      alive_from;
   std::vector<WriterId> alive_writers_lost;  // liveliness-token writers whose lease lapsed
   void clear();
   bool empty() const;
@@ -137,7 +138,8 @@ struct RadioFilter {
   double cx = 0, cy = 0, half = 1e9;
   bool pass(std::uint32_t tick, BodyKey to, const Vec2& from) const {
     const bool for_me = to == kBroadcast || self == kBroadcast || to == self ||
-                        (to == kAllDepots && is_depot(self)) || (to == kAllRobots && !is_depot(self));
+                        (to == kAllDepots && is_depot(self)) ||
+                        (to == kAllRobots && !is_depot(self));
     if (!for_me) return false;
     if (tick == kHelloTick) return true;
     return std::abs(from.x() - cx) <= half && std::abs(from.y() - cy) <= half;
