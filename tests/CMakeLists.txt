@@ -34,6 +34,11 @@ add_executable(dds_config_test dds_config_test.cpp)
 target_link_libraries(dds_config_test PRIVATE swarm_dds GTest::gtest GTest::gtest_main)
 gtest_discover_tests(dds_config_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE LABELS dds)
 
+# The QoS table, read back from each vendor's endpoints (real participants, loopback).
+add_executable(qos_test qos_test.cpp)
+target_link_libraries(qos_test PRIVATE swarm_dds GTest::gtest GTest::gtest_main)
+gtest_discover_tests(qos_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE LABELS dds)
+
 # The DDS links' pure decisions (no participants).
 add_executable(links_test links_test.cpp)
 target_link_libraries(links_test PRIVATE swarm_dds GTest::gtest GTest::gtest_main)

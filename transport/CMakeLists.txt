@@ -24,11 +24,16 @@ target_compile_options(swarm_fastdds_types PRIVATE -w)
 
 add_subdirectory(dds/cyclone_types)
 
+# The vendor-neutral QoS table both backends read.
+add_library(swarm_dds_qos STATIC dds/qos.cpp)
+target_include_directories(swarm_dds_qos PUBLIC ${CMAKE_SOURCE_DIR})
+
 # One library per vendor, so that each backend sees only its own generated swarm.h.
 add_library(swarm_dds_fast STATIC dds/fast_port.cpp)
-target_link_libraries(swarm_dds_fast PRIVATE swarm_core swarm_fastdds_types)
+target_link_libraries(swarm_dds_fast PRIVATE swarm_core swarm_fastdds_types PUBLIC swarm_dds_qos)
 add_library(swarm_dds_cyclone STATIC dds/cyclone_port.cpp)
-target_link_libraries(swarm_dds_cyclone PRIVATE swarm_core swarm_cyclone_types CycloneDDS::ddsc)
+target_link_libraries(swarm_dds_cyclone PRIVATE swarm_core swarm_cyclone_types CycloneDDS::ddsc
+                      PUBLIC swarm_dds_qos)
 
 # The process contract (ProcessArgs, the records) lives here too: it names vendors and modes.
 add_library(swarm_dds STATIC dds/port.cpp dds/links.cpp dds/config.cpp dds/process_args.cpp

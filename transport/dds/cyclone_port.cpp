@@ -261,51 +261,41 @@ class CyclonePort final : public Port {
     dds_lset_requested_incompatible_qos(listener_, &CyclonePort::on_requested_incompatible);
     dds_lset_offered_incompatible_qos(listener_, &CyclonePort::on_offered_incompatible);
 
-    // Sense and the radio topics keep their last samples for late joiners (transient local): a
-    // discovery probe written once reaches every reader that matches later. In real time Sense,
-    // Command and DepotStatus are best effort (a lost one is replaced by the next; reliable
-    // DepotStatus cost an ACKNACK from every robot for every status), and probes repeat.
-    const bool rt = spec.realtime;
+    // Each endpoint takes its topic's row of the QoS table (transport/dds/qos.hpp).
+    using K = TopicKind;
     for (BodyKey b : spec.sense_writers)
-      sense_writers_[b] =
-          writer(topic(&swarmdds_Sense_desc, sense_topic(b)), rt ? 1 : 8, false, rt, !rt);
+      sense_writers_[b] = writer(topic(&swarmdds_Sense_desc, sense_topic(b)), K::kSense);
     for (BodyKey b : spec.sense_readers)
-      sense_readers_.push_back(
-          reader(topic(&swarmdds_Sense_desc, sense_topic(b)), rt ? 1 : 8, false, rt, !rt));
+      sense_readers_.push_back(reader(topic(&swarmdds_Sense_desc, sense_topic(b)), K::kSense));
     if (spec.write_commands)
-      command_writer_ = writer(topic(&swarmdds_Command_desc, kCommandTopic), rt ? 1 : 8, kNone, rt);
+      command_writer_ = writer(topic(&swarmdds_Command_desc, kCommandTopic), K::kCommand);
     if (spec.read_commands)
-      command_reader_ = reader(topic(&swarmdds_Command_desc, kCommandTopic), rt ? 1 : 8, kNone, rt);
+      command_reader_ = reader(topic(&swarmdds_Command_desc, kCommandTopic), K::kCommand);
     if (spec.write_visits)
-      visit_writer_ = writer(topic(&swarmdds_Pheromone_desc, kVisitTopic), 64, false, false, true);
+      visit_writer_ = writer(topic(&swarmdds_Pheromone_desc, kVisitTopic), K::kVisit);
     if (spec.read_visits)
-      visit_reader_ = reader(filtered(&swarmdds_Pheromone_desc, kVisitTopic, &pheromone_filter), 64,
-                             false, false, true);
+      visit_reader_ =
+          reader(filtered(&swarmdds_Pheromone_desc, kVisitTopic, &pheromone_filter), K::kVisit);
     if (spec.write_replies)
-      reply_writer_ = writer(topic(&swarmdds_Pheromone_desc, kReplyTopic), 64, false, false, true);
+      reply_writer_ = writer(topic(&swarmdds_Pheromone_desc, kReplyTopic), K::kReply);
     if (spec.read_replies)
-      reply_reader_ = reader(filtered(&swarmdds_Pheromone_desc, kReplyTopic, &pheromone_filter), 64,
-                             false, false, true);
+      reply_reader_ =
+          reader(filtered(&swarmdds_Pheromone_desc, kReplyTopic, &pheromone_filter), K::kReply);
     if (spec.write_depot_status)
       status_writer_ =
-          writer(topic(&swarmdds_DepotStatus_desc, kDepotStatusTopic), rt ? 1 : 64, kNone, rt, !rt);
+          writer(topic(&swarmdds_DepotStatus_desc, kDepotStatusTopic), K::kDepotStatus);
     if (spec.read_depot_status)
-      status_reader_ =
-          reader(filtered(&swarmdds_DepotStatus_desc, kDepotStatusTopic, &status_filter),
-                 rt ? 1 : 64, kNone, rt, !rt);
-    if (spec.write_pose)
-      pose_writer_ = writer(topic(&swarmdds_Pose_desc, kPoseTopic), 1, false, true);
-    if (spec.read_pose)
-      pose_reader_ = reader(topic(&swarmdds_Pose_desc, kPoseTopic), 1, false, true);
+      status_reader_ = reader(
+          filtered(&swarmdds_DepotStatus_desc, kDepotStatusTopic, &status_filter), K::kDepotStatus);
+    if (spec.write_pose) pose_writer_ = writer(topic(&swarmdds_Pose_desc, kPoseTopic), K::kPose);
+    if (spec.read_pose) pose_reader_ = reader(topic(&swarmdds_Pose_desc, kPoseTopic), K::kPose);
     if (spec.write_clock)
-      clock_writer_ = writer(topic(&swarmdds_Clock_desc, kClockTopic), 1, false, false, true);
+      clock_writer_ = writer(topic(&swarmdds_Clock_desc, kClockTopic), K::kClock);
     if (spec.read_clock)
-      clock_reader_ = reader(topic(&swarmdds_Clock_desc, kClockTopic), 1, false, false, true);
-    // Liveliness tokens, reliable: best-effort ones lapsed under 10% loss, killing live bodies.
+      clock_reader_ = reader(topic(&swarmdds_Clock_desc, kClockTopic), K::kClock);
     if (spec.write_alive)
-      alive_writer_ = writer(topic(&swarmdds_Pose_desc, kAliveTopic), 1, kManual);
-    if (spec.read_alive)
-      alive_reader_ = reader(topic(&swarmdds_Pose_desc, kAliveTopic), 1, kManual);
+      alive_writer_ = writer(topic(&swarmdds_Pose_desc, kAliveTopic), K::kAlive);
+    if (spec.read_alive) alive_reader_ = reader(topic(&swarmdds_Pose_desc, kAliveTopic), K::kAlive);
   }
 
   ~CyclonePort() override {
@@ -384,6 +374,13 @@ class CyclonePort final : public Port {
     filter_.half.store(half, std::memory_order_relaxed);
   }
 
+  std::vector<EndpointQos> endpoints() override {
+    std::vector<EndpointQos> out;
+    for (auto w : writers_) out.push_back(read_back(w, true));
+    for (auto r : readers_) out.push_back(read_back(r, false));
+    return out;
+  }
+
   PortStatus status() override {
     PortStatus s;
     s.incompatible_qos = incompatible_.load();
@@ -445,51 +442,76 @@ class CyclonePort final : public Port {
     return t;
   }
 
-  // Liveliness: none, or manual by topic (liveliness tokens: the world watches each body).
-  // Robots watch no depot's liveliness: it would heartbeat every robot from every depot, in
-  // range or not, four times a lease (agent/live_depots.hpp says how they tell instead).
-  enum Liveliness { kNone = 0, kManual = 1 };
-  dds_qos_t* qos(int depth, int liveliness, bool best_effort, bool transient_local,
-                 bool writer) const {
+  // A row of the QoS table as Cyclone QoS. Robots watch no depot's liveliness (only the alive
+  // tokens have it): it would heartbeat every robot from every depot, in range or not, four
+  // times a lease (agent/live_depots.hpp says how they tell instead).
+  dds_qos_t* qos(const TopicQos& t, bool writer) const {
     dds_qos_t* q = dds_create_qos();
-    const bool reliable = !best_effort && !(writer && spec_.best_effort_writers);
+    const bool reliable = t.reliable && !(writer && spec_.best_effort_writers);
     dds_qset_reliability(q, reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT,
                          DDS_SECS(1));
-    // Lock-step readers keep all, so that a flood under a body's key (a rogue's) cannot push the
-    // body's own sample out of the instance's history before it is taken.
-    if (!writer && !spec_.realtime && depth > 1)
+    if (!writer && t.reader_keeps_all)
       dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
     else
-      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, depth);
-    dds_qset_durability(q,
-                        transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
+      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, t.depth);
+    dds_qset_durability(
+        q, t.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
     dds_qset_resource_limits(q, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
     const dds_data_representation_id_t xcdr1[] = {DDS_DATA_REPRESENTATION_XCDR1};
     dds_qset_data_representation(q, 1, xcdr1);
     // Asserted by the samples (a liveliness token every quarter lease): automatic liveliness
     // would send a participant message to every peer, N^2 in all.
-    if (liveliness != kNone)
+    if (t.manual_liveliness)
       dds_qset_liveliness(q, DDS_LIVELINESS_MANUAL_BY_TOPIC,
                           DDS_MSECS(spec_.liveliness_lease.count()));
     return q;
   }
-  dds_entity_t writer(dds_entity_t topic, int depth, int liveliness = kNone,
-                      bool best_effort = false, bool transient_local = false) {
-    dds_qos_t* q = qos(depth, liveliness, best_effort, transient_local, true);
+  dds_entity_t writer(dds_entity_t topic, TopicKind kind) {
+    dds_qos_t* q = qos(topic_qos(kind, spec_.realtime), true);
     const dds_entity_t w = dds_create_writer(participant_, topic, q, listener_);
     dds_delete_qos(q);
     check(w, "a writer");
     writers_.push_back(w);
+    kinds_[w] = kind;
     return w;
   }
-  dds_entity_t reader(dds_entity_t topic, int depth, int liveliness = kNone,
-                      bool best_effort = false, bool transient_local = false) {
-    dds_qos_t* q = qos(depth, liveliness, best_effort, transient_local, false);
+  dds_entity_t reader(dds_entity_t topic, TopicKind kind) {
+    dds_qos_t* q = qos(topic_qos(kind, spec_.realtime), false);
     const dds_entity_t r = dds_create_reader(participant_, topic, q, listener_);
     dds_delete_qos(q);
     check(r, "a reader");
     readers_.push_back(r);
+    kinds_[r] = kind;
     return r;
+  }
+  // An endpoint's QoS as Cyclone reports it.
+  EndpointQos read_back(dds_entity_t e, bool writer) const {
+    EndpointQos out;
+    out.kind = kinds_.at(e);
+    out.writer = writer;
+    char name[256] = "";
+    dds_get_name(dds_get_topic(e), name, sizeof name);
+    out.topic = name;
+    dds_qos_t* q = dds_create_qos();
+    dds_get_qos(e, q);
+    dds_reliability_kind_t rel;
+    dds_duration_t blocking;
+    dds_durability_kind_t dur;
+    dds_history_kind_t hist;
+    int32_t depth = 0;
+    dds_liveliness_kind_t live;
+    dds_duration_t lease;
+    dds_qget_reliability(q, &rel, &blocking);
+    dds_qget_durability(q, &dur);
+    dds_qget_history(q, &hist, &depth);
+    dds_qget_liveliness(q, &live, &lease);
+    dds_delete_qos(q);
+    out.qos.reliable = rel == DDS_RELIABILITY_RELIABLE;
+    out.qos.transient_local = dur == DDS_DURABILITY_TRANSIENT_LOCAL;
+    out.qos.reader_keeps_all = hist == DDS_HISTORY_KEEP_ALL;
+    out.qos.depth = depth;
+    out.qos.manual_liveliness = live == DDS_LIVELINESS_MANUAL_BY_TOPIC;
+    return out;
   }
 
   template <class CType, class Core>
@@ -520,6 +542,7 @@ class CyclonePort final : public Port {
   dds_entity_t command_reader_ = 0, visit_reader_ = 0, reply_reader_ = 0, status_reader_ = 0,
                pose_reader_ = 0, clock_reader_ = 0, alive_reader_ = 0;
   std::vector<dds_entity_t> writers_, readers_;
+  std::map<dds_entity_t, TopicKind> kinds_;  // the table row each endpoint was made from
 
   std::mutex mu_;
   std::condition_variable cv_;

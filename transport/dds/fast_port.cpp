@@ -371,42 +371,40 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     register_type<::swarmdds::ClockPubSubType>();
     filter_.self = spec.radio_self;
 
-    const auto wq_sense = realtime(qos_sense()), wq_command = realtime(qos_command());
-    const auto rq_sense = realtime(rqos_sense()), rq_command = realtime(rqos_command());
+    // Each endpoint takes its topic's row of the QoS table (transport/dds/qos.hpp).
+    using K = TopicKind;
     for (BodyKey b : spec.sense_writers)
-      sense_writers_[b] = make_writer(topic(sense_topic(b), "swarmdds::Sense"), wq_sense);
+      sense_writers_[b] = make_writer(topic(sense_topic(b), "swarmdds::Sense"), K::kSense);
     for (BodyKey b : spec.sense_readers)
-      sense_readers_.push_back(make_reader(topic(sense_topic(b), "swarmdds::Sense"), rq_sense));
+      sense_readers_.push_back(make_reader(topic(sense_topic(b), "swarmdds::Sense"), K::kSense));
     if (spec.write_commands)
-      command_writer_ = make_writer(topic(kCommandTopic, "swarmdds::Command"), wq_command);
+      command_writer_ = make_writer(topic(kCommandTopic, "swarmdds::Command"), K::kCommand);
     if (spec.read_commands)
-      command_reader_ = make_reader(topic(kCommandTopic, "swarmdds::Command"), rq_command);
+      command_reader_ = make_reader(topic(kCommandTopic, "swarmdds::Command"), K::kCommand);
     if (spec.write_visits)
-      visit_writer_ = make_writer(topic(kVisitTopic, "swarmdds::Pheromone"), qos_radio());
+      visit_writer_ = make_writer(topic(kVisitTopic, "swarmdds::Pheromone"), K::kVisit);
     if (spec.read_visits)
-      visit_reader_ = make_reader(filtered(kVisitTopic, "swarmdds::Pheromone"), rqos_radio());
+      visit_reader_ = make_reader(filtered(kVisitTopic, "swarmdds::Pheromone"), K::kVisit);
     if (spec.write_replies)
-      reply_writer_ = make_writer(topic(kReplyTopic, "swarmdds::Pheromone"), qos_radio());
+      reply_writer_ = make_writer(topic(kReplyTopic, "swarmdds::Pheromone"), K::kReply);
     if (spec.read_replies)
-      reply_reader_ = make_reader(filtered(kReplyTopic, "swarmdds::Pheromone"), rqos_radio());
+      reply_reader_ = make_reader(filtered(kReplyTopic, "swarmdds::Pheromone"), K::kReply);
     if (spec.write_depot_status)
       status_writer_ =
-          make_writer(topic(kDepotStatusTopic, "swarmdds::DepotStatus"), realtime(qos_radio()));
+          make_writer(topic(kDepotStatusTopic, "swarmdds::DepotStatus"), K::kDepotStatus);
     if (spec.read_depot_status)
       status_reader_ =
-          make_reader(filtered(kDepotStatusTopic, "swarmdds::DepotStatus"), realtime(rqos_radio()));
-    if (spec.write_pose)
-      pose_writer_ = make_writer(topic(kPoseTopic, "swarmdds::Pose"), qos_pose());
-    if (spec.read_pose)
-      pose_reader_ = make_reader(topic(kPoseTopic, "swarmdds::Pose"), rqos_pose());
+          make_reader(filtered(kDepotStatusTopic, "swarmdds::DepotStatus"), K::kDepotStatus);
+    if (spec.write_pose) pose_writer_ = make_writer(topic(kPoseTopic, "swarmdds::Pose"), K::kPose);
+    if (spec.read_pose) pose_reader_ = make_reader(topic(kPoseTopic, "swarmdds::Pose"), K::kPose);
     if (spec.write_clock)
-      clock_writer_ = make_writer(topic(kClockTopic, "swarmdds::Clock"), qos_clock());
+      clock_writer_ = make_writer(topic(kClockTopic, "swarmdds::Clock"), K::kClock);
     if (spec.read_clock)
-      clock_reader_ = make_reader(topic(kClockTopic, "swarmdds::Clock"), rqos_clock());
+      clock_reader_ = make_reader(topic(kClockTopic, "swarmdds::Clock"), K::kClock);
     if (spec.write_alive)
-      alive_writer_ = make_writer(topic(kAliveTopic, "swarmdds::Pose"), qos_alive());
+      alive_writer_ = make_writer(topic(kAliveTopic, "swarmdds::Pose"), K::kAlive);
     if (spec.read_alive)
-      alive_reader_ = make_reader(topic(kAliveTopic, "swarmdds::Pose"), rqos_alive());
+      alive_reader_ = make_reader(topic(kAliveTopic, "swarmdds::Pose"), K::kAlive);
   }
 
   ~FastPort() override {
@@ -491,17 +489,30 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     // get_matched_publications is not implemented in Fast DDS 2.9: use the matched statuses.
     PortStatus s;
     s.incompatible_qos = incompatible_.load();
-    for (auto* w : writers_) {
+    for (auto [w, kind] : writers_) {
       fd::PublicationMatchedStatus st;
       if (w->get_publication_matched_status(st) == ReturnCode_t::RETCODE_OK)
         s.matched_readers += st.current_count;
     }
-    for (auto* r : readers_) {
+    for (auto [r, kind] : readers_) {
       fd::SubscriptionMatchedStatus st;
       if (r->get_subscription_matched_status(st) == ReturnCode_t::RETCODE_OK)
         s.matched_writers += st.current_count;
     }
     return s;
+  }
+
+  std::vector<EndpointQos> endpoints() override {
+    std::vector<EndpointQos> out;
+    for (auto [w, kind] : writers_)
+      out.push_back({kind, w->get_topic()->get_name(), true, table_view(w->get_qos())});
+    for (auto [r, kind] : readers_) {
+      const fd::TopicDescription* d = r->get_topicdescription();
+      const auto* cft = dynamic_cast<const fd::ContentFilteredTopic*>(d);
+      const std::string name = cft ? cft->get_related_topic()->get_name() : d->get_name();
+      out.push_back({kind, name, false, table_view(r->get_qos())});
+    }
+    return out;
   }
 
   // Listener callbacks, on Fast DDS's threads.
@@ -567,35 +578,17 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     q.resource_limits().max_instances = 0;
     q.resource_limits().max_samples = 0;
   }
-  void reliability(fd::DataWriterQos& q) const {
-    q.reliability().kind =
-        spec_.best_effort_writers ? fd::BEST_EFFORT_RELIABILITY_QOS : fd::RELIABLE_RELIABILITY_QOS;
-  }
-  // Sense and the radio topics keep their last samples for late joiners (transient local): a
-  // discovery probe written once reaches every reader that matches later.
-  fd::DataWriterQos qos_sense() const {
-    fd::DataWriterQos q = qos_volatile();
-    q.durability().kind = fd::TRANSIENT_LOCAL_DURABILITY_QOS;
-    return q;
-  }
-  fd::DataReaderQos rqos_sense() const {
-    fd::DataReaderQos q = rqos_volatile();
-    q.durability().kind = fd::TRANSIENT_LOCAL_DURABILITY_QOS;
-    return q;
-  }
-  template <class Q>
-  Q realtime(Q q) const {  // Sense, Command, DepotStatus in real time: best effort, latest only
-    if (!spec_.realtime) return q;
-    q.reliability().kind = fd::BEST_EFFORT_RELIABILITY_QOS;
-    q.durability().kind = fd::VOLATILE_DURABILITY_QOS;
-    q.history().kind = fd::KEEP_LAST_HISTORY_QOS;
-    q.history().depth = 1;
-    return q;
-  }
-  fd::DataWriterQos qos_volatile() const {
+  // A row of the QoS table as a writer's QoS, with the repair timing of this port.
+  fd::DataWriterQos writer_qos(const TopicQos& t) const {
     fd::DataWriterQos q = fd::DATAWRITER_QOS_DEFAULT;
     common(q);
-    reliability(q);
+    q.reliability().kind = t.reliable && !spec_.best_effort_writers
+                               ? fd::RELIABLE_RELIABILITY_QOS
+                               : fd::BEST_EFFORT_RELIABILITY_QOS;
+    q.durability().kind =
+        t.transient_local ? fd::TRANSIENT_LOCAL_DURABILITY_QOS : fd::VOLATILE_DURABILITY_QOS;
+    q.history().kind = fd::KEEP_LAST_HISTORY_QOS;
+    q.history().depth = t.depth;
     // A lost sample is repaired after the next heartbeat (Fast DDS's default is 3 s, Cyclone's
     // 100 ms). Each costs a datagram and an ACKNACK per reader, lost or not: on loopback, which
     // loses a datagram only when a receive buffer overflows, the launcher asks for 1 s.
@@ -612,14 +605,26 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
         eprosima::fastrtps::Duration_t(repair_s / 2);
     // A NACK is answered at once (the default waits 5 ms to merge NACKs from several readers).
     q.reliable_writer_qos().times.nackResponseDelay = eprosima::fastrtps::Duration_t(0, 0);
-    q.history().kind = fd::KEEP_LAST_HISTORY_QOS;
-    q.history().depth = 8;
+    // Liveliness tokens: manual by topic, asserted by each token (every quarter lease).
+    // Automatic liveliness would send a participant message to every peer, not only the world.
+    if (t.manual_liveliness) {
+      q.liveliness().kind = fd::MANUAL_BY_TOPIC_LIVELINESS_QOS;
+      q.liveliness().lease_duration =
+          eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 1000.0);
+      q.liveliness().announcement_period =
+          eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 4000.0);
+    }
     return q;
   }
-  fd::DataReaderQos rqos_volatile() const {
+  fd::DataReaderQos reader_qos(const TopicQos& t) const {
     fd::DataReaderQos q = fd::DATAREADER_QOS_DEFAULT;
     common(q);
-    q.reliability().kind = fd::RELIABLE_RELIABILITY_QOS;
+    q.reliability().kind =
+        t.reliable ? fd::RELIABLE_RELIABILITY_QOS : fd::BEST_EFFORT_RELIABILITY_QOS;
+    q.durability().kind =
+        t.transient_local ? fd::TRANSIENT_LOCAL_DURABILITY_QOS : fd::VOLATILE_DURABILITY_QOS;
+    q.history().kind = t.reader_keeps_all ? fd::KEEP_ALL_HISTORY_QOS : fd::KEEP_LAST_HISTORY_QOS;
+    q.history().depth = t.depth;
     // Fast DDS 2.9 repeats a reader's first ACKNACK at this period, without backing off, until the
     // writer's first heartbeat: at the default 70 ms, 200 robots that heard of the depots' writers
     // before the depots heard of their readers flooded the depots. The heartbeat brings the data.
@@ -627,91 +632,44 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
         eprosima::fastrtps::Duration_t(4 * spec_.repair_period.count() / 1000.0);
     // A heartbeat that shows a gap is NACKed at once (the default waits 5 ms).
     q.reliable_reader_qos().times.heartbeatResponseDelay = eprosima::fastrtps::Duration_t(0, 0);
-    // Lock-step needs every sample: keep all, so that a flood under a body's key (a rogue's)
-    // cannot push the body's own sample out of the instance's history before it is taken.
-    q.history().kind = spec_.realtime ? fd::KEEP_LAST_HISTORY_QOS : fd::KEEP_ALL_HISTORY_QOS;
-    q.history().depth = 8;
-    return q;
-  }
-  // Commands carry no liveliness: the body's tokens on kAliveTopic do.
-  fd::DataWriterQos qos_command() const { return qos_volatile(); }
-  fd::DataReaderQos rqos_command() const { return rqos_volatile(); }
-  // Liveliness tokens: manual by topic, asserted by each token (every quarter lease). Automatic
-  // liveliness would send a participant message to every peer, not only the world: N^2.
-  // Reliable: best-effort tokens lapsed under 10% loss (netns test), killing live bodies.
-  fd::DataWriterQos qos_alive() const {
-    fd::DataWriterQos q = qos_volatile();
-    q.history().depth = 1;
-    q.liveliness().kind = fd::MANUAL_BY_TOPIC_LIVELINESS_QOS;
-    q.liveliness().lease_duration =
-        eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 1000.0);
-    q.liveliness().announcement_period =
-        eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 4000.0);
-    return q;
-  }
-  fd::DataReaderQos rqos_alive() const {
-    fd::DataReaderQos q = rqos_volatile();
-    q.history().kind = fd::KEEP_LAST_HISTORY_QOS;
-    q.history().depth = 1;
-    q.liveliness().kind = fd::MANUAL_BY_TOPIC_LIVELINESS_QOS;
-    q.liveliness().lease_duration =
-        eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 1000.0);
-    return q;
-  }
-  fd::DataWriterQos qos_radio() const {
-    fd::DataWriterQos q = qos_sense();
-    q.history().depth = 64;
-    return q;
-  }
-  fd::DataReaderQos rqos_radio() const {
-    fd::DataReaderQos q = rqos_sense();
-    q.history().depth = 64;
-    return q;
-  }
-  fd::DataWriterQos qos_pose() const {
-    fd::DataWriterQos q = qos_volatile();
-    q.reliability().kind = fd::BEST_EFFORT_RELIABILITY_QOS;  // telemetry: the latest is enough
-    q.history().depth = 1;
-    return q;
-  }
-  fd::DataReaderQos rqos_pose() const {
-    fd::DataReaderQos q = rqos_volatile();
-    q.reliability().kind = fd::BEST_EFFORT_RELIABILITY_QOS;
-    q.history().kind = fd::KEEP_LAST_HISTORY_QOS;
-    q.history().depth = 1;
-    return q;
-  }
-  fd::DataWriterQos qos_clock() const {
-    fd::DataWriterQos q = qos_sense();
-    q.durability().kind = fd::TRANSIENT_LOCAL_DURABILITY_QOS;  // late joiners learn the phase
-    q.history().depth = 1;
-    return q;
-  }
-  fd::DataReaderQos rqos_clock() const {
-    fd::DataReaderQos q = rqos_sense();
-    q.durability().kind = fd::TRANSIENT_LOCAL_DURABILITY_QOS;
-    q.history().kind = fd::KEEP_LAST_HISTORY_QOS;
-    q.history().depth = 1;
+    if (t.manual_liveliness) {
+      q.liveliness().kind = fd::MANUAL_BY_TOPIC_LIVELINESS_QOS;
+      q.liveliness().lease_duration =
+          eprosima::fastrtps::Duration_t(spec_.liveliness_lease.count() / 1000.0);
+    }
     return q;
   }
 
-  fd::DataWriter* make_writer(fd::Topic* t, const fd::DataWriterQos& q) {
+  fd::DataWriter* make_writer(fd::Topic* t, TopicKind kind) {
     fd::DataWriter* w =
-        publisher_->create_datawriter(t, q, this, fd::StatusMask::offered_incompatible_qos());
+        publisher_->create_datawriter(t, writer_qos(topic_qos(kind, spec_.realtime)), this,
+                                      fd::StatusMask::offered_incompatible_qos());
     if (w == nullptr)
       throw std::runtime_error("Fast DDS: cannot create a writer on " + t->get_name());
-    writers_.push_back(w);
+    writers_.push_back({w, kind});
     return w;
   }
-  fd::DataReader* make_reader(fd::TopicDescription* t, const fd::DataReaderQos& q) {
+  fd::DataReader* make_reader(fd::TopicDescription* t, TopicKind kind) {
     fd::StatusMask mask = fd::StatusMask::data_available()
                           << fd::StatusMask::liveliness_changed()
                           << fd::StatusMask::requested_incompatible_qos();
-    fd::DataReader* r = subscriber_->create_datareader(t, q, this, mask);
+    fd::DataReader* r =
+        subscriber_->create_datareader(t, reader_qos(topic_qos(kind, spec_.realtime)), this, mask);
     if (r == nullptr)
       throw std::runtime_error("Fast DDS: cannot create a reader on " + t->get_name());
-    readers_.push_back(r);
+    readers_.push_back({r, kind});
     return r;
+  }
+  // What the table says, as Fast DDS reports an endpoint's QoS.
+  template <class Qos>
+  static TopicQos table_view(const Qos& q) {
+    TopicQos t;
+    t.reliable = q.reliability().kind == fd::RELIABLE_RELIABILITY_QOS;
+    t.transient_local = q.durability().kind == fd::TRANSIENT_LOCAL_DURABILITY_QOS;
+    t.reader_keeps_all = q.history().kind == fd::KEEP_ALL_HISTORY_QOS;
+    t.depth = q.history().depth;
+    t.manual_liveliness = q.liveliness().kind == fd::MANUAL_BY_TOPIC_LIVELINESS_QOS;
+    return t;
   }
 
   template <class FastType, class Core>
@@ -760,8 +718,9 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
   fd::DataReader *command_reader_ = nullptr, *visit_reader_ = nullptr, *reply_reader_ = nullptr,
                  *status_reader_ = nullptr, *pose_reader_ = nullptr, *clock_reader_ = nullptr,
                  *alive_reader_ = nullptr;
-  std::vector<fd::DataWriter*> writers_;
-  std::vector<fd::DataReader*> readers_;
+  // Every endpoint, with the table row it was made from.
+  std::vector<std::pair<fd::DataWriter*, TopicKind>> writers_;
+  std::vector<std::pair<fd::DataReader*, TopicKind>> readers_;
   RadioFilter filter_;
 
   std::mutex mu_;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/messages.hpp"
+#include "transport/dds/qos.hpp"
 
 namespace swarm::transport::dds {
 
@@ -125,6 +126,8 @@ class Port {
   // the writer side when the writer knows the filter; Cyclone: a reader-side filter function).
   virtual void set_filter(const Vec2& centre, double half_extent) = 0;
   virtual PortStatus status() = 0;
+  // Every endpoint this port created, its QoS read back from the vendor's entity.
+  virtual std::vector<EndpointQos> endpoints() = 0;
 };
 
 std::unique_ptr<Port> make_fast_port(const PortSpec& spec);
