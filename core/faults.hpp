@@ -42,6 +42,18 @@ struct FaultTarget {
 };
 std::optional<FaultTarget> parse_fault_target(const std::string& s);
 
+// robot-carrying resolved, the one rule both the engine and the launcher apply: of the robots
+// that carry a resource now (`carrying`, ascending), the lowest-numbered one `may_fault` accepts
+// (the launcher's: its process runs, not already faulted or stopped); nothing when none, and
+// the fault waits.
+template <class MayFault>
+std::optional<std::uint32_t> resolve_carrying(const std::vector<std::uint32_t>& carrying,
+                                              MayFault&& may_fault) {
+  for (std::uint32_t i : carrying)
+    if (may_fault(i)) return i;
+  return std::nullopt;
+}
+
 struct FaultEvent {
   FaultAction action = FaultAction::kKill;
   FaultTarget target;

@@ -18,10 +18,6 @@ std::string write_compose(const Scenario& scenario, const ComposeOptions& o,
                           const std::string& dir) {
   check(scenario);
   std::vector<std::string> problems;
-  if (o.vendor != "fast" && o.vendor != "cyclone" && o.vendor != "mixed")
-    problems.push_back("--vendor: '" + o.vendor + "' is not fast, cyclone or mixed");
-  if (o.mode != "lockstep" && o.mode != "realtime")
-    problems.push_back("--mode: '" + o.mode + "' is not lockstep or realtime");
   const auto slash = o.subnet.find('/');
   const std::string net = o.subnet.substr(0, slash);
   const auto last_dot = net.rfind('.');
@@ -46,8 +42,8 @@ std::string write_compose(const Scenario& scenario, const ComposeOptions& o,
   // What each container's process starts with; `slot` fixes its vendor in a mixed swarm.
   auto args_of = [&](dds::Role role, std::size_t slot) {
     auto a = dds::ProcessArgs::of(role);
-    dds::parse_vendor(vendor_of(o.vendor, slot), a.vendor);
-    dds::parse_mode(o.mode, a.mode);
+    a.vendor = vendor_of(o.vendor, slot);
+    a.mode = o.mode;
     a.scenario = "/run/swarm/scenario.yaml";
     a.domain = o.domain;
     a.ready_timeout_s = role == dds::Role::kWorld ? o.ready_timeout_s : o.ready_timeout_s + 30;
@@ -90,7 +86,8 @@ std::string write_compose(const Scenario& scenario, const ComposeOptions& o,
 
   std::ostringstream y;
   y << "# Written by `swarm compose` for scenario '" << scenario.name() << "' (" << services.size()
-    << " services, vendor " << o.vendor << ", " << o.mode << ").\n"
+    << " services, vendor " << vendor_mix_name(o.vendor) << ", "
+    << transport::dds::mode_name(o.mode) << ").\n"
     << "# Build the image first (docker/build-image.sh), then: docker-compose -f "
        "docker-compose.yml up\n"
     << "# The world writes run/result.json and run/events.log; docker/compose.md explains the "

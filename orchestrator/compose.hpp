@@ -5,12 +5,13 @@
 #include <string>
 
 #include "core/scenario.hpp"
+#include "orchestrator/launch.hpp"
 
 namespace swarm::orchestrator {
 
 struct ComposeOptions {
-  std::string vendor = "cyclone";  // fast | cyclone | mixed
-  std::string mode = "realtime";   // lockstep | realtime
+  VendorMix vendor = VendorMix::kCyclone;
+  transport::dds::Mode mode = transport::dds::Mode::kRealtime;
   std::string subnet =
       "172.28.0.0/24";  // a /24 of the compose network: world .10, depots .20+, robots .100+
   std::string image = "swarm-emulator:latest";

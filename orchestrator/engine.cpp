@@ -84,9 +84,10 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
       Scheduled e = schedule[next_fault++];
       FaultTarget& target = e.fault.target;
       if (target.kind == FaultTarget::kRobot && target.index == FaultTarget::kCarrying) {
-        std::optional<std::uint32_t> carrier;
-        for (std::uint32_t i = 0; i < robots.size() && !carrier; ++i)
-          if (w.alive(i) && w.carrying(i)) carrier = i;
+        std::vector<std::uint32_t> carrying;
+        for (std::uint32_t i = 0; i < robots.size(); ++i)
+          if (w.alive(i) && w.carrying(i)) carrying.push_back(i);
+        const auto carrier = resolve_carrying(carrying, [](std::uint32_t) { return true; });
         if (!carrier) {  // nobody carries yet: try again next tick
           schedule.push_back({t + 1, e.what, e.fault, e.epoch});
           continue;

@@ -186,23 +186,38 @@ void request_launch_stop() {
   g_stop.store(true);
 }
 
-std::string vendor_of(const std::string& mix, std::size_t k) {
-  if (mix == "mixed") return k % 2 == 0 ? "fast" : "cyclone";
-  return mix;
+const std::map<std::string, VendorMix>& vendor_mix_names() {
+  static const std::map<std::string, VendorMix> names{
+      {"fast", VendorMix::kFast}, {"cyclone", VendorMix::kCyclone}, {"mixed", VendorMix::kMixed}};
+  return names;
+}
+
+const char* vendor_mix_name(VendorMix m) {
+  return m == VendorMix::kFast ? "fast" : m == VendorMix::kCyclone ? "cyclone" : "mixed";
+}
+
+const std::map<std::string, Discovery>& discovery_names() {
+  static const std::map<std::string, Discovery> names{{"roles", Discovery::kRoles},
+                                                      {"all", Discovery::kAll}};
+  return names;
+}
+
+transport::dds::Vendor vendor_of(VendorMix mix, std::size_t k) {
+  using transport::dds::Vendor;
+  if (mix == VendorMix::kMixed) return k % 2 == 0 ? Vendor::kFast : Vendor::kCyclone;
+  return mix == VendorMix::kFast ? Vendor::kFast : Vendor::kCyclone;
 }
 
 double run_timeout_s(const Scenario& s, const LaunchOptions& o) {
   const double sim_s = s.stop().duration_s();
-  const double run_s = o.mode == "realtime" ? 1.5 * sim_s : sim_s * s.timing().tick_rate_hz() / 2.0;
+  const double run_s = o.mode == transport::dds::Mode::kRealtime
+                           ? 1.5 * sim_s
+                           : sim_s * s.timing().tick_rate_hz() / 2.0;
   return o.ready_timeout_s + run_s + 60;
 }
 
 nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   check(scenario);
-  if (o.vendor != "fast" && o.vendor != "cyclone" && o.vendor != "mixed")
-    throw ScenarioError({"--vendor: '" + o.vendor + "' is not fast, cyclone or mixed"});
-  if (o.mode != "lockstep" && o.mode != "realtime")
-    throw ScenarioError({"--mode: '" + o.mode + "' is not lockstep or realtime"});
   const Layout layout = make_layout(scenario);
   const std::vector<FaultEvent> faults = fault_schedule(scenario);
   {
@@ -213,7 +228,8 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
                            ": network faults need swarm launch --netns");
       else if (f.target.kind == FaultTarget::kWorld && !is_process_fault(f.action))
         problems.push_back("--fault " + f.describe() + ": name the host by a body on it, or all");
-      else if (o.mode == "lockstep" && is_process_fault(f.action) && f.action != FaultAction::kKill)
+      else if (o.mode == transport::dds::Mode::kLockstep && is_process_fault(f.action) &&
+               f.action != FaultAction::kKill)
         problems.push_back(
             "--fault " + f.describe() +
             ": stop, cont and restart need --mode realtime (in "
@@ -225,7 +241,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   const std::string bin = self_dir();
   transport::dds::NetworkConfig net;
   net.participants_per_host = static_cast<int>(layout.robots.size() + layout.depots.size() + 8);
-  net.multicast_data = o.vendor == "cyclone" && o.multicast_data;
+  net.multicast_data = o.vendor == VendorMix::kCyclone && o.multicast_data;
   const int processes = static_cast<int>(layout.robots.size() + layout.depots.size() + 1);
   net.participants = processes;
   if (o.repair_ms < 0 || o.repair_ms > 60000)
@@ -250,7 +266,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     out << to_yaml(scenario);
   }
   // Role-scoped discovery: one configuration per process (its participant index and its peers).
-  const bool scoped = o.netns_hosts == 0 && o.discovery == "roles" && !net.multicast_data;
+  const bool scoped = o.netns_hosts == 0 && o.discovery == Discovery::kRoles && !net.multicast_data;
   std::map<std::string, std::vector<std::string>> scoped_env;
   if (scoped) {
     // Fixed ports cannot step aside: one that another socket took at random fails its process.
@@ -335,9 +351,8 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   namespace dds = transport::dds;
   auto process_args = [&](dds::Role role, const std::string& name, std::size_t slot) {
     auto a = dds::ProcessArgs::of(role);
-    dds::parse_vendor(role == dds::Role::kRogue ? o.rogue_vendor : vendor_of(o.vendor, slot),
-                      a.vendor);
-    dds::parse_mode(o.mode, a.mode);
+    a.vendor = role == dds::Role::kRogue ? *o.rogue_vendor : vendor_of(o.vendor, slot);
+    a.mode = o.mode;
     a.scenario = dir + "/scenario.yaml";
     a.domain = domain;
     a.repair_ms = repair_ms;
@@ -433,15 +448,12 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   auto apply_fault = [&](const FaultEvent& f) -> bool {  // false: not yet (no robot carries)
     std::string name = f.target.name();
     if (f.target.kind == FaultTarget::kRobot && f.target.index == FaultTarget::kCarrying) {
-      name.clear();
-      for (std::uint32_t i : clock.latest().carrying) {
+      const auto carrier = resolve_carrying(clock.latest().carrying, [&](std::uint32_t i) {
         const Child* c = child(body_name(robot_key(i)));
-        if (c != nullptr && c->running && !c->faulted && !c->stopped) {
-          name = c->name;
-          break;
-        }
-      }
-      if (name.empty()) return false;
+        return c != nullptr && c->running && !c->faulted && !c->stopped;
+      });
+      if (!carrier) return false;
+      name = body_name(robot_key(*carrier));
     }
     Child* c = child(name);
     Applied a{f,
@@ -549,7 +561,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
     }
     if (!failure.empty() || !world_death.empty()) break;
     clock.read();
-    if (!o.rogue_vendor.empty() && !rogue_started && clock.latest().tick > 0) {
+    if (o.rogue_vendor && !rogue_started && clock.latest().tick > 0) {
       rogue_started = true;  // after discovery, so that it cannot be first to claim an id
       const std::size_t slot = 1 + layout.robots.size() + layout.depots.size();
       auto rogue = process_args(dds::Role::kRogue, "rogue", slot);
@@ -713,7 +725,7 @@ nlohmann::json launch(const Scenario& scenario, const LaunchOptions& o) {
   }
   std::sort(bodies_mib.begin(), bodies_mib.end());
   result["processes"] = children.size();
-  result["vendor_mix"] = o.vendor;
+  result["vendor_mix"] = vendor_mix_name(o.vendor);
   result["discovery"] = scoped ? "roles" : o.netns_hosts > 0 ? "unicast, all" : "multicast, all";
   result["repair_ms"] = repair_ms;
   result["processes_per_vendor"] = per_vendor;

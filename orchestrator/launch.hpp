@@ -3,21 +3,38 @@
 // when a child crashes.
 #pragma once
 
+#include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "core/scenario.hpp"
+#include "transport/dds/links.hpp"
 #include "transport/dds/process_args.hpp"
 
 namespace swarm::orchestrator {
 
+// The vendors of a swarm's processes: all one, or alternating (mixed: process k, in the order
+// world, robots, depots, is Fast DDS when k is even).
+enum class VendorMix { kFast, kCyclone, kMixed };
+const std::map<std::string, VendorMix>& vendor_mix_names();  // "fast", "cyclone", "mixed"
+const char* vendor_mix_name(VendorMix m);
+// The vendor of process k (0: the world, then robots, then depots) for a vendor mix.
+transport::dds::Vendor vendor_of(VendorMix mix, std::size_t k);
+
+// On loopback: kRoles, each participant announces itself only to those it has topics with
+// (robots to the world and the depots; they never talk to each other), by unicast at fixed
+// participant indices; kAll, everyone discovers everyone by multicast.
+enum class Discovery { kRoles, kAll };
+const std::map<std::string, Discovery>& discovery_names();  // "roles", "all"
+
 struct LaunchOptions {
-  std::string vendor = "cyclone";  // fast | cyclone | mixed
-  std::string mode = "lockstep";   // lockstep | realtime
-  int domain = -1;                 // -1: chosen from the process id
-  double timeout_s = 0;            // wall-clock limit for the whole run; 0: run_timeout_s
-  int ready_timeout_s = 120;       // discovery limit
-  bool keep = false;               // keep the run folder (logs, configs, result)
+  VendorMix vendor = VendorMix::kCyclone;
+  transport::dds::Mode mode = transport::dds::Mode::kLockstep;
+  int domain = -1;            // -1: chosen from the process id
+  double timeout_s = 0;       // wall-clock limit for the whole run; 0: run_timeout_s
+  int ready_timeout_s = 120;  // discovery limit
+  bool keep = false;          // keep the run folder (logs, configs, result)
   // Processes started per second after the world: hundreds of participants discovering each
   // other at once starve the CPU (every endpoint is announced to every participant).
   double start_rate = 25;
@@ -25,14 +42,11 @@ struct LaunchOptions {
   // CAP_SYS_NICE; 0: never), so its Senses go out on time however many bodies compete.
   int world_fifo_priority = 10;
   bool multicast_data = false;  // Cyclone-only swarms: data and endpoint discovery by multicast
-  // On loopback: "roles", each participant announces itself only to those it has topics with
-  // (robots to the world and the depots; they never talk to each other), by unicast at fixed
-  // participant indices; "all", everyone discovers everyone by multicast.
-  std::string discovery = "roles";
+  Discovery discovery = Discovery::kRoles;
   std::string run_root = "/tmp";
   std::string history_path;  // also write the merged history (events and faults) here
-  // A hostile participant (swarm-rogue) of this vendor joins once the run has started: "" none.
-  std::string rogue_vendor;
+  // A hostile participant (swarm-rogue) of this vendor joins once the run has started.
+  std::optional<transport::dds::Vendor> rogue_vendor;
   double rogue_seconds = 20;
   // Hosts emulated by network namespaces (0: all on loopback). The world is on host 0, bodies
   // round-robin; DDS discovers by unicast; network faults (netem, partition, heal) act between
@@ -57,9 +71,6 @@ struct LaunchOptions {
 double run_timeout_s(const Scenario& s, const LaunchOptions& options);
 
 nlohmann::json launch(const Scenario& s, const LaunchOptions& options);
-
-// The vendor of process k (0: the world, then robots, then depots) for a vendor mix.
-std::string vendor_of(const std::string& mix, std::size_t k);
 
 // Set from a SIGINT/SIGTERM handler: launches stop and tear down.
 void request_launch_stop();

@@ -235,8 +235,9 @@ int cmd_launch(const LaunchFlags& f) {
       std::printf(
           "seed %llu  %s %s  %zu processes  collected %d  %.0f ticks/s  discovery %.2f s  "
           "overruns %llu  late %llu  sha256 %s\n",
-          static_cast<unsigned long long>(r.seed()), f.options.vendor.c_str(),
-          f.options.mode.c_str(), j.value("processes", std::size_t{0}),
+          static_cast<unsigned long long>(r.seed()),
+          orchestrator::vendor_mix_name(f.options.vendor),
+          transport::dds::mode_name(f.options.mode), j.value("processes", std::size_t{0}),
           j.value("resources_collected", 0), j.value("ticks_per_s", 0.0),
           j.value("discovery_s", 0.0), j.value("world_overruns", 0ull),
           j.value("late_commands", 0ull), j.value("event_log_sha256", std::string()).c_str());
@@ -388,10 +389,12 @@ int main(int argc, char** argv) {
       "run a scenario as one OS process per robot, per depot and for the world, over DDS");
   add_override_flags(lch, launch_flags.run);
   add_fault_flag(lch, launch_flags.run);
-  lch->add_option("--vendor", launch_flags.options.vendor,
-                  "fast | cyclone | mixed (mixed: alternate processes use the other vendor)");
-  lch->add_option("--mode", launch_flags.options.mode,
-                  "lockstep (deterministic: equals swarm run) | realtime (32 Hz wall clock)");
+  namespace dds = transport::dds;
+  dds::add_choice(*lch, "--vendor", launch_flags.options.vendor, orchestrator::vendor_mix_names(),
+                  "mixed: alternate processes use the other vendor (default cyclone)");
+  dds::add_choice(*lch, "--mode", launch_flags.options.mode, dds::mode_names(),
+                  "lockstep: deterministic, equals swarm run (the default); realtime: the "
+                  "scenario's tick rate on the wall clock");
   // Fast DDS maps domain d to port 7400 + 250 d + ...: 232 is the last that fits below 65536.
   lch->add_option("--domain", launch_flags.options.domain,
                   "DDS domain id, 0 to 232 (default: from the pid)")
@@ -408,12 +411,11 @@ int main(int argc, char** argv) {
                 "keep the run folder (logs, DDS configs, result)");
   lch->add_flag("--multicast-data", launch_flags.options.multicast_data,
                 "Cyclone-only swarms: multicast for data and endpoint discovery too");
-  lch->add_option("--discovery", launch_flags.options.discovery,
-                  "roles (each process discovers only the processes it has topics with: robots "
-                  "never meet robots) | "
-                  "all (everyone discovers everyone, by multicast); on loopback only")
-      ->check(CLI::IsMember({"roles", "all"}))
-      ->capture_default_str();
+  dds::add_choice(*lch, "--discovery", launch_flags.options.discovery,
+                  orchestrator::discovery_names(),
+                  "roles (the default: each process discovers only the processes it has topics "
+                  "with: robots never meet robots) | all (everyone discovers everyone, by "
+                  "multicast); on loopback only");
   lch->add_option("--repair-ms", launch_flags.options.repair_ms,
                   "longest wait of a lost DDS sample for its repair, ms (Fast DDS writers "
                   "heartbeat this often); "
@@ -427,10 +429,11 @@ int main(int argc, char** argv) {
                   "scheduling; the result's world_scheduling says which it got")
       ->check(CLI::Range(0, 99))
       ->capture_default_str();
-  lch->add_option(
-      "--rogue", launch_flags.options.rogue_vendor,
-      "fast | cyclone: a hostile participant joins once the run has started and sends forged and "
-      "invalid messages (the rejections are counted in the result)");
+  dds::Vendor rogue_vendor = dds::Vendor::kCyclone;
+  auto* rogue = dds::add_choice(*lch, "--rogue", rogue_vendor, dds::vendor_names(),
+                                "a hostile participant of this vendor joins once the run has "
+                                "started and sends forged and invalid messages (the rejections "
+                                "are counted in the result)");
   lch->add_option("--rogue-seconds", launch_flags.options.rogue_seconds, "how long the rogue sends")
       ->capture_default_str();
   bool netns = false;
@@ -531,9 +534,10 @@ int main(int argc, char** argv) {
   add_override_flags(cmp, compose_flags);
   cmp->add_option("--out", compose_flags.out_dir, "folder for docker-compose.yml and run/")
       ->required();
-  cmp->add_option("--vendor", compose_options.vendor, "fast | cyclone | mixed")
-      ->capture_default_str();
-  cmp->add_option("--mode", compose_options.mode, "lockstep | realtime")->capture_default_str();
+  dds::add_choice(*cmp, "--vendor", compose_options.vendor, orchestrator::vendor_mix_names(),
+                  "mixed: alternate services use the other vendor (default cyclone)");
+  dds::add_choice(*cmp, "--mode", compose_options.mode, dds::mode_names(),
+                  "lockstep | realtime (the default)");
   cmp->add_option("--subnet", compose_options.subnet, "the compose network (a /24)")
       ->capture_default_str();
   cmp->add_option("--image", compose_options.image,
@@ -564,6 +568,7 @@ int main(int argc, char** argv) {
   }
   if (netns && launch_flags.options.netns_hosts == 0) launch_flags.options.netns_hosts = 3;
   launch_flags.options.log_level = log_level;
+  if (*rogue) launch_flags.options.rogue_vendor = rogue_vendor;
   try {
     transport::dds::start_log("swarm", log_level);
     if (*run) return cmd_run(run_flags);

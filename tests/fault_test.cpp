@@ -88,6 +88,16 @@ TEST(FaultSchedule, NetemSettingsBecomeTcArguments) {
   EXPECT_NE(error.find("jitter needs a delay"), std::string::npos);
 }
 
+// One rule for robot-carrying, in process and over processes (core/faults.hpp).
+TEST(FaultTarget, RobotCarryingIsTheLowestCarrierThatMayBeFaulted) {
+  const std::vector<std::uint32_t> carrying{2, 5, 9};
+  EXPECT_EQ(resolve_carrying(carrying, [](std::uint32_t) { return true; }), 2u);
+  // robot-2's process is already stopped: the next carrier takes the fault.
+  EXPECT_EQ(resolve_carrying(carrying, [](std::uint32_t i) { return i != 2; }), 5u);
+  EXPECT_FALSE(resolve_carrying(carrying, [](std::uint32_t) { return false; }));
+  EXPECT_FALSE(resolve_carrying({}, [](std::uint32_t) { return true; }));  // it waits
+}
+
 TEST(LiveDepots, TheNearestLiveBeaconWinsAndAllDeadFallsBackToTheNearest) {
   SmallVec<Beacon, 4> beacons;
   beacons.push_back({1, {1, 0}, 0.25, true});

@@ -34,6 +34,14 @@ bool is_body(Role r) {
 
 }  // namespace
 
+const std::map<std::string, Vendor>& vendor_names() {
+  return kVendors;
+}
+
+const std::map<std::string, Mode>& mode_names() {
+  return kModes;
+}
+
 const char* executable_of(Role r) {
   switch (r) {
     case Role::kWorld:
@@ -54,8 +62,7 @@ const char* log_level_name(LogLevel l) {
 }
 
 CLI::Option* add_log_level_flag(CLI::App& app, LogLevel& level) {
-  return app.add_option("--log-level", level, "how much is logged (default info)")
-      ->transform(CLI::CheckedTransformer(kLogLevels).description(""))
+  return add_choice(app, "--log-level", level, kLogLevels, "how much is logged (default info)")
       ->type_name("trace|debug|info|warn|error|off");
 }
 
@@ -67,9 +74,7 @@ ProcessArgs ProcessArgs::of(Role r) {
 }
 
 void ProcessArgs::add_to(CLI::App& app) {
-  app.add_option("--vendor", vendor, "DDS vendor of this process (default cyclone)")
-      ->transform(CLI::CheckedTransformer(kVendors).description(""))
-      ->type_name("fast|cyclone");
+  add_choice(app, "--vendor", vendor, kVendors, "DDS vendor of this process (default cyclone)");
   app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 232));
   add_log_level_flag(app, log_level);
   app.add_option("--log-file", log_file,
@@ -89,9 +94,7 @@ void ProcessArgs::add_to(CLI::App& app) {
   }
   app.add_option("--scenario", scenario, "scenario file as run (written by swarm launch)")
       ->required();
-  app.add_option("--mode", mode, "lock-step or real time (default lockstep)")
-      ->transform(CLI::CheckedTransformer(kModes).description(""))
-      ->type_name("lockstep|realtime");
+  add_choice(app, "--mode", mode, kModes, "lock-step or real time (default lockstep)");
   app.add_option("--repair-ms", repair_ms,
                  "longest wait of a lost DDS sample for its repair, ms (writers heartbeat this "
                  "often; swarm launch passes 1000 on loopback, 20 across namespaces)")

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -17,8 +18,29 @@ enum class Role : std::uint8_t { kWorld, kRobot, kDepot, kRogue };
 // swarm-world, swarm-agent, swarm-depot, swarm-rogue: the executable of a role.
 const char* executable_of(Role r);
 
-enum class LogLevel : std::uint8_t { kTrace, kDebug, kInfo, kWarn, kError, kOff };
+enum class LogLevel { kTrace, kDebug, kInfo, kWarn, kError, kOff };
 const char* log_level_name(LogLevel l);
+// The names of vendors and modes on every command line.
+const std::map<std::string, Vendor>& vendor_names();  // "fast", "cyclone"
+const std::map<std::string, Mode>& mode_names();      // "lockstep", "realtime"
+// A flag that takes one of `names` (its type shown as "a|b|c" in --help).
+template <class T>
+CLI::Option* add_choice(CLI::App& app, const std::string& flag, T& value,
+                        const std::map<std::string, T>& names, const std::string& help) {
+  std::string type;
+  for (const auto& [name, v] : names) type += (type.empty() ? "" : "|") + name;
+  // The word becomes the enum's number, which CLI11 then reads; anything else is refused by name.
+  auto to_number = [names, type](std::string& s) -> std::string {
+    const auto it = names.find(s);
+    if (it == names.end()) return "'" + s + "' is not one of " + type;
+    s = std::to_string(static_cast<int>(it->second));
+    return "";
+  };
+  return app.add_option(flag, value, help)
+      ->transform(CLI::Validator(to_number, ""))
+      ->type_name(type);
+}
+
 // --log-level, as every process and every `swarm` subcommand takes it.
 CLI::Option* add_log_level_flag(CLI::App& app, LogLevel& level);
 
