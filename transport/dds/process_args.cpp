@@ -56,11 +56,6 @@ const char* executable_of(Role r) {
   return "?";
 }
 
-const char* log_level_name(LogLevel l) {
-  static const std::string names[] = {"trace", "debug", "info", "warn", "error", "off"};
-  return names[static_cast<int>(l)].c_str();
-}
-
 CLI::Option* add_log_level_flag(CLI::App& app, LogLevel& level) {
   return add_choice(app, "--log-level", level, kLogLevels, "how much is logged (default info)")
       ->type_name("trace|debug|info|warn|error|off");

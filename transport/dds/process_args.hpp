@@ -19,7 +19,6 @@ enum class Role : std::uint8_t { kWorld, kRobot, kDepot, kRogue };
 const char* executable_of(Role r);
 
 enum class LogLevel { kTrace, kDebug, kInfo, kWarn, kError, kOff };
-const char* log_level_name(LogLevel l);
 // The names of vendors and modes on every command line.
 const std::map<std::string, Vendor>& vendor_names();  // "fast", "cyclone"
 const std::map<std::string, Mode>& mode_names();      // "lockstep", "realtime"
