@@ -193,7 +193,9 @@ const std::map<std::string, VendorMix>& vendor_mix_names() {
 }
 
 const char* vendor_mix_name(VendorMix m) {
-  return m == VendorMix::kFast ? "fast" : m == VendorMix::kCyclone ? "cyclone" : "mixed";
+  for (const auto& [name, mix] : vendor_mix_names())
+    if (mix == m) return name.c_str();
+  return "?";
 }
 
 const std::map<std::string, Discovery>& discovery_names() {

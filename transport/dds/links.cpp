@@ -37,18 +37,6 @@ const char* mode_name(Mode m) {
   return m == Mode::kLockstep ? "lockstep" : "realtime";
 }
 
-bool parse_mode(const std::string& s, Mode& out) {
-  if (s == "lockstep") {
-    out = Mode::kLockstep;
-    return true;
-  }
-  if (s == "realtime") {
-    out = Mode::kRealtime;
-    return true;
-  }
-  return false;
-}
-
 // --- who may speak for whom -------------------------------------------------------------------
 
 bool WriterBindings::accept(BodyKey key, WriterId writer, bool hello, bool rebind_on_hello) {

@@ -19,7 +19,6 @@ namespace swarm::transport::dds {
 
 enum class Mode { kLockstep, kRealtime };
 const char* mode_name(Mode m);
-bool parse_mode(const std::string& s, Mode& out);
 
 struct LinkConfig {
   Vendor vendor = Vendor::kCyclone;

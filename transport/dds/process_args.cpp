@@ -6,10 +6,11 @@
 namespace swarm::transport::dds {
 namespace {
 
-const std::map<std::string, Vendor> kVendors{{"fast", Vendor::kFast},
-                                             {"cyclone", Vendor::kCyclone}};
-const std::map<std::string, Mode> kModes{{"lockstep", Mode::kLockstep},
-                                         {"realtime", Mode::kRealtime}};
+// The words are vendor_name's and mode_name's: spelled there only.
+const std::map<std::string, Vendor> kVendors{{vendor_name(Vendor::kFast), Vendor::kFast},
+                                             {vendor_name(Vendor::kCyclone), Vendor::kCyclone}};
+const std::map<std::string, Mode> kModes{{mode_name(Mode::kLockstep), Mode::kLockstep},
+                                         {mode_name(Mode::kRealtime), Mode::kRealtime}};
 const std::map<std::string, LogLevel> kLogLevels{
     {"trace", LogLevel::kTrace}, {"debug", LogLevel::kDebug}, {"info", LogLevel::kInfo},
     {"warn", LogLevel::kWarn},   {"error", LogLevel::kError}, {"off", LogLevel::kOff}};
@@ -118,7 +119,7 @@ void ProcessArgs::add_to(CLI::App& app) {
 }
 
 std::vector<std::string> ProcessArgs::to_argv() const {
-  std::vector<std::string> a{"--vendor",    name_in(kVendors, vendor),
+  std::vector<std::string> a{"--vendor",    vendor_name(vendor),
                              "--domain",    std::to_string(domain),
                              "--log-level", name_in(kLogLevels, log_level)};
   auto add = [&a](const char* flag, const std::string& value) {
@@ -135,7 +136,7 @@ std::vector<std::string> ProcessArgs::to_argv() const {
     return a;
   }
   add("--scenario", scenario);
-  add("--mode", name_in(kModes, mode));
+  add("--mode", mode_name(mode));
   add("--repair-ms", std::to_string(repair_ms));
   add("--ready-timeout", std::to_string(ready_timeout_s));
   if (is_body(role)) {
