@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "agent/logic.hpp"
+#include "core/fault_driver.hpp"
 #include "depot/logic.hpp"
 #include "world/placement.hpp"
 
@@ -15,30 +16,97 @@ namespace swarm::orchestrator {
 
 namespace {
 
-// Process faults in simulated time: what happens at which tick, to whom.
-struct Scheduled {
-  std::uint32_t tick;
-  enum What { kFault, kRestartDone } what;
-  FaultEvent fault;
-  std::uint32_t epoch = 0;  // restarts: the death they follow (a rejoin before voids them)
-};
-
-std::vector<Scheduled> in_process_schedule(const Scenario& s) {
+// The scenario's faults, refused where they need processes.
+std::vector<FaultEvent> in_process_schedule(const Scenario& s) {
   std::vector<std::string> problems;
-  std::vector<Scheduled> out;
-  const double hz = s.timing().tick_rate_hz();
   const auto faults = fault_schedule(s, &problems);
-  for (std::size_t i = 0; i < faults.size(); ++i) {
-    const FaultEvent& f = faults[i];
+  for (const FaultEvent& f : faults)
     if (!is_process_fault(f.action) || f.target.kind == FaultTarget::kWorld)
       problems.push_back("faults: " + f.describe() +
                          " needs `swarm launch` (network and world faults have no "
                          "meaning in one process)");
-    out.push_back(
-        {static_cast<std::uint32_t>(std::ceil(f.at_s * hz - 1e-9)), Scheduled::kFault, f, 0});
-  }
   if (!problems.empty()) throw ScenarioError(problems);
-  return out;
+  return faults;
+}
+
+// The engine's bodies as a fault's subject: a killed or stopped body is dead to the world; a
+// restarted one comes back, with fresh logic, two leases after the fault.
+class InProcessFaults final : public FaultSubject {
+ public:
+  InProcessFaults(const Scenario& s, const Layout& layout, world::World& w,
+                  std::vector<agent::RobotLogic>& robots, std::vector<depot::DepotLogic>& depots)
+      : s_(s),
+        layout_(layout),
+        w_(w),
+        robots_(robots),
+        depots_(depots),
+        epoch_(w.bodies().size(), 0),
+        lease_ticks_(static_cast<std::uint32_t>(std::max(
+            1.0, std::round(s.radio().liveliness_lease_s() * s.timing().tick_rate_hz())))) {}
+
+  std::vector<std::uint32_t> carrying() const override {
+    std::vector<std::uint32_t> out;
+    for (std::uint32_t i = 0; i < robots_.size(); ++i)
+      if (w_.alive(i) && w_.carrying(i)) out.push_back(i);
+    return out;
+  }
+  bool may_fault(std::uint32_t) const override { return true; }
+  void apply(const FaultEvent& f, double tick) override;
+  // Brings back the restarted bodies due at tick `t`.
+  void return_due(std::uint32_t t);
+  bool idle() const { return next_return_ == returns_.size(); }
+
+ private:
+  struct Return {
+    std::uint32_t tick;
+    FaultTarget target;
+    std::uint32_t epoch;  // the death it follows: a rejoin before it voids it
+  };
+  std::size_t index_of(const FaultTarget& t) const {
+    return t.kind == FaultTarget::kDepot ? robots_.size() + t.index : t.index;
+  }
+
+  const Scenario& s_;
+  const Layout& layout_;
+  world::World& w_;
+  std::vector<agent::RobotLogic>& robots_;
+  std::vector<depot::DepotLogic>& depots_;
+  std::vector<std::uint32_t> epoch_;  // deaths so far, per body
+  std::uint32_t lease_ticks_;
+  std::vector<Return> returns_;  // in tick order: every one is lease_ticks_ after its fault
+  std::size_t next_return_ = 0;
+};
+
+void InProcessFaults::apply(const FaultEvent& f, double tick) {
+  const auto t = static_cast<std::uint32_t>(tick);
+  const std::size_t k = index_of(f.target);
+  w_.note("fault", std::string(fault_action_name(f.action)) + " " + f.target.name());
+  if (f.action == FaultAction::kCont) {
+    if (!w_.alive(k)) w_.set_alive(k, true, "continued");
+    return;
+  }
+  // kill, stop, restart; a restart of a body dead already starts a new process all the same.
+  if (w_.alive(k)) {
+    ++epoch_[k];
+    w_.set_alive(k, false, f.action == FaultAction::kStop ? "stopped" : "killed");
+  }
+  if (f.action == FaultAction::kRestart)
+    returns_.push_back({t + 2 * lease_ticks_, f.target, epoch_[k]});
+}
+
+void InProcessFaults::return_due(std::uint32_t t) {
+  for (; next_return_ < returns_.size() && returns_[next_return_].tick <= t; ++next_return_) {
+    const Return& r = returns_[next_return_];
+    const std::size_t k = index_of(r.target);
+    if (w_.alive(k) || epoch_[k] != r.epoch) continue;
+    // A new process: fresh logic, the world's truth for its body.
+    const std::uint32_t j = r.target.index;
+    if (r.target.kind == FaultTarget::kDepot)
+      depots_[j] = depot::DepotLogic(s_, j, depot::site_info(layout_, j));
+    else
+      robots_[j] = agent::RobotLogic(s_, j, agent::site_info(layout_, j));
+    w_.set_alive(k, true, "restarted");
+  }
 }
 
 }  // namespace
@@ -47,9 +115,9 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
   check(s);
   const auto t0 = std::chrono::steady_clock::now();
   const Layout layout = make_layout(s);
-  std::vector<Scheduled> schedule = in_process_schedule(s);
+  FaultDriver faults(in_process_schedule(s), s.timing().tick_rate_hz());
   world::WorldOptions wopt;
-  wopt.keep_event_lines = options.keep_event_lines || !schedule.empty();
+  wopt.keep_event_lines = options.keep_event_lines || faults.pending() > 0;
   wopt.record_trails = options.record_trails;
   world::World w(s, layout, wopt);
   transport::InprocBus bus(w.bodies(), s.radio().communication_radius_m(), layout.arena);
@@ -70,76 +138,13 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
   Inbox inbox;
   Outbox outbox;
   const double total_ticks = s.stop().duration_s() * s.timing().tick_rate_hz();
-  const auto lease_ticks = static_cast<std::uint32_t>(
-      std::max(1.0, std::round(s.radio().liveliness_lease_s() * s.timing().tick_rate_hz())));
-  std::vector<std::uint32_t> epoch(keys.size(),
-                                   0);  // deaths so far: a restart due for an earlier death is void
-  std::size_t next_fault = 0;
-  // Applies what is due at tick t; the schedule grows as restarts schedule their return, always
-  // for later ticks, so one sort per call keeps the due part in order.
-  auto apply_due = [&](std::uint32_t t) {
-    std::stable_sort(schedule.begin() + next_fault, schedule.end(),
-                     [](const Scheduled& a, const Scheduled& b) { return a.tick < b.tick; });
-    while (next_fault < schedule.size() && schedule[next_fault].tick <= t) {
-      Scheduled e = schedule[next_fault++];
-      FaultTarget& target = e.fault.target;
-      if (target.kind == FaultTarget::kRobot && target.index == FaultTarget::kCarrying) {
-        std::vector<std::uint32_t> carrying;
-        for (std::uint32_t i = 0; i < robots.size(); ++i)
-          if (w.alive(i) && w.carrying(i)) carrying.push_back(i);
-        const auto carrier = resolve_carrying(carrying, [](std::uint32_t) { return true; });
-        if (!carrier) {  // nobody carries yet: try again next tick
-          schedule.push_back({t + 1, e.what, e.fault, e.epoch});
-          continue;
-        }
-        target.index = *carrier;
-      }
-      const bool depot = target.kind == FaultTarget::kDepot;
-      const std::size_t k = depot ? robots.size() + target.index : target.index;
-      if (e.what == Scheduled::kRestartDone) {
-        if (w.alive(k) || epoch[k] != e.epoch) continue;
-        // A new process: fresh logic, the world's truth for its body.
-        if (depot)
-          depots[target.index] =
-              depot::DepotLogic(s, target.index, depot::site_info(layout, target.index));
-        else
-          robots[target.index] =
-              agent::RobotLogic(s, target.index, agent::site_info(layout, target.index));
-        w.set_alive(k, true, "restarted");
-        continue;
-      }
-      w.note("fault", std::string(fault_action_name(e.fault.action)) + " " + target.name());
-      switch (e.fault.action) {
-        case FaultAction::kKill:
-        case FaultAction::kStop:
-        case FaultAction::kRestart: {
-          if (!w.alive(k)) {
-            // Dead already (killed, stopped): a restart starts a new process, back as from a live
-            // one.
-            if (e.fault.action == FaultAction::kRestart)
-              schedule.push_back({t + 2 * lease_ticks, Scheduled::kRestartDone, e.fault, epoch[k]});
-            break;
-          }
-          ++epoch[k];
-          w.set_alive(k, false, e.fault.action == FaultAction::kStop ? "stopped" : "killed");
-          if (e.fault.action == FaultAction::kRestart)
-            schedule.push_back({t + 2 * lease_ticks, Scheduled::kRestartDone, e.fault, epoch[k]});
-          break;
-        }
-        case FaultAction::kCont:
-          if (w.alive(k)) break;
-          w.set_alive(k, true, "continued");
-          break;
-        default:
-          break;
-      }
-    }
-  };
+  InProcessFaults subject(s, layout, w, robots, depots);
   const auto loop_start = std::chrono::steady_clock::now();
 
   while (!w.finished()) {
     const std::uint32_t t = w.tick();
-    if (next_fault < schedule.size()) apply_due(t);
+    if (faults.pending() > 0) faults.apply_due(t, subject);
+    if (!subject.idle()) subject.return_due(t);
     // Sense and step in one pass, so each body's Sense is used while in cache: nothing a body
     // sends is delivered before end_tick, so the order within the tick cannot matter.
     for (std::size_t i = 0; i < keys.size(); ++i) {

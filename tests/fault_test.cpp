@@ -10,6 +10,7 @@
 #include "agent/live_depots.hpp"
 #include "agent/robot_config.hpp"
 #include "core/depot_news.hpp"
+#include "core/fault_driver.hpp"
 #include "core/faults.hpp"
 #include "orchestrator/checker.hpp"
 #include "orchestrator/engine.hpp"
@@ -96,6 +97,50 @@ TEST(FaultTarget, RobotCarryingIsTheLowestCarrierThatMayBeFaulted) {
   EXPECT_EQ(resolve_carrying(carrying, [](std::uint32_t i) { return i != 2; }), 5u);
   EXPECT_FALSE(resolve_carrying(carrying, [](std::uint32_t) { return false; }));
   EXPECT_FALSE(resolve_carrying({}, [](std::uint32_t) { return true; }));  // it waits
+}
+
+// What a driver did, in order: "kill:robot-5@40" (the tick it was applied at).
+struct RecordingSubject final : FaultSubject {
+  std::vector<std::uint32_t> carriers;
+  std::set<std::uint32_t> stopped;
+  std::vector<std::string> applied;
+  std::vector<std::uint32_t> carrying() const override { return carriers; }
+  bool may_fault(std::uint32_t i) const override { return !stopped.count(i); }
+  void apply(const FaultEvent& f, double tick) override {
+    applied.push_back(std::string(fault_action_name(f.action)) + ":" + f.target.name() + "@" +
+                      std::to_string(static_cast<int>(tick)));
+  }
+};
+
+FaultEvent fault_at(const std::string& flag) {
+  const scenario::Fault f = parse_fault_flag(flag);
+  FaultEvent e;
+  e.action = *parse_fault_action(f.action());
+  e.target = *parse_fault_target(f.target());
+  e.at_s = f.at_s();
+  return e;
+}
+
+// One driver for the engine and the launcher (core/fault_driver.hpp): due at the first tick not
+// before its time, in schedule order; robot-carrying waits for a carrier the subject accepts
+// and holds up nothing behind it.
+TEST(FaultDriver, AppliesWhatIsDueInOrderAndRobotCarryingWaitsAlone) {
+  FaultDriver driver({fault_at("kill:robot-carrying@1"), fault_at("stop:depot-0@1.01"),
+                      fault_at("kill:robot-1@2")},
+                     20.0);
+  RecordingSubject subject;
+  EXPECT_EQ(driver.apply_due(19, subject), 0u);    // 1 s is tick 20
+  EXPECT_EQ(driver.apply_due(20, subject), 0u);    // due, but nobody carries
+  EXPECT_EQ(driver.apply_due(20.1, subject), 0u);  // a frozen clock counts on in fractions
+  EXPECT_EQ(driver.apply_due(21, subject), 1u);    // 1.01 s rounds up to tick 21
+  subject.carriers = {3, 5};
+  subject.stopped = {3};  // robot-3's process is stopped: robot-5 takes it
+  EXPECT_EQ(driver.apply_due(22, subject), 1u);
+  EXPECT_EQ(driver.pending(), 1u);
+  EXPECT_EQ(driver.apply_due(40, subject), 1u);
+  EXPECT_EQ(driver.pending(), 0u);
+  EXPECT_EQ(subject.applied,
+            (std::vector<std::string>{"stop:depot-0@21", "kill:robot-5@22", "kill:robot-1@40"}));
 }
 
 TEST(LiveDepots, TheNearestLiveBeaconWinsAndAllDeadFallsBackToTheNearest) {
