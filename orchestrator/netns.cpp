@@ -146,7 +146,7 @@ Netns::~Netns() {
 const std::string& Netns::name(int host) const {
   return hosts_.at(host)->name;
 }
-std::string Netns::address(int host) const {
+std::string Netns::address_of(int host) {
   return "10.231.0." + std::to_string(host + 1);
 }
 int Netns::fd(int host) const {

@@ -28,7 +28,8 @@ class Netns {
 
   int hosts() const { return static_cast<int>(hosts_.size()); }
   const std::string& name(int host) const;
-  std::string address(int host) const;  // 10.231.0.(host + 1)
+  std::string address(int host) const { return address_of(host); }
+  static std::string address_of(int host);  // 10.231.0.(host + 1)
   // An fd of the host's namespace, for setns() in a child between fork and exec.
   int fd(int host) const;
 

@@ -48,6 +48,11 @@ gtest_discover_tests(links_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
 add_executable(process_contract_test process_contract_test.cpp)
 target_link_libraries(process_contract_test PRIVATE swarm_dds GTest::gtest GTest::gtest_main)
 gtest_discover_tests(process_contract_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
+# The launch's plan and its Supervisor (real child processes; no DDS).
+add_executable(launch_plan_test launch_plan_test.cpp)
+target_link_libraries(launch_plan_test PRIVATE swarm_launch GTest::gtest GTest::gtest_main)
+target_compile_definitions(launch_plan_test PRIVATE SWARM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(launch_plan_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
 add_test(NAME process_flags_in_one_place
          COMMAND ${CMAKE_SOURCE_DIR}/tests/process_flags_test.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(process_flags_in_one_place PROPERTIES TIMEOUT 60)

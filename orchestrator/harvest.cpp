@@ -1,0 +1,116 @@
+#include "orchestrator/harvest.hpp"
+
+#include <spdlog/fmt/fmt.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+
+#include "orchestrator/checker.hpp"
+#include "transport/dds/process_records.hpp"
+
+namespace swarm::orchestrator {
+namespace fs = std::filesystem;
+namespace {
+
+// What is known of a run whose world was killed before it wrote its result: the scenario, the
+// last simulated second it reported; the history and its check are added as for a whole run.
+nlohmann::json partial_result(const Scenario& s, std::uint32_t ticks, double hz) {
+  return {{"scenario", s.name()},
+          {"algorithm", algorithm_name(s.algorithm())},
+          {"distribution", distribution_name(s.resources().distribution())},
+          {"seed", s.seed()},
+          {"ticks", ticks},
+          {"sim_seconds", ticks / hz},
+          {"stopped", true}};
+}
+
+nlohmann::json world_result(const Harvest& h, double hz) {
+  std::ifstream in(h.run_dir + "/result.json");
+  if (!in && !h.world_death.empty()) return partial_result(h.scenario, h.last_tick, hz);
+  if (!in) throw std::runtime_error("the world wrote no result");
+  try {
+    nlohmann::json j;
+    in >> j;
+    return j;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string("the world's result is not JSON: ") + e.what());
+  }
+}
+
+std::vector<std::string> read_lines(const std::string& path) {
+  std::vector<std::string> lines;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// What the bodies refused and what the rogue sent: the counters each wrote as it left (a
+// process killed outright writes none).
+void add_body_counters(nlohmann::json& result, const Harvest& h) {
+  transport::dds::Rejections by_bodies;
+  for (const auto& name : h.bodies) {
+    std::ifstream in(h.run_dir + "/" + name + ".counters.json");
+    if (!in) continue;
+    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const auto counters = transport::dds::body_counters(text);
+    if (name == "rogue") result["rogue"] = {{"sent", counters.sent}, {"rounds", counters.rounds}};
+    by_bodies += counters.rejected;
+  }
+  result["rejected_by_bodies"] = transport::dds::rejections_json(by_bodies);
+}
+
+}  // namespace
+
+std::vector<std::string> merge_history(const std::vector<std::string>& events,
+                                       const std::vector<FaultRecord>& faults, double hz) {
+  std::vector<std::string> history;
+  std::size_t k = 0;
+  auto line_of = [&](const FaultRecord& a) {
+    return fmt::format("{} fault {} {} scheduled_s={:g} sim_s={:.3f} wall_s={:.3f} pid={}", a.tick,
+                       fault_action_name(a.fault.action), a.target, a.fault.at_s, a.tick / hz,
+                       a.wall_s, static_cast<int>(a.pid));
+  };
+  for (const auto& line : events) {
+    const auto tick = static_cast<std::uint32_t>(std::strtoul(line.c_str(), nullptr, 10));
+    while (k < faults.size() && faults[k].tick <= tick) history.push_back(line_of(faults[k++]));
+    history.push_back(line);
+  }
+  while (k < faults.size()) history.push_back(line_of(faults[k++]));
+  return history;
+}
+
+nlohmann::json fault_history_json(const std::vector<FaultRecord>& faults, double hz) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& a : faults)
+    out.push_back({{"action", fault_action_name(a.fault.action)},
+                   {"target", a.target},
+                   {"scheduled_s", a.fault.at_s},
+                   {"sim_s", a.tick / hz},
+                   {"wall_s", a.wall_s},
+                   {"pid", a.pid},
+                   {"note", a.note}});
+  return out;
+}
+
+nlohmann::json harvest(const Harvest& h) {
+  const double hz = h.scenario.timing().tick_rate_hz();
+  nlohmann::json result = world_result(h, hz);
+  const auto history = merge_history(read_lines(h.run_dir + "/events.log"), h.faults, hz);
+  {
+    std::ofstream out(h.run_dir + "/history.log");
+    for (const auto& line : history) out << line << "\n";
+  }
+  if (!h.history_path.empty())
+    fs::copy_file(h.run_dir + "/history.log", h.history_path, fs::copy_options::overwrite_existing);
+  add_check(result, check_history(history, hz), fault_schedule(h.scenario));
+  add_body_counters(result, h);
+  result["fault_history"] = fault_history_json(h.faults, hz);
+  result["faults_pending"] = h.faults_pending;  // scheduled after the run ended
+  if (!h.world_death.empty()) result["world_died"] = h.world_death;
+  return result;
+}
+
+}  // namespace swarm::orchestrator

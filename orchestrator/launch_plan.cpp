@@ -1,0 +1,221 @@
+#include "orchestrator/launch_plan.hpp"
+
+#include <spdlog/fmt/fmt.h>
+
+#include "core/layout.hpp"
+#include "core/messages.hpp"
+#include "orchestrator/netns.hpp"
+
+namespace swarm::orchestrator {
+namespace {
+
+namespace dds = transport::dds;
+
+void check_faults(const std::vector<FaultEvent>& faults, const LaunchOptions& o) {
+  std::vector<std::string> problems;
+  for (const auto& f : faults) {
+    if (!is_process_fault(f.action) && o.netns_hosts == 0)
+      problems.push_back("--fault " + f.describe() + ": network faults need swarm launch --netns");
+    else if (f.target.kind == FaultTarget::kWorld && !is_process_fault(f.action))
+      problems.push_back("--fault " + f.describe() + ": name the host by a body on it, or all");
+    else if (o.mode == dds::Mode::kLockstep && is_process_fault(f.action) &&
+             f.action != FaultAction::kKill)
+      problems.push_back("--fault " + f.describe() +
+                         ": stop, cont and restart need --mode realtime (in "
+                         "lock-step a body that comes back cannot catch up with the tick it "
+                         "missed)");
+  }
+  if (!problems.empty()) throw ScenarioError(problems);
+}
+
+void check_options(const LaunchOptions& o, const dds::NetworkConfig& net, int processes) {
+  if (o.repair_ms < 0 || o.repair_ms > 60000)
+    throw ScenarioError({"--repair-ms: between 1 and 60000 (0: chosen by the network), got " +
+                         std::to_string(o.repair_ms)});
+  if (o.netns_hosts == 1 || o.netns_hosts < 0 || o.netns_hosts > 200)
+    throw ScenarioError({"--netns-hosts: between 2 and 200, got " + std::to_string(o.netns_hosts)});
+  if (processes > dds::max_participants(net))
+    throw ScenarioError({"robots.count: " + std::to_string(processes) + " processes exceed the " +
+                         std::to_string(dds::max_participants(net)) +
+                         " DDS participants one domain can host on one address"});
+}
+
+// Domains up to 24 keep every port below Linux's ephemeral range (32768 by default). Another
+// swarm on the machine holds its domain's fixed ports: the default steps past such a domain, and
+// one asked for with --domain is refused naming the port. Network namespaces have ports of their
+// own.
+int choose_domain(const LaunchOptions& o, const dds::NetworkConfig& net, int processes,
+                  const Machine& m) {
+  const int top = dds::max_domain(net);
+  if (o.domain > top) throw ScenarioError({"--domain: at most " + std::to_string(top)});
+  const auto taken = [&](int d) {
+    return o.netns_hosts > 0 || !m.taken_port ? 0 : m.taken_port(net, d, processes);
+  };
+  if (o.domain >= 0) {
+    if (const int port = taken(o.domain))
+      throw ScenarioError({"--domain " + std::to_string(o.domain) + ": UDP port " +
+                           std::to_string(port) + " on " + net.interface_address +
+                           " is taken (another swarm on this domain?): choose another "
+                           "or leave --domain out"});
+    return o.domain;
+  }
+  const int first = m.pid % 24;
+  for (int k = 0; k < top; ++k) {
+    const int d = 1 + (first + k) % top;
+    if (!taken(d)) return d;
+  }
+  throw ScenarioError({"no DDS domain from 1 to " + std::to_string(top) +
+                       " has its ports free on " + net.interface_address});
+}
+
+// Fixed ports cannot step aside: one that another socket took at random fails its process.
+std::optional<std::string> ephemeral_warning(const LaunchPlan& p, const dds::NetworkConfig& net,
+                                             int processes, int low) {
+  const int top = dds::discovery_port(net, p.domain, processes) + 1;
+  if (top < low) return std::nullopt;
+  return fmt::format(
+      "domain {} uses UDP ports up to {}, inside the ephemeral range (from {}): a process whose "
+      "port another socket holds will fail; domains up to {} stay below",
+      p.domain, top, low,
+      (low - 1 - (dds::discovery_port(net, 0, processes) + 1)) / net.domain_gain);
+}
+
+// Hosts emulated by namespaces: one configuration per host, every host a unicast peer.
+std::vector<DdsConfig> host_configs(const LaunchPlan& p, const dds::NetworkConfig& net, int hosts,
+                                    int processes) {
+  std::vector<std::string> peers;
+  for (int h = 0; h < hosts; ++h) peers.push_back(Netns::address_of(h));
+  std::vector<DdsConfig> out;
+  for (int h = 0; h < hosts; ++h) {
+    dds::NetworkConfig cfg = net;
+    cfg.interface_address = Netns::address_of(h);
+    cfg.multicast = false;
+    cfg.multicast_data = false;
+    cfg.unicast_peers = peers;
+    cfg.participants_per_host = processes / hosts + 8;
+    cfg.repair_ms = p.repair_ms;  // across emulated hosts, where packets are lost
+    out.push_back({p.run_dir + "/dds-h" + std::to_string(h), cfg});
+  }
+  return out;
+}
+
+// Role-scoped discovery. Participant indices: the world 0, depots 1..D (the hubs), robots after
+// them, a rogue last. Robots announce themselves only to the hubs, the hubs to everyone: two
+// participants meet when either does. Fast DDS hubs name only hubs and learn of robots from the
+// robots (config.hpp).
+DdsConfig scoped_config(const LaunchPlan& p, const dds::NetworkConfig& net, const ChildPlan& c,
+                        int index, int depots, int processes) {
+  const bool hub = c.args.role == dds::Role::kWorld || c.args.role == dds::Role::kDepot;
+  dds::NetworkConfig cfg = net;
+  cfg.multicast = false;
+  cfg.participant_index = index;
+  cfg.domain = p.domain;
+  const int last = c.args.role == dds::Role::kRobot ? depots : processes;
+  for (int i = 0; i <= last; ++i)
+    if (i != index) cfg.peer_indices.push_back(i);
+  if (hub) {
+    cfg.fast_peer_indices.emplace();
+    for (int i = 0; i <= depots; ++i)
+      if (i != index) cfg.fast_peer_indices->push_back(i);
+  }
+  return {p.run_dir + "/dds/" + c.name, cfg};
+}
+
+// What every child starts with: the run's shared settings, then its role's own.
+ChildPlan child(const LaunchPlan& p, const LaunchOptions& o, dds::Role role,
+                const std::string& name, std::size_t slot) {
+  ChildPlan c{name, slot, dds::ProcessArgs::of(role), 0, -1};
+  auto& a = c.args;
+  a.vendor = role == dds::Role::kRogue ? *o.rogue_vendor : vendor_of(o.vendor, slot);
+  a.mode = o.mode;
+  a.scenario = p.run_dir + "/scenario.yaml";
+  a.domain = p.domain;
+  a.repair_ms = p.repair_ms;
+  a.ready_timeout_s = role == dds::Role::kWorld ? o.ready_timeout_s : o.ready_timeout_s + 30;
+  if (role != dds::Role::kWorld) a.counters = p.run_dir + "/" + name + ".counters.json";
+  a.log_level = o.log_level;
+  a.log_file = p.run_dir + "/" + name + ".log";
+  if (o.netns_hosts > 0) c.host = static_cast<int>(slot % o.netns_hosts);
+  return c;
+}
+
+// The world first (it leads the process group), then depots before robots: the world and the
+// depots discover everyone, so each robot that starts then adds its own few pairings to a
+// settled swarm, instead of every depot meeting every robot at once when the depots come last.
+void plan_children(LaunchPlan& p, const LaunchOptions& o, const Layout& layout) {
+  const std::size_t robots = layout.robots.size(), depots = layout.depots.size();
+  ChildPlan world = child(p, o, dds::Role::kWorld, "world", 0);
+  world.args.result = p.run_dir + "/result.json";
+  world.args.events = p.run_dir + "/events.log";
+  world.args.clock_fd = 3;  // where the Supervisor puts the clock pipe
+  world.args.realtime_priority = o.world_fifo_priority;
+  p.children.push_back(world);
+  for (std::uint32_t j = 0; j < depots; ++j) {
+    p.children.push_back(child(p, o, dds::Role::kDepot, body_name(depot_key(j)), 1 + robots + j));
+    p.children.back().args.index = j;
+  }
+  for (std::uint32_t i = 0; i < robots; ++i) {
+    p.children.push_back(child(p, o, dds::Role::kRobot, body_name(robot_key(i)), 1 + i));
+    p.children.back().args.index = i;
+  }
+  if (!o.rogue_vendor) return;
+  p.rogue = child(p, o, dds::Role::kRogue, "rogue", 1 + robots + depots);
+  p.rogue->args.robots = static_cast<std::uint32_t>(robots);
+  p.rogue->args.depots = static_cast<std::uint32_t>(depots);
+  p.rogue->args.seconds = o.rogue_seconds;
+}
+
+// One configuration per host, per process (scoped) or one for all; each child names its own.
+void plan_configs(LaunchPlan& p, const LaunchOptions& o, const dds::NetworkConfig& net, int depots,
+                  int processes) {
+  if (o.netns_hosts > 0) {
+    p.configs = host_configs(p, net, o.netns_hosts, processes);
+    for (auto& c : p.children) c.config = static_cast<std::size_t>(c.host);
+    if (p.rogue) p.rogue->config = static_cast<std::size_t>(p.rogue->host);
+  } else if (p.scoped) {
+    auto scope = [&](ChildPlan& c) {
+      const int index = c.args.role == dds::Role::kWorld   ? 0
+                        : c.args.role == dds::Role::kDepot ? 1 + static_cast<int>(c.args.index)
+                        : c.args.role == dds::Role::kRobot
+                            ? 1 + depots + static_cast<int>(c.args.index)
+                            : processes;
+      c.config = p.configs.size();
+      p.configs.push_back(scoped_config(p, net, c, index, depots, processes));
+    };
+    for (auto& c : p.children) scope(c);
+    if (p.rogue) scope(*p.rogue);
+  } else {
+    p.configs.push_back({p.run_dir, net});
+  }
+}
+
+}  // namespace
+
+LaunchPlan plan_launch(const Scenario& s, const LaunchOptions& o, const Machine& m) {
+  check(s);
+  const Layout layout = make_layout(s);
+  LaunchPlan p;
+  p.faults = fault_schedule(s);
+  check_faults(p.faults, o);
+  const int depots = static_cast<int>(layout.depots.size());
+  const int processes = static_cast<int>(layout.robots.size()) + depots + 1;
+  dds::NetworkConfig net;
+  net.participants_per_host = processes + 8;
+  net.multicast_data = o.vendor == VendorMix::kCyclone && o.multicast_data;
+  net.participants = processes;
+  check_options(o, net, processes);
+  p.run_dir = m.run_dir;
+  p.domain = choose_domain(o, net, processes, m);
+  p.repair_ms = o.repair_ms > 0 ? o.repair_ms : o.netns_hosts > 0 ? 20 : 1000;
+  p.timeout_s = o.timeout_s > 0 ? o.timeout_s : run_timeout_s(s, o);
+  p.tick_rate_hz = s.timing().tick_rate_hz();
+  p.scoped = o.netns_hosts == 0 && o.discovery == Discovery::kRoles && !net.multicast_data;
+  p.discovery = p.scoped ? "roles" : o.netns_hosts > 0 ? "unicast, all" : "multicast, all";
+  if (p.scoped)
+    if (auto w = ephemeral_warning(p, net, processes, m.ephemeral_low)) p.warnings.push_back(*w);
+  plan_children(p, o, layout);
+  plan_configs(p, o, net, depots, processes);
+  return p;
+}
+
+}  // namespace swarm::orchestrator

@@ -1,0 +1,218 @@
+// The launch, decided before anything starts (orchestrator/launch_plan.hpp), and the Supervisor
+// that starts, signals and reaps real processes (orchestrator/supervisor.hpp).
+#include "orchestrator/launch_plan.hpp"
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <chrono>
+#include <thread>
+
+#include "core/faults.hpp"
+#include "orchestrator/supervisor.hpp"
+
+namespace swarm::orchestrator {
+namespace {
+
+namespace dds = transport::dds;
+
+// ch5-small: 8 robots, 2 depots, the world: 11 processes.
+Scenario small(const std::vector<std::string>& faults = {}) {
+  Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-small.yaml");
+  for (const auto& f : faults) *s.add_faults() = parse_fault_flag(f);
+  return s;
+}
+
+Machine machine() {
+  Machine m;
+  m.run_dir = "/run/x";
+  m.pid = 5;
+  m.taken_port = [](const dds::NetworkConfig&, int, int) { return 0; };
+  return m;
+}
+
+const ChildPlan& named(const LaunchPlan& p, const std::string& name) {
+  for (const auto& c : p.children)
+    if (c.name == name) return c;
+  if (p.rogue && p.rogue->name == name) return *p.rogue;
+  throw std::runtime_error("no child " + name);
+}
+
+const dds::NetworkConfig& net_of(const LaunchPlan& p, const std::string& name) {
+  return p.configs.at(named(p, name).config).net;
+}
+
+std::string problem(const Scenario& s, const LaunchOptions& o, Machine m = machine()) {
+  try {
+    plan_launch(s, o, m);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(LaunchPlan, StartsTheWorldThenDepotsThenRobotsEachWithItsOwnFiles) {
+  const LaunchPlan p = plan_launch(small(), LaunchOptions{}, machine());
+  ASSERT_EQ(p.children.size(), 11u);
+  EXPECT_EQ(p.children[0].name, "world");
+  EXPECT_EQ(p.children[1].name, "depot-0");
+  EXPECT_EQ(p.children[3].name, "robot-0");
+  const auto& world = p.children[0].args;
+  EXPECT_EQ(world.result, "/run/x/result.json");
+  EXPECT_EQ(world.clock_fd, 3);
+  EXPECT_TRUE(world.counters.empty());
+  const auto& robot = named(p, "robot-7").args;
+  EXPECT_EQ(robot.index, 7u);
+  EXPECT_EQ(robot.scenario, "/run/x/scenario.yaml");
+  EXPECT_EQ(robot.counters, "/run/x/robot-7.counters.json");
+  EXPECT_EQ(robot.ready_timeout_s, world.ready_timeout_s + 30);  // the world gives up first
+  EXPECT_EQ(p.repair_ms, 1000);                                  // loopback loses nothing
+  EXPECT_FALSE(p.rogue);
+}
+
+// Participant indices: the world 0, depots 1..2, robots 3..10, the rogue 11. Robots name only
+// the hubs; the hubs name everyone, and for Fast DDS only the hubs.
+TEST(LaunchPlan, RoleScopedPeersAndHubOnlyFastDdsPeerLists) {
+  LaunchOptions o;
+  o.rogue_vendor = dds::Vendor::kFast;
+  const LaunchPlan p = plan_launch(small(), o, machine());
+  EXPECT_TRUE(p.scoped);
+  EXPECT_EQ(p.configs.size(), 12u);  // one per process, the rogue's too
+  EXPECT_EQ(net_of(p, "world").participant_index, 0);
+  EXPECT_EQ(net_of(p, "depot-1").participant_index, 2);
+  EXPECT_EQ(net_of(p, "robot-0").participant_index, 3);
+  EXPECT_EQ(net_of(p, "rogue").participant_index, 11);
+  EXPECT_EQ(net_of(p, "robot-0").peer_indices, (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(net_of(p, "depot-0").peer_indices.size(), 11u);  // 0..11 but itself
+  for (const char* hub : {"world", "depot-0", "depot-1"}) {
+    ASSERT_TRUE(net_of(p, hub).fast_peer_indices) << hub;
+    for (int i : *net_of(p, hub).fast_peer_indices) EXPECT_LE(i, 2) << hub;
+  }
+  EXPECT_EQ(*net_of(p, "depot-0").fast_peer_indices, (std::vector<int>{0, 2}));
+  for (const char* leaf : {"robot-0", "robot-7", "rogue"})
+    EXPECT_FALSE(net_of(p, leaf).fast_peer_indices) << leaf;
+  EXPECT_EQ(named(p, "robot-3").args.domain, p.domain);
+  EXPECT_EQ(net_of(p, "robot-3").domain, p.domain);
+}
+
+// Mixed: process k in the order world, robots, depots is Fast DDS when k is even, whatever
+// order they start in.
+TEST(LaunchPlan, MixedVendorsAlternateBySlot) {
+  LaunchOptions o;
+  o.vendor = VendorMix::kMixed;
+  const LaunchPlan p = plan_launch(small(), o, machine());
+  EXPECT_EQ(named(p, "world").args.vendor, dds::Vendor::kFast);
+  EXPECT_EQ(named(p, "robot-0").args.vendor, dds::Vendor::kCyclone);  // slot 1
+  EXPECT_EQ(named(p, "robot-1").args.vendor, dds::Vendor::kFast);
+  EXPECT_EQ(named(p, "depot-0").args.vendor, dds::Vendor::kCyclone);  // slot 9
+  EXPECT_EQ(named(p, "depot-1").args.vendor, dds::Vendor::kFast);
+}
+
+TEST(LaunchPlan, NamespacesGetAConfigurationPerHostAndBodiesRoundRobin) {
+  LaunchOptions o;
+  o.netns_hosts = 3;
+  const LaunchPlan p = plan_launch(small(), o, machine());
+  EXPECT_FALSE(p.scoped);
+  ASSERT_EQ(p.configs.size(), 3u);
+  EXPECT_EQ(p.repair_ms, 20);  // faults emulate loss there
+  EXPECT_EQ(named(p, "world").host, 0);
+  EXPECT_EQ(named(p, "robot-1").host, 2);  // slot 2
+  EXPECT_EQ(net_of(p, "robot-1").interface_address, "10.231.0.3");
+  EXPECT_EQ(net_of(p, "robot-1").unicast_peers.size(), 3u);
+  EXPECT_FALSE(net_of(p, "robot-1").multicast);
+}
+
+TEST(LaunchPlan, MulticastDiscoverySharesOneConfiguration) {
+  LaunchOptions o;
+  o.discovery = Discovery::kAll;
+  const LaunchPlan p = plan_launch(small(), o, machine());
+  ASSERT_EQ(p.configs.size(), 1u);
+  EXPECT_EQ(p.configs[0].dir, "/run/x");
+  EXPECT_EQ(p.discovery, "multicast, all");
+}
+
+TEST(LaunchPlan, RefusesWhatCannotBeLaunchedNamingIt) {
+  EXPECT_NE(problem(small({"netem:loss=10%:all@1"}), {}).find("network faults need"),
+            std::string::npos);
+  EXPECT_NE(problem(small({"stop:robot-1@1"}), {}).find("stop, cont and restart need --mode"),
+            std::string::npos);
+  LaunchOptions o;
+  o.repair_ms = 70000;
+  EXPECT_NE(problem(small(), o).find("--repair-ms"), std::string::npos);
+  o = {};
+  o.netns_hosts = 1;
+  EXPECT_NE(problem(small(), o).find("--netns-hosts: between 2 and 200, got 1"), std::string::npos);
+  Scenario big = small();
+  big.mutable_robots()->set_count(500);  // 503 processes; one domain has ports for 494
+  big.mutable_arena()->set_width_m(100);
+  big.mutable_arena()->set_height_m(100);
+  EXPECT_NE(problem(big, {}).find("DDS participants one domain can host"), std::string::npos)
+      << problem(big, {});
+}
+
+// Another swarm holds domain 6's ports: the default steps past it; asked for, it is refused.
+TEST(LaunchPlan, DomainsWhosePortsAreTakenAreSteppedPastOrRefused) {
+  Machine m = machine();  // pid 5: the default tries domain 6 first
+  m.taken_port = [](const dds::NetworkConfig&, int d, int) { return d == 6 ? 13400 : 0; };
+  EXPECT_EQ(plan_launch(small(), {}, m).domain, 7);
+  LaunchOptions o;
+  o.domain = 6;
+  EXPECT_NE(problem(small(), o, m).find("--domain 6: UDP port 13400"), std::string::npos);
+  o.domain = 41;  // free, but its ports reach into the ephemeral range: said, not refused
+  EXPECT_EQ(plan_launch(small(), o, machine()).warnings.size(), 1u);
+}
+
+ProcessSpec shell(const std::string& name, const std::string& script) {
+  return {name, {"/bin/sh", "-c", script}, {"SWARM_TEST_VAR=here"}, "/dev/null", -1, -1};
+}
+
+// Waits (at most 5 s) for the named processes to end; returns how each did.
+std::vector<Supervisor::Exit> reap_all(Supervisor& sup, std::size_t n) {
+  std::vector<Supervisor::Exit> out;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (out.size() < n && std::chrono::steady_clock::now() < deadline) {
+    for (auto& e : sup.reap()) out.push_back(e);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return out;
+}
+
+TEST(Supervisor, StartsSignalsReapsAndRestartsRealProcesses) {
+  Supervisor sup;
+  const pid_t leader = sup.start(shell("a", "test \"$SWARM_TEST_VAR\" = here && exit 7")).pid;
+  sup.start(shell("b", "exec sleep 30"));
+  EXPECT_EQ(sup.group(), leader);  // the first process leads the group
+  auto exits = reap_all(sup, 1);
+  ASSERT_EQ(exits.size(), 1u);
+  EXPECT_EQ(exits[0].name, "a");
+  EXPECT_EQ(describe_status(exits[0].status), "exit 7");  // its environment arrived
+  const pid_t first = sup.find("b")->pid;
+  EXPECT_EQ(sup.restart("b").pid != first, true);
+  EXPECT_EQ(sup.find("b")->restarts, 1);
+  EXPECT_TRUE(sup.signal("b", SIGKILL));
+  exits = reap_all(sup, 1);
+  ASSERT_EQ(exits.size(), 1u);
+  EXPECT_EQ(describe_status(exits[0].status), "signal Killed");
+  EXPECT_FALSE(sup.signal("b", SIGKILL));  // not running: nothing sent
+  EXPECT_FALSE(sup.any_running_but("nobody"));
+}
+
+// A stopped process and one that ignores TERM are both gone after teardown.
+TEST(Supervisor, TeardownLeavesNothingBehind) {
+  Supervisor sup;
+  sup.start(shell("leader", "exec sleep 30"));
+  sup.start(shell("stubborn", "trap '' TERM; exec sleep 30"));
+  sup.start(shell("stopped", "exec sleep 30"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the trap is set
+  sup.signal("stopped", SIGSTOP);
+  const auto t0 = std::chrono::steady_clock::now();
+  sup.teardown(std::chrono::milliseconds(300));
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(3));
+  EXPECT_FALSE(sup.orphans());
+  EXPECT_FALSE(sup.any_running_but(""));
+}
+
+}  // namespace
+}  // namespace swarm::orchestrator
