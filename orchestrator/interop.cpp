@@ -3,8 +3,6 @@
 #include "orchestrator/interop.hpp"
 
 #include <signal.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,6 +16,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "orchestrator/supervisor.hpp"
 #include "transport/dds/config.hpp"
 #include "transport/dds/port.hpp"
 
@@ -264,35 +263,13 @@ std::string self_exe() {
   return buf;
 }
 
-pid_t spawn_peer(const InteropCase& c, int domain, double seconds) {
-  const std::string exe = self_exe();
-  std::vector<std::string> argv{exe,         "interop-peer",
-                                "--vendor",  c.pub,
-                                "--type",    c.type,
-                                "--domain",  std::to_string(domain),
-                                "--seconds", std::to_string(seconds)};
-  if (c.incompatible) argv.push_back("--incompatible");
-  std::vector<char*> args;
-  for (auto& a : argv) args.push_back(a.data());
-  args.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    prctl(PR_SET_PDEATHSIG, SIGKILL);
-    execv(args[0], args.data());
-    _exit(127);
-  }
-  return pid;
-}
-
-void stop_peer(pid_t pid) {
-  if (pid <= 0) return;
-  kill(pid, SIGTERM);
-  for (int i = 0; i < 100; ++i) {
-    if (waitpid(pid, nullptr, WNOHANG) == pid) return;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  kill(pid, SIGKILL);
-  waitpid(pid, nullptr, 0);
+ProcessSpec peer_spec(const InteropCase& c, int domain, double seconds) {
+  InteropPeerArgs a{c.pub, c.type, domain, seconds, c.incompatible};
+  ProcessSpec spec;
+  spec.name = "interop-peer";
+  spec.argv = {self_exe()};
+  for (auto& x : a.to_argv()) spec.argv.push_back(x);
+  return spec;  // its output: the terminal's
 }
 
 template <class T>
@@ -307,7 +284,8 @@ std::string check_received(const std::vector<T>& got, const T& want, bool& recei
 
 void run_case(InteropCase& c, int domain, double timeout_s) {
   const auto t0 = SteadyClock::now();
-  const pid_t peer = spawn_peer(c, domain, timeout_s + 5);
+  Supervisor peer;
+  peer.start(peer_spec(c, domain, timeout_s + 5));
   auto port = dds::make_port(spec_for(c.type, false, c.sub, domain));
   if (c.type == "RangeFilter") port->set_filter({0, 0}, kRadius + kSlack);
   dds::Arrivals a;
@@ -342,7 +320,7 @@ void run_case(InteropCase& c, int domain, double timeout_s) {
   }
   const auto st = port->status();
   port.reset();
-  stop_peer(peer);
+  peer.teardown(std::chrono::seconds(2));
   c.seconds = std::chrono::duration<double>(SteadyClock::now() - t0).count();
   std::ostringstream d;
   d << "matched writers " << st.matched_writers << ", incompatible QoS " << st.incompatible_qos
@@ -445,16 +423,37 @@ std::string junit_xml(const std::vector<InteropCase>& cases) {
   return x.str();
 }
 
-int interop_peer(const std::string& vendor, const std::string& type, int domain, bool incompatible,
-                 double seconds) {
+void InteropPeerArgs::add_to(CLI::App& app) {
+  app.add_option("--vendor", vendor)->required();
+  app.add_option("--type", type)->required();
+  app.add_option("--domain", domain)->required();
+  app.add_option("--seconds", seconds);
+  app.add_flag("--incompatible", incompatible);
+}
+
+std::vector<std::string> InteropPeerArgs::to_argv() const {
+  std::vector<std::string> argv{"interop-peer",
+                                "--vendor",
+                                vendor,
+                                "--type",
+                                type,
+                                "--domain",
+                                std::to_string(domain),
+                                "--seconds",
+                                std::to_string(seconds)};
+  if (incompatible) argv.push_back("--incompatible");
+  return argv;
+}
+
+int interop_peer(const InteropPeerArgs& a) {
   signal(SIGTERM, [](int) { g_peer_stop.store(true); });
-  dds::PortSpec spec = spec_for(type, true, vendor, domain);
-  spec.best_effort_writers = incompatible;
+  dds::PortSpec spec = spec_for(a.type, true, a.vendor, a.domain);
+  spec.best_effort_writers = a.incompatible;
   auto port = dds::make_port(spec);
   const auto t0 = SteadyClock::now();
   while (!g_peer_stop.load() &&
-         std::chrono::duration<double>(SteadyClock::now() - t0).count() < seconds) {
-    publish_once(*port, type);
+         std::chrono::duration<double>(SteadyClock::now() - t0).count() < a.seconds) {
+    publish_once(*port, a.type);
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   return 0;

@@ -5,6 +5,7 @@
 // vendor's in-process shortcut hides the wire.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
 
@@ -30,9 +31,17 @@ struct InteropOptions {
 std::vector<InteropCase> run_interop(const InteropOptions& o);
 std::string junit_xml(const std::vector<InteropCase>& cases);
 
-// The publisher side of one case, in its own process: writes the case's samples until killed
-// or `seconds` pass.
-int interop_peer(const std::string& vendor, const std::string& type, int domain, bool incompatible,
-                 double seconds);
+// The publisher side of one case, in its own process (`swarm interop-peer`): writes the case's
+// samples until stopped or `seconds` pass.
+struct InteropPeerArgs {
+  std::string vendor;  // fast | cyclone
+  std::string type;    // Sense, Command, ..., RangeFilter
+  int domain = 0;
+  double seconds = 30;
+  bool incompatible = false;  // best-effort writers: the reader must report incompatible QoS
+  void add_to(CLI::App& app);
+  std::vector<std::string> to_argv() const;  // after the executable: "interop-peer", flags
+};
+int interop_peer(const InteropPeerArgs& a);
 
 }  // namespace swarm::orchestrator

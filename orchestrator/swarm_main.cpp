@@ -9,8 +9,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <thread>
 
 #include "core/faults.hpp"
@@ -203,6 +205,9 @@ int cmd_run(const RunFlags& f) {
 struct LaunchFlags {
   RunFlags run;
   orchestrator::LaunchOptions options;
+  bool netns = false;  // --netns: 3 hosts unless --netns-hosts says otherwise
+  transport::dds::Vendor rogue_vendor = transport::dds::Vendor::kCyclone;
+  CLI::Option* rogue = nullptr;
 };
 
 int cmd_launch(const LaunchFlags& f) {
@@ -363,231 +368,231 @@ int cmd_check(const std::string& path) {
   return 0;
 }
 
-}  // namespace
+// A subcommand: its flags are bound to state that `run` shares.
+struct Subcommand {
+  CLI::App* app;
+  std::function<int()> run;
+};
 
-int main(int argc, char** argv) {
-  CLI::App app{
-      "swarm: the swarm foraging emulator (CPFA, MPFA) of Qi Lu's dissertation.\n"
-      "Runs a scenario in one process at full speed; see README.md."};
-  app.require_subcommand(1);
-  RunFlags run_flags;
+Subcommand add_run(CLI::App& app) {
+  auto f = std::make_shared<RunFlags>();
   auto* run = app.add_subcommand("run", "run a scenario in one process, reproducibly");
-  add_override_flags(run, run_flags);
-  run->add_option("--threads", run_flags.threads,
+  add_override_flags(run, *f);
+  run->add_option("--threads", f->threads,
                   "replicates run in parallel (results do not depend on it)")
       ->check(whole(1, 4096));
-  run->add_flag("--json", run_flags.json, "one JSON object per run, one per line, on stdout");
-  run->add_option("--out", run_flags.out_dir,
+  run->add_flag("--json", f->json, "one JSON object per run, one per line, on stdout");
+  run->add_option("--out", f->out_dir,
                   "write runs.csv, runs.jsonl and, per run, events.log, per_minute.csv, "
                   "arena.svg, summary.json");
-  run->add_flag("--quiet", run_flags.quiet, "no progress bar");
-  add_fault_flag(run, run_flags);
+  run->add_flag("--quiet", f->quiet, "no progress bar");
+  add_fault_flag(run, *f);
+  return {run, [f] { return cmd_run(*f); }};
+}
 
-  LaunchFlags launch_flags;
-  auto* lch = app.add_subcommand(
-      "launch",
-      "run a scenario as one OS process per robot, per depot and for the world, over DDS");
-  add_override_flags(lch, launch_flags.run);
-  add_fault_flag(lch, launch_flags.run);
+// How the processes of a launch find each other and what they tolerate.
+void add_network_flags(CLI::App* lch, LaunchFlags& f) {
   namespace dds = transport::dds;
-  dds::add_choice(*lch, "--vendor", launch_flags.options.vendor, orchestrator::vendor_mix_names(),
-                  "mixed: alternate processes use the other vendor (default cyclone)");
-  dds::add_choice(*lch, "--mode", launch_flags.options.mode, dds::mode_names(),
-                  "lockstep: deterministic, equals swarm run (the default); realtime: the "
-                  "scenario's tick rate on the wall clock");
   // Fast DDS maps domain d to port 7400 + 250 d + ...: 232 is the last that fits below 65536.
-  lch->add_option("--domain", launch_flags.options.domain,
-                  "DDS domain id, 0 to 232 (default: from the pid)")
+  lch->add_option("--domain", f.options.domain, "DDS domain id, 0 to 232 (default: from the pid)")
       ->check(whole(0, 232));
-  lch->add_option("--timeout", launch_flags.options.timeout_s,
+  lch->add_flag("--multicast-data", f.options.multicast_data,
+                "Cyclone-only swarms: multicast for data and endpoint discovery too");
+  dds::add_choice(*lch, "--discovery", f.options.discovery, orchestrator::discovery_names(),
+                  "roles (the default: each process discovers only the processes it has topics "
+                  "with: robots never meet robots) | all (everyone discovers everyone, by "
+                  "multicast); on loopback only");
+  lch->add_option("--repair-ms", f.options.repair_ms,
+                  "longest wait of a lost DDS sample for its repair, ms (Fast DDS writers "
+                  "heartbeat this often); "
+                  "0: 1000 on loopback, 20 with --netns");
+  lch->add_flag("--netns", f.netns,
+                "run the processes on 3 emulated hosts (network namespaces, unicast discovery)");
+  lch->add_option("--netns-hosts", f.options.netns_hosts, "with --netns: this many hosts")
+      ->check(whole(2, 200));
+  f.rogue = dds::add_choice(*lch, "--rogue", f.rogue_vendor, dds::vendor_names(),
+                            "a hostile participant of this vendor joins once the run has "
+                            "started and sends forged and invalid messages (the rejections "
+                            "are counted in the result)");
+  lch->add_option("--rogue-seconds", f.options.rogue_seconds, "how long the rogue sends")
+      ->capture_default_str();
+}
+
+// How long a launch may take and how its processes are paced and scheduled.
+void add_pacing_flags(CLI::App* lch, LaunchFlags& f) {
+  lch->add_option("--timeout", f.options.timeout_s,
                   "wall-clock limit of a run, seconds (default: discovery + the duration at 2 "
                   "ticks/s in lock-step, "
                   "1.5 x in real time, + 60)")
       ->check(positive());
-  lch->add_option("--ready-timeout", launch_flags.options.ready_timeout_s,
-                  "discovery limit, seconds")
+  lch->add_option("--ready-timeout", f.options.ready_timeout_s, "discovery limit, seconds")
       ->check(whole(1));
-  lch->add_flag("--keep", launch_flags.options.keep,
-                "keep the run folder (logs, DDS configs, result)");
-  lch->add_flag("--multicast-data", launch_flags.options.multicast_data,
-                "Cyclone-only swarms: multicast for data and endpoint discovery too");
-  dds::add_choice(*lch, "--discovery", launch_flags.options.discovery,
-                  orchestrator::discovery_names(),
-                  "roles (the default: each process discovers only the processes it has topics "
-                  "with: robots never meet robots) | all (everyone discovers everyone, by "
-                  "multicast); on loopback only");
-  lch->add_option("--repair-ms", launch_flags.options.repair_ms,
-                  "longest wait of a lost DDS sample for its repair, ms (Fast DDS writers "
-                  "heartbeat this often); "
-                  "0: 1000 on loopback, 20 with --netns");
-  lch->add_option("--start-rate", launch_flags.options.start_rate,
+  lch->add_option("--start-rate", f.options.start_rate,
                   "body processes started per second (discovery of hundreds is paced)")
       ->check(positive());
-  lch->add_option("--world-priority", launch_flags.options.world_fifo_priority,
+  lch->add_option("--world-priority", f.options.world_fifo_priority,
                   "real-time mode: SCHED_FIFO priority of the world process where permitted (root "
                   "or CAP_SYS_NICE), 0: normal "
                   "scheduling; the result's world_scheduling says which it got")
       ->check(CLI::Range(0, 99))
       ->capture_default_str();
-  dds::Vendor rogue_vendor = dds::Vendor::kCyclone;
-  auto* rogue = dds::add_choice(*lch, "--rogue", rogue_vendor, dds::vendor_names(),
-                                "a hostile participant of this vendor joins once the run has "
-                                "started and sends forged and invalid messages (the rejections "
-                                "are counted in the result)");
-  lch->add_option("--rogue-seconds", launch_flags.options.rogue_seconds, "how long the rogue sends")
-      ->capture_default_str();
-  bool netns = false;
-  lch->add_flag("--netns", netns,
-                "run the processes on 3 emulated hosts (network namespaces, unicast discovery)");
-  lch->add_option("--netns-hosts", launch_flags.options.netns_hosts,
-                  "with --netns: this many hosts")
-      ->check(whole(2, 200));
-  lch->add_flag("--json", launch_flags.run.json, "one JSON object per run on stdout");
-  lch->add_option("--out", launch_flags.run.out_dir,
-                  "append each run's JSON to DIR/launches.jsonl");
+}
 
-  std::string junit;
-  orchestrator::InteropOptions interop_options;
+Subcommand add_launch(CLI::App& app, const transport::dds::LogLevel& log_level) {
+  namespace dds = transport::dds;
+  auto f = std::make_shared<LaunchFlags>();
+  auto* lch = app.add_subcommand(
+      "launch",
+      "run a scenario as one OS process per robot, per depot and for the world, over DDS");
+  add_override_flags(lch, f->run);
+  add_fault_flag(lch, f->run);
+  dds::add_choice(*lch, "--vendor", f->options.vendor, orchestrator::vendor_mix_names(),
+                  "mixed: alternate processes use the other vendor (default cyclone)");
+  dds::add_choice(*lch, "--mode", f->options.mode, dds::mode_names(),
+                  "lockstep: deterministic, equals swarm run (the default); realtime: the "
+                  "scenario's tick rate on the wall clock");
+  add_network_flags(lch, *f);
+  add_pacing_flags(lch, *f);
+  lch->add_flag("--keep", f->options.keep, "keep the run folder (logs, DDS configs, result)");
+  lch->add_flag("--json", f->run.json, "one JSON object per run on stdout");
+  lch->add_option("--out", f->run.out_dir, "append each run's JSON to DIR/launches.jsonl");
+  return {lch, [f, &log_level] {
+            if (f->netns && f->options.netns_hosts == 0) f->options.netns_hosts = 3;
+            f->options.log_level = log_level;
+            if (*f->rogue) f->options.rogue_vendor = f->rogue_vendor;
+            return cmd_launch(*f);
+          }};
+}
+
+Subcommand add_interop(CLI::App& app) {
+  auto junit = std::make_shared<std::string>();
+  auto o = std::make_shared<orchestrator::InteropOptions>();
   auto* iop = app.add_subcommand(
       "interop", "DDS vendor interoperability matrix: every type, pub vendor x sub vendor");
-  iop->add_option("--junit", junit, "write a JUnit XML report here");
-  iop->add_option("--domain", interop_options.base_domain, "first DDS domain id (one per case)")
+  iop->add_option("--junit", *junit, "write a JUnit XML report here");
+  iop->add_option("--domain", o->base_domain, "first DDS domain id (one per case)")
       ->check(whole(0, 232));
-  iop->add_option("--timeout", interop_options.case_timeout_s, "seconds per case");
-  std::string peer_vendor, peer_type;
-  int peer_domain = 0;
-  double peer_seconds = 30;
-  bool peer_incompatible = false;
+  iop->add_option("--timeout", o->case_timeout_s, "seconds per case");
+  return {iop, [junit, o] { return cmd_interop(*junit, *o); }};
+}
+
+Subcommand add_interop_peer(CLI::App& app) {
+  auto a = std::make_shared<orchestrator::InteropPeerArgs>();
   auto* peer =
       app.add_subcommand("interop-peer", "the publisher side of one interop case (internal)");
   peer->group("");  // not listed in --help
-  peer->add_option("--vendor", peer_vendor)->required();
-  peer->add_option("--type", peer_type)->required();
-  peer->add_option("--domain", peer_domain)->required();
-  peer->add_option("--seconds", peer_seconds);
-  peer->add_flag("--incompatible", peer_incompatible);
+  a->add_to(*peer);
+  return {peer, [a] { return orchestrator::interop_peer(*a); }};
+}
 
-  EvolveFlags evolve_flags;
-  auto* evo = app.add_subcommand(
-      "evolve", "evolve the 7 parameters for a scenario with the GA of ch. 3.5.1 / 5.5.2");
-  add_override_flags(evo, evolve_flags.run);
+// The GA's own flags (ch. 3.5.1 / 5.5.2).
+void add_ga_flags(CLI::App* evo, orchestrator::EvolveOptions& o) {
   const auto u32 = std::numeric_limits<std::uint32_t>::max();
-  evo->add_option("--population", evolve_flags.options.population, "genomes per generation")
+  evo->add_option("--population", o.population, "genomes per generation")
       ->capture_default_str()
       ->check(whole(2, u32));
-  evo->add_option("--generations", evolve_flags.options.max_generations,
-                  "at most this many generations")
+  evo->add_option("--generations", o.max_generations, "at most this many generations")
       ->capture_default_str()
       ->check(whole(1, u32));
-  evo->add_option("--min-generations", evolve_flags.options.min_generations,
-                  "no convergence stop before this many")
+  evo->add_option("--min-generations", o.min_generations, "no convergence stop before this many")
       ->capture_default_str()
       ->check(whole(0, u32));
-  evo->add_option("--placements", evolve_flags.options.placements,
+  evo->add_option("--placements", o.placements,
                   "fitness: mean over this many random resource placements")
       ->capture_default_str()
       ->check(whole(1, u32));
-  evo->add_flag("--from-scenario-set", evolve_flags.options.from_scenario_set,
+  evo->add_flag("--from-scenario-set", o.from_scenario_set,
                 "generation 0 holds the scenario's own parameter set in place of one random genome "
                 "(refine a known set)");
-  evo->add_option("--threads", evolve_flags.run.threads,
-                  "runs in parallel (results do not depend on it)")
-      ->check(whole(1, 4096));
-  evo->add_option("--out", evolve_flags.run.out_dir,
-                  "write generations.csv and best.yaml here (default evolve-NAME)");
-  evo->add_flag("--quiet", evolve_flags.run.quiet, "no progress lines");
+}
 
-  ExperimentFlags exp_flags;
+Subcommand add_evolve(CLI::App& app) {
+  auto f = std::make_shared<EvolveFlags>();
+  auto* evo = app.add_subcommand(
+      "evolve", "evolve the 7 parameters for a scenario with the GA of ch. 3.5.1 / 5.5.2");
+  add_override_flags(evo, f->run);
+  add_ga_flags(evo, f->options);
+  evo->add_option("--threads", f->run.threads, "runs in parallel (results do not depend on it)")
+      ->check(whole(1, 4096));
+  evo->add_option("--out", f->run.out_dir,
+                  "write generations.csv and best.yaml here (default evolve-NAME)");
+  evo->add_flag("--quiet", f->run.quiet, "no progress lines");
+  return {evo, [f] { return cmd_evolve(*f); }};
+}
+
+Subcommand add_experiment(CLI::App& app) {
+  auto f = std::make_shared<ExperimentFlags>();
   auto* exq = app.add_subcommand(
       "experiment", "run an experiment set of the dissertation: CSV, statistics, plots");
-  exq->add_option("NAME", exp_flags.name, "experiment (see --list)");
-  exq->add_flag("--list", exp_flags.list, "name every experiment");
-  exq->add_option("--replicates", exp_flags.options.replicates, "runs per cell")
+  exq->add_option("NAME", f->name, "experiment (see --list)");
+  exq->add_flag("--list", f->list, "name every experiment");
+  exq->add_option("--replicates", f->options.replicates, "runs per cell")
       ->capture_default_str()
       ->check(whole(1, std::numeric_limits<std::uint32_t>::max()));
-  exq->add_option("--seed", exp_flags.options.seed, "seed of the first replicate")
+  exq->add_option("--seed", f->options.seed, "seed of the first replicate")
       ->capture_default_str()
       ->check(whole(0));
-  exq->add_option("--threads", exp_flags.options.threads, "runs in parallel")
-      ->check(whole(1, 4096));
-  exq->add_option("--out", exp_flags.options.out_dir, "output folder (default experiment-NAME)");
-  exq->add_option("--scenarios", exp_flags.scenarios, "folder of the scenario files")
+  exq->add_option("--threads", f->options.threads, "runs in parallel")->check(whole(1, 4096));
+  exq->add_option("--out", f->options.out_dir, "output folder (default experiment-NAME)");
+  exq->add_option("--scenarios", f->scenarios, "folder of the scenario files")
       ->capture_default_str();
-  exq->add_option("--series", exp_flags.series,
+  exq->add_option("--series", f->series,
                   "only these series, e.g. 'MPFA*,MPFA_T*' (the ideal ch. 6 variants)")
       ->delimiter(',');
-  exq->add_flag("--quiet", exp_flags.quiet, "no progress bar");
+  exq->add_flag("--quiet", f->quiet, "no progress bar");
   exq->add_flag(
-      "--traffic-rules", exp_flags.traffic_rules,
+      "--traffic-rules", f->traffic_rules,
       "ch. 6 sets: solid delivery depots start on their lanes and queue (transport.traffic_rules); "
       "the experiment is named NAME-traffic");
   exq->add_flag(
-      "--resume", exp_flags.options.resume,
+      "--resume", f->options.resume,
       "keep the runs already in the output folder's runs.csv and run only the missing ones "
       "(continue a stopped experiment, or add replicates)");
+  return {exq, [f] { return cmd_experiment(*f); }};
+}
 
-  RunFlags compose_flags;
-  orchestrator::ComposeOptions compose_options;
+int cmd_compose(const RunFlags& f, const orchestrator::ComposeOptions& o) {
+  const Scenario s = load(f);
+  const std::string file = orchestrator::write_compose(s, o, f.out_dir);
+  std::printf("written: %s (%d services)\nrun it:  docker-compose -f %s up\n", file.c_str(),
+              1 + s.robots().count() + s.depots().count(), file.c_str());
+  return 0;
+}
+
+Subcommand add_compose(CLI::App& app) {
+  namespace dds = transport::dds;
+  auto f = std::make_shared<RunFlags>();
+  auto o = std::make_shared<orchestrator::ComposeOptions>();
   auto* cmp = app.add_subcommand("compose",
                                  "write a docker-compose.yml: one container per robot, depot and "
                                  "the world (docker/compose.md)");
-  add_override_flags(cmp, compose_flags);
-  cmp->add_option("--out", compose_flags.out_dir, "folder for docker-compose.yml and run/")
-      ->required();
-  dds::add_choice(*cmp, "--vendor", compose_options.vendor, orchestrator::vendor_mix_names(),
+  add_override_flags(cmp, *f);
+  cmp->add_option("--out", f->out_dir, "folder for docker-compose.yml and run/")->required();
+  dds::add_choice(*cmp, "--vendor", o->vendor, orchestrator::vendor_mix_names(),
                   "mixed: alternate services use the other vendor (default cyclone)");
-  dds::add_choice(*cmp, "--mode", compose_options.mode, dds::mode_names(),
-                  "lockstep | realtime (the default)");
-  cmp->add_option("--subnet", compose_options.subnet, "the compose network (a /24)")
+  dds::add_choice(*cmp, "--mode", o->mode, dds::mode_names(), "lockstep | realtime (the default)");
+  cmp->add_option("--subnet", o->subnet, "the compose network (a /24)")->capture_default_str();
+  cmp->add_option("--image", o->image, "image with the binaries (docker/build-image.sh)")
       ->capture_default_str();
-  cmp->add_option("--image", compose_options.image,
-                  "image with the binaries (docker/build-image.sh)")
-      ->capture_default_str();
-  cmp->add_option("--domain", compose_options.domain, "DDS domain id")
+  cmp->add_option("--domain", o->domain, "DDS domain id")
       ->capture_default_str()
       ->check(whole(0, 232));
-  cmp->add_option("--ready-timeout", compose_options.ready_timeout_s, "discovery limit, seconds")
+  cmp->add_option("--ready-timeout", o->ready_timeout_s, "discovery limit, seconds")
       ->capture_default_str();
+  return {cmp, [f, o] { return cmd_compose(*f, *o); }};
+}
 
-  std::string check_path;
+Subcommand add_check(CLI::App& app) {
+  auto path = std::make_shared<std::string>();
   auto* chk = app.add_subcommand("check", "validate a scenario and print it with every default");
-  chk->add_option("SCENARIO", check_path, "scenario file (YAML)")->required();
+  chk->add_option("SCENARIO", *path, "scenario file (YAML)")->required();
+  return {chk, [path] { return cmd_check(*path); }};
+}
 
-  transport::dds::LogLevel log_level = transport::dds::LogLevel::kInfo;
-  for (auto* sub : app.get_subcommands([](const CLI::App*) { return true; }))
-    transport::dds::add_log_level_flag(*sub, log_level);
+// Runs a command; what it throws becomes a message and an exit status.
+int guarded(const std::function<int()>& run) {
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kExitInvalid;
-  }
-  if (netns && launch_flags.options.netns_hosts == 0) launch_flags.options.netns_hosts = 3;
-  launch_flags.options.log_level = log_level;
-  if (*rogue) launch_flags.options.rogue_vendor = rogue_vendor;
-  try {
-    transport::dds::start_log("swarm", log_level);
-    if (*run) return cmd_run(run_flags);
-    if (*lch) return cmd_launch(launch_flags);
-    if (*iop) return cmd_interop(junit, interop_options);
-    if (*peer)
-      return orchestrator::interop_peer(peer_vendor, peer_type, peer_domain, peer_incompatible,
-                                        peer_seconds);
-    if (*chk) return cmd_check(check_path);
-    if (*cmp) {
-      const Scenario s = load(compose_flags);
-      const std::string file =
-          orchestrator::write_compose(s, compose_options, compose_flags.out_dir);
-      std::printf("written: %s (%d services)\nrun it:  docker-compose -f %s up\n", file.c_str(),
-                  1 + s.robots().count() + s.depots().count(), file.c_str());
-      return 0;
-    }
-    if (*evo) return cmd_evolve(evolve_flags);
-    if (*exq) return cmd_experiment(exp_flags);
+    return run();
   } catch (const ScenarioError& e) {
     std::cerr << "swarm: " << e.what() << "\n";
     return kExitInvalid;
@@ -604,5 +609,36 @@ int main(int argc, char** argv) {
     std::cerr << "swarm: " << e.what() << "\n";
     return 1;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "swarm: the swarm foraging emulator (CPFA, MPFA) of Qi Lu's dissertation.\n"
+      "Runs a scenario in one process at full speed; see README.md."};
+  app.require_subcommand(1);
+  transport::dds::LogLevel log_level = transport::dds::LogLevel::kInfo;
+  const std::vector<Subcommand> commands{
+      add_run(app),    add_launch(app, log_level), add_interop(app), add_interop_peer(app),
+      add_evolve(app), add_experiment(app),        add_compose(app), add_check(app)};
+  for (auto* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    transport::dds::add_log_level_flag(*sub, log_level);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitInvalid;
+  }
+  for (const auto& c : commands)
+    if (*c.app)
+      return guarded([&] {
+        transport::dds::start_log("swarm", log_level);
+        return c.run();
+      });
   return 0;
 }
