@@ -47,19 +47,38 @@ std::vector<std::string> read_lines(const std::string& path) {
   return lines;
 }
 
-// What the bodies refused and what the rogue sent: the counters each wrote as it left (a
-// process killed outright writes none).
+// What the bodies refused, handled and sent, and what the rogue sent: the counters each wrote as
+// it left (a process killed outright writes none).
 void add_body_counters(nlohmann::json& result, const Harvest& h) {
-  transport::dds::Rejections by_bodies;
+  namespace dds = transport::dds;
+  dds::Rejections rejected;
+  dds::TopicCounts received, published;
+  std::uint64_t acted = 0, skipped = 0, most = 0, reported = 0;
+  std::string most_skipped;
   for (const auto& name : h.bodies) {
     std::ifstream in(h.run_dir + "/" + name + ".counters.json");
     if (!in) continue;
     const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    const auto counters = transport::dds::body_counters(text);
-    if (name == "rogue") result["rogue"] = {{"sent", counters.sent}, {"rounds", counters.rounds}};
-    by_bodies += counters.rejected;
+    const auto c = dds::body_counters(text);
+    rejected += c.rejected;
+    if (name == "rogue") {
+      result["rogue"] = {{"sent", c.sent}, {"rounds", c.rounds}};
+      continue;
+    }
+    ++reported;
+    received += c.received;
+    published += c.published;
+    acted += c.ticks_acted;
+    skipped += c.ticks_skipped;
+    if (c.ticks_skipped > most) most = c.ticks_skipped, most_skipped = name;
   }
-  result["rejected_by_bodies"] = transport::dds::rejections_json(by_bodies);
+  result["rejected_by_bodies"] = dds::rejections_json(rejected);
+  result["bodies"] = {{"reported", reported},
+                      {"received", dds::to_json(received)},
+                      {"published", dds::to_json(published)},
+                      {"ticks_acted", acted},
+                      {"ticks_skipped", skipped},
+                      {"most_skipped", most_skipped}};
 }
 
 }  // namespace

@@ -33,6 +33,17 @@ for v in fast cyclone mixed; do
     echo "FAIL launch $v"; fail=1
   fi
   if [ -n "$(left_over $d)" ]; then echo "FAIL $v: processes left"; fail=1; fi
+  # Every body's counters reach the result (NAME.counters.json): in lock-step each of the 10 acted
+  # on every tick, sent one Command per tick and skipped none.
+  bodies=$(python3 -c '
+import json, sys
+d = json.loads(sys.argv[1]); b = d["bodies"]; n = 10 * d["ticks"]
+w = d["messages"]  # what the world accepted: every Command and Pose the bodies say they sent
+print("ok" if b["reported"] == 10 and b["ticks_acted"] == n and b["ticks_skipped"] == 0 and
+      b["published"]["command"] == n == w["command"] and b["published"]["pose"] == w["pose"] and
+      b["received"]["sense"] >= n else "bad", json.dumps(b))' "$out" 2>/dev/null)
+  echo "$v bodies: $bodies"
+  [ "${bodies%% *}" = ok ] || { echo "FAIL $v: body counters"; fail=1; }
 done
 
 # Without --timeout the limit comes from the scenario: 120 s of discovery, 5 s x 32 Hz at 2

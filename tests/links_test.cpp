@@ -140,7 +140,7 @@ TEST(TopicNames, AreBuiltFromBodyNamesWithoutHyphens) {
   EXPECT_EQ(dds::sense_topic(depot_key(12)), "swarm_sense_depot_12");
   EXPECT_EQ(dds::topic_name("swarm_depot_status_in_range", "robot-1"),
             "swarm_depot_status_in_range_robot_1");
-  for (const std::string name :
+  for (const std::string& name :
        {dds::sense_topic(robot_key(0)), dds::topic_name(dds::kVisitTopic, "depot-7"),
         std::string(dds::kCommandTopic), std::string(dds::kReplyTopic),
         std::string(dds::kDepotStatusTopic), std::string(dds::kPoseTopic),

@@ -141,7 +141,14 @@ TEST(BodyCounters, ReadBackAndMalformedOnesSayWhatIsWrong) {
   c.rejected.before_rebind = 5;
   c.sent = 6;
   c.rounds = 7;
+  c.received = {8, 0, 9, 10, 0, 0};
+  c.published = {0, 11, 12, 13, 14, 15};
+  c.ticks_acted = 16;
+  c.ticks_skipped = 17;
   EXPECT_EQ(dds::body_counters(dds::to_json(c)), c);
+  dds::TopicCounts sum = c.received;
+  sum += c.published;
+  EXPECT_EQ(sum, (dds::TopicCounts{8, 11, 21, 23, 14, 15}));
   try {
     dds::body_counters("{\"body\": \"robot-1\", \"rejected\": {\"forged\": 1}}");
     FAIL() << "counters without every reason were accepted";

@@ -392,6 +392,8 @@ void DdsBodyLink::send(const Sense& sense, Outbox& out, Command& cmd) {
     p.sender_position = at;
     port_->write(p);
   }
+  stats_.pheromones_out += out.pheromones.size();
+  stats_.depot_status_out += out.depot_status.size();
   for (auto& d : out.depot_status) {
     d.tick = sense.tick;
     d.depot = self_;
@@ -402,6 +404,7 @@ void DdsBodyLink::send(const Sense& sense, Outbox& out, Command& cmd) {
   if (config_.pose_period_ticks > 0 && sense.tick % config_.pose_period_ticks == 0) {
     Pose pose{sense.tick, self_, at, sense.heading, cmd.activity, sense.carrying};
     port_->write(pose);
+    ++stats_.poses_out;
   }
   if (!command_first) port_->write(cmd);  // lock-step: after the radio messages it counts
   ++stats_.commands;

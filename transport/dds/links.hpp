@@ -74,9 +74,12 @@ struct Rejections {
   }
 };
 
+// The world: Senses and probes it sent, the rest it accepted. A body: Commands and probes it
+// sent, Senses and radio messages it accepted, and what it published on the radio (`*_out`).
 struct LinkStats {
   std::uint64_t senses = 0, commands = 0, pheromones = 0, depot_status = 0, poses = 0;
   std::uint64_t probes = 0;
+  std::uint64_t pheromones_out = 0, depot_status_out = 0, poses_out = 0;
   Rejections rejected;
 };
 

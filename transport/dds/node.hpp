@@ -115,13 +115,21 @@ class Reactor {
 
 // Steps run on the DDS receive thread as soon as a tick's inputs are complete (no thread
 // switch per tick); the main thread pumps discovery probes and watches for the end.
+// The ticks a body acted on, and (real time) the Senses it never acted on because a newer one
+// had arrived: its late ticks.
+struct BodyTicks {
+  std::uint64_t acted = 0, skipped = 0;
+};
+
 template <class Logic>
-NodeExit run_body(DdsBodyLink& link, Logic& logic, Mode mode, std::chrono::seconds ready_timeout) {
+NodeExit run_body(DdsBodyLink& link, Logic& logic, Mode mode, std::chrono::seconds ready_timeout,
+                  BodyTicks& ticks) {
   struct State {
     Inbox inbox;
     Outbox outbox;
     std::uint32_t tick = 0;
     bool acted = false;
+    BodyTicks ticks;
     std::atomic<bool> done{false};
   };
   auto st = std::make_shared<State>();
@@ -133,10 +141,13 @@ NodeExit run_body(DdsBodyLink& link, Logic& logic, Mode mode, std::chrono::secon
         if (!step_body(link, logic, s->tick, s->inbox, s->outbox)) break;
         set_log_tick(s->tick);
         ++s->tick;
+        ++s->ticks.acted;
       } else {
         auto newest = link.newest_sense();
         if (!newest || (s->acted && *newest <= s->tick)) break;
         if (!step_body(link, logic, *newest, s->inbox, s->outbox)) break;
+        if (s->acted) s->ticks.skipped += *newest - s->tick - 1;
+        ++s->ticks.acted;
         s->tick = *newest;
         set_log_tick(s->tick);
         s->acted = true;
@@ -165,7 +176,27 @@ NodeExit run_body(DdsBodyLink& link, Logic& logic, Mode mode, std::chrono::secon
   }
   reactor->close();
   link.on_data(nullptr);
+  ticks = st->ticks;
   return result;
+}
+
+// What a body's link and loop counted, as the record the launcher sums.
+inline BodyCounters body_counters(const DdsBodyLink& link, const BodyTicks& ticks) {
+  const LinkStats& st = link.stats();
+  BodyCounters c;
+  c.body = body_name(link.key());
+  c.rejected = st.rejected;
+  c.received.sense = st.senses;
+  c.received.pheromone = st.pheromones;
+  c.received.depot_status = st.depot_status;
+  c.published.command = st.commands;
+  c.published.pheromone = st.pheromones_out;
+  c.published.depot_status = st.depot_status_out;
+  c.published.pose = st.poses_out;
+  c.published.probe = st.probes;
+  c.ticks_acted = ticks.acted;
+  c.ticks_skipped = ticks.skipped;
+  return c;
 }
 
 // A robot's or depot's process around run_body: its counters go to the launcher as a record
@@ -174,9 +205,10 @@ template <class Logic>
 NodeExit run_body_process(DdsBodyLink& link, Logic& logic, const ProcessArgs& args) {
   spdlog::info("{} over {}, {}, domain {}: waiting for the world", args.scenario,
                vendor_name(args.vendor), mode_name(args.mode), args.domain);
+  BodyTicks ticks;
   const NodeExit exit =
-      run_body(link, logic, args.mode, std::chrono::seconds(args.ready_timeout_s));
-  const BodyCounters counters{body_name(link.key()), link.stats().rejected};
+      run_body(link, logic, args.mode, std::chrono::seconds(args.ready_timeout_s), ticks);
+  const BodyCounters counters = body_counters(link, ticks);
   spdlog::info("leaving: {}; samples rejected: {}", node_exit_name(exit),
                rejections_json(counters.rejected).dump());
   if (!write_counters(args.counters, counters)) spdlog::error("cannot write {}", args.counters);

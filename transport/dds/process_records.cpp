@@ -66,9 +66,43 @@ void ClockReader::close() {
   fd_ = -1;
 }
 
+TopicCounts& TopicCounts::operator+=(const TopicCounts& o) {
+  sense += o.sense;
+  command += o.command;
+  pheromone += o.pheromone;
+  depot_status += o.depot_status;
+  pose += o.pose;
+  probe += o.probe;
+  return *this;
+}
+
+nlohmann::json to_json(const TopicCounts& t) {
+  return {{"sense", t.sense}, {"command", t.command},           {"pheromone", t.pheromone},
+          {"pose", t.pose},   {"depot_status", t.depot_status}, {"probe", t.probe}};
+}
+
+namespace {
+
+TopicCounts topic_counts(const nlohmann::json& j) {
+  TopicCounts t;
+  t.sense = j.at("sense").get<std::uint64_t>();
+  t.command = j.at("command").get<std::uint64_t>();
+  t.pheromone = j.at("pheromone").get<std::uint64_t>();
+  t.depot_status = j.at("depot_status").get<std::uint64_t>();
+  t.pose = j.at("pose").get<std::uint64_t>();
+  t.probe = j.at("probe").get<std::uint64_t>();
+  return t;
+}
+
+}  // namespace
+
 std::string to_json(const BodyCounters& c) {
   return nlohmann::json{{"body", c.body},
                         {"rejected", rejections_json(c.rejected)},
+                        {"received", to_json(c.received)},
+                        {"published", to_json(c.published)},
+                        {"ticks_acted", c.ticks_acted},
+                        {"ticks_skipped", c.ticks_skipped},
                         {"sent", c.sent},
                         {"rounds", c.rounds}}
       .dump();
@@ -80,6 +114,10 @@ BodyCounters body_counters(const std::string& json) {
     BodyCounters c;
     c.body = j.at("body").get<std::string>();
     c.rejected = rejections_of(j.at("rejected"));
+    c.received = topic_counts(j.at("received"));
+    c.published = topic_counts(j.at("published"));
+    c.ticks_acted = j.at("ticks_acted").get<std::uint64_t>();
+    c.ticks_skipped = j.at("ticks_skipped").get<std::uint64_t>();
     c.sent = j.at("sent").get<std::uint64_t>();
     c.rounds = j.at("rounds").get<std::uint64_t>();
     return c;

@@ -40,10 +40,22 @@ class ClockReader {
   ClockRecord latest_;
 };
 
+// Messages of the tick protocol, per topic (probes: discovery hellos).
+struct TopicCounts {
+  std::uint64_t sense = 0, command = 0, pheromone = 0, depot_status = 0, pose = 0, probe = 0;
+  bool operator==(const TopicCounts&) const = default;
+  TopicCounts& operator+=(const TopicCounts& o);
+};
+nlohmann::json to_json(const TopicCounts& t);
+
 // What a robot, a depot or the rogue counted, written as it leaves.
 struct BodyCounters {
-  std::string body;                    // robot-3, depot-1, rogue
-  Rejections rejected;                 // samples it refused, by reason
+  std::string body;      // robot-3, depot-1, rogue
+  Rejections rejected;   // samples it refused, by reason
+  TopicCounts received;  // samples it accepted (Senses, radio messages addressed to it)
+  TopicCounts published;
+  std::uint64_t ticks_acted = 0;       // Senses it acted on
+  std::uint64_t ticks_skipped = 0;     // real time: Senses a newer one overtook before it acted
   std::uint64_t sent = 0, rounds = 0;  // the rogue: messages and rounds it sent
   bool operator==(const BodyCounters&) const = default;
 };
