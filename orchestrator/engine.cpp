@@ -109,6 +109,25 @@ void InProcessFaults::return_due(std::uint32_t t) {
   }
 }
 
+// What the arena holds at the end, for pictures: robots, depots with their live pheromone
+// waypoints, resources still on the ground.
+void add_final_state(RunResult& r, const world::World& w, std::vector<depot::DepotLogic>& depots,
+                     const Layout& layout) {
+  r.robots = w.robots();
+  for (std::uint32_t j = 0; j < layout.depots.size(); ++j) {
+    DepotView d;
+    d.position = w.depot_position(j);
+    d.radius = layout.depots[j].radius;
+    d.load = r.metrics.collected_per_zone[j];
+    depots[j].pheromones().live(w.sim_time(), d.waypoints);
+    r.depots.push_back(std::move(d));
+  }
+  for (std::uint32_t id = 0; id < w.resources().size(); ++id)
+    if (w.resources()[id].state == world::ResourceState::kOnGround)
+      r.resources_on_ground.push_back(w.resources()[id].position);
+  r.layout = layout;
+}
+
 }  // namespace
 
 RunResult run_in_process(const Scenario& s, const RunOptions& options) {
@@ -176,19 +195,7 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
       r.loop_wall_s > 0 ? robots.size() * double(r.metrics.ticks) / r.loop_wall_s : 0;
   r.bus = bus.stats();
   if (options.keep_event_lines) r.event_lines = w.events().lines();
-  r.robots = w.robots();
-  for (std::uint32_t j = 0; j < layout.depots.size(); ++j) {
-    DepotView d;
-    d.position = w.depot_position(j);
-    d.radius = layout.depots[j].radius;
-    d.load = r.metrics.collected_per_zone[j];
-    depots[j].pheromones().live(w.sim_time(), d.waypoints);
-    r.depots.push_back(std::move(d));
-  }
-  for (std::uint32_t id = 0; id < w.resources().size(); ++id)
-    if (w.resources()[id].state == world::ResourceState::kOnGround)
-      r.resources_on_ground.push_back(w.resources()[id].position);
-  r.layout = layout;
+  add_final_state(r, w, depots, layout);
   r.faults = fault_schedule(s);
   if (wopt.keep_event_lines) r.check = check_history(w.events().lines(), s.timing().tick_rate_hz());
   if (options.progress) options.progress->store(1.0);
