@@ -148,6 +148,113 @@ const std::vector<ExperimentInfo>& experiments() {
   return list;
 }
 
+namespace {
+
+// One function per family of experiments: its metric, its claim, its cells and comparisons.
+
+// ch. 3: the CPFA against the MPFA with 2, 4 and 8 nests, per distribution.
+void ch3(Experiment& e, const std::string& dir) {
+  e.metric = Metric::kCollected;
+  e.claim =
+      "8 nests collect 13% / 19% / 27% more than the CPFA (random / partially clustered / "
+      "clustered)";
+  const std::pair<const char*, const char*> nests[] = {
+      {"ch3-mpfa-2nests", "mpfa_2"}, {"ch3-mpfa", "mpfa_4"}, {"ch3-mpfa-8nests", "mpfa_8"}};
+  for (auto d : kThree) {
+    const std::string g = distribution_name(d);
+    add(e, g, "cpfa", with(file(dir, "ch3-mpfa"), scenario::CPFA, d));
+    for (const auto& [f, label] : nests) {
+      add(e, g, label, with(file(dir, f), scenario::MPFA_STATIC, d));
+      e.comparisons.push_back({g + "/" + label, g + "/cpfa"});
+    }
+  }
+}
+
+// ch. 4: the CPFA against the MPFA over swarm sizes (scalability) or target counts (adaptation).
+void ch4(Experiment& e, const std::string& dir, bool scal) {
+  e.metric = Metric::kCollected;
+  e.x_name = scal ? "robots" : "targets";
+  e.claim = scal ? "MPFA per-robot efficiency up to 66% above the CPFA at 64 robots"
+                 : "the MPFA's advantage grows with the number of targets";
+  const std::vector<int> sizes =
+      scal ? std::vector<int>{4, 8, 16, 32, 64} : std::vector<int>{128, 256, 512, 1024, 2048};
+  for (int n : sizes) {
+    const Scenario s =
+        file(dir, std::string(scal ? "ch4-scalability-r" : "ch4-adaptation-t") + std::to_string(n));
+    const std::string g = (scal ? "r" : "t") + std::to_string(n);
+    add(e, g, "cpfa", with(s, scenario::CPFA), n);
+    add(e, g, "mpfa_static", with(s, scenario::MPFA_STATIC), n);
+    e.comparisons.push_back({g + "/mpfa_static", g + "/cpfa"});
+  }
+}
+
+void ch5_set1(Experiment& e, const std::string& dir, bool noise) {
+  e.metric = Metric::kTimeToFraction;
+  e.claim = "MPFA_dynamic 41% faster than the CPFA and 13% faster than MPFA_static on average";
+  Scenario s = file(dir, "ch5-set1");
+  if (noise) s.mutable_noise()->set_odometry_error(0.4);
+  ch5_cells(e, s);
+}
+
+void ch5_set2(Experiment& e, const std::string& dir) {
+  e.metric = Metric::kTimeToFraction;
+  e.x_name = "arena_m2";
+  e.claim = "arena size hurts MPFA_dynamic least";
+  for (int w : {10, 12, 14, 16}) {
+    Scenario s = with_table(file(dir, "ch5-set1"), dir, "ch5-set2");
+    s.mutable_arena()->set_width_m(w);
+    s.mutable_arena()->set_height_m(w);
+    // The CPFA's start square in CPFA/experiments/vary_arena_same_foraging_rate/*.xml.
+    s.mutable_robots()->set_central_start_square_m(w == 10 ? 2.0 : 1.2);
+    const std::string g = "w" + std::to_string(w);
+    for (auto a : kCh5) add(e, g, algorithm_name(a), with(s, a), double(w) * w);
+    e.comparisons.push_back({g + "/mpfa_dynamic", g + "/cpfa"});
+    e.comparisons.push_back({g + "/mpfa_dynamic", g + "/mpfa_static"});
+  }
+}
+
+void ch5_set3(Experiment& e, const std::string& dir) {
+  e.metric = Metric::kTimeToFraction;
+  e.claim = "MPFA_dynamic scales best to a large arena and swarm";
+  Scenario s = with_table(file(dir, "ch5-set1"), dir, "ch5-set3");
+  s.mutable_arena()->set_width_m(50);
+  s.mutable_arena()->set_height_m(50);
+  s.mutable_robots()->set_count(96);
+  // Start squares of the */experiments/*_r96_50by50.xml files: 3 m per zone, 4 m for the CPFA.
+  s.mutable_robots()->set_start_square_m(3.0);
+  s.mutable_robots()->set_central_start_square_m(4.0);
+  ch5_cells(e, s);
+}
+
+void ch5_set4(Experiment& e, const std::string& dir) {
+  e.metric = Metric::kTimeToFraction;
+  e.claim = "with central delivery MPFA_dynamic is still 30% faster than a CPFA of 28 robots";
+  const Scenario s = with_table(file(dir, "ch5-set1"), dir, "ch5-set4");
+  Scenario cpfa28 = s;
+  cpfa28.mutable_robots()->set_count(28);
+  cpfa28.mutable_robots()->set_central_start_square_m(2.0);  // CPFA/experiments/28robots/*.xml
+  for (auto d : kThree) {
+    const std::string g = distribution_name(d);
+    add(e, g, "cpfa_28", with(cpfa28, scenario::CPFA, d));
+    add(e, g, "mpfa_central", with(s, scenario::MPFA_CENTRAL, d));
+    e.comparisons.push_back({g + "/mpfa_central", g + "/cpfa_28"});
+  }
+}
+
+void ch7(Experiment& e, const std::string& dir) {
+  e.metric = Metric::kCollected;
+  e.claim = "in simulation the DDSA collects 18% more than the CPFA without obstacles, 26% with";
+  for (int c = 1; c <= 4; ++c) {
+    const Scenario s = file(dir, "ch7-config" + std::to_string(c));
+    const std::string g = "config" + std::to_string(c);
+    add(e, g, "cpfa", with(s, scenario::CPFA));
+    add(e, g, "ddsa", with(s, scenario::DDSA));
+    e.comparisons.push_back({g + "/ddsa", g + "/cpfa"});
+  }
+}
+
+}  // namespace
+
 Experiment make_experiment(const std::string& name, const std::string& dir) {
   Experiment e;
   e.name = name;
@@ -156,81 +263,17 @@ Experiment make_experiment(const std::string& name, const std::string& dir) {
   if (e.description.empty())
     throw std::invalid_argument("unknown experiment '" + name + "' (see --list)");
   if (name == "ch3") {
-    e.metric = Metric::kCollected;
-    e.claim =
-        "8 nests collect 13% / 19% / 27% more than the CPFA (random / partially clustered / "
-        "clustered)";
-    const std::pair<const char*, const char*> nests[] = {
-        {"ch3-mpfa-2nests", "mpfa_2"}, {"ch3-mpfa", "mpfa_4"}, {"ch3-mpfa-8nests", "mpfa_8"}};
-    for (auto d : kThree) {
-      const std::string g = distribution_name(d);
-      add(e, g, "cpfa", with(file(dir, "ch3-mpfa"), scenario::CPFA, d));
-      for (const auto& [f, label] : nests) {
-        add(e, g, label, with(file(dir, f), scenario::MPFA_STATIC, d));
-        e.comparisons.push_back({g + "/" + label, g + "/cpfa"});
-      }
-    }
+    ch3(e, dir);
   } else if (name == "ch4-scalability" || name == "ch4-adaptation") {
-    e.metric = Metric::kCollected;
-    const bool scal = name == "ch4-scalability";
-    e.x_name = scal ? "robots" : "targets";
-    e.claim = scal ? "MPFA per-robot efficiency up to 66% above the CPFA at 64 robots"
-                   : "the MPFA's advantage grows with the number of targets";
-    const std::vector<int> sizes =
-        scal ? std::vector<int>{4, 8, 16, 32, 64} : std::vector<int>{128, 256, 512, 1024, 2048};
-    for (int n : sizes) {
-      const Scenario s = file(
-          dir, std::string(scal ? "ch4-scalability-r" : "ch4-adaptation-t") + std::to_string(n));
-      const std::string g = (scal ? "r" : "t") + std::to_string(n);
-      add(e, g, "cpfa", with(s, scenario::CPFA), n);
-      add(e, g, "mpfa_static", with(s, scenario::MPFA_STATIC), n);
-      e.comparisons.push_back({g + "/mpfa_static", g + "/cpfa"});
-    }
+    ch4(e, dir, name == "ch4-scalability");
   } else if (name == "ch5-set1" || name == "ch5-set1-noise") {
-    e.metric = Metric::kTimeToFraction;
-    e.claim = "MPFA_dynamic 41% faster than the CPFA and 13% faster than MPFA_static on average";
-    Scenario s = file(dir, "ch5-set1");
-    if (name == "ch5-set1-noise") s.mutable_noise()->set_odometry_error(0.4);
-    ch5_cells(e, s);
+    ch5_set1(e, dir, name == "ch5-set1-noise");
   } else if (name == "ch5-set2") {
-    e.metric = Metric::kTimeToFraction;
-    e.x_name = "arena_m2";
-    e.claim = "arena size hurts MPFA_dynamic least";
-    for (int w : {10, 12, 14, 16}) {
-      Scenario s = with_table(file(dir, "ch5-set1"), dir, "ch5-set2");
-      s.mutable_arena()->set_width_m(w);
-      s.mutable_arena()->set_height_m(w);
-      // The CPFA's start square in CPFA/experiments/vary_arena_same_foraging_rate/*.xml.
-      s.mutable_robots()->set_central_start_square_m(w == 10 ? 2.0 : 1.2);
-      const std::string g = "w" + std::to_string(w);
-      for (auto a : kCh5) add(e, g, algorithm_name(a), with(s, a), double(w) * w);
-      e.comparisons.push_back({g + "/mpfa_dynamic", g + "/cpfa"});
-      e.comparisons.push_back({g + "/mpfa_dynamic", g + "/mpfa_static"});
-    }
+    ch5_set2(e, dir);
   } else if (name == "ch5-set3") {
-    e.metric = Metric::kTimeToFraction;
-    e.claim = "MPFA_dynamic scales best to a large arena and swarm";
-    Scenario s = with_table(file(dir, "ch5-set1"), dir, "ch5-set3");
-    s.mutable_arena()->set_width_m(50);
-    s.mutable_arena()->set_height_m(50);
-    s.mutable_robots()->set_count(96);
-    // Start squares of the */experiments/*_r96_50by50.xml files: 3 m per zone, 4 m for the CPFA.
-    s.mutable_robots()->set_start_square_m(3.0);
-    s.mutable_robots()->set_central_start_square_m(4.0);
-    ch5_cells(e, s);
+    ch5_set3(e, dir);
   } else if (name == "ch5-set4") {
-    e.metric = Metric::kTimeToFraction;
-    e.claim = "with central delivery MPFA_dynamic is still 30% faster than a CPFA of 28 robots";
-    const Scenario s = with_table(file(dir, "ch5-set1"), dir, "ch5-set4");
-    Scenario cpfa28 = s;
-    cpfa28.mutable_robots()->set_count(28);
-    cpfa28.mutable_robots()->set_central_start_square_m(2.0);  // CPFA/experiments/28robots/*.xml
-    for (auto d : kThree) {
-      const std::string g = distribution_name(d);
-      add(e, g, "cpfa_28", with(cpfa28, scenario::CPFA, d));
-      add(e, g, "mpfa_central", with(s, scenario::MPFA_CENTRAL, d));
-      e.comparisons.push_back({g + "/mpfa_central", g + "/cpfa_28"});
-    }
+    ch5_set4(e, dir);
   } else if (name == "ch6-set1") {
     e.claim = "slopes about 0.5; MPFA* and MPFA_T* 0.46 and 0.45";
     ch6_cells(e, dir, 1, {4, 16, 64});
@@ -241,15 +284,7 @@ Experiment make_experiment(const std::string& name, const std::string& dir) {
     e.claim = "MPFA_T 0.86 with collisions, 0.95 without; MPFA 0.56";
     ch6_cells(e, dir, 3, {4, 16, 64, 256});
   } else if (name == "ch7") {
-    e.metric = Metric::kCollected;
-    e.claim = "in simulation the DDSA collects 18% more than the CPFA without obstacles, 26% with";
-    for (int c = 1; c <= 4; ++c) {
-      const Scenario s = file(dir, "ch7-config" + std::to_string(c));
-      const std::string g = "config" + std::to_string(c);
-      add(e, g, "cpfa", with(s, scenario::CPFA));
-      add(e, g, "ddsa", with(s, scenario::DDSA));
-      e.comparisons.push_back({g + "/ddsa", g + "/cpfa"});
-    }
+    ch7(e, dir);
   }
   return e;
 }
@@ -471,26 +506,30 @@ std::string exact(double v) {
   return b;
 }
 
-}  // namespace
-
-std::string run_experiment(const Experiment& e, const ExperimentOptions& o) {
-  const auto t0 = std::chrono::steady_clock::now();
-  fs::create_directories(o.out_dir);
-  const fs::path csv_path = fs::path(o.out_dir) / "runs.csv";
-  const std::string header =
-      "experiment,cell,group,series,x,metric,collected_per_minute," + csv_header();
-  const Earlier earlier = o.resume ? read_earlier(csv_path, header, e.name) : Earlier{};
-
+// The metric of every run by cell label, and each cell's collection per minute averaged over its
+// replicates.
+struct Tally {
+  std::uint32_t replicates;
   std::map<std::string, std::vector<double>> values, minutes;
-  auto count = [&](const Cell& c, double v, const std::vector<double>& per) {
+
+  void count(const Cell& c, double v, const std::vector<double>& per) {
     values[c.label].push_back(v);
     auto& m = minutes[c.label];
     if (m.size() < per.size()) m.resize(per.size(), 0);
-    for (std::size_t k = 0; k < per.size(); ++k) m[k] += per[k] / o.replicates;
-  };
+    for (std::size_t k = 0; k < per.size(); ++k) m[k] += per[k] / replicates;
+  }
+};
+
+// The runs still to do, each with its cell; those an earlier runs.csv holds are counted instead.
+struct Plan {
   std::vector<Scenario> runs;
   std::vector<const Cell*> cell_of;
   std::size_t resumed = 0;
+};
+
+Plan plan_runs(const Experiment& e, const ExperimentOptions& o, const Earlier& earlier,
+               Tally& tally) {
+  Plan plan;
   for (const auto& c : e.cells) {
     Scenario s = c.scenario;
     s.set_seed(o.seed);
@@ -499,14 +538,22 @@ std::string run_experiment(const Experiment& e, const ExperimentOptions& o) {
     for (auto& r : replicate(s)) {
       const auto found = earlier.runs.find({c.label, r.seed()});
       if (found != earlier.runs.end()) {
-        count(c, found->second.value, found->second.per_minute);
-        ++resumed;
+        tally.count(c, found->second.value, found->second.per_minute);
+        ++plan.resumed;
         continue;
       }
-      runs.push_back(std::move(r));
-      cell_of.push_back(&c);
+      plan.runs.push_back(std::move(r));
+      plan.cell_of.push_back(&c);
     }
   }
+  return plan;
+}
+
+// runs.csv: the header, the earlier lines, then one row per new run as it ends; returns the
+// number of threads the batch ran on.
+unsigned run_plan(const Experiment& e, const ExperimentOptions& o, const Plan& plan,
+                  const fs::path& csv_path, const std::string& header, const Earlier& earlier,
+                  Tally& tally) {
   std::ofstream csv(csv_path);
   csv << header;
   for (const auto& line : earlier.lines) csv << line << "\n";
@@ -514,23 +561,31 @@ std::string run_experiment(const Experiment& e, const ExperimentOptions& o) {
   BatchOptions bo;
   bo.threads = std::max(1u, o.threads);
   bo.progress_bar = o.progress;
-  run_batch(runs, bo, [&](std::size_t i, RunResult& r) {
-    const Cell& c = *cell_of[i];
+  run_batch(plan.runs, bo, [&](std::size_t i, RunResult& r) {
+    const Cell& c = *plan.cell_of[i];
     const double v = metric_of(e.metric, r);
     std::vector<double> per(r.metrics.collected_per_minute.begin(),
                             r.metrics.collected_per_minute.end());
-    count(c, v, per);
+    tally.count(c, v, per);
     std::string per_text;
     for (double m : per) per_text += (per_text.empty() ? "" : " ") + exact(m);
     csv << e.name << "," << c.label << "," << c.group << "," << c.series << "," << c.x << ","
         << exact(v) << "," << per_text << "," << csv_row(r)
         << std::flush;  // a long experiment stopped half-way keeps its runs
   });
+  return bo.threads;
+}
 
-  const std::vector<std::string> groups = distinct(e, &Cell::group),
-                                 series = distinct(e, &Cell::series);
+// The statistics steps below take the maps by reference, as one function took them before: a
+// label without runs reads as an empty list (operator[]).
+
+// summary.csv and the report's heading and table of cells; returns each cell's box.
+std::map<std::string, BoxStats> write_summary(const Experiment& e, const ExperimentOptions& o,
+                                              const fs::path& dir,
+                                              std::map<std::string, std::vector<double>>& values,
+                                              std::ostream& report) {
   std::map<std::string, BoxStats> box;
-  std::ostringstream summary, report;
+  std::ostringstream summary;
   summary << "cell,group,series,x,n,median,q1,q3,notch_low,notch_high,mean,min,max\n";
   const char* unit = e.metric == Metric::kCollected ? "collected" : "time to fraction (s)";
   report << "# " << e.name << ": " << e.description << "\n\n"
@@ -547,8 +602,14 @@ std::string run_experiment(const Experiment& e, const ExperimentOptions& o) {
     report << "| " << c.label << " | " << b.n << " | " << fmt(b.median) << " | " << fmt(b.q1)
            << " | " << fmt(b.q3) << " | " << fmt(b.notch_low) << "-" << fmt(b.notch_high) << " |\n";
   }
-  std::ofstream(fs::path(o.out_dir) / "summary.csv") << summary.str();
+  std::ofstream(dir / "summary.csv") << summary.str();
+  return box;
+}
 
+// tests.csv and the report's table: Mann-Whitney U for every comparison.
+void write_tests(const Experiment& e, const fs::path& dir,
+                 std::map<std::string, std::vector<double>>& values,
+                 std::map<std::string, BoxStats>& box, std::ostream& report) {
   std::ostringstream tests;
   tests << "a,b,median_a,median_b,difference_pct,u,z,p\n";
   report << "\n| comparison | medians | difference | Mann-Whitney p |\n|---|---|---|---|\n";
@@ -561,59 +622,95 @@ std::string run_experiment(const Experiment& e, const ExperimentOptions& o) {
     report << "| " << cmp.a << " vs " << cmp.b << " | " << fmt(ma) << " vs " << fmt(mb) << " | "
            << fmt(diff, 2) << "% | " << fmt(mw.p, 2) << " |\n";
   }
-  std::ofstream(fs::path(o.out_dir) / "tests.csv") << tests.str();
-  std::ofstream(fs::path(o.out_dir) / "boxplot.svg") << boxplot_svg(e, box, groups, series);
-  std::ofstream(fs::path(o.out_dir) / "per_minute.svg") << per_minute_svg(e, minutes);
+  std::ofstream(dir / "tests.csv") << tests.str();
+}
 
-  if (!e.x_name.empty()) {
-    std::map<std::string, std::vector<std::pair<double, double>>> pts;
-    std::map<std::string, Fit> fits;
-    std::ostringstream slopes;
-    slopes << "series,slope,intercept,r2,n,left_out\n";
-    report << "\n| series | log-log slope vs " << e.x_name
-           << " | r^2 | runs | left out (collected 0) |\n|---|---|---|---|---|\n";
-    for (const auto& sname : series) {
-      std::vector<double> xs, ys;
-      std::size_t left_out = 0;
-      std::string left_cells;
-      for (const auto& c : e.cells) {
-        if (c.series != sname) continue;
-        std::size_t zeros = 0;
-        for (double v : values[c.label]) {
-          if (v <= 0 ||
-              c.x <= 0) {  // log of 0: a run that collected nothing is left out, and said so
-            ++zeros;
-            continue;
-          }
-          xs.push_back(std::log2(c.x));
-          ys.push_back(std::log2(v));
-          pts[sname].push_back({xs.back(), ys.back()});
-        }
-        if (zeros)
-          left_cells +=
-              (left_cells.empty() ? " (" : ", ") + std::to_string(zeros) + " of " + c.group;
-        left_out += zeros;
+// One series' points for the log-log fit: runs that collected nothing (or at x 0) are left out
+// and counted, by cell.
+struct SeriesPoints {
+  std::vector<double> xs, ys;
+  std::size_t left_out = 0;
+  std::string left_cells;  // " (K of GROUP, ...)" or ""
+};
+
+SeriesPoints series_points(const Experiment& e, const std::string& sname,
+                           std::map<std::string, std::vector<double>>& values) {
+  SeriesPoints p;
+  for (const auto& c : e.cells) {
+    if (c.series != sname) continue;
+    std::size_t zeros = 0;
+    for (double v : values[c.label]) {
+      if (v <= 0 || c.x <= 0) {  // log of 0: a run that collected nothing is left out, and said so
+        ++zeros;
+        continue;
       }
-      if (!left_cells.empty()) left_cells += ")";
-      const Fit f = least_squares(xs, ys);
-      fits[sname] = f;
-      slopes << sname << "," << f.slope << "," << f.intercept << "," << f.r2 << "," << f.n << ","
-             << left_out << "\n";
-      report << "| " << sname << " | " << fmt(f.slope, 3) << " | " << fmt(f.r2, 3) << " | " << f.n
-             << " | " << left_out << left_cells << " |\n";
+      p.xs.push_back(std::log2(c.x));
+      p.ys.push_back(std::log2(v));
     }
-    std::ofstream(fs::path(o.out_dir) / "slopes.csv") << slopes.str();
-    std::ofstream(fs::path(o.out_dir) / "loglog.svg") << loglog_svg(e, pts, fits);
+    if (zeros)
+      p.left_cells +=
+          (p.left_cells.empty() ? " (" : ", ") + std::to_string(zeros) + " of " + c.group;
+    p.left_out += zeros;
   }
+  if (!p.left_cells.empty()) p.left_cells += ")";
+  return p;
+}
+
+// Scaling sets: slopes.csv, loglog.svg and the report's table of log-log slopes per series.
+void write_slopes(const Experiment& e, const fs::path& dir,
+                  std::map<std::string, std::vector<double>>& values, std::ostream& report) {
+  std::map<std::string, std::vector<std::pair<double, double>>> pts;
+  std::map<std::string, Fit> fits;
+  std::ostringstream slopes;
+  slopes << "series,slope,intercept,r2,n,left_out\n";
+  report << "\n| series | log-log slope vs " << e.x_name
+         << " | r^2 | runs | left out (collected 0) |\n|---|---|---|---|---|\n";
+  for (const auto& sname : distinct(e, &Cell::series)) {
+    const SeriesPoints p = series_points(e, sname, values);
+    for (std::size_t k = 0; k < p.xs.size(); ++k) pts[sname].push_back({p.xs[k], p.ys[k]});
+    const Fit f = least_squares(p.xs, p.ys);
+    fits[sname] = f;
+    slopes << sname << "," << f.slope << "," << f.intercept << "," << f.r2 << "," << f.n << ","
+           << p.left_out << "\n";
+    report << "| " << sname << " | " << fmt(f.slope, 3) << " | " << fmt(f.r2, 3) << " | " << f.n
+           << " | " << p.left_out << p.left_cells << " |\n";
+  }
+  std::ofstream(dir / "slopes.csv") << slopes.str();
+  std::ofstream(dir / "loglog.svg") << loglog_svg(e, pts, fits);
+}
+
+}  // namespace
+
+std::string run_experiment(const Experiment& e, const ExperimentOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  fs::create_directories(o.out_dir);
+  const fs::path dir(o.out_dir);
+  const fs::path csv_path = dir / "runs.csv";
+  const std::string header =
+      "experiment,cell,group,series,x,metric,collected_per_minute," + csv_header();
+  const Earlier earlier = o.resume ? read_earlier(csv_path, header, e.name) : Earlier{};
+  Tally tally{o.replicates, {}, {}};
+  const Plan plan = plan_runs(e, o, earlier, tally);
+  const unsigned threads = run_plan(e, o, plan, csv_path, header, earlier, tally);
+
+  std::ostringstream report;
+  auto box = write_summary(e, o, dir, tally.values, report);
+  write_tests(e, dir, tally.values, box, report);
+  std::ofstream(dir / "boxplot.svg")
+      << boxplot_svg(e, box, distinct(e, &Cell::group), distinct(e, &Cell::series));
+  std::ofstream(dir / "per_minute.svg") << per_minute_svg(e, tally.minutes);
+  if (!e.x_name.empty()) write_slopes(e, dir, tally.values, report);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   report << "\n"
-         << runs.size() << " runs in " << fmt(wall, 3) << " s wall on " << bo.threads << " threads"
-         << (resumed ? ", " + std::to_string(resumed) + " more read from an earlier runs.csv"
-                     : std::string())
+         << plan.runs.size() << " runs in " << fmt(wall, 3) << " s wall on " << threads
+         << " threads"
+         << (plan.resumed
+                 ? ", " + std::to_string(plan.resumed) + " more read from an earlier runs.csv"
+                 : std::string())
          << ". Files: runs.csv, summary.csv, tests.csv"
          << (e.x_name.empty() ? "" : ", slopes.csv, loglog.svg")
          << ", boxplot.svg, per_minute.svg.\n";
-  std::ofstream(fs::path(o.out_dir) / "report.md") << report.str();
+  std::ofstream(dir / "report.md") << report.str();
   return report.str();
 }
 
