@@ -16,8 +16,10 @@ add_executable(swarm_tests
   fault_test.cpp
   lapses_test.cpp
   avoidance_test.cpp
-  shm_test.cpp)
-target_link_libraries(swarm_tests PRIVATE swarm_engine swarm_shm GTest::gtest GTest::gtest_main)
+  shm_test.cpp
+  server_test.cpp)
+target_link_libraries(swarm_tests PRIVATE swarm_engine swarm_shm swarm_world_server GTest::gtest
+                      GTest::gtest_main)
 target_compile_definitions(swarm_tests PRIVATE SWARM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 include(GoogleTest)
 gtest_discover_tests(swarm_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -2,10 +2,16 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <vector>
 
 #include "core/messages.hpp"
 
 namespace swarm::transport {
+
+// Lock-step: the world waits for every live body's Command each tick (deterministic). Real time:
+// it steps on the wall clock with each body's newest Command.
+enum class Mode { kLockstep, kRealtime };
 
 // A body's (robot's or depot's) connection to the swarm.
 class BodyLink {
@@ -30,6 +36,24 @@ class WorldLink {
   virtual void publish(const Sense& sense) = 0;
   // The command `body` sent for `tick`, or nullptr if it has not (yet) arrived.
   virtual const Command* command(BodyKey body, std::uint32_t tick) = 0;
+};
+
+// What the world server's loop (world/server.hpp) needs beyond WorldLink: who is alive, and in
+// real time each body's newest Command.
+class ServerLink : public WorldLink {
+ public:
+  // The tick the world is at: a link may refuse Commands stamped far from it.
+  virtual void set_tick(std::uint32_t tick) = 0;
+  // Stores what arrived; returns the bodies whose liveliness lapsed since the last call.
+  virtual std::vector<BodyKey> poll() = 0;
+  // The newest command of `body`, whatever its tick (real-time mode), or nullptr.
+  virtual const Command* latest(BodyKey body) const = 0;
+  // `body` is dead: the next process to speak under its id (restarted, continued) is bound.
+  virtual void release(BodyKey body) = 0;
+  // Liveliness tokens heard from `body` so far: one more after a lapse means it is alive.
+  virtual std::uint64_t tokens(BodyKey body) const = 0;
+  // `callback` runs on the link's receive thread whenever data arrives (nullptr: no more).
+  virtual void on_data(std::function<void()> callback) = 0;
 };
 
 // One tick of a body: wait for its Sense and complete inbox, run its logic, publish.

@@ -68,7 +68,9 @@ class InprocBus::Body final : public BodyLink {
   Slot slot_;
 };
 
-class InprocBus::World final : public WorldLink {
+// Delivery is synchronous, so the server finds every Command when it looks: nothing lapses, and
+// there is no receive thread to wake it.
+class InprocBus::World final : public ServerLink {
  public:
   explicit World(InprocBus& bus) : bus_(bus) {}
   void publish(const Sense& sense) override {
@@ -82,6 +84,15 @@ class InprocBus::World final : public WorldLink {
     Slot& s = bus_.slot(body);
     return s.has_command && s.command.tick == tick ? &s.command : nullptr;
   }
+  void set_tick(std::uint32_t) override {}
+  std::vector<BodyKey> poll() override { return {}; }
+  const Command* latest(BodyKey body) const override {
+    const Slot& s = bus_.slot(body);
+    return s.has_command ? &s.command : nullptr;
+  }
+  void release(BodyKey) override {}
+  std::uint64_t tokens(BodyKey) const override { return 0; }
+  void on_data(std::function<void()>) override {}
 
  private:
   InprocBus& bus_;
@@ -130,7 +141,7 @@ BodyLink& InprocBus::body(BodyKey key) {
   return at(key);
 }
 
-WorldLink& InprocBus::world() {
+ServerLink& InprocBus::world() {
   return *world_link_;
 }
 

@@ -20,7 +20,7 @@ class InprocBus {
   ~InprocBus();
 
   BodyLink& body(BodyKey key);
-  WorldLink& world();
+  ServerLink& world();
   // publish() without the copy: the body reads `sense` in place, so it must outlive the body's
   // send of that tick. The engine senses and steps each body in turn, into one hot buffer.
   void lend(const Sense& sense);

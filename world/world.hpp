@@ -106,6 +106,7 @@ class World {
   const EventLog& events() const { return events_; }
   const ResourceField& resources() const { return field_; }
   const Layout& layout() const { return layout_; }
+  const Scenario& scenario() const { return scenario_; }
   std::vector<RobotView> robots() const;
   std::size_t robot_count() const;
   // Where depot j stands now (moving depots leave their layout site).

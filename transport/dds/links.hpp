@@ -17,7 +17,7 @@
 
 namespace swarm::transport::dds {
 
-enum class Mode { kLockstep, kRealtime };
+using transport::Mode;
 const char* mode_name(Mode m);
 
 struct LinkConfig {
@@ -172,7 +172,7 @@ class DdsBodyLink final : public BodyLink {
 
 // The world's link. Discovery: it probes every body's Sense topic until that body answers
 // with a probe Command, which proves both directions carry data.
-class DdsWorldLink final : public WorldLink {
+class DdsWorldLink final : public ServerLink {
  public:
   DdsWorldLink(const LinkConfig& config, std::vector<BodyKey> bodies);
   ~DdsWorldLink() override;
@@ -185,13 +185,15 @@ class DdsWorldLink final : public WorldLink {
   const std::set<BodyKey>& ready() const { return ready_; }
   void announce(const Clock& c);
   // Stores what arrived; returns bodies whose liveliness lapsed since the last call.
-  std::vector<BodyKey> poll();
+  std::vector<BodyKey> poll() override;
   void wait(std::chrono::microseconds timeout);
-  void on_data(std::function<void()> callback) { port_->set_data_callback(std::move(callback)); }
+  void on_data(std::function<void()> callback) override {
+    port_->set_data_callback(std::move(callback));
+  }
   // The newest command of `body`, whatever its tick (real-time mode).
-  const Command* latest(BodyKey body) const;
+  const Command* latest(BodyKey body) const override;
   // The tick the world is at: Commands stamped far from it are refused.
-  void set_tick(std::uint32_t tick) {
+  void set_tick(std::uint32_t tick) override {
     tick_ = tick;
     tick_started_[tick % tick_started_.size()] = std::chrono::steady_clock::now();
   }
@@ -199,12 +201,12 @@ class DdsWorldLink final : public WorldLink {
   const DurationHistogram& command_delay() const { return command_delay_; }
   // `body` is dead: the next writer to command, or to send a liveliness token, under its id
   // (its restarted or continued process) is bound.
-  void release(BodyKey body) {
+  void release(BodyKey body) override {
     commanders_.release(body);
     alive_.release(body);
   }
   // Liveliness tokens accepted from `body` so far: one more after a lapse means it is alive.
-  std::uint64_t tokens(BodyKey body) const {
+  std::uint64_t tokens(BodyKey body) const override {
     auto it = tokens_.find(body);
     return it == tokens_.end() ? 0 : it->second;
   }
