@@ -14,9 +14,17 @@
 namespace swarm::orchestrator {
 namespace fs = std::filesystem;
 
-std::string write_compose(const Scenario& scenario, const ComposeOptions& o,
-                          const std::string& dir) {
-  check(scenario);
+namespace {
+
+namespace dds = transport::dds;
+
+struct Service {
+  std::string name, ip;
+  dds::ProcessArgs args;
+};
+
+// The subnet's first three octets ("10.77.0."), once the options and the scenario are checked.
+std::string subnet_prefix(const Scenario& scenario, const ComposeOptions& o, const Layout& layout) {
   std::vector<std::string> problems;
   const auto slash = o.subnet.find('/');
   const std::string net = o.subnet.substr(0, slash);
@@ -27,19 +35,17 @@ std::string write_compose(const Scenario& scenario, const ComposeOptions& o,
   if (scenario.faults_size() > 0)
     problems.push_back(
         "faults: a compose run has no fault schedule; use docker kill/stop (or swarm launch)");
-  const Layout layout = make_layout(scenario);
   if (layout.robots.size() > 150 || layout.depots.size() > 80)
     problems.push_back(
         "robots.count / depots.count: a /24 network holds at most 150 robots and 80 depots");
   if (!problems.empty()) throw ScenarioError(problems);
-  const std::string prefix = net.substr(0, last_dot + 1);
+  return net.substr(0, last_dot + 1);
+}
 
-  namespace dds = transport::dds;
-  struct Service {
-    std::string name, ip;
-    dds::ProcessArgs args;
-  };
-  // What each container's process starts with; `slot` fixes its vendor in a mixed swarm.
+// The world at .10, depots from .20, robots from .100; `slot` (world, robots, depots) fixes each
+// one's vendor in a mixed swarm.
+std::vector<Service> plan_services(const ComposeOptions& o, const Layout& layout,
+                                   const std::string& prefix) {
   auto args_of = [&](dds::Role role, std::size_t slot) {
     auto a = dds::ProcessArgs::of(role);
     a.vendor = vendor_of(o.vendor, slot);
@@ -65,29 +71,48 @@ std::string write_compose(const Scenario& scenario, const ComposeOptions& o,
     depot.index = j;
     services.push_back({body_name(depot_key(j)), prefix + std::to_string(20 + j), depot});
   }
+  return services;
+}
 
-  const fs::path run = fs::path(dir) / "run";
-  fs::create_directories(run);
-  std::ofstream(run / "scenario.yaml") << to_yaml(with_effective_parameters(scenario));
+// Each container has one address and one participant; multicast does not cross a compose
+// network reliably, so discovery is unicast to every service's address.
+void write_dds_configs(const fs::path& run, const std::vector<Service>& services) {
   std::vector<std::string> peers;
   for (const auto& s : services) peers.push_back(s.ip);
   for (const auto& s : services) {
-    // Each container has one address and one participant; multicast does not cross a compose
-    // network reliably, so discovery is unicast to every service's address.
-    transport::dds::NetworkConfig cfg;
+    dds::NetworkConfig cfg;
     cfg.interface_address = s.ip;
     cfg.multicast = false;
     cfg.unicast_peers = peers;
     cfg.participants_per_host = 4;
     cfg.participants = static_cast<int>(services.size());
     fs::create_directories(run / "dds" / s.name);
-    transport::dds::write_config_files((run / "dds" / s.name).string(), cfg);
+    dds::write_config_files((run / "dds" / s.name).string(), cfg);
   }
+}
 
+void write_service(std::ostream& y, const Service& s, const ComposeOptions& o) {
+  y << "  " << s.name << ":\n"
+    << "    image: " << o.image << "\n"
+    << "    hostname: " << s.name << "\n"
+    << "    command: [\"" << dds::executable_of(s.args.role) << "\"";
+  for (const auto& a : s.args.to_argv()) y << ", \"" << a << "\"";
+  y << "]\n"
+    << "    environment:\n"
+    << "      FASTRTPS_DEFAULT_PROFILES_FILE: /run/swarm/dds/" << s.name << "/fastdds.xml\n"
+    << "      CYCLONEDDS_URI: file:///run/swarm/dds/" << s.name << "/cyclonedds.xml\n"
+    << "    volumes: [\"./run:/run/swarm\"]\n"
+    << "    networks:\n      swarm:\n        ipv4_address: " << s.ip << "\n"
+    << "    init: true\n"
+    << "    stop_grace_period: 5s\n"
+    << "    restart: \"no\"\n";
+}
+
+std::string compose_yaml(const Scenario& scenario, const ComposeOptions& o,
+                         const std::vector<Service>& services) {
   std::ostringstream y;
   y << "# Written by `swarm compose` for scenario '" << scenario.name() << "' (" << services.size()
-    << " services, vendor " << vendor_mix_name(o.vendor) << ", "
-    << transport::dds::mode_name(o.mode) << ").\n"
+    << " services, vendor " << vendor_mix_name(o.vendor) << ", " << dds::mode_name(o.mode) << ").\n"
     << "# Build the image first (docker/build-image.sh), then: docker-compose -f "
        "docker-compose.yml up\n"
     << "# The world writes run/result.json and run/events.log; docker/compose.md explains the "
@@ -96,26 +121,25 @@ std::string write_compose(const Scenario& scenario, const ComposeOptions& o,
     << "networks:\n  swarm:\n    driver: bridge\n    ipam:\n      config:\n        - subnet: "
     << o.subnet << "\n"
     << "services:\n";
-  for (const auto& s : services) {
-    y << "  " << s.name << ":\n"
-      << "    image: " << o.image << "\n"
-      << "    hostname: " << s.name << "\n"
-      << "    command: [\"" << dds::executable_of(s.args.role) << "\"";
-    for (const auto& a : s.args.to_argv()) y << ", \"" << a << "\"";
-    y << "]\n"
-      << "    environment:\n"
-      << "      FASTRTPS_DEFAULT_PROFILES_FILE: /run/swarm/dds/" << s.name << "/fastdds.xml\n"
-      << "      CYCLONEDDS_URI: file:///run/swarm/dds/" << s.name << "/cyclonedds.xml\n"
-      << "    volumes: [\"./run:/run/swarm\"]\n"
-      << "    networks:\n      swarm:\n        ipv4_address: " << s.ip << "\n"
-      << "    init: true\n"
-      << "    stop_grace_period: 5s\n"
-      << "    restart: \"no\"\n";
-  }
+  for (const auto& s : services) write_service(y, s, o);
+  return y.str();
+}
+
+}  // namespace
+
+std::string write_compose(const Scenario& scenario, const ComposeOptions& o,
+                          const std::string& dir) {
+  check(scenario);
+  const Layout layout = make_layout(scenario);
+  const auto services = plan_services(o, layout, subnet_prefix(scenario, o, layout));
+  const fs::path run = fs::path(dir) / "run";
+  fs::create_directories(run);
+  std::ofstream(run / "scenario.yaml") << to_yaml(with_effective_parameters(scenario));
+  write_dds_configs(run, services);
   const fs::path file = fs::path(dir) / "docker-compose.yml";
   std::ofstream out(file);
   if (!out) throw std::runtime_error("cannot write " + file.string());
-  out << y.str();
+  out << compose_yaml(scenario, o, services);
   return file.string();
 }
 

@@ -69,7 +69,8 @@ std::string csv_row(const RunResult& r) {
   std::string row;
   bool first = true;
   for (const char* f : kScalarFields) {
-    row += (first ? "" : ",") + csv_cell(j[f]);
+    if (!first) row += ',';
+    row += csv_cell(j[f]);
     first = false;
   }
   return row + "\n";

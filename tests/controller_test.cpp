@@ -193,7 +193,7 @@ TEST(Controller, AnInformedTripThatCannotArriveBecomesASearch) {
 // The clock starts at 1 as in ARGoS (timing.controller_clock_start), so the half seconds fall
 // on ticks 15, 31, ... of the world's clock; with 0, on 16, 32, ...
 TEST(Controller, TimedSearchStepsEndOnTheHalfSecondEvenWhenBlocked) {
-  for (const auto [timed, clock_start] : {std::pair{true, 1u}, {true, 0u}, {false, 1u}}) {
+  for (const auto& [timed, clock_start] : {std::pair{true, 1u}, {true, 0u}, {false, 1u}}) {
     RobotConfig cfg = config();
     cfg.timed_search_steps = timed;
     cfg.clock_start = clock_start;

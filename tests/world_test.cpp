@@ -474,8 +474,11 @@ TEST(Layout, ZonesGrowByLevelAndDepotsDockAtEachRim) {
       }
   }
   s.mutable_transport()->set_zone_radius_by_level(false);
-  for (const auto& d : make_layout(s).depots)
-    if (d.role != DepotRole::kDelivery) EXPECT_DOUBLE_EQ(d.radius, r);
+  for (const auto& d : make_layout(s).depots) {
+    if (d.role != DepotRole::kDelivery) {
+      EXPECT_DOUBLE_EQ(d.radius, r);
+    }
+  }
   EXPECT_DOUBLE_EQ(transport_dock_distance(s, 0.5) - transport_dock_distance(s, 0.2), 0.3);
 }
 
