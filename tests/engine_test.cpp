@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -73,29 +74,44 @@ TEST(Engine, EveryDistributionAndAlgorithmConservesResources) {
   EXPECT_EQ(r.metrics.resources_lost, 0u);
 }
 
-TEST(Engine, EveryShippedScenarioRunsAndConserves) {
-  for (const auto& e : std::filesystem::directory_iterator(SWARM_SOURCE_DIR "/scenarios")) {
-    if (e.path().extension() != ".yaml") continue;
-    Scenario s = load_scenario_file(e.path().string());
-    s.mutable_stop()->set_duration_s(20);
-    // Every algorithm on every shipped scenario (ch. 5 set 1 "works with every algorithm").
-    for (int k = 1; k < scenario::Algorithm_descriptor()->value_count(); ++k) {
-      const auto a =
-          static_cast<scenario::Algorithm>(scenario::Algorithm_descriptor()->value(k)->number());
-      s.set_algorithm(a);
-      SCOPED_TRACE(e.path().string() + " " + algorithm_name(a));
-      ASSERT_TRUE(validate(s).empty()) << validate(s)[0];
-      const auto r = run_in_process(s);
-      EXPECT_EQ(r.metrics.ticks, 640u) << e.path();
-      EXPECT_EQ(r.metrics.resources_lost + r.metrics.resources_duplicated, 0u) << e.path();
-      if (s.resources().replenish()) {  // one new resource per pickup
-        EXPECT_GE(r.metrics.resources_placed, s.resources().count()) << e.path();
-      } else {
-        EXPECT_EQ(r.metrics.resources_placed, s.resources().count()) << e.path();
-      }
+std::vector<std::string> shipped_scenarios() {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(SWARM_SOURCE_DIR "/scenarios"))
+    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// One test per shipped scenario (each with its own time limit, run in parallel by ctest).
+class EveryShippedScenario : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryShippedScenario, RunsAndConservesWithEveryAlgorithm) {
+  Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/" + GetParam() + ".yaml");
+  s.mutable_stop()->set_duration_s(20);
+  // Every algorithm on every shipped scenario (ch. 5 set 1 "works with every algorithm").
+  for (int k = 1; k < scenario::Algorithm_descriptor()->value_count(); ++k) {
+    const auto a =
+        static_cast<scenario::Algorithm>(scenario::Algorithm_descriptor()->value(k)->number());
+    s.set_algorithm(a);
+    SCOPED_TRACE(GetParam() + " " + algorithm_name(a));
+    ASSERT_TRUE(validate(s).empty()) << validate(s)[0];
+    const auto r = run_in_process(s);
+    EXPECT_EQ(r.metrics.ticks, 640u);
+    EXPECT_EQ(r.metrics.resources_lost + r.metrics.resources_duplicated, 0u);
+    if (s.resources().replenish()) {  // one new resource per pickup
+      EXPECT_GE(r.metrics.resources_placed, s.resources().count());
+    } else {
+      EXPECT_EQ(r.metrics.resources_placed, s.resources().count());
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Engine, EveryShippedScenario, ::testing::ValuesIn(shipped_scenarios()),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
 
 TEST(Engine, PheromonesLiveAtTheDepotNearestToWhatTheyMark) {
   // Always lay (lambda_lp = 0) and decay slowly: every depot's list is non-trivial. A robot
