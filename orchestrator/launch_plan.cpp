@@ -117,6 +117,8 @@ DdsConfig scoped_config(const LaunchPlan& p, const dds::NetworkConfig& net, cons
     cfg.fast_peer_indices.emplace();
     for (int i = 0; i <= depots; ++i)
       if (i != index) cfg.fast_peer_indices->push_back(i);
+  } else {
+    cfg.announce_s = dds::kLeafAnnounceS;  // no hub announces to it: it must repeat itself
   }
   return {p.run_dir + "/dds/" + c.name, cfg};
 }

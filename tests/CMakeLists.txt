@@ -41,6 +41,11 @@ add_executable(qos_test qos_test.cpp)
 target_link_libraries(qos_test PRIVATE swarm_dds GTest::gtest GTest::gtest_main)
 gtest_discover_tests(qos_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE LABELS dds)
 
+# A robot that announced itself before its hub listened is still discovered (two processes).
+add_executable(late_hub_test late_hub_test.cpp)
+target_link_libraries(late_hub_test PRIVATE swarm_dds GTest::gtest GTest::gtest_main)
+gtest_discover_tests(late_hub_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE LABELS dds)
+
 # The DDS links' pure decisions (no participants).
 add_executable(links_test links_test.cpp)
 target_link_libraries(links_test PRIVATE swarm_dds GTest::gtest GTest::gtest_main)

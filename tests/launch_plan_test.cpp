@@ -91,8 +91,12 @@ TEST(LaunchPlan, RoleScopedPeersAndHubOnlyFastDdsPeerLists) {
     for (int i : *net_of(p, hub).fast_peer_indices) EXPECT_LE(i, 2) << hub;
   }
   EXPECT_EQ(*net_of(p, "depot-0").fast_peer_indices, (std::vector<int>{0, 2}));
-  for (const char* leaf : {"robot-0", "robot-7", "rogue"})
+  for (const char* leaf : {"robot-0", "robot-7", "rogue"}) {
     EXPECT_FALSE(net_of(p, leaf).fast_peer_indices) << leaf;
+    // No hub announces to a leaf: it repeats itself often, in case its first went unheard.
+    EXPECT_EQ(net_of(p, leaf).announce_s, dds::kLeafAnnounceS) << leaf;
+  }
+  EXPECT_EQ(net_of(p, "world").announce_s, 0);
   EXPECT_EQ(named(p, "robot-3").args.domain, p.domain);
   EXPECT_EQ(net_of(p, "robot-3").domain, p.domain);
 }

@@ -49,7 +49,11 @@ std::string fast_profile_xml(const NetworkConfig& net) {
   const bool large = net.participants > kSlowHeartbeatParticipants;
   x << "        <builtin>\n          <discovery_config>\n"
     << "            <leaseDuration><sec>" << (large ? 120 : 20) << "</sec></leaseDuration>\n"
-    << "            <leaseAnnouncement><sec>" << (large ? 20 : 3) << "</sec></leaseAnnouncement>\n"
+    << "            <leaseAnnouncement><sec>"
+    << (net.announce_s > 0 ? net.announce_s
+        : large            ? 20
+                           : 3)
+    << "</sec></leaseAnnouncement>\n"
     << "          </discovery_config>\n";
   if (!net.multicast) {
     x << "          <avoid_builtin_multicast>true</avoid_builtin_multicast>\n";
@@ -102,7 +106,10 @@ std::string cyclone_config_xml(const NetworkConfig& net) {
            interval): 60 s between them in swarms of more than 64. -->
       <LeaseDuration>120 s</LeaseDuration>
       <SPDPInterval>)"
-    << (net.participants > kSlowHeartbeatParticipants ? 60 : 20) << R"( s</SPDPInterval>
+    << (net.announce_s > 0                              ? net.announce_s
+        : net.participants > kSlowHeartbeatParticipants ? 60
+                                                        : 20)
+    << R"( s</SPDPInterval>
       <ParticipantIndex>)"
     << (net.participant_index >= 0 ? "0" : "auto") << R"(</ParticipantIndex>
       <MaxAutoParticipantIndex>)"

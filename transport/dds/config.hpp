@@ -9,6 +9,8 @@
 namespace swarm::transport::dds {
 
 inline constexpr int kSlowHeartbeatParticipants = 64;
+// A leaf's announcement period, s: see NetworkConfig::announce_s.
+inline constexpr int kLeafAnnounceS = 2;
 
 struct NetworkConfig {
   std::string interface_address = "127.0.0.1";  // the only interface DDS may use
@@ -32,6 +34,12 @@ struct NetworkConfig {
   // every 70 ms until it does: hubs that announced to 200 robots were flooded by them (3.4 of 4.8
   // million datagrams dropped at full sockets in the first minute). Hubs then name only hubs.
   std::optional<std::vector<int>> fast_peer_indices;
+  // > 0: this participant repeats its announcement every `announce_s` seconds, whatever the
+  // swarm's size. For leaves (robots, the rogue), which announce only to hubs: a Fast DDS hub
+  // names only hubs, so a leaf's announcement sent before the hub listened is lost, and nothing
+  // moves until the next one (20 s, 60 s in large swarms, before). Its cost is leaves x hubs
+  // datagrams per period.
+  int announce_s = 0;
   // Participants in the whole swarm. Beyond kSlowHeartbeatParticipants, Cyclone's writers
   // heartbeat every second instead of every 100 ms: discovery of a hundred participants otherwise
   // drowns in heartbeats, at the cost of slower repair of a lost sample (liveliness leases under

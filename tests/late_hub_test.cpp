@@ -1,0 +1,111 @@
+// Discovery must not depend on an early announcement being heard (issue 31): a robot that
+// announced itself before its hub listened is still found within seconds, though Fast DDS hubs
+// announce only to hubs. Real participants in two processes, each with its own configuration.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <thread>
+
+#include "transport/dds/config.hpp"
+#include "transport/dds/port.hpp"
+
+namespace swarm::transport::dds {
+namespace {
+
+using SteadyClock = std::chrono::steady_clock;
+constexpr int kDomain = 50;  // no other test uses it
+
+// The robot (index 3, naming the hub) and the hub (index 0) as a role-scoped launch writes them.
+NetworkConfig role(int index) {
+  NetworkConfig net;
+  net.multicast = false;
+  net.participant_index = index;
+  net.domain = kDomain;
+  net.participants = 4;
+  if (index == 0) {
+    net.peer_indices = {1, 2, 3};
+    net.fast_peer_indices = std::vector<int>{1};  // a Fast DDS hub names only hubs (depot-0 at 1)
+  } else {
+    net.peer_indices = {0};
+    net.announce_s = kLeafAnnounceS;
+  }
+  return net;
+}
+
+// In a child: a participant of `vendor` with `net`'s configuration; the hub exits 0 once it has
+// matched the robot's Pose writer (1 after `limit_s`), the robot lives until killed.
+[[noreturn]] void participant(Vendor vendor, const NetworkConfig& net, double limit_s) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("swarm-late-hub-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  export_config(write_config_files(dir.string(), net));
+  PortSpec spec;
+  spec.vendor = vendor;
+  spec.domain = kDomain;
+  const bool hub = net.participant_index == 0;
+  spec.name = hub ? "hub" : "robot";
+  (hub ? spec.read_pose : spec.write_pose) = true;
+  auto port = make_port(spec);
+  std::filesystem::remove_all(dir);
+  const auto t0 = SteadyClock::now();
+  while (std::chrono::duration<double>(SteadyClock::now() - t0).count() < limit_s) {
+    if (hub && port->status().matched_writers > 0) std::_Exit(0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::_Exit(hub ? 1 : 0);
+}
+
+pid_t start(Vendor vendor, const NetworkConfig& net, double limit_s) {
+  const pid_t pid = fork();
+  if (pid == 0) participant(vendor, net, limit_s);
+  return pid;
+}
+
+// Seconds from the hub's start to its match with a robot that started (and announced) 3 s
+// earlier; a negative value: no match within 20 s.
+double late_hub_match_s(Vendor robot_vendor, Vendor hub_vendor) {
+  const pid_t robot = start(robot_vendor, role(3), 40);
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  const auto t0 = SteadyClock::now();
+  const pid_t hub = start(hub_vendor, role(0), 20);
+  int status = 0;
+  waitpid(hub, &status, 0);
+  const double s = std::chrono::duration<double>(SteadyClock::now() - t0).count();
+  kill(robot, SIGKILL);
+  waitpid(robot, nullptr, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? s : -1;
+}
+
+// What the launcher's role-scoped discovery writes: a robot repeats its announcement every
+// kLeafAnnounceS, whatever the swarm's size; hubs keep the slow period of large swarms.
+TEST(LateHub, LeavesAnnounceOftenHubsSlowly) {
+  NetworkConfig leaf = role(3), hub = role(0);
+  leaf.participants = hub.participants = 200;
+  const std::string often = std::to_string(kLeafAnnounceS);
+  EXPECT_NE(cyclone_config_xml(leaf).find("<SPDPInterval>" + often + " s</SPDPInterval>"),
+            std::string::npos);
+  EXPECT_NE(fast_profile_xml(leaf).find("<leaseAnnouncement><sec>" + often + "</sec>"),
+            std::string::npos);
+  EXPECT_NE(cyclone_config_xml(hub).find("<SPDPInterval>60 s</SPDPInterval>"), std::string::npos);
+  EXPECT_NE(fast_profile_xml(hub).find("<leaseAnnouncement><sec>20</sec>"), std::string::npos);
+}
+
+TEST(LateHub, CycloneRobotFoundByALateFastDdsHub) {
+  const double s = late_hub_match_s(Vendor::kCyclone, Vendor::kFast);
+  EXPECT_GE(s, 0) << "no match within 20 s";
+  EXPECT_LT(s, kLeafAnnounceS + 3.0);
+}
+
+TEST(LateHub, FastDdsRobotFoundByALateFastDdsHub) {
+  const double s = late_hub_match_s(Vendor::kFast, Vendor::kFast);
+  EXPECT_GE(s, 0) << "no match within 20 s";
+  EXPECT_LT(s, kLeafAnnounceS + 3.0);
+}
+
+}  // namespace
+}  // namespace swarm::transport::dds
