@@ -118,7 +118,7 @@ DdsConfig scoped_config(const LaunchPlan& p, const dds::NetworkConfig& net, cons
     for (int i = 0; i <= depots; ++i)
       if (i != index) cfg.fast_peer_indices->push_back(i);
   } else {
-    cfg.announce_s = dds::kLeafAnnounceS;  // no hub announces to it: it must repeat itself
+    cfg.announce_s = dds::leaf_announce_s(processes);  // no hub announces to it: it repeats
   }
   return {p.run_dir + "/dds/" + c.name, cfg};
 }

@@ -32,7 +32,7 @@ NetworkConfig role(int index) {
     net.fast_peer_indices = std::vector<int>{1};  // a Fast DDS hub names only hubs (depot-0 at 1)
   } else {
     net.peer_indices = {0};
-    net.announce_s = kLeafAnnounceS;
+    net.announce_s = leaf_announce_s(net.participants);
   }
   return net;
 }
@@ -81,16 +81,16 @@ double late_hub_match_s(Vendor robot_vendor, Vendor hub_vendor) {
   return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? s : -1;
 }
 
-// What the launcher's role-scoped discovery writes: a robot repeats its announcement every
-// kLeafAnnounceS, whatever the swarm's size; hubs keep the slow period of large swarms.
+// What the launcher's role-scoped discovery writes: a robot repeats its announcement every 2 s
+// (5 s beyond 64 participants); hubs keep the slow periods.
 TEST(LateHub, LeavesAnnounceOftenHubsSlowly) {
   NetworkConfig leaf = role(3), hub = role(0);
+  EXPECT_NE(cyclone_config_xml(leaf).find("<SPDPInterval>2 s</SPDPInterval>"), std::string::npos);
+  EXPECT_NE(fast_profile_xml(leaf).find("<leaseAnnouncement><sec>2</sec>"), std::string::npos);
   leaf.participants = hub.participants = 200;
-  const std::string often = std::to_string(kLeafAnnounceS);
-  EXPECT_NE(cyclone_config_xml(leaf).find("<SPDPInterval>" + often + " s</SPDPInterval>"),
-            std::string::npos);
-  EXPECT_NE(fast_profile_xml(leaf).find("<leaseAnnouncement><sec>" + often + "</sec>"),
-            std::string::npos);
+  leaf.announce_s = leaf_announce_s(leaf.participants);
+  EXPECT_NE(cyclone_config_xml(leaf).find("<SPDPInterval>5 s</SPDPInterval>"), std::string::npos);
+  EXPECT_NE(fast_profile_xml(leaf).find("<leaseAnnouncement><sec>5</sec>"), std::string::npos);
   EXPECT_NE(cyclone_config_xml(hub).find("<SPDPInterval>60 s</SPDPInterval>"), std::string::npos);
   EXPECT_NE(fast_profile_xml(hub).find("<leaseAnnouncement><sec>20</sec>"), std::string::npos);
 }
@@ -98,13 +98,13 @@ TEST(LateHub, LeavesAnnounceOftenHubsSlowly) {
 TEST(LateHub, CycloneRobotFoundByALateFastDdsHub) {
   const double s = late_hub_match_s(Vendor::kCyclone, Vendor::kFast);
   EXPECT_GE(s, 0) << "no match within 20 s";
-  EXPECT_LT(s, kLeafAnnounceS + 3.0);
+  EXPECT_LT(s, 5.0);
 }
 
 TEST(LateHub, FastDdsRobotFoundByALateFastDdsHub) {
   const double s = late_hub_match_s(Vendor::kFast, Vendor::kFast);
   EXPECT_GE(s, 0) << "no match within 20 s";
-  EXPECT_LT(s, kLeafAnnounceS + 3.0);
+  EXPECT_LT(s, 5.0);
 }
 
 }  // namespace

@@ -94,7 +94,7 @@ TEST(LaunchPlan, RoleScopedPeersAndHubOnlyFastDdsPeerLists) {
   for (const char* leaf : {"robot-0", "robot-7", "rogue"}) {
     EXPECT_FALSE(net_of(p, leaf).fast_peer_indices) << leaf;
     // No hub announces to a leaf: it repeats itself often, in case its first went unheard.
-    EXPECT_EQ(net_of(p, leaf).announce_s, dds::kLeafAnnounceS) << leaf;
+    EXPECT_EQ(net_of(p, leaf).announce_s, 2) << leaf;
   }
   EXPECT_EQ(net_of(p, "world").announce_s, 0);
   EXPECT_EQ(named(p, "robot-3").args.domain, p.domain);

@@ -9,8 +9,11 @@
 namespace swarm::transport::dds {
 
 inline constexpr int kSlowHeartbeatParticipants = 64;
-// A leaf's announcement period, s: see NetworkConfig::announce_s.
-inline constexpr int kLeafAnnounceS = 2;
+// A leaf's announcement period, s (NetworkConfig::announce_s): 2 s, and 5 s in swarms of more
+// than kSlowHeartbeatParticipants, where 200 robots x 17 hubs would send 1,700 a second at 2 s.
+inline int leaf_announce_s(int participants) {
+  return participants > kSlowHeartbeatParticipants ? 5 : 2;
+}
 
 struct NetworkConfig {
   std::string interface_address = "127.0.0.1";  // the only interface DDS may use
