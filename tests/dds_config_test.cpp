@@ -119,6 +119,10 @@ TEST(DdsConfig, FastDdsHubNamesOnlyHubs) {
     EXPECT_FALSE(named(fast, i, "<port>", "</port>")) << i;
     EXPECT_TRUE(named(cyc, i, ":", "\"")) << i;
   }
+  // A hub with no other hub: never an empty initialPeersList (config.cpp says why).
+  net.fast_peer_indices = std::vector<int>{};
+  const std::string alone = fast_profile_xml(net);
+  for (int i : {0, 2, 3, 40, 41}) EXPECT_TRUE(named(alone, i, "<port>", "</port>")) << i;
 }
 
 }  // namespace

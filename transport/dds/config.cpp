@@ -59,7 +59,11 @@ std::string fast_profile_xml(const NetworkConfig& net) {
     x << "          <avoid_builtin_multicast>true</avoid_builtin_multicast>\n";
     x << "          <initialPeersList>\n";
     if (net.participant_index >= 0)
-      for (int i : net.fast_peer_indices ? *net.fast_peer_indices : net.peer_indices)
+      // With an empty list a Fast DDS 2.9 hub was seen to match nothing and to leave shared
+      // memory files (its default transports: the profile was not applied): a hub with no
+      // other hub names everyone.
+      for (int i : net.fast_peer_indices && !net.fast_peer_indices->empty() ? *net.fast_peer_indices
+                                                                            : net.peer_indices)
         x << "            <locator><udpv4><address>" << net.interface_address << "</address><port>"
           << discovery_port(net, net.domain, i) << "</port></udpv4></locator>\n";
     else
