@@ -35,7 +35,6 @@ class FaultDriver {
 
   // Faults not applied yet (due after the run ended, or still waiting for a carrier).
   std::size_t pending() const { return waiting_.size(); }
-  const std::vector<FaultEvent>& schedule() const { return schedule_; }
 
  private:
   bool due(const FaultEvent& f, double tick) const;

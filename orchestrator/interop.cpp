@@ -255,19 +255,11 @@ void publish_once(dds::Port& port, const std::string& type) {
 
 std::atomic<bool> g_peer_stop{false};
 
-std::string self_exe() {
-  char buf[4096];
-  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) throw std::runtime_error("cannot find this executable");
-  buf[n] = '\0';
-  return buf;
-}
-
 ProcessSpec peer_spec(const InteropCase& c, int domain, double seconds) {
   InteropPeerArgs a{c.pub, c.type, domain, seconds, c.incompatible};
   ProcessSpec spec;
   spec.name = "interop-peer";
-  spec.argv = {self_exe()};
+  spec.argv = {this_executable()};
   for (auto& x : a.to_argv()) spec.argv.push_back(x);
   return spec;  // its output: the terminal's
 }

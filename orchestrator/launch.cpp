@@ -46,14 +46,6 @@ double seconds_since(SteadyClock::time_point t) {
   return std::chrono::duration<double>(SteadyClock::now() - t).count();
 }
 
-std::string self_dir() {
-  char buf[4096];
-  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) throw std::runtime_error("cannot find this executable's folder");
-  buf[n] = '\0';
-  return fs::path(buf).parent_path().string();
-}
-
 // SIGKILL, SIGTERM, SIGINT and SIGHUP are what kill(1), docker kill and chaos tools send: a death
 // the run survives (a body that caught TERM or INT left in order with NodeExit::kStopped). Any
 // other end (a crash signal, another exit status) is a failure of the program.
@@ -249,7 +241,7 @@ class LaunchRun {
   const LaunchPlan& plan_;
   std::vector<std::vector<std::string>> envs_;
   Netns* hosts_;
-  std::string bin_ = self_dir();
+  std::string bin_ = fs::path(this_executable()).parent_path().string();
   Supervisor sup_;
   shm::Ledger shm_;  // what is in /dev/shm now is not the swarm's
   int clock_write_ = -1;

@@ -70,6 +70,14 @@ std::string describe_status(int status) {
   return "status " + std::to_string(status);
 }
 
+std::string this_executable() {
+  char buf[4096];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) throw std::runtime_error("cannot find this executable");
+  buf[n] = '\0';
+  return buf;
+}
+
 Supervisor::~Supervisor() {
   if (!torn_down_) teardown(std::chrono::milliseconds(0));
 }

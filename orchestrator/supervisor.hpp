@@ -70,5 +70,7 @@ class Supervisor {
 
 // How a process ended, for people: "exit 2", "signal Killed".
 std::string describe_status(int status);
+// This program's executable (/proc/self/exe): the launcher starts its processes from its folder.
+std::string this_executable();
 
 }  // namespace swarm::orchestrator
