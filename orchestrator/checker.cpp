@@ -1,3 +1,4 @@
+// The history checker as a replay of the event log, one method per kind of line (checker.hpp).
 #include "orchestrator/checker.hpp"
 
 #include <algorithm>
