@@ -14,28 +14,26 @@ bool FaultDriver::due(const FaultEvent& f, double tick) const {
   return f.at_s * hz_ <= tick + 1e-9;
 }
 
+// Compacts waiting_ in place: what stays (not due, or no carrier yet) keeps its order.
 std::size_t FaultDriver::apply_due(double tick, FaultSubject& subject) {
-  std::size_t applied = 0;
-  std::vector<std::size_t> still;
-  for (std::size_t k = 0; k < waiting_.size(); ++k) {
+  std::size_t kept = 0, k = 0;
+  for (; k < waiting_.size() && due(schedule_[waiting_[k]], tick); ++k) {
     FaultEvent f = schedule_[waiting_[k]];
-    if (!due(f, tick)) {  // sorted by time: nothing after it is due either
-      still.insert(still.end(), waiting_.begin() + static_cast<std::ptrdiff_t>(k), waiting_.end());
-      break;
-    }
     if (f.target.kind == FaultTarget::kRobot && f.target.index == FaultTarget::kCarrying) {
       const auto carrier = resolve_carrying(subject.carrying(),
                                             [&](std::uint32_t i) { return subject.may_fault(i); });
       if (!carrier) {
-        still.push_back(waiting_[k]);
+        waiting_[kept++] = waiting_[k];
         continue;
       }
       f.target.index = *carrier;
     }
     subject.apply(f, tick);
-    ++applied;
   }
-  waiting_ = std::move(still);
+  const std::size_t applied = k - kept;
+  // Sorted by time: nothing after the first fault not due is due either.
+  waiting_.erase(waiting_.begin() + static_cast<std::ptrdiff_t>(kept),
+                 waiting_.begin() + static_cast<std::ptrdiff_t>(k));
   return applied;
 }
 

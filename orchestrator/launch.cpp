@@ -91,9 +91,7 @@ Machine this_machine(const std::string& run_dir) {
   Machine m;
   m.run_dir = run_dir;
   m.pid = static_cast<int>(getpid());
-  m.taken_port = [](const dds::NetworkConfig& net, int domain, int processes) {
-    return dds::taken_port(net, domain, processes);
-  };
+  m.taken_port = dds::taken_port;
   int high = 0;
   std::ifstream("/proc/sys/net/ipv4/ip_local_port_range") >> m.ephemeral_low >> high;
   return m;
@@ -142,9 +140,8 @@ class ProcessFaults final : public FaultSubject {
   std::string on_network(const FaultEvent& f, const std::string& name);
   std::string on_process(const FaultEvent& f, const std::string& name);
   int host_of(const std::string& name) const {
-    for (const auto& c : plan_.children)
-      if (c.name == name) return c.host;
-    return plan_.rogue && plan_.rogue->name == name ? plan_.rogue->host : -1;
+    const ChildPlan* c = plan_.find(name);
+    return c != nullptr ? c->host : -1;
   }
 
   const LaunchPlan& plan_;
@@ -235,6 +232,7 @@ class LaunchRun {
   void on_exit(const std::string& name, int status);
   bool ended();  // the world is done and its bodies have left (or had 10 s to)
   void sample();
+  void observe_shm();
 
   const Scenario& s_;
   const LaunchOptions& o_;
@@ -329,9 +327,13 @@ bool LaunchRun::ended() {
 
 void LaunchRun::sample() {
   sup_.sample_memory();
-  if (samples_++ % 4 == 0)  // every 2 s: a shared segment lives as long as its participant
-    for (const auto& p : sup_.processes())
-      if (p.running) shm_.observe(p.pid);
+  if (samples_++ % 4 == 0) observe_shm();  // every 2 s: a segment lives as its participant
+}
+
+// What /dev/shm entries the swarm's running processes hold now are the swarm's.
+void LaunchRun::observe_shm() {
+  for (const auto& p : sup_.processes())
+    if (p.running) shm_.observe(p.pid);
 }
 
 // Reap, start the rogue once the clock runs, apply what faults are due, sample memory.
@@ -362,8 +364,7 @@ void LaunchRun::watch() {
 // TERM (each process deletes its participant), then KILL whatever is left; then the swarm's
 // shared memory, and only the swarm's.
 void LaunchRun::stop() {
-  for (const auto& p : sup_.processes())
-    if (p.running) shm_.observe(p.pid);
+  observe_shm();
   clock_.close();
   sup_.teardown(std::chrono::seconds(5));
   orphans_ = sup_.orphans();
@@ -377,10 +378,7 @@ void add_launch_fields(nlohmann::json& result, const LaunchPlan& plan, const Lau
   double world_mib = 0, body_sum = 0;
   std::vector<double> bodies_mib;
   for (const auto& p : sup.processes()) {
-    const ChildPlan* c = p.spec.name == "rogue" ? &*plan.rogue : nullptr;
-    for (const auto& k : plan.children)
-      if (k.name == p.spec.name) c = &k;
-    ++per_vendor[dds::vendor_name(c->args.vendor)];
+    ++per_vendor[dds::vendor_name(plan.find(p.spec.name)->args.vendor)];
     if (p.spec.name == "world") {
       world_mib = p.max_rss_mib;
     } else {

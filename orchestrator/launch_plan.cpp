@@ -193,6 +193,12 @@ void plan_configs(LaunchPlan& p, const LaunchOptions& o, const dds::NetworkConfi
 
 }  // namespace
 
+const ChildPlan* LaunchPlan::find(const std::string& name) const {
+  for (const auto& c : children)
+    if (c.name == name) return &c;
+  return rogue && rogue->name == name ? &*rogue : nullptr;
+}
+
 LaunchPlan plan_launch(const Scenario& s, const LaunchOptions& o, const Machine& m) {
   check(s);
   const Layout layout = make_layout(s);

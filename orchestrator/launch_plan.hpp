@@ -55,6 +55,9 @@ struct LaunchPlan {
   std::optional<ChildPlan> rogue;   // started once the world's clock runs
   std::vector<FaultEvent> faults;
   std::vector<std::string> warnings;  // to log: allowed, but likely to hurt
+
+  // The child named `name` (the rogue's too), or nullptr.
+  const ChildPlan* find(const std::string& name) const;
 };
 
 // Throws ScenarioError naming every option or fault that cannot be launched.

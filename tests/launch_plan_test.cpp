@@ -34,9 +34,7 @@ Machine machine() {
 }
 
 const ChildPlan& named(const LaunchPlan& p, const std::string& name) {
-  for (const auto& c : p.children)
-    if (c.name == name) return c;
-  if (p.rogue && p.rogue->name == name) return *p.rogue;
+  if (const ChildPlan* c = p.find(name)) return *c;
   throw std::runtime_error("no child " + name);
 }
 
@@ -193,7 +191,7 @@ TEST(Supervisor, StartsSignalsReapsAndRestartsRealProcesses) {
   EXPECT_EQ(exits[0].name, "a");
   EXPECT_EQ(describe_status(exits[0].status), "exit 7");  // its environment arrived
   const pid_t first = sup.find("b")->pid;
-  EXPECT_EQ(sup.restart("b").pid != first, true);
+  EXPECT_NE(sup.restart("b").pid, first);
   EXPECT_EQ(sup.find("b")->restarts, 1);
   EXPECT_TRUE(sup.signal("b", SIGKILL));
   exits = reap_all(sup, 1);
