@@ -84,6 +84,7 @@ RobotConfig robot_config(const Scenario& s) {
   c.clock_start = s.timing().controller_clock_start();
   c.timed_search_steps = r.search_steps() == scenario::TIMED;
   c.informed_trip_patience = r.informed_trip_patience();
+  c.search_step_patience = r.search_step_patience();
   const auto half_second = static_cast<std::uint32_t>(std::lround(0.5 * c.tick_rate_hz));
   c.search_period_ticks = std::max<std::uint32_t>(1, half_second);
   c.reply_timeout_ticks = std::max<std::uint32_t>(
@@ -153,18 +154,19 @@ void CpfaController::depart_informed(const Vec2& goal) {
   phase_ = Phase::kDeparting;
   informed_trip_ = true;
   target_ = config_.forage_area.clamp(goal);
-  trip_deadline_.reset();
-  if (config_.informed_trip_patience > 0) {
-    // A half turn on the spot and the straight drive, times the patience.
-    const double straight_s = std::sqrt(distance_sq(pos_, target_)) / config_.forward_speed +
-                              kPi / config_.rotation_speed;
-    const double patience_s = config_.informed_trip_patience * straight_s;
-    trip_deadline_ =
-        tick_ + static_cast<std::uint32_t>(std::ceil(patience_s * config_.tick_rate_hz));
-  }
+  trip_deadline_ = deadline(target_, config_.informed_trip_patience);
   ++goal_seq_;
   goal_remembered_ = true;  // the world applies the odometry error of ch. 5.6.1 to this trip
   has_fidelity_ = false;    // a remembered place is used once; a new find sets a new one
+}
+
+std::optional<std::uint32_t> CpfaController::deadline(const Vec2& goal, double patience) const {
+  if (patience <= 0) return std::nullopt;
+  // A half turn on the spot and the straight drive, times the patience.
+  const double straight_s =
+      std::sqrt(distance_sq(pos_, goal)) / config_.forward_speed + kPi / config_.rotation_speed;
+  return tick_ +
+         static_cast<std::uint32_t>(std::ceil(patience * straight_s * config_.tick_rate_hz));
 }
 
 void CpfaController::begin_search(bool informed) {
@@ -192,6 +194,7 @@ void CpfaController::next_search_step() {
     next = pos_ + config_.search_step * unit(theta);
   }
   step_target_ = config_.forage_area.clamp(next);
+  step_deadline_ = deadline(step_target_, config_.search_step_patience);
   step_active_ = true;
   ++search_steps_;
 }
@@ -265,11 +268,13 @@ bool CpfaController::searching(const Sense& s, Command& cmd, Motion& m) {
 
 bool CpfaController::step_done() const {
   const double d = std::sqrt(distance_sq(pos_, step_target_));
-  if (!config_.timed_search_steps) return d <= config_.target_tolerance;
+  const bool overdue = step_deadline_ && tick_ >= *step_deadline_;  // a crowd holds its end
+  if (!config_.timed_search_steps) return overdue || d <= config_.target_tolerance;
   // The research code's Searching() runs every half second and, uninformed, compares the squared
   // distance with the tolerance: every step ends on its next half second, even if blocked.
   if ((tick_ + config_.clock_start) % config_.search_period_ticks != 0) return false;
-  return d <= (informed_search_ ? config_.target_tolerance : std::sqrt(config_.target_tolerance));
+  return overdue ||
+         d <= (informed_search_ ? config_.target_tolerance : std::sqrt(config_.target_tolerance));
 }
 
 bool CpfaController::surveying(Motion& m) {

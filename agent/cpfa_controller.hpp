@@ -61,6 +61,8 @@ class CpfaController {
   }
   Motion drive_to(const Vec2& target) const;
   Motion rotate(double& remaining) const;
+  // `patience` times the straight travel to `goal` from here, as a tick; none for 0.
+  std::optional<std::uint32_t> deadline(const Vec2& goal, double patience) const;
 
   // Phase handlers return false when they changed phase and the tick must be re-dispatched.
   bool departing(Motion& m);
@@ -104,6 +106,7 @@ class CpfaController {
   std::uint32_t search_steps_ = 0;
   bool step_active_ = false;
   Vec2 step_target_{0, 0};
+  std::optional<std::uint32_t> step_deadline_;  // when a search step gives up arriving
 
   bool has_fidelity_ = false;  // l_f: where the last resource was found
   Vec2 fidelity_{0, 0};

@@ -31,6 +31,7 @@ struct RobotConfig {
   std::uint32_t clock_start = 1;                // the periodic checks' clock on the first tick
   bool timed_search_steps = false;              // robots.search_steps: timed
   double informed_trip_patience = 0;            // x the straight travel time; 0: no limit
+  double search_step_patience = 0;              // the same for a search step
   std::uint32_t search_period_ticks = 16;       // timed: steps are chosen on these ticks (0.5 s)
   bool informed_clock_in_steps = false;         // eq. 5.2's t: seconds (false) or search steps
   InformedTurn informed_turn = InformedTurn::kEq52;

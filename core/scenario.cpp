@@ -314,6 +314,7 @@ Scenario default_scenario() {
   r->set_avoidance_delay_max_s(1);
   r->set_search_steps(scenario::TIMED);
   r->set_informed_trip_patience(3);  // ours: the research code never gives up
+  r->set_search_step_patience(0);    // the research code; ch. 4 scenarios: 3 (ours)
   auto* d = s.mutable_depots();
   d->set_count(4);
   d->set_radius_m(0.25);
@@ -782,6 +783,7 @@ std::vector<std::string> validate(const Scenario& s) {
        "must be above 0 and below 180");
   non_negative(r.avoidance_delay_min_s(), "robots.avoidance_delay_min_s");
   non_negative(r.informed_trip_patience(), "robots.informed_trip_patience");
+  non_negative(r.search_step_patience(), "robots.search_step_patience");
   non_negative(r.start_square_m(), "robots.start_square_m");
   non_negative(r.central_start_square_m(), "robots.central_start_square_m");
   need(r.start_square_m() < std::min(a.width_m(), a.height_m()), "robots.start_square_m",

@@ -4,8 +4,9 @@ name: ch4-scalability-r64
 algorithm: mpfa_static
 arena: {width_m: 15, height_m: 15}
 # No chapter 4 code was found (docs/model.md): the chapter 5 code's collision rule and search
-# steps, its nearest known relative.
-robots: {count: 64}
+# steps, its nearest known relative; and ours where those rules let a crowd hold a robot for
+# good: a search step ends after 3 x its straight travel time (ch. 5 code: only on arrival).
+robots: {count: 64, search_step_patience: 3}
 depots: {count: 4, radius_m: 0.25, placement: uniform}
 resources: {distribution: partially_clustered, count: 1024, radius_m: 0.05}
 stop: {duration_s: 450}

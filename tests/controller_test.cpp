@@ -187,6 +187,34 @@ TEST(Controller, AnInformedTripThatCannotArriveBecomesASearch) {
   }
 }
 
+// Shoved 0.5 m off its step's end by a crowd, a searching robot takes its next step after
+// `search_step_patience` times the step's straight travel (a half turn and 0.08 m), on the next
+// half second with timed steps; with 0 (the research code) it keeps heading for that end.
+TEST(Controller, ASearchStepACrowdHoldsEndsAfterThePatience) {
+  for (const auto& [timed, patience] : {std::pair{true, 3.0}, {false, 3.0}, {true, 0.0}}) {
+    RobotConfig cfg = config();
+    cfg.timed_search_steps = timed;
+    cfg.search_step_patience = patience;
+    Driver d = make(1.0, 0.0, 1, cfg);
+    d.step(sense_at(0, {2, 2}));
+    ASSERT_EQ(d.c.phase(), Phase::kSearching);
+    const Vec2 first = d.c.search_step();
+    std::uint32_t t = 1;
+    for (; t < 2000 && d.c.search_step() == first; ++t) d.step(sense_at(t, {2.5, 2}));
+    const double straight_s = cfg.search_step / cfg.forward_speed + kPi / cfg.rotation_speed;
+    const auto deadline = static_cast<std::uint32_t>(std::ceil(patience * straight_s * 32));
+    if (patience == 0) {
+      EXPECT_EQ(t, 2000u);  // never
+    } else if (timed) {
+      EXPECT_GE(t - 1, deadline);
+      EXPECT_LT(t - 1, deadline + 16);  // the first half second after the deadline
+      EXPECT_EQ(t % 16, 0u);            // ticks 15, 31, ...: the clock starts at 1
+    } else {
+      EXPECT_EQ(t - 1, deadline);
+    }
+  }
+}
+
 // The research code's Searching() runs every half second and ends an uninformed step within
 // sqrt(0.05) m of its end: a blocked robot still takes a new step on each half second, where
 // with steps that end only on arrival it stays stuck on the one it cannot reach.

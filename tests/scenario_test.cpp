@@ -108,6 +108,8 @@ TEST(Scenario, Chapter4SizesTakeTheSetsEvolvedForThem) {
     ++tables;
     Scenario s = load_scenario_file(std::string(SWARM_SOURCE_DIR "/scenarios/") + name + ".yaml");
     ASSERT_EQ(s.parameter_sets_size(), 2) << name;
+    // ours: the ch. 5 code's steps let a crowd of 64 hold searching robots for good
+    EXPECT_EQ(s.robots().search_step_patience(), 3) << name;
     for (const auto& set : s.parameter_sets()) {
       const std::string alg = algorithm_name(set.algorithm());
       EXPECT_NE(set.source().find("swarm evolve scenarios/" + name + ".yaml --algorithm " + alg),
