@@ -724,248 +724,312 @@ std::string name_problem(const std::string& n) {
   return "";
 }
 
-}  // namespace
-
-std::vector<std::string> validate(const Scenario& s) {
-  std::vector<std::string> p;
-  auto need = [&p](bool ok, const std::string& field, const std::string& what) {
-    if (!ok) p.push_back(field + ": " + what);
-  };
-  auto positive = [&](double v, const std::string& field) {
+// What is wrong with a scenario, one line per field, in the order the checks run.
+struct Problems {
+  std::vector<std::string> list;
+  void need(bool ok, const std::string& field, const std::string& what) {
+    if (!ok) list.push_back(field + ": " + what);
+  }
+  void positive(double v, const std::string& field) {
     need(std::isfinite(v) && v > 0, field, "must be greater than 0, got " + std::to_string(v));
-  };
-  auto non_negative = [&](double v, const std::string& field) {
+  }
+  void non_negative(double v, const std::string& field) {
     need(std::isfinite(v) && v >= 0, field, "must not be negative, got " + std::to_string(v));
-  };
-  auto probability = [&](double v, const std::string& field) {
+  }
+  void probability(double v, const std::string& field) {
     need(std::isfinite(v) && v >= 0 && v <= 1, field,
          "is a probability and must lie in [0, 1], got " + std::to_string(v));
-  };
+  }
+};
 
-  if (const std::string why = name_problem(s.name()); !why.empty()) p.push_back("name: " + why);
-  need(valid_utf8(s.description()), "description", "is not valid UTF-8");
-  need(s.algorithm() != scenario::ALGORITHM_UNSPECIFIED, "algorithm", "must be set");
-  need(s.replicates() >= 1, "replicates", "must be at least 1");
+void check_identity(const Scenario& s, Problems& p) {
+  if (const std::string why = name_problem(s.name()); !why.empty())
+    p.list.push_back("name: " + why);
+  p.need(valid_utf8(s.description()), "description", "is not valid UTF-8");
+  p.need(s.algorithm() != scenario::ALGORITHM_UNSPECIFIED, "algorithm", "must be set");
+  p.need(s.replicates() >= 1, "replicates", "must be at least 1");
+}
 
+void check_arena(const Scenario& s, Problems& p) {
   const auto& a = s.arena();
-  positive(a.width_m(), "arena.width_m");
-  positive(a.height_m(), "arena.height_m");
-  non_negative(a.forage_inset_m(), "arena.forage_inset_m");
-  const double half_w = a.width_m() / 2, half_h = a.height_m() / 2;
-  need(a.forage_inset_m() < std::min(half_w, half_h), "arena.forage_inset_m",
-       "leaves no forage area inside the walls");
+  p.positive(a.width_m(), "arena.width_m");
+  p.positive(a.height_m(), "arena.height_m");
+  p.non_negative(a.forage_inset_m(), "arena.forage_inset_m");
+  p.need(a.forage_inset_m() < std::min(a.width_m(), a.height_m()) / 2, "arena.forage_inset_m",
+         "leaves no forage area inside the walls");
+}
 
+// Sizes and speeds of the robot, and that the swarm fits the floor.
+void check_robot_body(const Scenario& s, Problems& p) {
+  const auto& a = s.arena();
   const auto& r = s.robots();
-  need(r.count() >= 1, "robots.count", "must be at least 1");
-  need(r.count() <= 100000, "robots.count", "must be at most 100000");
-  positive(r.radius_m(), "robots.radius_m");
+  p.need(r.count() >= 1, "robots.count", "must be at least 1");
+  p.need(r.count() <= 100000, "robots.count", "must be at most 100000");
+  p.positive(r.radius_m(), "robots.radius_m");
   // Discs cannot cover more than a hexagonal packing does (pi / sqrt(12) of the floor).
   const double floor_area = a.width_m() * a.height_m();
   const double bodies = r.count() * kPi * r.radius_m() * r.radius_m();
-  need(!(bodies > kPi / std::sqrt(12.0) * floor_area), "robots.count",
-       std::to_string(r.count()) + " robots of radius " + shortest(r.radius_m()) +
-           " m do not fit a " + shortest(a.width_m()) + " x " + shortest(a.height_m()) +
-           " m arena");
-  positive(r.forward_speed_mps(), "robots.forward_speed_mps");
-  positive(r.rotation_speed_radps(), "robots.rotation_speed_radps");
-  positive(r.search_step_m(), "robots.search_step_m");
-  positive(r.resource_sensing_radius_m(), "robots.resource_sensing_radius_m");
-  positive(r.pickup_radius_m(), "robots.pickup_radius_m");
-  non_negative(r.collision_sensing_radius_m(), "robots.collision_sensing_radius_m");
-  non_negative(r.avoidance_step_m(), "robots.avoidance_step_m");
-  non_negative(r.density_radius_m(), "robots.density_radius_m");
-  positive(r.target_tolerance_m(), "robots.target_tolerance_m");
-  positive(r.angle_tolerance_rad(), "robots.angle_tolerance_rad");
-  positive(r.depot_reply_timeout_s(), "robots.depot_reply_timeout_s");
-  need(r.collision_rule() != scenario::COLLISION_RULE_UNSPECIFIED, "robots.collision_rule",
-       "must be proximity, cone or iant");
-  need(r.avoidance_cone_deg() > 0 && r.avoidance_cone_deg() < 180, "robots.avoidance_cone_deg",
-       "must be above 0 and below 180");
-  non_negative(r.avoidance_delay_min_s(), "robots.avoidance_delay_min_s");
-  non_negative(r.informed_trip_patience(), "robots.informed_trip_patience");
-  non_negative(r.search_step_patience(), "robots.search_step_patience");
-  non_negative(r.start_square_m(), "robots.start_square_m");
-  non_negative(r.central_start_square_m(), "robots.central_start_square_m");
-  need(r.start_square_m() < std::min(a.width_m(), a.height_m()), "robots.start_square_m",
-       "must be smaller than the arena");
-  need(r.informed_turn() != scenario::INFORMED_TURN_UNSPECIFIED, "robots.informed_turn",
-       "must be research_code or eq_5_2");
-  need(r.density_count() != scenario::DENSITY_COUNT_UNSPECIFIED, "robots.density_count",
-       "must be around_robot or around_resource");
-  need(r.search_steps() != scenario::SEARCH_STEPS_UNSPECIFIED, "robots.search_steps",
-       "must be timed or on_arrival");
-  need(r.avoidance_delay_max_s() >= r.avoidance_delay_min_s(), "robots.avoidance_delay_max_s",
-       "must be at least robots.avoidance_delay_min_s");
+  p.need(!(bodies > kPi / std::sqrt(12.0) * floor_area), "robots.count",
+         std::to_string(r.count()) + " robots of radius " + shortest(r.radius_m()) +
+             " m do not fit a " + shortest(a.width_m()) + " x " + shortest(a.height_m()) +
+             " m arena");
+  p.positive(r.forward_speed_mps(), "robots.forward_speed_mps");
+  p.positive(r.rotation_speed_radps(), "robots.rotation_speed_radps");
+  p.positive(r.search_step_m(), "robots.search_step_m");
+  p.positive(r.resource_sensing_radius_m(), "robots.resource_sensing_radius_m");
+  p.positive(r.pickup_radius_m(), "robots.pickup_radius_m");
+  p.non_negative(r.collision_sensing_radius_m(), "robots.collision_sensing_radius_m");
+  p.non_negative(r.avoidance_step_m(), "robots.avoidance_step_m");
+  p.non_negative(r.density_radius_m(), "robots.density_radius_m");
+  p.positive(r.target_tolerance_m(), "robots.target_tolerance_m");
+  p.positive(r.angle_tolerance_rad(), "robots.angle_tolerance_rad");
+  p.positive(r.depot_reply_timeout_s(), "robots.depot_reply_timeout_s");
+}
 
+// The rules a robot follows (docs/model.md) and where it starts.
+void check_robot_rules(const Scenario& s, Problems& p) {
+  const auto& a = s.arena();
+  const auto& r = s.robots();
+  p.need(r.collision_rule() != scenario::COLLISION_RULE_UNSPECIFIED, "robots.collision_rule",
+         "must be proximity, cone or iant");
+  p.need(r.avoidance_cone_deg() > 0 && r.avoidance_cone_deg() < 180, "robots.avoidance_cone_deg",
+         "must be above 0 and below 180");
+  p.non_negative(r.avoidance_delay_min_s(), "robots.avoidance_delay_min_s");
+  p.non_negative(r.informed_trip_patience(), "robots.informed_trip_patience");
+  p.non_negative(r.search_step_patience(), "robots.search_step_patience");
+  p.non_negative(r.start_square_m(), "robots.start_square_m");
+  p.non_negative(r.central_start_square_m(), "robots.central_start_square_m");
+  p.need(r.start_square_m() < std::min(a.width_m(), a.height_m()), "robots.start_square_m",
+         "must be smaller than the arena");
+  p.need(r.informed_turn() != scenario::INFORMED_TURN_UNSPECIFIED, "robots.informed_turn",
+         "must be research_code or eq_5_2");
+  p.need(r.density_count() != scenario::DENSITY_COUNT_UNSPECIFIED, "robots.density_count",
+         "must be around_robot or around_resource");
+  p.need(r.search_steps() != scenario::SEARCH_STEPS_UNSPECIFIED, "robots.search_steps",
+         "must be timed or on_arrival");
+  p.need(r.avoidance_delay_max_s() >= r.avoidance_delay_min_s(), "robots.avoidance_delay_max_s",
+         "must be at least robots.avoidance_delay_min_s");
+}
+
+// Explicit zones inside the arena; uniform ones fit their cells.
+void check_depot_sites(const Scenario& s, Problems& p) {
+  const auto& a = s.arena();
   const auto& d = s.depots();
-  need(d.count() >= 1, "depots.count", "must be at least 1");
-  need(d.count() <= 10000, "depots.count", "must be at most 10000");
-  positive(d.radius_m(), "depots.radius_m");
-  non_negative(d.marker_radius_m(), "depots.marker_radius_m");
-  need(d.marker_radius_m() < d.radius_m(), "depots.marker_radius_m",
-       "must be smaller than depots.radius_m, or robots could never deliver");
-  non_negative(d.clear_radius_m(), "depots.clear_radius_m");
-  need(d.cpfa_nest() != scenario::CPFA_NEST_UNSPECIFIED, "depots.cpfa_nest",
-       "must be total_area or one_zone");
-  need(d.placement() != scenario::DEPOT_PLACEMENT_UNSPECIFIED, "depots.placement", "must be set");
   if (d.placement() == scenario::EXPLICIT) {
-    need(d.positions_size() == static_cast<int>(d.count()), "depots.positions",
-         "lists " + std::to_string(d.positions_size()) + " positions for depots.count " +
-             std::to_string(d.count()));
+    p.need(d.positions_size() == static_cast<int>(d.count()), "depots.positions",
+           "lists " + std::to_string(d.positions_size()) + " positions for depots.count " +
+               std::to_string(d.count()));
     for (int i = 0; i < d.positions_size(); ++i) {
       const auto& q = d.positions(i);
-      need(std::abs(q.x()) + d.radius_m() <= half_w && std::abs(q.y()) + d.radius_m() <= half_h,
-           "depots.positions[" + std::to_string(i) + "]",
-           "zone (" + std::to_string(q.x()) + ", " + std::to_string(q.y()) +
-               ") lies outside the arena");
+      p.need(std::abs(q.x()) + d.radius_m() <= a.width_m() / 2 &&
+                 std::abs(q.y()) + d.radius_m() <= a.height_m() / 2,
+             "depots.positions[" + std::to_string(i) + "]",
+             "zone (" + std::to_string(q.x()) + ", " + std::to_string(q.y()) +
+                 ") lies outside the arena");
     }
   } else if (d.count() >= 1) {
     // Uniform cells must be wider than a zone.
     const double cell = std::min(a.width_m(), a.height_m()) / std::ceil(std::sqrt(d.count()));
-    need(2 * d.radius_m() < cell, "depots.radius_m",
-         "zones of radius " + std::to_string(d.radius_m()) + " do not fit " +
-             std::to_string(d.count()) + " uniform cells of the arena");
+    p.need(2 * d.radius_m() < cell, "depots.radius_m",
+           "zones of radius " + std::to_string(d.radius_m()) + " do not fit " +
+               std::to_string(d.count()) + " uniform cells of the arena");
   }
+}
 
+void check_depots(const Scenario& s, Problems& p) {
+  const auto& d = s.depots();
+  p.need(d.count() >= 1, "depots.count", "must be at least 1");
+  p.need(d.count() <= 10000, "depots.count", "must be at most 10000");
+  p.positive(d.radius_m(), "depots.radius_m");
+  p.non_negative(d.marker_radius_m(), "depots.marker_radius_m");
+  p.need(d.marker_radius_m() < d.radius_m(), "depots.marker_radius_m",
+         "must be smaller than depots.radius_m, or robots could never deliver");
+  p.non_negative(d.clear_radius_m(), "depots.clear_radius_m");
+  p.need(d.cpfa_nest() != scenario::CPFA_NEST_UNSPECIFIED, "depots.cpfa_nest",
+         "must be total_area or one_zone");
+  p.need(d.placement() != scenario::DEPOT_PLACEMENT_UNSPECIFIED, "depots.placement", "must be set");
+  check_depot_sites(s, p);
+}
+
+// The cluster tiers hold resources.count and each cluster fits the forage area.
+void check_clusters(const Scenario& s, double usable_w, double usable_h, Problems& p) {
   const auto& res = s.resources();
-  need(res.distribution() != scenario::DISTRIBUTION_UNSPECIFIED, "resources.distribution",
-       "must be set");
-  positive(res.radius_m(), "resources.radius_m");
-  positive(res.grid_spacing_m(), "resources.grid_spacing_m");
-  need(res.grid_spacing_m() >= 2 * res.radius_m(), "resources.grid_spacing_m",
-       "must be at least 2 x resources.radius_m so that resources do not overlap");
+  const auto tiers = effective_clusters(s);
+  if (tiers.empty()) {
+    p.need(false, "resources.clusters",
+           "no preset for " + std::to_string(res.count()) + " " +
+               distribution_name(res.distribution()) + " resources: list the tiers");
+    return;
+  }
+  std::uint64_t total = 0;
+  for (std::size_t i = 0; i < tiers.size(); ++i) {
+    const auto& t = tiers[i];
+    const std::string f = "resources.clusters[" + std::to_string(i) + "]";
+    p.need(t.count >= 1 && t.size >= 1, f, "count and size must be at least 1");
+    total += std::uint64_t(t.count) * t.size;
+    if (t.columns == 0) continue;
+    const double side_x = (t.columns - 1) * res.grid_spacing_m();
+    const double side_y = ((t.size + t.columns - 1) / t.columns - 1) * res.grid_spacing_m();
+    p.need(side_x < usable_w && side_y < usable_h, f,
+           "a cluster of " + std::to_string(t.size) + " does not fit the forage area");
+  }
+  p.need(total == res.count(), "resources.clusters",
+         "hold " + std::to_string(total) + " resources but resources.count is " +
+             std::to_string(res.count()));
+}
+
+void check_resources(const Scenario& s, Problems& p) {
+  const auto& a = s.arena();
+  const auto& d = s.depots();
+  const auto& res = s.resources();
+  p.need(res.distribution() != scenario::DISTRIBUTION_UNSPECIFIED, "resources.distribution",
+         "must be set");
+  p.positive(res.radius_m(), "resources.radius_m");
+  p.positive(res.grid_spacing_m(), "resources.grid_spacing_m");
+  p.need(res.grid_spacing_m() >= 2 * res.radius_m(), "resources.grid_spacing_m",
+         "must be at least 2 x resources.radius_m so that resources do not overlap");
   const double usable_w = a.width_m() - 2 * (a.forage_inset_m() + 2 * res.radius_m());
   const double usable_h = a.height_m() - 2 * (a.forage_inset_m() + 2 * res.radius_m());
   const double usable = std::max(0.0, usable_w) * std::max(0.0, usable_h);
   const double zones = d.count() * kPi * std::pow(d.radius_m() + res.radius_m(), 2);
   const double fits = std::floor(std::max(0.0, usable - zones) / area_per_resource(res.radius_m()));
-  need(res.count() <= fits, "resources.count",
-       std::to_string(res.count()) + " resources do not fit the forage area (at most about " +
-           shortest(fits) + ")");
-  need(res.count() >= 1, "resources.count", "must be at least 1");
+  p.need(res.count() <= fits, "resources.count",
+         std::to_string(res.count()) + " resources do not fit the forage area (at most about " +
+             shortest(fits) + ")");
+  p.need(res.count() >= 1, "resources.count", "must be at least 1");
   const bool clustered = res.count() >= 1 && (res.distribution() == scenario::PARTIALLY_CLUSTERED ||
                                               res.distribution() == scenario::CLUSTERED ||
                                               res.distribution() == scenario::CORNERS);
-  if (clustered) {
-    const auto tiers = effective_clusters(s);
-    if (tiers.empty()) {
-      need(false, "resources.clusters",
-           "no preset for " + std::to_string(res.count()) + " " +
-               distribution_name(res.distribution()) + " resources: list the tiers");
-    } else {
-      std::uint64_t total = 0;
-      for (std::size_t i = 0; i < tiers.size(); ++i) {
-        const auto& t = tiers[i];
-        const std::string f = "resources.clusters[" + std::to_string(i) + "]";
-        need(t.count >= 1 && t.size >= 1, f, "count and size must be at least 1");
-        total += std::uint64_t(t.count) * t.size;
-        if (t.columns == 0) continue;
-        const double side_x = (t.columns - 1) * res.grid_spacing_m();
-        const double side_y = ((t.size + t.columns - 1) / t.columns - 1) * res.grid_spacing_m();
-        need(side_x < usable_w && side_y < usable_h, f,
-             "a cluster of " + std::to_string(t.size) + " does not fit the forage area");
-      }
-      need(total == res.count(), "resources.clusters",
-           "hold " + std::to_string(total) + " resources but resources.count is " +
-               std::to_string(res.count()));
-    }
-  }
+  if (clustered) check_clusters(s, usable_w, usable_h, p);
   if (res.distribution() == scenario::EDGES) {
-    positive(res.edge_inset_m(), "resources.edge_inset_m");
-    need(2 * res.edge_inset_m() < std::min(a.width_m(), a.height_m()), "resources.edge_inset_m",
-         "puts the lines outside the arena");
+    p.positive(res.edge_inset_m(), "resources.edge_inset_m");
+    p.need(2 * res.edge_inset_m() < std::min(a.width_m(), a.height_m()), "resources.edge_inset_m",
+           "puts the lines outside the arena");
   }
-  if (res.distribution() == scenario::CORNERS) {
-    positive(res.corner_inset_m(), "resources.corner_inset_m");
-  }
+  if (res.distribution() == scenario::CORNERS)
+    p.positive(res.corner_inset_m(), "resources.corner_inset_m");
+}
 
+void check_parameters(const Scenario& s, Problems& p) {
   const ForagingParams fp = foraging_params(s);
-  probability(fp.p_switch_to_search, "parameters.probability_of_switching_to_search");
-  probability(fp.p_give_up, "parameters.probability_of_giving_up_search");
-  need(std::isfinite(fp.sigma) && fp.sigma >= 0 && fp.sigma <= kTwoPi,
-       "parameters.uninformed_search_variation_rad", "must lie in [0, 2 pi] radians");
-  non_negative(fp.lambda_id, "parameters.rate_of_informed_search_decay");
-  non_negative(fp.lambda_sf, "parameters.rate_of_site_fidelity");
-  non_negative(fp.lambda_lp, "parameters.rate_of_laying_pheromone");
-  non_negative(fp.lambda_pd, "parameters.rate_of_pheromone_decay");
+  p.probability(fp.p_switch_to_search, "parameters.probability_of_switching_to_search");
+  p.probability(fp.p_give_up, "parameters.probability_of_giving_up_search");
+  p.need(std::isfinite(fp.sigma) && fp.sigma >= 0 && fp.sigma <= kTwoPi,
+         "parameters.uninformed_search_variation_rad", "must lie in [0, 2 pi] radians");
+  p.non_negative(fp.lambda_id, "parameters.rate_of_informed_search_decay");
+  p.non_negative(fp.lambda_sf, "parameters.rate_of_site_fidelity");
+  p.non_negative(fp.lambda_lp, "parameters.rate_of_laying_pheromone");
+  p.non_negative(fp.lambda_pd, "parameters.rate_of_pheromone_decay");
+}
 
-  const auto alg = s.algorithm();
-  if (alg == scenario::MPFA_EXPLOSION || alg == scenario::MPFA_T) {
-    const auto& t = s.transport();
-    std::uint32_t n = t.regions();
-    while (n > 1 && n % 4 == 0) n /= 4;
-    need(t.regions() >= 1 && n == 1, "transport.regions",
+// mpfa_explosion and mpfa_t: the regions' tree and its delivery depots (ch. 6).
+void check_transport(const Scenario& s, Problems& p) {
+  const auto& a = s.arena();
+  const auto& t = s.transport();
+  std::uint32_t n = t.regions();
+  while (n > 1 && n % 4 == 0) n /= 4;
+  p.need(t.regions() >= 1 && n == 1, "transport.regions",
          "must be a power of 4 (1, 4, 16, 64, 256), got " + std::to_string(t.regions()));
-    need(t.regions() <= 4096, "transport.regions", "must be at most 4096");
-    need(a.width_m() == a.height_m(), "arena", "must be square for a transport network");
-    positive(t.base_capacity(), "transport.base_capacity");
-    positive(t.depot_speed_mps(), "transport.depot_speed_mps");
-    non_negative(t.patience_s(), "transport.patience_s");
-    non_negative(t.lane_offset_m(), "transport.lane_offset_m");
-    positive(t.depot_radius_m(), "transport.depot_radius_m");
-    need(t.lane_offset_m() >= t.depot_radius_m(), "transport.lane_offset_m",
+  p.need(t.regions() <= 4096, "transport.regions", "must be at most 4096");
+  p.need(a.width_m() == a.height_m(), "arena", "must be square for a transport network");
+  p.positive(t.base_capacity(), "transport.base_capacity");
+  p.positive(t.depot_speed_mps(), "transport.depot_speed_mps");
+  p.non_negative(t.patience_s(), "transport.patience_s");
+  p.non_negative(t.lane_offset_m(), "transport.lane_offset_m");
+  p.positive(t.depot_radius_m(), "transport.depot_radius_m");
+  p.need(t.lane_offset_m() >= t.depot_radius_m(), "transport.lane_offset_m",
          "must be at least transport.depot_radius_m, so that the two directions pass");
-    need(!(t.traffic_rules() && t.ideal()), "transport.traffic_rules",
+  p.need(!(t.traffic_rules() && t.ideal()), "transport.traffic_rules",
          "applies to solid delivery depots; with transport.ideal they pass through everything");
-    need(r.count() >= t.regions(), "robots.count", "must be at least one robot per region");
-    const double region = a.width_m() / std::sqrt(static_cast<double>(t.regions()));
-    need(2 * d.radius_m() < region / 2, "depots.radius_m", "zones do not fit their regions");
-  }
+  p.need(s.robots().count() >= t.regions(), "robots.count",
+         "must be at least one robot per region");
+  const double region = a.width_m() / std::sqrt(static_cast<double>(t.regions()));
+  p.need(2 * s.depots().radius_m() < region / 2, "depots.radius_m",
+         "zones do not fit their regions");
+}
+
+// What only some algorithms read.
+void check_algorithm(const Scenario& s, Problems& p) {
+  const auto alg = s.algorithm();
+  const auto& d = s.depots();
+  if (alg == scenario::MPFA_EXPLOSION || alg == scenario::MPFA_T) check_transport(s, p);
   if (alg == scenario::MPFA_DYNAMIC || alg == scenario::MPFA_GLOBAL_DYNAMIC ||
       alg == scenario::MPFA_CENTRAL)
-    positive(d.speed_mps(), "depots.speed_mps");
+    p.positive(d.speed_mps(), "depots.speed_mps");
   if (alg == scenario::MPFA_CENTRAL) {
-    need(d.capacity() >= 1, "depots.capacity", "must be at least 1 for mpfa_central");
-    positive(d.central_radius_m(), "depots.central_radius_m");
-    positive(d.transport_speed_mps(), "depots.transport_speed_mps");
+    p.need(d.capacity() >= 1, "depots.capacity", "must be at least 1 for mpfa_central");
+    p.positive(d.central_radius_m(), "depots.central_radius_m");
+    p.positive(d.transport_speed_mps(), "depots.transport_speed_mps");
   }
-  if (alg == scenario::DDSA) positive(s.ddsa().gap_m(), "ddsa.gap_m");
+  if (alg == scenario::DDSA) p.positive(s.ddsa().gap_m(), "ddsa.gap_m");
+}
+
+void check_obstacles(const Scenario& s, Problems& p) {
+  const double half_w = s.arena().width_m() / 2, half_h = s.arena().height_m() / 2;
+  const auto& d = s.depots();
   for (int i = 0; i < s.obstacles_size(); ++i) {
     const auto& o = s.obstacles(i);
     const std::string f = "obstacles[" + std::to_string(i) + "]";
-    positive(o.width_m(), f + ".width_m");
-    positive(o.height_m(), f + ".height_m");
-    need(std::abs(o.centre().x()) + o.width_m() / 2 < half_w &&
-             std::abs(o.centre().y()) + o.height_m() / 2 < half_h,
-         f, "lies outside the arena");
+    p.positive(o.width_m(), f + ".width_m");
+    p.positive(o.height_m(), f + ".height_m");
+    p.need(std::abs(o.centre().x()) + o.width_m() / 2 < half_w &&
+               std::abs(o.centre().y()) + o.height_m() / 2 < half_h,
+           f, "lies outside the arena");
     // Zones must stay reachable: an obstacle may not cover a uniform or explicit depot site,
     // nor the central nest.
     const double cx = o.centre().x(), cy = o.centre().y();
     const double dx = std::max(0.0, std::abs(cx) - o.width_m() / 2);
     const double dy = std::max(0.0, std::abs(cy) - o.height_m() / 2);
-    need(std::hypot(dx, dy) >
-             d.radius_m() * std::sqrt(std::max<double>(1, d.count())) + r.radius_m() * 4,
-         f, "covers or crowds the central nest: keep it clear of the arena centre");
+    p.need(std::hypot(dx, dy) >
+               d.radius_m() * std::sqrt(std::max<double>(1, d.count())) + s.robots().radius_m() * 4,
+           f, "covers or crowds the central nest: keep it clear of the arena centre");
   }
+}
 
-  need(s.physics().contact_passes() >= 1 && s.physics().contact_passes() <= 64,
-       "physics.contact_passes", "must lie in [1, 64]");
-  positive(s.stop().duration_s(), "stop.duration_s");
-  probability(s.stop().collected_fraction(), "stop.collected_fraction");
-  need(s.metrics().fraction() > 0 && s.metrics().fraction() <= 1, "metrics.fraction",
-       "must lie in (0, 1]");
-  non_negative(s.noise().odometry_error(), "noise.odometry_error");
-  positive(s.radio().communication_radius_m(), "radio.communication_radius_m");
-  need(s.radio().communication_radius_m() >= d.radius_m() + r.radius_m(),
-       "radio.communication_radius_m",
-       "must reach at least a zone's edge (depots.radius_m + robots.radius_m) so that robots at "
-       "a depot can talk to it");
-  positive(s.radio().depot_status_period_s(), "radio.depot_status_period_s");
-  need(s.radio().liveliness_lease_s() >= 0.1 && s.radio().liveliness_lease_s() <= 600,
-       "radio.liveliness_lease_s", "must lie in [0.1, 600] seconds");
-  fault_schedule(s, &p);
+// Physics, the stop rule, the metric, noise and the radio.
+void check_run(const Scenario& s, Problems& p) {
+  p.need(s.physics().contact_passes() >= 1 && s.physics().contact_passes() <= 64,
+         "physics.contact_passes", "must lie in [1, 64]");
+  p.positive(s.stop().duration_s(), "stop.duration_s");
+  p.probability(s.stop().collected_fraction(), "stop.collected_fraction");
+  p.need(s.metrics().fraction() > 0 && s.metrics().fraction() <= 1, "metrics.fraction",
+         "must lie in (0, 1]");
+  p.non_negative(s.noise().odometry_error(), "noise.odometry_error");
+  p.positive(s.radio().communication_radius_m(), "radio.communication_radius_m");
+  p.need(s.radio().communication_radius_m() >= s.depots().radius_m() + s.robots().radius_m(),
+         "radio.communication_radius_m",
+         "must reach at least a zone's edge (depots.radius_m + robots.radius_m) so that robots "
+         "at a depot can talk to it");
+  p.positive(s.radio().depot_status_period_s(), "radio.depot_status_period_s");
+  p.need(s.radio().liveliness_lease_s() >= 0.1 && s.radio().liveliness_lease_s() <= 600,
+         "radio.liveliness_lease_s", "must lie in [0.1, 600] seconds");
+}
+
+// The fault schedule, and the clock it runs on.
+void check_time(const Scenario& s, Problems& p) {
+  fault_schedule(s, &p.list);
   for (int i = 0; i < s.faults_size(); ++i)
-    need(!(s.faults(i).at_s() >= s.stop().duration_s()), "faults[" + std::to_string(i) + "].at_s",
-         "is after the run ends (stop.duration_s)");
+    p.need(!(s.faults(i).at_s() >= s.stop().duration_s()), "faults[" + std::to_string(i) + "].at_s",
+           "is after the run ends (stop.duration_s)");
   const double hz = s.timing().tick_rate_hz();
-  need(std::isfinite(hz) && hz > 0 && hz <= 1000, "timing.tick_rate_hz", "must lie in (0, 1000]");
-  need(hz > 0 && s.timing().probability_check_period_s() * hz >= 1 - 1e-9,
-       "timing.probability_check_period_s", "must be at least one tick");
-  need(s.timing().informed_decay_clock() != scenario::INFORMED_DECAY_CLOCK_UNSPECIFIED,
-       "timing.informed_decay_clock", "must be set");
-  need(hz > 0 && s.stop().duration_s() * hz < 4.0e9, "stop.duration_s",
-       "is more ticks than a run can count");
-  return p;
+  p.need(std::isfinite(hz) && hz > 0 && hz <= 1000, "timing.tick_rate_hz", "must lie in (0, 1000]");
+  p.need(hz > 0 && s.timing().probability_check_period_s() * hz >= 1 - 1e-9,
+         "timing.probability_check_period_s", "must be at least one tick");
+  p.need(s.timing().informed_decay_clock() != scenario::INFORMED_DECAY_CLOCK_UNSPECIFIED,
+         "timing.informed_decay_clock", "must be set");
+  p.need(hz > 0 && s.stop().duration_s() * hz < 4.0e9, "stop.duration_s",
+         "is more ticks than a run can count");
+}
+
+}  // namespace
+
+std::vector<std::string> validate(const Scenario& s) {
+  Problems p;
+  for (const auto check :
+       {check_identity, check_arena, check_robot_body, check_robot_rules, check_depots,
+        check_resources, check_parameters, check_algorithm, check_obstacles, check_run, check_time})
+    check(s, p);
+  return p.list;
 }
 
 void check(const Scenario& s) {
