@@ -66,69 +66,59 @@ Vec2 TransportDepot::unload_point() const {
   return dock_destination_ + config_.lane_offset * normal_;
 }
 
-Command TransportDepot::step(const Sense& s, const Inbox&, Outbox&) {
-  // Crossed over: on the far side of the route's centre line, whatever pushed it along.
-  const double lateral = (s.position - config_.source).dot(normal_);
-  if (!started_) {
-    started_ = true;
-    waiting_since_ = s.tick;
-    // Traffic rules start a depot on a lane: it drives that lane's way (an outbound one empty).
-    if (config_.traffic) haul_ = lateral > 0 ? Haul::kDelivering : Haul::kReturning;
-  }
-  const double tol2 = config_.arrival_tolerance * config_.arrival_tolerance;
-  auto there = [&](const Vec2& p) { return distance_sq(s.position, p) <= tol2; };
-  // Docked: near enough the dock for the world to transfer; others queueing there push a depot
-  // about, so an exact point is not required.
-  auto docked = [&](const Vec2& dock) {
-    return distance_sq(s.position, dock) <=
-           std::pow(config_.lane_offset + config_.arrival_tolerance, 2);
-  };
-  // Each phase ends on arrival (or a full load); a changed phase is handled in the same tick.
-  for (int pass = 0; pass < 3; ++pass) {
-    switch (haul_) {
-      case Haul::kLoading: {
-        const bool full = s.load + 1e-9 >= config_.capacity;
-        const bool waited = s.load > 0 && s.tick - waiting_since_ >= config_.patience_ticks;
-        if (full || waited) {
-          haul_ = Haul::kCrossingOut;
-          continue;
-        }
-        break;
-      }
-      case Haul::kCrossingOut:
-        if (lateral >= 0.6 * config_.lane_offset) {
-          haul_ = Haul::kDelivering;
-          continue;
-        }
-        break;
-      case Haul::kDelivering:
-        if (there(unload_point()) || (docked(dock_destination_) && lateral > 0)) {
-          haul_ = Haul::kUnloading;
-          continue;
-        }
-        break;
-      case Haul::kUnloading:
-        if (s.load == 0) {
-          haul_ = Haul::kCrossingBack;
-          continue;
-        }
-        break;
-      case Haul::kCrossingBack:
-        if (lateral <= -0.6 * config_.lane_offset) {
-          haul_ = Haul::kReturning;
-          continue;
-        }
-        break;
-      case Haul::kReturning:
-        if (there(load_point()) || (docked(dock_source_) && lateral < 0)) {
-          haul_ = Haul::kLoading;
-          waiting_since_ = s.tick;
-          continue;
-        }
-        break;
+bool TransportDepot::at(const Sense& s, const Vec2& p) const {
+  return distance_sq(s.position, p) <= config_.arrival_tolerance * config_.arrival_tolerance;
+}
+
+// Near enough the dock for the world to transfer; others queueing there push a depot about, so
+// an exact point is not required.
+bool TransportDepot::docked(const Sense& s, const Vec2& dock) const {
+  return distance_sq(s.position, dock) <=
+         std::pow(config_.lane_offset + config_.arrival_tolerance, 2);
+}
+
+void TransportDepot::start(const Sense& s, double lateral) {
+  started_ = true;
+  waiting_since_ = s.tick;
+  // Traffic rules start a depot on a lane: it drives that lane's way (an outbound one empty).
+  if (config_.traffic) haul_ = lateral > 0 ? Haul::kDelivering : Haul::kReturning;
+}
+
+bool TransportDepot::advance(const Sense& s, double lateral) {
+  switch (haul_) {
+    case Haul::kLoading: {
+      const bool full = s.load + 1e-9 >= config_.capacity;
+      const bool waited = s.load > 0 && s.tick - waiting_since_ >= config_.patience_ticks;
+      if (!full && !waited) return false;
+      haul_ = Haul::kCrossingOut;
+      return true;
     }
-    break;
+    case Haul::kCrossingOut:
+      if (!(lateral >= 0.6 * config_.lane_offset)) return false;
+      haul_ = Haul::kDelivering;
+      return true;
+    case Haul::kDelivering:
+      if (!at(s, unload_point()) && !(docked(s, dock_destination_) && lateral > 0)) return false;
+      haul_ = Haul::kUnloading;
+      return true;
+    case Haul::kUnloading:
+      if (s.load != 0) return false;
+      haul_ = Haul::kCrossingBack;
+      return true;
+    case Haul::kCrossingBack:
+      if (!(lateral <= -0.6 * config_.lane_offset)) return false;
+      haul_ = Haul::kReturning;
+      return true;
+    case Haul::kReturning:
+      if (!at(s, load_point()) && !(docked(s, dock_source_) && lateral < 0)) return false;
+      haul_ = Haul::kLoading;
+      waiting_since_ = s.tick;
+      return true;
   }
+  return false;
+}
+
+Command TransportDepot::haul_command(const Sense& s) const {
   Command cmd;
   cmd.linear_speed = config_.speed;
   switch (haul_) {
@@ -160,26 +150,39 @@ Command TransportDepot::step(const Sense& s, const Inbox&, Outbox&) {
       break;
   }
   if (distance_sq(s.position, cmd.goal) < 1e-18) cmd.linear_speed = 0;
+  return cmd;
+}
+
+void TransportDepot::keep_traffic(const Sense& s, Command& cmd) {
   queued_ = false;
   // Only the return lane queues: there a route's surplus depots wait for loads. Elsewhere a stop
   // would jam the zones where many routes meet (the explosion network's centre); bodies push.
   const bool driving = haul_ == Haul::kReturning && cmd.linear_speed > 0;
-  if (config_.traffic && driving) {
-    if (pushing_ticks_ > 0) {
-      --pushing_ticks_;
-    } else if (blocked_ahead(s)) {
-      queued_ = true;
-      cmd.linear_speed = 0;
-      if (++blocked_ticks_ >= config_.deadlock_ticks) {
-        blocked_ticks_ = 0;
-        pushing_ticks_ = config_.push_ticks;
-      }
-    } else {
+  if (!config_.traffic || !driving) {
+    blocked_ticks_ = pushing_ticks_ = 0;
+  } else if (pushing_ticks_ > 0) {
+    --pushing_ticks_;
+  } else if (blocked_ahead(s)) {
+    queued_ = true;
+    cmd.linear_speed = 0;
+    if (++blocked_ticks_ >= config_.deadlock_ticks) {
       blocked_ticks_ = 0;
+      pushing_ticks_ = config_.push_ticks;
     }
   } else {
-    blocked_ticks_ = pushing_ticks_ = 0;
+    blocked_ticks_ = 0;
   }
+}
+
+Command TransportDepot::step(const Sense& s, const Inbox&, Outbox&) {
+  // Crossed over: on the far side of the route's centre line, whatever pushed it along.
+  const double lateral = (s.position - config_.source).dot(normal_);
+  if (!started_) start(s, lateral);
+  // Each phase ends on arrival (or a full load); a changed phase is handled in the same tick.
+  for (int pass = 0; pass < 3 && advance(s, lateral); ++pass) {
+  }
+  Command cmd = haul_command(s);
+  keep_traffic(s, cmd);
   return cmd;
 }
 

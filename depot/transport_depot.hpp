@@ -61,6 +61,12 @@ class TransportDepot {
 
  private:
   bool blocked_ahead(const Sense& s) const;
+  bool at(const Sense& s, const Vec2& p) const;         // within the arrival tolerance
+  bool docked(const Sense& s, const Vec2& dock) const;  // near enough to transfer
+  void start(const Sense& s, double lateral);           // the first tick
+  bool advance(const Sense& s, double lateral);         // false: the phase goes on
+  Command haul_command(const Sense& s) const;           // what this phase drives to
+  void keep_traffic(const Sense& s, Command& cmd);      // traffic rules: queue or push on
 
   TransportConfig config_;
   Haul haul_ = Haul::kLoading;
