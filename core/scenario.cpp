@@ -47,8 +47,6 @@ class YamlToProto {
            "expected a mapping of fields");
       return;
     }
-    const pb::Descriptor* desc = msg->GetDescriptor();
-    const pb::Reflection* refl = msg->GetReflection();
     std::set<std::string> seen;
     for (const auto& kv : node) {
       if (!kv.first.IsScalar()) {  // found by fuzz/scenario_fuzz: `{[a]: 1}`
@@ -61,46 +59,52 @@ class YamlToProto {
         fail(kv.first, field_path, "given twice");
         continue;
       }
-      const pb::FieldDescriptor* f = desc->FindFieldByName(name);
-      if (f == nullptr) {
-        std::vector<std::string> known;
-        for (int i = 0; i < desc->field_count(); ++i) known.push_back(desc->field(i)->name());
-        fail(kv.first, field_path, "unknown field (known here: " + join(known, ", ") + ")");
-        continue;
-      }
-      const YAML::Node& value = kv.second;
-      if (value.IsNull()) {
-        fail(value, field_path, "has no value");
-        continue;
-      }
-      if (f->is_repeated()) {
-        if (!value.IsSequence()) {
-          fail(value, field_path, "expected a list");
-          continue;
-        }
-        refl->ClearField(msg, f);  // a list in the file replaces the default list
-        int i = 0;
-        for (const auto& item : value) {
-          const std::string item_path = field_path + "[" + std::to_string(i++) + "]";
-          if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_MESSAGE) {
-            message(item, refl->AddMessage(msg, f), item_path);
-          } else {
-            fail(item, item_path, "lists of scalars are not part of the schema");
-          }
-        }
-        continue;
-      }
-      if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_MESSAGE) {
-        message(value, refl->MutableMessage(msg, f), field_path);
-      } else {
-        scalar(value, msg, f, field_path);
-      }
+      field(kv.first, kv.second, msg, field_path);
     }
   }
 
   std::vector<std::string> problems;
 
  private:
+  // One `name: value` of a mapping onto its field of `msg`.
+  void field(const YAML::Node& key, const YAML::Node& value, pb::Message* msg,
+             const std::string& path) {
+    const pb::Descriptor* desc = msg->GetDescriptor();
+    const pb::FieldDescriptor* f = desc->FindFieldByName(key.Scalar());
+    if (f == nullptr) {
+      std::vector<std::string> known;
+      for (int i = 0; i < desc->field_count(); ++i) known.push_back(desc->field(i)->name());
+      fail(key, path, "unknown field (known here: " + join(known, ", ") + ")");
+    } else if (value.IsNull()) {
+      fail(value, path, "has no value");
+    } else if (f->is_repeated()) {
+      list(value, msg, f, path);
+    } else if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_MESSAGE) {
+      message(value, msg->GetReflection()->MutableMessage(msg, f), path);
+    } else {
+      scalar(value, msg, f, path);
+    }
+  }
+
+  void list(const YAML::Node& value, pb::Message* msg, const pb::FieldDescriptor* f,
+            const std::string& path) {
+    if (!value.IsSequence()) {
+      fail(value, path, "expected a list");
+      return;
+    }
+    const pb::Reflection* refl = msg->GetReflection();
+    refl->ClearField(msg, f);  // a list in the file replaces the default list
+    int i = 0;
+    for (const auto& item : value) {
+      const std::string item_path = path + "[" + std::to_string(i++) + "]";
+      if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_MESSAGE) {
+        message(item, refl->AddMessage(msg, f), item_path);
+      } else {
+        fail(item, item_path, "lists of scalars are not part of the schema");
+      }
+    }
+  }
+
   void fail(const YAML::Node& node, const std::string& path, const std::string& what) {
     std::string where = origin_;
     if (node.Mark().line >= 0) where += ":" + std::to_string(node.Mark().line + 1);
@@ -109,102 +113,118 @@ class YamlToProto {
 
   void scalar(const YAML::Node& v, pb::Message* msg, const pb::FieldDescriptor* f,
               const std::string& path) {
-    const pb::Reflection* refl = msg->GetReflection();
     if (!v.IsScalar()) {
       fail(v, path,
            "expected a single value, got a " + std::string(v.IsMap() ? "mapping" : "list"));
       return;
     }
-    const std::string text = v.Scalar();
     switch (f->cpp_type()) {
       case pb::FieldDescriptor::CPPTYPE_DOUBLE:
-      case pb::FieldDescriptor::CPPTYPE_FLOAT: {
-        char* end = nullptr;
-        errno = 0;
-        const double d = std::strtod(text.c_str(), &end);
-        // Subnormals are refused whichever way they are written (0x1p-1074 parses without ERANGE,
-        // but its decimal form 5e-324 does not): what to_yaml writes must parse again.
-        if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(d) ||
-            std::fpclassify(d) == FP_SUBNORMAL) {
-          fail(v, path, "expected a finite number, got '" + text + "'");
-          return;
-        }
-        if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_DOUBLE) {
-          refl->SetDouble(msg, f, d);
-        } else {
-          refl->SetFloat(msg, f, static_cast<float>(d));
-        }
-        return;
-      }
+      case pb::FieldDescriptor::CPPTYPE_FLOAT:
+        return set_number(v, msg, f, path);
       case pb::FieldDescriptor::CPPTYPE_UINT32:
-      case pb::FieldDescriptor::CPPTYPE_UINT64: {
-        if (text.empty() || text[0] == '-') {
-          fail(v, path, "expected a non-negative integer, got '" + text + "'");
-          return;
-        }
-        char* end = nullptr;
-        errno = 0;
-        const unsigned long long u = std::strtoull(text.c_str(), &end, 10);
-        const bool is32 = f->cpp_type() == pb::FieldDescriptor::CPPTYPE_UINT32;
-        if (*end != '\0' || errno == ERANGE || (is32 && u > 0xFFFFFFFFull)) {
-          fail(v, path, "expected a non-negative integer, got '" + text + "'");
-          return;
-        }
-        if (is32) {
-          refl->SetUInt32(msg, f, static_cast<std::uint32_t>(u));
-        } else {
-          refl->SetUInt64(msg, f, u);
-        }
-        return;
-      }
+      case pb::FieldDescriptor::CPPTYPE_UINT64:
+        return set_unsigned(v, msg, f, path);
       case pb::FieldDescriptor::CPPTYPE_INT32:
-      case pb::FieldDescriptor::CPPTYPE_INT64: {
-        char* end = nullptr;
-        errno = 0;
-        const long long i = std::strtoll(text.c_str(), &end, 10);
-        if (text.empty() || *end != '\0' || errno == ERANGE) {
-          fail(v, path, "expected an integer, got '" + text + "'");
-          return;
-        }
-        if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_INT32) {
-          refl->SetInt32(msg, f, static_cast<std::int32_t>(i));
-        } else {
-          refl->SetInt64(msg, f, i);
-        }
-        return;
-      }
-      case pb::FieldDescriptor::CPPTYPE_BOOL: {
-        const std::string t = lower(text);
-        if (t == "true" || t == "yes" || t == "on") {
-          refl->SetBool(msg, f, true);
-        } else if (t == "false" || t == "no" || t == "off") {
-          refl->SetBool(msg, f, false);
-        } else {
-          fail(v, path, "expected true or false, got '" + text + "'");
-        }
-        return;
-      }
+      case pb::FieldDescriptor::CPPTYPE_INT64:
+        return set_integer(v, msg, f, path);
+      case pb::FieldDescriptor::CPPTYPE_BOOL:
+        return set_bool(v, msg, f, path);
       case pb::FieldDescriptor::CPPTYPE_STRING:
-        refl->SetString(msg, f, text);
+        msg->GetReflection()->SetString(msg, f, v.Scalar());
         return;
-      case pb::FieldDescriptor::CPPTYPE_ENUM: {
-        const pb::EnumDescriptor* e = f->enum_type();
-        std::vector<std::string> names;
-        for (int i = 1; i < e->value_count(); ++i) {  // value 0 is "unspecified"
-          const std::string n = lower(e->value(i)->name());
-          if (n == lower(text)) {
-            refl->SetEnum(msg, f, e->value(i));
-            return;
-          }
-          names.push_back(n);
-        }
-        fail(v, path, "unknown value '" + text + "' (one of: " + join(names, ", ") + ")");
-        return;
-      }
+      case pb::FieldDescriptor::CPPTYPE_ENUM:
+        return set_enum(v, msg, f, path);
       case pb::FieldDescriptor::CPPTYPE_MESSAGE:
         break;
     }
     fail(v, path, "unsupported field type");
+  }
+
+  void set_number(const YAML::Node& v, pb::Message* msg, const pb::FieldDescriptor* f,
+                  const std::string& path) {
+    const std::string text = v.Scalar();
+    char* end = nullptr;
+    errno = 0;
+    const double d = std::strtod(text.c_str(), &end);
+    // Subnormals are refused whichever way they are written (0x1p-1074 parses without ERANGE,
+    // but its decimal form 5e-324 does not): what to_yaml writes must parse again.
+    if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(d) ||
+        std::fpclassify(d) == FP_SUBNORMAL) {
+      fail(v, path, "expected a finite number, got '" + text + "'");
+      return;
+    }
+    if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_DOUBLE) {
+      msg->GetReflection()->SetDouble(msg, f, d);
+    } else {
+      msg->GetReflection()->SetFloat(msg, f, static_cast<float>(d));
+    }
+  }
+
+  void set_unsigned(const YAML::Node& v, pb::Message* msg, const pb::FieldDescriptor* f,
+                    const std::string& path) {
+    const std::string text = v.Scalar();
+    if (text.empty() || text[0] == '-') {
+      fail(v, path, "expected a non-negative integer, got '" + text + "'");
+      return;
+    }
+    char* end = nullptr;
+    errno = 0;
+    const unsigned long long u = std::strtoull(text.c_str(), &end, 10);
+    const bool is32 = f->cpp_type() == pb::FieldDescriptor::CPPTYPE_UINT32;
+    if (*end != '\0' || errno == ERANGE || (is32 && u > 0xFFFFFFFFull)) {
+      fail(v, path, "expected a non-negative integer, got '" + text + "'");
+      return;
+    }
+    if (is32) {
+      msg->GetReflection()->SetUInt32(msg, f, static_cast<std::uint32_t>(u));
+    } else {
+      msg->GetReflection()->SetUInt64(msg, f, u);
+    }
+  }
+
+  void set_integer(const YAML::Node& v, pb::Message* msg, const pb::FieldDescriptor* f,
+                   const std::string& path) {
+    const std::string text = v.Scalar();
+    char* end = nullptr;
+    errno = 0;
+    const long long i = std::strtoll(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || errno == ERANGE) {
+      fail(v, path, "expected an integer, got '" + text + "'");
+      return;
+    }
+    if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_INT32) {
+      msg->GetReflection()->SetInt32(msg, f, static_cast<std::int32_t>(i));
+    } else {
+      msg->GetReflection()->SetInt64(msg, f, i);
+    }
+  }
+
+  void set_bool(const YAML::Node& v, pb::Message* msg, const pb::FieldDescriptor* f,
+                const std::string& path) {
+    const std::string t = lower(v.Scalar());
+    if (t == "true" || t == "yes" || t == "on") {
+      msg->GetReflection()->SetBool(msg, f, true);
+    } else if (t == "false" || t == "no" || t == "off") {
+      msg->GetReflection()->SetBool(msg, f, false);
+    } else {
+      fail(v, path, "expected true or false, got '" + v.Scalar() + "'");
+    }
+  }
+
+  void set_enum(const YAML::Node& v, pb::Message* msg, const pb::FieldDescriptor* f,
+                const std::string& path) {
+    const pb::EnumDescriptor* e = f->enum_type();
+    std::vector<std::string> names;
+    for (int i = 1; i < e->value_count(); ++i) {  // value 0 is "unspecified"
+      const std::string n = lower(e->value(i)->name());
+      if (n == lower(v.Scalar())) {
+        msg->GetReflection()->SetEnum(msg, f, e->value(i));
+        return;
+      }
+      names.push_back(n);
+    }
+    fail(v, path, "unknown value '" + v.Scalar() + "' (one of: " + join(names, ", ") + ")");
   }
 
   std::string origin_;
