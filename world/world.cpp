@@ -220,21 +220,8 @@ void World::sense(std::size_t index, Sense& out) const {
   out.proximity.clear();
   out.manifest.clear();
   if (options_.radio_manifests) add_manifest(index, out);
-  if (index >= robots_.size()) {
-    const Depot& d = depots_[index - robots_.size()];
-    out.position = out.radio_position = d.position;
-    out.heading = 0;
-    out.carrying = false;
-    out.carried_density = 0;
-    out.load = d.load;
-    out.has_oracle_goal = global_ && index - robots_.size() < oracle_goals_.size();
-    out.oracle_goal = out.has_oracle_goal ? oracle_goals_[index - robots_.size()] : Vec2(0, 0);
-    if (traffic_rules_ && d.role == DepotRole::kDelivery)
-      add_neighbors(index - robots_.size(), out);
-    return;
-  }
+  if (index >= robots_.size()) return sense_depot(index - robots_.size(), out);
   const Robot& r = robots_[index];
-  const auto& cfg = scenario_.robots();
   out.position = r.position + r.odometry_error;
   out.heading = r.heading;
   out.radio_position = r.position;
@@ -243,59 +230,77 @@ void World::sense(std::size_t index, Sense& out) const {
   out.load = 0;
   out.has_oracle_goal = false;
   out.oracle_goal = Vec2(0, 0);
-
   // Each list keeps its nearest entries, ties broken by index, whatever the grid's cell order.
-  if (r.activity == Activity::kSearching) {  // the resource sensor is on while searching
-    NearestK<decltype(out.resources)::capacity()> near;
-    field_.for_each_within(r.position, cfg.resource_sensing_radius_m(),
-                           [&](std::uint32_t id, double d2) {
-                             near.offer({d2, id});
-                           });
-    for (const auto& n : near)
-      out.resources.push_back({n.id, field_[n.id].position + r.odometry_error});
-  }
-  {
-    NearestK<decltype(out.neighbors)::capacity()> near;
-    const double rc = cfg.collision_sensing_radius_m();
-    // Robots and solid delivery depots (ch. 6), which robots avoid alike.
-    for_each_solid_within(r.position, static_cast<std::uint32_t>(index),
-                          [&](double d2, std::uint32_t j) {
-                            near.offer({d2, j});
-                          });
-    // Obstacles are sensed like robots, at their nearest point (ch. 7 configuration 2).
-    for (std::uint32_t k = 0; k < layout_.obstacles.size(); ++k) {
-      const Vec2 q = layout_.obstacles[k].clamp(r.position);
-      const double d2 = distance_sq(q, r.position);
-      if (d2 <= rc * rc) near.offer({d2, kObstacleBase + k});
-    }
-    for (const auto& n : near) {
-      const Vec2 at = n.id >= kObstacleBase
-                          ? layout_.obstacles[n.id - kObstacleBase].clamp(r.position)
-                          : grid_point(n.id);
-      out.neighbors.push_back({at - r.position});
-    }
-  }
+  if (r.activity == Activity::kSearching)
+    add_resources(r, out);  // the sensor is on while searching
+  add_robot_neighbors(static_cast<std::uint32_t>(index), out);
   if (proximity_) add_proximity(static_cast<std::uint32_t>(index), out);
-  {
-    NearestK<decltype(out.beacons)::capacity()> near;
-    if (layout_.robots[index].region_bound) {
-      // ch. 6: a robot serves its region's zone and hears only its beacon.
-      const std::uint32_t j = layout_.robots[index].home_depot;
+  add_beacons(static_cast<std::uint32_t>(index), out);
+}
+
+void World::sense_depot(std::uint32_t j, Sense& out) const {
+  const Depot& d = depots_[j];
+  out.position = out.radio_position = d.position;
+  out.heading = 0;
+  out.carrying = false;
+  out.carried_density = 0;
+  out.load = d.load;
+  out.has_oracle_goal = global_ && j < oracle_goals_.size();
+  out.oracle_goal = out.has_oracle_goal ? oracle_goals_[j] : Vec2(0, 0);
+  if (traffic_rules_ && d.role == DepotRole::kDelivery) add_neighbors(j, out);
+}
+
+void World::add_resources(const Robot& r, Sense& out) const {
+  NearestK<decltype(out.resources)::capacity()> near;
+  field_.for_each_within(r.position, scenario_.robots().resource_sensing_radius_m(),
+                         [&](std::uint32_t id, double d2) {
+                           near.offer({d2, id});
+                         });
+  for (const auto& n : near)
+    out.resources.push_back({n.id, field_[n.id].position + r.odometry_error});
+}
+
+void World::add_robot_neighbors(std::uint32_t index, Sense& out) const {
+  const Robot& r = robots_[index];
+  NearestK<decltype(out.neighbors)::capacity()> near;
+  const double rc = scenario_.robots().collision_sensing_radius_m();
+  // Robots and solid delivery depots (ch. 6), which robots avoid alike.
+  for_each_solid_within(r.position, index, [&](double d2, std::uint32_t j) {
+    near.offer({d2, j});
+  });
+  // Obstacles are sensed like robots, at their nearest point (ch. 7 configuration 2).
+  for (std::uint32_t k = 0; k < layout_.obstacles.size(); ++k) {
+    const Vec2 q = layout_.obstacles[k].clamp(r.position);
+    const double d2 = distance_sq(q, r.position);
+    if (d2 <= rc * rc) near.offer({d2, kObstacleBase + k});
+  }
+  for (const auto& n : near) {
+    const Vec2 at = n.id >= kObstacleBase
+                        ? layout_.obstacles[n.id - kObstacleBase].clamp(r.position)
+                        : grid_point(n.id);
+    out.neighbors.push_back({at - r.position});
+  }
+}
+
+void World::add_beacons(std::uint32_t index, Sense& out) const {
+  const Robot& r = robots_[index];
+  NearestK<decltype(out.beacons)::capacity()> near;
+  if (layout_.robots[index].region_bound) {
+    // ch. 6: a robot serves its region's zone and hears only its beacon.
+    const std::uint32_t j = layout_.robots[index].home_depot;
+    near.offer({distance_sq(depots_[j].position, r.position), j});
+  } else if (zone_ids_.size() <= out.beacons.capacity()) {
+    for (std::uint32_t j : zone_ids_) near.offer({distance_sq(depots_[j].position, r.position), j});
+  } else {
+    if (r.beacons_epoch != depot_epoch_ ||
+        distance_sq(r.position, r.beacons_anchor) > kBeaconSlack * kBeaconSlack)
+      refresh_beacon_candidates(r);
+    for (std::uint32_t j : r.beacon_candidates)
       near.offer({distance_sq(depots_[j].position, r.position), j});
-    } else if (zone_ids_.size() <= out.beacons.capacity()) {
-      for (std::uint32_t j : zone_ids_)
-        near.offer({distance_sq(depots_[j].position, r.position), j});
-    } else {
-      if (r.beacons_epoch != depot_epoch_ ||
-          distance_sq(r.position, r.beacons_anchor) > kBeaconSlack * kBeaconSlack)
-        refresh_beacon_candidates(r);
-      for (std::uint32_t j : r.beacon_candidates)
-        near.offer({distance_sq(depots_[j].position, r.position), j});
-    }
-    for (const auto& n : near) {
-      const Depot& d = depots_[n.id];
-      out.beacons.push_back({n.id, d.position + r.odometry_error, d.radius, d.open});
-    }
+  }
+  for (const auto& n : near) {
+    const Depot& d = depots_[n.id];
+    out.beacons.push_back({n.id, d.position + r.odometry_error, d.radius, d.open});
   }
 }
 
@@ -366,19 +371,42 @@ void World::refresh_beacon_candidates(const Robot& r) const {
 
 void World::apply_robot(std::uint32_t i, const Command* cmd) {
   Robot& r = robots_[i];
-  const auto& cfg = scenario_.robots();
-  if (cmd == nullptr) {
-    ++metrics_.commands_missing;
+  if (!accept(i, cmd)) {
     r.activity = Activity::kIdle;
     return;
+  }
+  if (cmd->goal_seq != r.goal_seq) {
+    r.goal_seq = cmd->goal_seq;
+    const double e = scenario_.noise().odometry_error();
+    if (cmd->goal_remembered && e > 0) {
+      // ch. 5.6.1: the error grows with the distance to the remembered place.
+      const double sd = e * std::sqrt(distance_sq(cmd->goal, r.position + r.odometry_error));
+      r.odometry_error += Vec2(r.noise.normal(0, sd), r.noise.normal(0, sd));
+    }
+  }
+  if (cmd->pickup && !r.carrying) pick_up(i, cmd->resource);
+  if (cmd->drop && r.carrying) drop(i);
+  const auto& cfg = scenario_.robots();
+  const double v = std::clamp(cmd->linear_speed, 0.0, cfg.forward_speed_mps());
+  const double w =
+      std::clamp(cmd->angular_speed, -cfg.rotation_speed_radps(), cfg.rotation_speed_radps());
+  if (v != cmd->linear_speed || w != cmd->angular_speed) ++metrics_.commands_rejected;
+  r.position += (v / hz_) * unit(r.heading);
+  r.heading = wrap_angle(r.heading + w / hz_);
+}
+
+bool World::accept(std::uint32_t i, const Command* cmd) {
+  Robot& r = robots_[i];
+  if (cmd == nullptr) {
+    ++metrics_.commands_missing;
+    return false;
   }
   const bool finite = std::isfinite(cmd->linear_speed) && std::isfinite(cmd->angular_speed) &&
                       std::isfinite(cmd->goal.x()) && std::isfinite(cmd->goal.y());
   const int activity = static_cast<int>(cmd->activity);
   if (!finite || activity < 0 || activity >= kActivityCount) {
     ++metrics_.commands_rejected;
-    r.activity = Activity::kIdle;
-    return;
+    return false;
   }
   r.activity = cmd->activity;
   metrics_.seconds_by_activity[activity] += 1.0 / hz_;
@@ -392,73 +420,60 @@ void World::apply_robot(std::uint32_t i, const Command* cmd) {
     else
       events_.add(tick_, "heading", "robot-%u depot-%u", i, heading_to);
   }
+  return true;
+}
 
-  if (cmd->goal_seq != r.goal_seq) {
-    r.goal_seq = cmd->goal_seq;
-    const double e = scenario_.noise().odometry_error();
-    if (cmd->goal_remembered && e > 0) {
-      // ch. 5.6.1: the error grows with the distance to the remembered place.
-      const double sd = e * std::sqrt(distance_sq(cmd->goal, r.position + r.odometry_error));
-      r.odometry_error += Vec2(r.noise.normal(0, sd), r.noise.normal(0, sd));
-    }
+void World::pick_up(std::uint32_t i, std::uint32_t id) {
+  Robot& r = robots_[i];
+  const auto& cfg = scenario_.robots();
+  const bool ok = id < field_.size() && field_[id].state == ResourceState::kOnGround &&
+                  within_range(field_[id].position, r.position, cfg.pickup_radius_m());
+  if (!ok) {
+    ++metrics_.pickups_refused;
+    return;
   }
+  const Vec2 where = field_[id].position;
+  r.density = cfg.density_count() == scenario::AROUND_ROBOT
+                  ? 1 + field_.count_within(r.position, cfg.density_radius_m(), id)
+                  : field_.count_within(where, cfg.density_radius_m(), id);
+  field_.pick_up(id, i);
+  r.carrying = true;
+  r.resource = id;
+  events_.add(tick_, "pickup", "robot-%u r%u %.6f %.6f c=%u", i, id, where.x(), where.y(),
+              r.density);
+  if (scenario_.resources().replenish()) replenish();
+}
 
-  if (cmd->pickup && !r.carrying) {
-    const std::uint32_t id = cmd->resource;
-    const bool ok = id < field_.size() && field_[id].state == ResourceState::kOnGround &&
-                    within_range(field_[id].position, r.position, cfg.pickup_radius_m());
-    if (ok) {
-      const Vec2 where = field_[id].position;
-      r.density = cfg.density_count() == scenario::AROUND_ROBOT
-                      ? 1 + field_.count_within(r.position, cfg.density_radius_m(), id)
-                      : field_.count_within(where, cfg.density_radius_m(), id);
-      field_.pick_up(id, i);
-      r.carrying = true;
-      r.resource = id;
-      events_.add(tick_, "pickup", "robot-%u r%u %.6f %.6f c=%u", i, id, where.x(), where.y(),
-                  r.density);
-      if (scenario_.resources().replenish()) replenish();
-    } else {
-      ++metrics_.pickups_refused;
-    }
-  }
-  if (cmd->drop && r.carrying) {
-    std::optional<std::uint32_t> zone;
-    std::optional<std::uint32_t> refused;
-    for (std::uint32_t j : zone_ids_) {
-      if (depots_[j].open && within_range(r.position, depots_[j].position, depots_[j].radius)) {
-        if (!depots_[j].alive) {
-          refused = j;  // a dead depot takes nothing; the robot keeps its load
-          continue;
-        }
-        zone = j;
-        break;
+void World::drop(std::uint32_t i) {
+  Robot& r = robots_[i];
+  std::optional<std::uint32_t> zone;
+  std::optional<std::uint32_t> refused;
+  for (std::uint32_t j : zone_ids_) {
+    if (depots_[j].open && within_range(r.position, depots_[j].position, depots_[j].radius)) {
+      if (!depots_[j].alive) {
+        refused = j;  // a dead depot takes nothing; the robot keeps its load
+        continue;
       }
-    }
-    if (refused && !zone) {
-      ++metrics_.drops_refused;
-      events_.add(tick_, "refused", "robot-%u r%u depot-%u", i, r.resource, *refused);
-    } else if (zone) {
-      field_.deliver(r.resource, *zone);
-      events_.add(tick_, "delivery", "robot-%u r%u depot-%u", i, r.resource, *zone);
-      record_delivery(*zone);
-    } else {
-      field_.put_down(r.resource, r.position);
-      events_.add(tick_, "drop", "robot-%u r%u %.6f %.6f", i, r.resource, r.position.x(),
-                  r.position.y());
-    }
-    if (!refused || zone) {
-      r.carrying = false;
-      r.density = 0;
+      zone = j;
+      break;
     }
   }
-
-  const double v = std::clamp(cmd->linear_speed, 0.0, cfg.forward_speed_mps());
-  const double w =
-      std::clamp(cmd->angular_speed, -cfg.rotation_speed_radps(), cfg.rotation_speed_radps());
-  if (v != cmd->linear_speed || w != cmd->angular_speed) ++metrics_.commands_rejected;
-  r.position += (v / hz_) * unit(r.heading);
-  r.heading = wrap_angle(r.heading + w / hz_);
+  if (refused && !zone) {
+    ++metrics_.drops_refused;
+    events_.add(tick_, "refused", "robot-%u r%u depot-%u", i, r.resource, *refused);
+    return;
+  }
+  if (zone) {
+    field_.deliver(r.resource, *zone);
+    events_.add(tick_, "delivery", "robot-%u r%u depot-%u", i, r.resource, *zone);
+    record_delivery(*zone);
+  } else {
+    field_.put_down(r.resource, r.position);
+    events_.add(tick_, "drop", "robot-%u r%u %.6f %.6f", i, r.resource, r.position.x(),
+                r.position.y());
+  }
+  r.carrying = false;
+  r.density = 0;
 }
 
 bool World::apply_depot(std::uint32_t j, const Command* cmd) {

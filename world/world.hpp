@@ -118,6 +118,14 @@ class World {
   struct Depot;
 
   void apply_robot(std::uint32_t i, const Command* cmd);
+  // False: no command or one the world refuses (counted); the robot idles this tick.
+  bool accept(std::uint32_t i, const Command* cmd);
+  void pick_up(std::uint32_t i, std::uint32_t resource);  // granted or counted as refused
+  void drop(std::uint32_t i);                             // a delivery, a drop or a refusal
+  void sense_depot(std::uint32_t j, Sense& out) const;
+  void add_resources(const Robot& r, Sense& out) const;
+  void add_robot_neighbors(std::uint32_t index, Sense& out) const;
+  void add_beacons(std::uint32_t index, Sense& out) const;
   // Returns true when the depot moved.
   bool apply_depot(std::uint32_t j, const Command* cmd);
   bool move_depot(Depot& d, const Command& cmd, double vmax, bool movable);
