@@ -124,60 +124,73 @@ bool DdsBodyLink::heard_all_peers() const {
 }
 
 void DdsBodyLink::absorb(Arrivals& a) {
-  const bool rebind = config_.mode == Mode::kRealtime;  // restarted peers rejoin only in real time
+  absorb_clocks(a);
+  absorb_senses(a);
+  absorb_pheromones(a);
+  absorb_status(a);
+  settle_rebinds(stats_.rejected,
+                 {&world_sense_, &world_clock_, &radio_senders_, &status_senders_});
+  a.clear();
+}
+
+void DdsBodyLink::absorb_clocks(const Arrivals& a) {
   Rejections& bad = stats_.rejected;
   for (std::size_t k = 0; k < a.clocks.size(); ++k) {
     const Clock& c = a.clocks[k];
-    if (invalid(c))
+    if (invalid(c)) {
       ++bad.invalid;
-    else if (!world_clock_.accept(0, a.clock_from[k], false, false))
+    } else if (!world_clock_.accept(0, a.clock_from[k], false, false)) {
       ++bad.forged;
-    else {
+    } else {
       if (!heard_clock_) joined_running_ = c.phase == RunPhase::kRunning;
       heard_clock_ = true;
       phase_ = c.phase;
     }
   }
+}
+
+void DdsBodyLink::absorb_senses(Arrivals& a) {
+  Rejections& bad = stats_.rejected;
   for (std::size_t k = 0; k < a.senses.size(); ++k) {
     Sense& s = a.senses[k];
     if (s.body != self_) {
       ++bad.unknown;
-      continue;
-    }
-    if (invalid(s)) {
+    } else if (invalid(s)) {
       ++bad.invalid;
-      continue;
-    }
-    if (!world_sense_.accept(0, a.sense_from[k], false, false)) {
+    } else if (!world_sense_.accept(0, a.sense_from[k], false, false)) {
       ++bad.forged;
-      continue;
-    }
-    if (s.tick == kHelloTick) {
+    } else if (s.tick == kHelloTick) {
       world_probed_ = true;
-      continue;
+    } else {
+      ++stats_.senses;
+      newest_tick_ = std::max(newest_tick_, s.tick);
+      radio_positions_[s.tick] = s.radio_position;
+      senses_[s.tick] = std::move(s);
     }
-    ++stats_.senses;
-    newest_tick_ = std::max(newest_tick_, s.tick);
-    radio_positions_[s.tick] = s.radio_position;
-    senses_[s.tick] = std::move(s);
   }
-  // Radio: from a peer, sound, under its own writer, stamped neither before what was already
-  // delivered nor far beyond the newest Sense (a flood of such would otherwise pile up).
-  auto radio_ok = [&](BodyKey sender, bool peer, const char* why_invalid, std::uint32_t tick,
-                      WriterBindings& bindings, WriterId writer) {
-    const bool hello = tick == kHelloTick;
-    if (!peer)
-      ++bad.unknown;
-    else if (why_invalid)
-      ++bad.invalid;
-    else if (!hello && (tick < consumed_below_ || (newest_tick_ > 0 && tick > newest_tick_ + 64)))
-      ++bad.out_of_time;
-    else if (!bindings.accept(sender, writer, hello, rebind))
-      ++bad.forged;
-    else
-      return true;
-    return false;
-  };
+}
+
+// Radio: from a peer, sound, under its own writer, stamped neither before what was already
+// delivered nor far beyond the newest Sense (a flood of such would otherwise pile up).
+bool DdsBodyLink::radio_ok(BodyKey sender, bool peer, const char* why_invalid, std::uint32_t tick,
+                           WriterBindings& bindings, WriterId writer) {
+  const bool rebind = config_.mode == Mode::kRealtime;  // restarted peers rejoin only in real time
+  const bool hello = tick == kHelloTick;
+  Rejections& bad = stats_.rejected;
+  if (!peer)
+    ++bad.unknown;
+  else if (why_invalid)
+    ++bad.invalid;
+  else if (!hello && (tick < consumed_below_ || (newest_tick_ > 0 && tick > newest_tick_ + 64)))
+    ++bad.out_of_time;
+  else if (!bindings.accept(sender, writer, hello, rebind))
+    ++bad.forged;
+  else
+    return true;
+  return false;
+}
+
+void DdsBodyLink::absorb_pheromones(Arrivals& a) {
   for (std::size_t k = 0; k < a.pheromones.size(); ++k) {
     Pheromone& p = a.pheromones[k];
     if (!radio_ok(p.sender, radio_peers_.count(p.sender) > 0, invalid(p), p.tick, radio_senders_,
@@ -191,8 +204,11 @@ void DdsBodyLink::absorb(Arrivals& a) {
     ++stats_.pheromones;
     pheromones_[p.tick].push_back(std::move(p));
   }
+}
+
+void DdsBodyLink::absorb_status(const Arrivals& a) {
   for (std::size_t k = 0; k < a.depot_status.size(); ++k) {
-    DepotStatus& d = a.depot_status[k];
+    const DepotStatus& d = a.depot_status[k];
     if (!radio_ok(d.depot, status_peers_.count(d.depot) > 0, invalid(d), d.tick, status_senders_,
                   a.status_from[k]))
       continue;
@@ -203,8 +219,6 @@ void DdsBodyLink::absorb(Arrivals& a) {
     ++stats_.depot_status;
     status_[d.tick].push_back(d);
   }
-  settle_rebinds(bad, {&world_sense_, &world_clock_, &radio_senders_, &status_senders_});
-  a.clear();
 }
 
 void DdsBodyLink::probe() {

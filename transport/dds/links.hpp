@@ -137,7 +137,13 @@ class DdsBodyLink final : public BodyLink {
   const LinkStats& stats() const { return stats_; }
 
  private:
-  void absorb(Arrivals& a);
+  void absorb(Arrivals& a);  // what arrived, checked, into the per-tick stores
+  void absorb_clocks(const Arrivals& a);
+  void absorb_senses(Arrivals& a);
+  void absorb_pheromones(Arrivals& a);
+  void absorb_status(const Arrivals& a);
+  bool radio_ok(BodyKey sender, bool peer, const char* why_invalid, std::uint32_t tick,
+                WriterBindings& bindings, WriterId writer);
   void probe();
   void send_ready();
   void late_hellos(std::chrono::steady_clock::time_point now);
