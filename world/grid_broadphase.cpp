@@ -101,7 +101,14 @@ int GridBroadphase::cell_of(const btVector3& centre, int axis) const {
 void GridBroadphase::calculateOverlappingPairs(btDispatcher* dispatcher) {
   StalePairs stale;
   pairs_->processAllOverlappingPairs(&stale, dispatcher);
+  sort_into_cells(split_wide());
+  pair_grid_bodies();
+  pair_wide_bodies();
+  for (const auto& p : proxies_) p->moved = false;
+}
 
+// Returns the widest grid body.
+double GridBroadphase::split_wide() {
   // A body that may pair with nothing (mask 0) stays out; wide ones are tested against all.
   grid_.clear();
   wide_.clear();
@@ -116,6 +123,10 @@ void GridBroadphase::calculateOverlappingPairs(btDispatcher* dispatcher) {
       widest = std::max(widest, e);
     }
   }
+  return widest;
+}
+
+void GridBroadphase::sort_into_cells(double widest) {
   // Cells at least as wide as the widest grid body, so overlapping bodies have their centres in
   // neighbouring cells; and about four per body, so a sparse world does not pay for empty cells.
   const double w = max_.x() - min_.x(), h = max_.y() - min_.y();
@@ -147,6 +158,9 @@ void GridBroadphase::calculateOverlappingPairs(btDispatcher* dispatcher) {
                                          p->moved};
     if (p->moved) cell_moved_[cell_index_[k]] = 1;
   }
+}
+
+void GridBroadphase::pair_grid_bodies() {
   // Two bodies whose boxes did not change overlap as they did, and their pair is in the cache
   // already: only pairs with a moved body are tested, in the same order as a full pass, so the
   // cache changes exactly as it would (a later contact pass moves few bodies).
@@ -178,6 +192,9 @@ void GridBroadphase::calculateOverlappingPairs(btDispatcher* dispatcher) {
       }
     }
   }
+}
+
+void GridBroadphase::pair_wide_bodies() {
   // A wide body against the grid bodies in the cells its box covers (a grid body that overlaps
   // it has its centre within one cell of the box), added in grid order as a scan of all would.
   for (std::size_t a = 0; a < wide_.size(); ++a) {
@@ -198,7 +215,6 @@ void GridBroadphase::calculateOverlappingPairs(btDispatcher* dispatcher) {
       if ((am || wide_[b]->moved) && overlap(wide_[a], wide_[b]))
         pairs_->addOverlappingPair(wide_[a], wide_[b]);
   }
-  for (const auto& p : proxies_) p->moved = false;
 }
 
 }  // namespace swarm::world

@@ -39,6 +39,10 @@ class GridBroadphase final : public btBroadphaseInterface {
  private:
   struct Proxy;
   int cell_of(const btVector3& centre, int axis) const;
+  double split_wide();                  // grid_ and wide_ from the proxies
+  void sort_into_cells(double widest);  // cell_, the counting sort, boxes_ in cell order
+  void pair_grid_bodies();              // pairs among grid bodies with a moved one
+  void pair_wide_bodies();              // a wide body against the cells its box covers
 
   std::unique_ptr<btHashedOverlappingPairCache> pairs_;
   btVector3 min_, max_;
