@@ -10,12 +10,7 @@ robots: {count: 32, search_step_patience: 3}
 depots: {count: 4, radius_m: 0.25, placement: uniform}
 resources: {distribution: partially_clustered, count: 1024, radius_m: 0.05}
 stop: {duration_s: 720}
-parameters:
-  probability_of_switching_to_search: 0.7231
-  probability_of_giving_up_search: 0.01476
-  uninformed_search_variation_rad: 0.049200   # 2.819 degrees
-  rate_of_informed_search_decay: 0.2058
-  rate_of_site_fidelity: 14.15
-  rate_of_laying_pheromone: 14.70
-  rate_of_pheromone_decay: 0.02451
 timing: {tick_rate_hz: 32, probability_check_period_s: 5.0}
+# Sets evolved for this target count, one per algorithm (params/ch4-adaptation-t1024/, with
+# their generations.csv): the text evolved a set per configuration.
+parameter_table: params/ch4-adaptation-t1024

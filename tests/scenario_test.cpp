@@ -100,11 +100,13 @@ TEST(Scenario, Chapter7ConfigurationsTakeTheCpfaSetsEvolvedForThem) {
   }
 }
 
-TEST(Scenario, Chapter4SizesTakeTheSetsEvolvedForThem) {
+// Each swarm size (4 to 64 robots) and each target count (128 to 2048) of chapter 4 takes the
+// two sets this project's GA evolved for it.
+TEST(Scenario, Chapter4SizesAndTargetCountsTakeTheSetsEvolvedForThem) {
   int tables = 0;
   for (const auto& e : std::filesystem::directory_iterator(SWARM_SOURCE_DIR "/scenarios/params")) {
     const std::string name = e.path().filename().string();
-    if (name.rfind("ch4-scalability-r", 0) != 0) continue;
+    if (name.rfind("ch4-scalability-r", 0) != 0 && name.rfind("ch4-adaptation-t", 0) != 0) continue;
     ++tables;
     Scenario s = load_scenario_file(std::string(SWARM_SOURCE_DIR "/scenarios/") + name + ".yaml");
     ASSERT_EQ(s.parameter_sets_size(), 2) << name;
@@ -124,7 +126,7 @@ TEST(Scenario, Chapter4SizesTakeTheSetsEvolvedForThem) {
           << name << " " << alg;
     }
   }
-  EXPECT_GE(tables, 1);
+  EXPECT_EQ(tables, 10);
 }
 
 TEST(Scenario, PowerLawPresetForChapter3) {
