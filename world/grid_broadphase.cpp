@@ -90,18 +90,24 @@ void GridBroadphase::getBroadphaseAabb(btVector3& aabb_min, btVector3& aabb_max)
   aabb_max = max_;
 }
 
-int GridBroadphase::cell_of(const btVector3& centre, int axis) const {
-  const int n = axis == 0 ? nx_ : ny_;
+int GridBroadphase::cell_of(const btVector3& centre, int axis, const btVector3& min, double cell,
+                            int n) {
   // Clamped before the cast: a body far outside the bounds (or not a number) still gets a cell.
-  const double c = std::floor((centre[axis] - min_[axis]) / cell_);
+  const double c = std::floor((centre[axis] - min[axis]) / cell);
   if (!(c > 0)) return 0;
   return c >= n - 1 ? n - 1 : static_cast<int>(c);
+}
+
+int GridBroadphase::cell_of(const btVector3& centre, int axis) const {
+  return cell_of(centre, axis, min_, cell_, axis == 0 ? nx_ : ny_);
 }
 
 void GridBroadphase::calculateOverlappingPairs(btDispatcher* dispatcher) {
   StalePairs stale;
   pairs_->processAllOverlappingPairs(&stale, dispatcher);
-  sort_into_cells(split_wide());
+  const double widest = split_wide();
+  sort_into_cells(widest);
+  sort_into_search_cells(widest);
   pair_grid_bodies();
   pair_wide_bodies();
   for (const auto& p : proxies_) p->moved = false;
@@ -147,7 +153,6 @@ void GridBroadphase::sort_into_cells(double widest) {
   for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
   cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
   boxes_.resize(grid_.size());
-  cell_moved_.assign(cells, 0);
   for (std::size_t k = 0; k < grid_.size(); ++k) {
     const Proxy* p = grid_[k];
     boxes_[cursor_[cell_index_[k]]++] = {p->m_aabbMin.x(),
@@ -156,41 +161,73 @@ void GridBroadphase::sort_into_cells(double widest) {
                                          p->m_aabbMax.y(),
                                          static_cast<std::uint32_t>(k),
                                          p->moved};
-    if (p->moved) cell_moved_[cell_index_[k]] = 1;
+  }
+}
+
+void GridBroadphase::sort_into_search_cells(double widest) {
+  // Overlapping bodies have their centres in neighbouring search cells too; 16 cells per body
+  // cost less to clear than the candidates that four bodies per cell would give a crowd.
+  const double w = max_.x() - min_.x(), h = max_.y() - min_.y();
+  search_cell_ = std::max({widest, std::sqrt(w * h / (16.0 * (boxes_.size() + 1))), 1e-3});
+  snx_ = std::max(1, static_cast<int>(std::ceil(w / search_cell_)));
+  sny_ = std::max(1, static_cast<int>(std::ceil(h / search_cell_)));
+  const std::size_t cells = static_cast<std::size_t>(snx_) * sny_;
+  search_start_.assign(cells + 1, 0);
+  search_index_.resize(boxes_.size());
+  search_moved_.assign(cells, 0);
+  for (std::size_t i = 0; i < boxes_.size(); ++i) {
+    const Box& b = boxes_[i];
+    const btVector3 c((b.min_x + b.max_x) * 0.5, (b.min_y + b.max_y) * 0.5, 0);
+    const int cell =
+        cell_of(c, 0, min_, search_cell_, snx_) + snx_ * cell_of(c, 1, min_, search_cell_, sny_);
+    search_index_[i] = cell;
+    ++search_start_[cell + 1];
+    if (b.moved) search_moved_[cell] = 1;
+  }
+  for (std::size_t c = 0; c < cells; ++c) search_start_[c + 1] += search_start_[c];
+  cursor_.assign(search_start_.begin(), search_start_.end() - 1);
+  search_boxes_.resize(boxes_.size());
+  for (std::size_t i = 0; i < boxes_.size(); ++i) {
+    Box& b = search_boxes_[cursor_[search_index_[i]]++];
+    b = boxes_[i];
+    b.at = static_cast<std::uint32_t>(i);
   }
 }
 
 void GridBroadphase::pair_grid_bodies() {
   // Two bodies whose boxes did not change overlap as they did, and their pair is in the cache
-  // already: only pairs with a moved body are tested, in the same order as a full pass, so the
-  // cache changes exactly as it would (a later contact pass moves few bodies).
+  // already: only pairs with a moved body are tested. Each body's partners are added in the
+  // order of their places in boxes_, as a scan of the coarse cells would add them, so the cache
+  // changes exactly as it would (a later contact pass moves few bodies).
   const auto moved_near = [&](int cx, int cy) {
-    for (int y = std::max(0, cy - 1); y <= std::min(ny_ - 1, cy + 1); ++y)
-      for (int x = std::max(0, cx - 1); x <= std::min(nx_ - 1, cx + 1); ++x)
-        if (cell_moved_[static_cast<std::size_t>(x) + nx_ * y]) return true;
+    for (int y = std::max(0, cy - 1); y <= std::min(sny_ - 1, cy + 1); ++y)
+      for (int x = std::max(0, cx - 1); x <= std::min(snx_ - 1, cx + 1); ++x)
+        if (search_moved_[static_cast<std::size_t>(x) + snx_ * y]) return true;
     return false;
   };
   for (std::size_t i = 0; i < boxes_.size(); ++i) {
     const Box& a = boxes_[i];
-    const int cell = cell_index_[a.k];
-    const int cx = cell % nx_, cy = cell / nx_;
+    const int cx = search_index_[i] % snx_, cy = search_index_[i] / snx_;
     if (!a.moved && !moved_near(cx, cy)) continue;
-    for (int y = std::max(0, cy - 1); y <= std::min(ny_ - 1, cy + 1); ++y) {
-      // Cells of one row are contiguous in boxes_: one range per row.
-      const int from = cell_start_[std::max(0, cx - 1) + nx_ * y];
-      const int to = cell_start_[std::min(nx_ - 1, cx + 1) + nx_ * y + 1];
-      for (int j = from; j < to; ++j) {
-        const Box& b = boxes_[j];
+    found_.clear();
+    for (int y = std::max(0, cy - 1); y <= std::min(sny_ - 1, cy + 1); ++y) {
+      // Cells of one row are contiguous in search_boxes_: one range per row.
+      const int from = search_start_[std::max(0, cx - 1) + snx_ * y];
+      const int to = search_start_[std::min(snx_ - 1, cx + 1) + snx_ * y + 1];
+      for (int t = from; t < to; ++t) {
+        const Box& b = search_boxes_[t];
         if (b.k <= a.k || !(a.moved || b.moved) || a.max_x < b.min_x || b.max_x < a.min_x ||
             a.max_y < b.min_y || b.max_y < a.min_y)
           continue;
-        Proxy* pa = grid_[a.k];
-        Proxy* pb = grid_[b.k];
         // x and y overlap (tested above); the planar bodies' z ranges decide the rest.
+        const Proxy* pa = grid_[a.k];
+        const Proxy* pb = grid_[b.k];
         if (pa->m_aabbMin.z() <= pb->m_aabbMax.z() && pb->m_aabbMin.z() <= pa->m_aabbMax.z())
-          pairs_->addOverlappingPair(pa, pb);
+          found_.push_back(b.at);
       }
     }
+    std::sort(found_.begin(), found_.end());
+    for (std::uint32_t j : found_) pairs_->addOverlappingPair(grid_[a.k], grid_[boxes_[j].k]);
   }
 }
 
