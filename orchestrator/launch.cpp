@@ -32,6 +32,7 @@
 #include "transport/dds/node_exit.hpp"
 #include "transport/dds/process_args.hpp"
 #include "transport/dds/process_records.hpp"
+#include "transport/dds/security.hpp"
 
 namespace swarm::orchestrator {
 namespace fs = std::filesystem;
@@ -97,9 +98,39 @@ Machine this_machine(const std::string& run_dir) {
   return m;
 }
 
+// The bodies' keys in the world's order: robots, then depots.
+std::vector<BodyKey> body_keys(const LaunchPlan& p) {
+  std::vector<BodyKey> robots, depots;
+  for (const auto& c : p.children)
+    if (c.args.role == dds::Role::kRobot)
+      robots.push_back(robot_key(c.args.index));
+    else if (c.args.role == dds::Role::kDepot)
+      depots.push_back(depot_key(c.args.index));
+  robots.insert(robots.end(), depots.begin(), depots.end());
+  return robots;
+}
+
+// --secure: the PKI, and each process's files granting the topics its links create.
+void write_security(const Scenario& s, const LaunchPlan& p) {
+  dds::GovernanceRules rules;
+  rules.domain = p.domain;
+  const dds::Pki pki(p.run_dir + "/security", rules);
+  const auto bodies = body_keys(p);
+  for (const auto& c : p.children) {
+    if (c.args.security_dir.empty()) continue;
+    const dds::LinkConfig link = dds::link_config(s, c.args);
+    const dds::PortSpec spec = c.args.role == dds::Role::kWorld ? dds::world_port_spec(link, bodies)
+                               : c.args.role == dds::Role::kRobot
+                                   ? dds::body_port_spec(robot_key(c.args.index), link)
+                                   : dds::body_port_spec(depot_key(c.args.index), link);
+    pki.issue(c.name, c.args.vendor, dds::grants_of(spec));
+  }
+}
+
 // The scenario as run and every DDS configuration; returns each configuration's environment.
 std::vector<std::vector<std::string>> write_run_folder(const Scenario& s, const LaunchPlan& p) {
   std::ofstream(p.run_dir + "/scenario.yaml") << to_yaml(s);
+  if (!p.children.empty() && !p.children.front().args.security_dir.empty()) write_security(s, p);
   std::vector<std::vector<std::string>> envs;
   for (const auto& c : p.configs) {
     fs::create_directories(c.dir);

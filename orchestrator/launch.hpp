@@ -59,6 +59,9 @@ struct LaunchOptions {
   // Every process logs at this level to NAME.log in the run folder (--keep keeps it); what it
   // prints on stderr (warnings, errors, a crash) goes to NAME.stderr beside it.
   transport::dds::LogLevel log_level = transport::dds::LogLevel::kInfo;
+  // DDS Security (docs/security.md): the launcher makes a PKI in the run folder, and every
+  // process authenticates, is granted only its role's topics, and encrypts.
+  bool secure = false;
 };
 
 // Runs one scenario (its seed) as processes, with its fault schedule (docs/faults.md); returns

@@ -137,6 +137,7 @@ ChildPlan child(const LaunchPlan& p, const LaunchOptions& o, dds::Role role,
   if (role != dds::Role::kWorld) a.counters = p.run_dir + "/" + name + ".counters.json";
   a.log_level = o.log_level;
   a.log_file = p.run_dir + "/" + name + ".log";
+  if (o.secure) a.security_dir = p.run_dir + "/security/" + name;
   if (o.netns_hosts > 0) c.host = static_cast<int>(slot % o.netns_hosts);
   return c;
 }
@@ -165,6 +166,7 @@ void plan_children(LaunchPlan& p, const LaunchOptions& o, const Layout& layout) 
   p.rogue->args.robots = static_cast<std::uint32_t>(robots);
   p.rogue->args.depots = static_cast<std::uint32_t>(depots);
   p.rogue->args.seconds = o.rogue_seconds;
+  p.rogue->args.security_dir.clear();  // --secure: a rogue without any certificate
 }
 
 // One configuration per host, per process (scoped) or one for all; each child names its own.

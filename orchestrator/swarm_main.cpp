@@ -453,6 +453,9 @@ Subcommand add_launch(CLI::App& app, const transport::dds::LogLevel& log_level) 
                   "scenario's tick rate on the wall clock");
   add_network_flags(lch, *f);
   add_pacing_flags(lch, *f);
+  lch->add_flag("--secure", f->options.secure,
+                "DDS Security: a PKI in the run folder; every process authenticates, may use "
+                "only its role's topics, and encrypts (docs/security.md)");
   lch->add_flag("--keep", f->options.keep, "keep the run folder (logs, DDS configs, result)");
   lch->add_flag("--json", f->run.json, "one JSON object per run on stdout");
   lch->add_option("--out", f->run.out_dir, "append each run's JSON to DIR/launches.jsonl");

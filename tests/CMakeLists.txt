@@ -41,6 +41,11 @@ add_executable(qos_test qos_test.cpp)
 target_link_libraries(qos_test PRIVATE swarm_dds GTest::gtest GTest::gtest_main)
 gtest_discover_tests(qos_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE LABELS dds)
 
+# DDS Security: the PKI's files checked with OpenSSL, and both vendors' plugins on them.
+add_executable(security_test security_test.cpp)
+target_link_libraries(security_test PRIVATE swarm_dds OpenSSL::Crypto GTest::gtest GTest::gtest_main)
+gtest_discover_tests(security_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE LABELS dds)
+
 # A robot that announced itself before its hub listened is still discovered (two processes).
 add_executable(late_hub_test late_hub_test.cpp)
 target_link_libraries(late_hub_test PRIVATE swarm_dds GTest::gtest GTest::gtest_main)
@@ -89,6 +94,9 @@ set_tests_properties(launch_faults PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS
 add_test(NAME launch_rogue
          COMMAND ${CMAKE_SOURCE_DIR}/tests/rogue_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR} 15)
 set_tests_properties(launch_rogue PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS dds)
+add_test(NAME launch_secure
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/secure_launch_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR} 45)
+set_tests_properties(launch_secure PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS dds)
 add_test(NAME launch_netns
          COMMAND ${CMAKE_SOURCE_DIR}/tests/netns_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR} 38)
 set_tests_properties(launch_netns PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS dds SKIP_RETURN_CODE 77)

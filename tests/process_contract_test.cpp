@@ -22,6 +22,7 @@ ProcessArgs unusual(Role r) {
   a.domain = 17;
   a.log_level = dds::LogLevel::kDebug;
   a.log_file = "/tmp/run dir/a log.txt";  // spaces survive: argv, not a shell line
+  a.security_dir = "/tmp/run/security/x";
   if (r != Role::kWorld) a.counters = "/tmp/run/x.counters.json";
   if (r == Role::kRogue) {
     a.robots = 24;

@@ -251,9 +251,17 @@ void check(dds_entity_t e, const std::string& what) {
 class CyclonePort final : public Port {
  public:
   explicit CyclonePort(const PortSpec& spec) : spec_(spec) {
-    participant_ =
-        dds_create_participant(static_cast<dds_domainid_t>(spec.domain), nullptr, nullptr);
-    check(participant_, "a participant");
+    dds_qos_t* qos = nullptr;
+    if (spec.security) {
+      qos = dds_create_qos();
+      for (const auto& [name, value] : cyclone_security_properties(*spec.security))
+        dds_qset_prop(qos, name.c_str(), value.c_str());
+    }
+    participant_ = dds_create_participant(static_cast<dds_domainid_t>(spec.domain), qos, nullptr);
+    if (qos != nullptr) dds_delete_qos(qos);
+    check(participant_, spec.security ? "a secure participant (its certificate, key, governance "
+                                        "or permissions were refused: see the log above)"
+                                      : "a participant");
     filter_.self = spec.radio_self;
     listener_ = dds_create_listener(this);
     dds_lset_data_available(listener_, &CyclonePort::on_data);

@@ -358,8 +358,15 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     factory->load_profiles();  // FASTRTPS_DEFAULT_PROFILES_FILE, written by the launcher
     fd::DomainParticipantQos pqos = factory->get_default_participant_qos();
     pqos.name(spec.name);
+    if (spec.security)
+      for (const auto& [name, value] : fast_security_properties(*spec.security))
+        pqos.properties().properties().emplace_back(name, value);
     participant_ = factory->create_participant(spec.domain, pqos);
-    if (participant_ == nullptr) throw std::runtime_error("Fast DDS: cannot create a participant");
+    if (participant_ == nullptr)
+      throw std::runtime_error(spec.security ? "Fast DDS: cannot create a secure participant "
+                                               "(its certificate, key, governance or permissions "
+                                               "were refused: see the log above)"
+                                             : "Fast DDS: cannot create a participant");
     participant_->register_content_filter_factory(kFilterClass, &filter_factory());
     publisher_ = participant_->create_publisher(fd::PUBLISHER_QOS_DEFAULT);
     subscriber_ = participant_->create_subscriber(fd::SUBSCRIBER_QOS_DEFAULT);

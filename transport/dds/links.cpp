@@ -91,12 +91,7 @@ std::optional<BodyKey> WriterBindings::key_of(WriterId writer) const {
 
 // --- bodies ----------------------------------------------------------------------------------
 
-DdsBodyLink::DdsBodyLink(BodyKey self, const LinkConfig& config, std::vector<BodyKey> radio_peers,
-                         std::vector<BodyKey> status_peers)
-    : self_(self),
-      config_(config),
-      radio_peers_(radio_peers.begin(), radio_peers.end()),
-      status_peers_(status_peers.begin(), status_peers.end()) {
+PortSpec body_port_spec(BodyKey self, const LinkConfig& config) {
   PortSpec spec;
   spec.vendor = config.vendor;
   spec.domain = config.domain;
@@ -114,7 +109,17 @@ DdsBodyLink::DdsBodyLink(BodyKey self, const LinkConfig& config, std::vector<Bod
   spec.liveliness_lease = config.liveliness_lease;
   spec.repair_period = config.repair_period;
   spec.realtime = config.mode == Mode::kRealtime;
-  port_ = make_port(spec);
+  spec.security = config.security;
+  return spec;
+}
+
+DdsBodyLink::DdsBodyLink(BodyKey self, const LinkConfig& config, std::vector<BodyKey> radio_peers,
+                         std::vector<BodyKey> status_peers)
+    : self_(self),
+      config_(config),
+      radio_peers_(radio_peers.begin(), radio_peers.end()),
+      status_peers_(status_peers.begin(), status_peers.end()) {
+  port_ = make_port(body_port_spec(self, config));
 }
 
 DdsBodyLink::~DdsBodyLink() = default;
@@ -426,13 +431,12 @@ void DdsBodyLink::send(const Sense& sense, Outbox& out, Command& cmd) {
 
 // --- the world -------------------------------------------------------------------------------
 
-DdsWorldLink::DdsWorldLink(const LinkConfig& config, std::vector<BodyKey> bodies)
-    : config_(config), bodies_(std::move(bodies)), known_(bodies_.begin(), bodies_.end()) {
+PortSpec world_port_spec(const LinkConfig& config, const std::vector<BodyKey>& bodies) {
   PortSpec spec;
   spec.vendor = config.vendor;
   spec.domain = config.domain;
   spec.name = "world";
-  spec.sense_writers = bodies_;
+  spec.sense_writers = bodies;
   spec.read_commands = true;
   spec.read_alive = true;
   spec.write_clock = true;
@@ -440,7 +444,13 @@ DdsWorldLink::DdsWorldLink(const LinkConfig& config, std::vector<BodyKey> bodies
   spec.liveliness_lease = config.liveliness_lease;
   spec.repair_period = config.repair_period;
   spec.realtime = config.mode == Mode::kRealtime;
-  port_ = make_port(spec);
+  spec.security = config.security;
+  return spec;
+}
+
+DdsWorldLink::DdsWorldLink(const LinkConfig& config, std::vector<BodyKey> bodies)
+    : config_(config), bodies_(std::move(bodies)), known_(bodies_.begin(), bodies_.end()) {
+  port_ = make_port(world_port_spec(config, bodies_));
 }
 
 DdsWorldLink::~DdsWorldLink() = default;

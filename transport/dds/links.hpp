@@ -41,7 +41,13 @@ struct LinkConfig {
   static constexpr int kProbeBackoff = 16;      // their spacing doubles up to this many periods
   static constexpr int kLateHelloPeriods =
       25;  // a body that joined a running swarm: hellos this far apart
+  std::optional<SecurityFiles> security;  // DDS Security on (PortSpec::security)
 };
+
+// The endpoints of a body's participant and of the world's: what the links create, and what the
+// launcher's permissions documents grant.
+PortSpec body_port_spec(BodyKey self, const LinkConfig& config);
+PortSpec world_port_spec(const LinkConfig& config, const std::vector<BodyKey>& bodies);
 
 // The DDS filter box of a receiver at `at` whose box is now `current` (none before the first
 // tick): the box to set, or nothing when the current one still contains the exact disc of every

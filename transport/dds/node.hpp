@@ -37,31 +37,6 @@ inline void install_stop_handler() {
   std::signal(SIGTERM, handler);
 }
 
-inline LinkConfig link_config(const Scenario& s, Vendor vendor, int domain, Mode mode,
-                              std::chrono::milliseconds repair_period) {
-  LinkConfig c;
-  c.vendor = vendor;
-  c.domain = domain;
-  c.mode = mode;
-  c.repair_period = repair_period;
-  c.communication_radius = s.radio().communication_radius_m();
-  c.arena_half_extent = std::max(s.arena().width_m(), s.arena().height_m()) / 2;
-  c.liveliness_lease =
-      std::chrono::milliseconds(std::llround(1000 * s.radio().liveliness_lease_s()));
-  const double hz = s.timing().tick_rate_hz();
-  c.pose_period_ticks =
-      static_cast<std::uint32_t>(std::max(1.0, std::round(hz)));  // 1 Hz telemetry
-  // Discovery probes: the radio and Sense topics are transient local, so a probe reaches readers
-  // that match later; repeats only cover losses, less often when there are many participants.
-  const auto bodies = s.robots().count() + s.depots().count();
-  c.probe_period = std::chrono::milliseconds(std::clamp<std::uint32_t>(15 * bodies, 300, 1000));
-  return c;
-}
-
-inline LinkConfig link_config(const Scenario& s, const ProcessArgs& a) {
-  return link_config(s, a.vendor, a.domain, a.mode, std::chrono::milliseconds(a.repair_ms));
-}
-
 using transport::Reactor;  // transport/reactor.hpp
 
 // Steps run on the DDS receive thread as soon as a tick's inputs are complete (no thread

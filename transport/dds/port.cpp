@@ -32,6 +32,24 @@ std::string sense_topic(BodyKey body) {
   return topic_name("swarm_sense", body_name(body));  // swarm_sense_robot_3
 }
 
+Grants grants_of(const PortSpec& spec) {
+  Grants g;
+  for (BodyKey b : spec.sense_writers) g.publish.push_back(sense_topic(b));
+  for (BodyKey b : spec.sense_readers) g.subscribe.push_back(sense_topic(b));
+  const auto both = [&](bool write, bool read, const char* topic) {
+    if (write) g.publish.emplace_back(topic);
+    if (read) g.subscribe.emplace_back(topic);
+  };
+  both(spec.write_commands, spec.read_commands, kCommandTopic);
+  both(spec.write_visits, spec.read_visits, kVisitTopic);
+  both(spec.write_replies, spec.read_replies, kReplyTopic);
+  both(spec.write_depot_status, spec.read_depot_status, kDepotStatusTopic);
+  both(spec.write_pose, spec.read_pose, kPoseTopic);
+  both(spec.write_clock, spec.read_clock, kClockTopic);
+  both(spec.write_alive, spec.read_alive, kAliveTopic);
+  return g;
+}
+
 void Arrivals::clear() {
   senses.clear();
   commands.clear();

@@ -7,15 +7,17 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/messages.hpp"
 #include "transport/dds/qos.hpp"
+#include "transport/dds/security.hpp"
+#include "transport/dds/vendor.hpp"
 
 namespace swarm::transport::dds {
 
-enum class Vendor { kFast, kCyclone };
 const char* vendor_name(Vendor v);
 bool parse_vendor(const std::string& name, Vendor& out);
 
@@ -67,7 +69,12 @@ struct PortSpec {
   // Real time: Sense and Command are best effort, latest only (a late Command is replaced by
   // the next one anyway), which halves the datagrams per tick.
   bool realtime = false;
+  // DDS Security: the builtin plugins of both vendors read these files (none: no security).
+  std::optional<SecurityFiles> security;
 };
+
+// The topics a participant of `spec` publishes and subscribes to: what its permissions grant.
+Grants grants_of(const PortSpec& spec);
 
 // An enum off the wire: any value at all may arrive; one outside the byte range becomes 255,
 // which no enum of the protocol uses, and validation rejects it.

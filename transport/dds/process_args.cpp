@@ -76,6 +76,9 @@ void ProcessArgs::add_to(CLI::App& app) {
   app.add_option("--log-file", log_file,
                  "also log to this file (rotated at 8 MiB; warnings and errors always go to "
                  "stderr too)");
+  app.add_option("--security-dir", security_dir,
+                 "DDS Security on: this process's identity CA, permissions CA, governance, "
+                 "certificate, key and permissions (the file names swarm launch --secure writes)");
   if (role != Role::kWorld)
     app.add_option("--counters", counters,
                    "write this process's counters (JSON, transport/dds/process_records.hpp) here "
@@ -127,6 +130,7 @@ std::vector<std::string> ProcessArgs::to_argv() const {
     a.push_back(value);
   };
   if (!log_file.empty()) add("--log-file", log_file);
+  if (!security_dir.empty()) add("--security-dir", security_dir);
   if (role != Role::kWorld && !counters.empty()) add("--counters", counters);
   if (role == Role::kRogue) {
     add("--robots", std::to_string(robots));
@@ -158,6 +162,33 @@ ProcessArgs ProcessArgs::parse(Role r, const std::vector<std::string>& argv) {
   std::vector<std::string> reversed(argv.rbegin(), argv.rend());  // CLI11 takes them backwards
   app.parse(reversed);
   return a;
+}
+
+LinkConfig link_config(const Scenario& s, Vendor vendor, int domain, Mode mode,
+                       std::chrono::milliseconds repair_period) {
+  LinkConfig c;
+  c.vendor = vendor;
+  c.domain = domain;
+  c.mode = mode;
+  c.repair_period = repair_period;
+  c.communication_radius = s.radio().communication_radius_m();
+  c.arena_half_extent = std::max(s.arena().width_m(), s.arena().height_m()) / 2;
+  c.liveliness_lease =
+      std::chrono::milliseconds(std::llround(1000 * s.radio().liveliness_lease_s()));
+  const double hz = s.timing().tick_rate_hz();
+  c.pose_period_ticks =
+      static_cast<std::uint32_t>(std::max(1.0, std::round(hz)));  // 1 Hz telemetry
+  // Discovery probes: the radio and Sense topics are transient local, so a probe reaches readers
+  // that match later; repeats only cover losses, less often when there are many participants.
+  const auto bodies = s.robots().count() + s.depots().count();
+  c.probe_period = std::chrono::milliseconds(std::clamp<std::uint32_t>(15 * bodies, 300, 1000));
+  return c;
+}
+
+LinkConfig link_config(const Scenario& s, const ProcessArgs& a) {
+  LinkConfig c = link_config(s, a.vendor, a.domain, a.mode, std::chrono::milliseconds(a.repair_ms));
+  if (!a.security_dir.empty()) c.security = security_files_in(a.security_dir);
+  return c;
 }
 
 }  // namespace swarm::transport::dds

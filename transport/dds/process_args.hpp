@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/scenario.hpp"
 #include "transport/dds/links.hpp"
 #include "transport/dds/port.hpp"
 
@@ -53,7 +54,8 @@ struct ProcessArgs {
   int repair_ms = 100;       // PortSpec::repair_period; the launcher picks it for its network
   int ready_timeout_s = 60;  // discovery limit (the world's counts every body; 120 by default)
   LogLevel log_level = LogLevel::kInfo;
-  std::string log_file;  // "": stderr only
+  std::string log_file;      // "": stderr only
+  std::string security_dir;  // DDS Security: the folder of security_files_in ("": off)
   // Robots, depots and the rogue: write a BodyCounters record here as it leaves ("": none).
   std::string counters;
   // Robots and depots.
@@ -81,5 +83,10 @@ struct ProcessArgs {
 
   bool operator==(const ProcessArgs&) const = default;
 };
+
+// A link's settings from the scenario and the process's flags (or the launcher's plan of them).
+LinkConfig link_config(const Scenario& s, Vendor vendor, int domain, Mode mode,
+                       std::chrono::milliseconds repair_period);
+LinkConfig link_config(const Scenario& s, const ProcessArgs& a);
 
 }  // namespace swarm::transport::dds

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# swarm launch --secure: every process authenticates with its own certificate, may use only its
+# role's topics, and encrypts. Lock-step over each vendor must still give the in-process
+# event_log_sha256; a rogue participant without a certificate must deliver nothing (no body
+# rejects anything, because nothing reaches one), where the same rogue in the same swarm without
+# --secure is heard (its forgeries are rejected and counted).
+set -u
+SWARM="$1"; SRC="$2"; DOMAIN="${3:-45}"
+SCEN="$SRC/scenarios/ch5-small.yaml"
+DUR=60
+want=$("$SWARM" run "$SCEN" --duration $DUR --json --quiet | python3 -c 'import json,sys; print(json.load(sys.stdin)["event_log_sha256"])')
+echo "in-process: $want"
+fail=0
+left_over() { pgrep -f "swarm-(world|agent|depot|rogue) .*--domain $1 " || true; }
+for v in fast cyclone; do
+  out=$(timeout 300 "$SWARM" launch "$SCEN" --duration $DUR --vendor $v --mode lockstep --secure \
+        --domain "$DOMAIN" --timeout 200 --json)
+  rc=$?
+  got=$(python3 -c 'import json,sys; d=json.loads(sys.argv[1]); print(d["event_log_sha256"], d["resources_lost"], d["orphans"])' "$out" 2>/dev/null)
+  set -- $got
+  if [ "$rc" -ne 0 ] || [ "${1:-}" != "$want" ] || [ "${2:-}" != 0 ] || [ "${3:-}" != False ]; then
+    echo "FAIL secure lock-step $v: rc=$rc got=${got:-none}"; fail=1
+  else
+    echo "ok   secure lock-step $v: the engine's log"
+  fi
+  [ -n "$(left_over $DOMAIN)" ] && { echo "FAIL $v: processes left"; fail=1; }
+done
+# The rogue (Fast DDS and Cyclone in turn) with and without --secure.
+for rogue in cyclone fast; do
+  for secure in "" --secure; do
+    out=$(timeout 300 "$SWARM" launch "$SCEN" --duration $DUR --vendor $rogue --mode lockstep $secure \
+          --rogue $rogue --rogue-seconds 8 --domain "$DOMAIN" --timeout 200 --json)
+    rc=$?
+    python3 - "$out" "$want" "$rogue" "${secure:-plain}" "$rc" <<'PY' || fail=1
+import json, sys
+out, want, rogue, mode, rc = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], int(sys.argv[5])
+try:
+    j = json.loads(out)
+except Exception:
+    print("FAIL rogue %s %s: launch exit %d, no result" % (rogue, mode, rc)); sys.exit(1)
+heard = sum(j["rejected"][k] + j["rejected_by_bodies"][k] for k in ("forged", "invalid", "unknown", "out_of_time"))
+print("rogue %s, %s: sent %s, rejected by world and bodies %d" % (rogue, mode, j.get("rogue"), heard))
+problems = []
+if rc != 0: problems.append("exit %d" % rc)
+if j["event_log_sha256"] != want: problems.append("the run's log differs from the engine's")
+if j.get("rogue", {}).get("sent", 0) == 0: problems.append("the rogue sent nothing")
+if mode == "--secure" and heard != 0: problems.append("%d rogue samples reached the swarm" % heard)
+if mode == "plain" and heard == 0: problems.append("the rogue was not heard without security")
+for p in problems: print("FAIL rogue %s %s: %s" % (rogue, mode, p))
+sys.exit(1 if problems else 0)
+PY
+    [ -n "$(left_over $DOMAIN)" ] && { echo "FAIL rogue: processes left"; fail=1; }
+  done
+done
+[ "$fail" -eq 0 ] && echo PASS
+exit $fail
