@@ -213,6 +213,7 @@ LaunchPlan plan_launch(const Scenario& s, const LaunchOptions& o, const Machine&
   net.participants_per_host = processes + 8;
   net.multicast_data = o.vendor == VendorMix::kCyclone && o.multicast_data;
   net.participants = processes;
+  net.secure = o.secure;
   check_options(o, net, processes);
   p.run_dir = m.run_dir;
   p.domain = choose_domain(o, net, processes, m);

@@ -12,7 +12,7 @@ want=$("$SWARM" run "$SCEN" --duration $DUR --json --quiet | python3 -c 'import 
 echo "in-process: $want"
 fail=0
 left_over() { pgrep -f "swarm-(world|agent|depot|rogue) .*--domain $1 " || true; }
-for v in fast cyclone; do
+for v in fast cyclone mixed; do
   out=$(timeout 300 "$SWARM" launch "$SCEN" --duration $DUR --vendor $v --mode lockstep --secure \
         --domain "$DOMAIN" --timeout 200 --json)
   rc=$?
@@ -28,7 +28,7 @@ done
 # The rogue (Fast DDS and Cyclone in turn) with and without --secure.
 for rogue in cyclone fast; do
   for secure in "" --secure; do
-    out=$(timeout 300 "$SWARM" launch "$SCEN" --duration $DUR --vendor $rogue --mode lockstep $secure \
+    out=$(timeout 300 "$SWARM" launch "$SCEN" --duration $DUR --vendor mixed --mode lockstep $secure \
           --rogue $rogue --rogue-seconds 8 --domain "$DOMAIN" --timeout 200 --json)
     rc=$?
     python3 - "$out" "$want" "$rogue" "${secure:-plain}" "$rc" <<'PY' || fail=1

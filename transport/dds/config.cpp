@@ -157,6 +157,7 @@ std::string cyclone_config_xml(const NetworkConfig& net) {
       << net.repair_ms << " ms\" max=\"8 s\">" << net.repair_ms << " ms</HeartbeatInterval>\n"
       << "      <NackDelay>0 ms</NackDelay>\n";
   }
+  if (net.secure) x << "      <PreEmptiveAckDelay>500 ms</PreEmptiveAckDelay>\n";
   x << R"(      <SocketReceiveBufferSize min="default" max=")" << net.socket_buffer_bytes << R"(B"/>
       <SocketSendBufferSize min="default" max=")"
     << net.socket_buffer_bytes << R"(B"/>

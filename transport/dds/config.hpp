@@ -58,6 +58,11 @@ struct NetworkConfig {
   // RTPS port mapping, the same for both vendors: the standard domain gain of 250 leaves room
   // for only 120 participants per domain and address; 1000 fits about 490 (domains 0 to 57).
   int domain_gain = 1000;
+  // DDS Security on. Cyclone then delays a reader's pre-emptive ACKNACK to a newly matched writer
+  // by 500 ms instead of 10: sent at 10 ms, the ACKNACK, encrypted, can share a datagram with
+  // the handshake's last message to a Fast DDS participant, which cannot decrypt it yet, drops
+  // the rest of the datagram with it, and the pair never authenticates (docs/security.md).
+  bool secure = false;
 };
 
 // Writes `dir`/fastdds.xml and `dir`/cyclonedds.xml; returns their paths.
