@@ -4,27 +4,30 @@
 # ticks per second on a shared VM), discovery time and memory per process. Usage:
 #   bench/launch_bench.sh [SIM_SECONDS] [REPEATS]   (run from the repository; needs ./setup)
 # SWARM_SYSCALL_SHORTCUTS=off in the environment runs without transport/dds/fast_syscalls.cpp.
+# SECURE_AB=1: each vendor mix runs without and then with --secure (DDS Security), side by side.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 python3 - "${1:-60}" "${2:-1}" <<'PY'
-import json, resource, subprocess, sys
+import json, os, resource, subprocess, sys
 seconds, repeats = sys.argv[1], int(sys.argv[2])
-print("%-8s %9s %12s %12s %12s %14s %12s  %s" % ("vendor", "ticks/s", "cpu_ms/tick", "discovery_s",
+variants = [[], ["--secure"]] if os.environ.get("SECURE_AB") == "1" else [[]]
+print("%-15s %9s %12s %12s %12s %14s %12s  %s" % ("vendor", "ticks/s", "cpu_ms/tick", "discovery_s",
       "world_MiB", "body_MiB_med", "body_MiB_max", "sha256"))
 d = 0
 for _ in range(repeats):
-    for v in ("cyclone", "fast", "mixed"):
+    for v, extra in [(v, x) for v in ("cyclone", "fast", "mixed") for x in variants]:
         d = d % 24 + 1  # domains up to 24: their fixed ports stay below the ephemeral range
         before = resource.getrusage(resource.RUSAGE_CHILDREN)
         out = subprocess.run(["build/bin/swarm", "launch", "scenarios/ch5-set1.yaml", "--vendor", v,
-                              "--mode", "lockstep", "--duration", seconds, "--domain", str(d), "--json"],
+                              "--mode", "lockstep", "--duration", seconds, "--domain", str(d), "--json"] + extra,
                              capture_output=True, text=True, timeout=1200)
+        v = v + (" secure" if extra else "")
         after = resource.getrusage(resource.RUSAGE_CHILDREN)
         if out.returncode != 0:
-            print("%-8s failed: %s" % (v, out.stderr.strip()[-300:])); continue
+            print("%-15s failed: %s" % (v, out.stderr.strip()[-300:])); continue
         r = json.loads(out.stdout); m = r["memory_mib"]
         cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-        print("%-8s %9.0f %12.2f %12.2f %12.1f %14.1f %12.1f  %s" % (v, r["ticks_per_s"], 1000 * cpu / r["ticks"],
+        print("%-15s %9.0f %12.2f %12.2f %12.1f %14.1f %12.1f  %s" % (v, r["ticks_per_s"], 1000 * cpu / r["ticks"],
               r["discovery_s"], m["world"], m["body_median"], m["body_max"], r["event_log_sha256"][:16]), flush=True)
 run = subprocess.run(["build/bin/swarm", "run", "scenarios/ch5-set1.yaml", "--duration", seconds, "--json", "--quiet"],
                      capture_output=True, text=True, check=True)

@@ -62,7 +62,8 @@ void add_body_counters(nlohmann::json& result, const Harvest& h) {
     const auto c = dds::body_counters(text);
     rejected += c.rejected;
     if (name == "rogue") {
-      result["rogue"] = {{"sent", c.sent}, {"rounds", c.rounds}};
+      result["rogue"] = {
+          {"sent", c.sent}, {"rounds", c.rounds}, {"matched_readers", c.matched_readers}};
       continue;
     }
     ++reported;

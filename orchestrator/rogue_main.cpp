@@ -164,7 +164,14 @@ std::uint64_t send_flood(dds::Port& port, const Round& r) {
 
 struct Sent {
   std::uint64_t messages = 0, rounds = 0;
+  std::uint64_t matched_readers = 0;  // the most of the swarm's readers its writers reached
 };
+
+// The swarm's readers the rogue's writers match now: all matched, but its own clock reader.
+std::uint64_t swarm_readers(dds::Port& port) {
+  const int own = 1;  // it reads the clock it also forges
+  return static_cast<std::uint64_t>(std::max(0, port.status().matched_readers - own));
+}
 
 // Rounds at `rate` per second for `seconds` (wall clock), or until SIGTERM or SIGINT.
 Sent send_rounds(dds::Port& port, const dds::ProcessArgs& args) {
@@ -173,7 +180,7 @@ Sent send_rounds(dds::Port& port, const dds::ProcessArgs& args) {
   dds::Arrivals in;
   Round r;
   r.robots = args.robots;
-  std::uint64_t sent = 0;
+  std::uint64_t sent = 0, matched = 0;
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(args.seconds);
   const auto period = std::chrono::duration<double>(1.0 / std::max(1.0, args.rate));
   auto next = std::chrono::steady_clock::now();
@@ -186,18 +193,21 @@ Sent send_rounds(dds::Port& port, const dds::ProcessArgs& args) {
     sent += send_pheromones(port, r);
     sent += send_world_forgeries(port, r);
     sent += send_flood(port, r);
+    matched = std::max(matched, swarm_readers(port));
     next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
     std::this_thread::sleep_until(next);
   }
-  return {sent, r.index};
+  return {sent, r.index, matched};
 }
 
 void write_exit_counters(const dds::ProcessArgs& args, const Sent& sent) {
-  spdlog::info("sent {} messages in {} rounds", sent.messages, sent.rounds);
+  spdlog::info("sent {} messages in {} rounds; {} readers matched", sent.messages, sent.rounds,
+               sent.matched_readers);
   dds::BodyCounters counters;
   counters.body = "rogue";
   counters.sent = sent.messages;
   counters.rounds = sent.rounds;
+  counters.matched_readers = sent.matched_readers;
   if (!dds::write_counters(args.counters, counters))
     spdlog::error("cannot write {}", args.counters);
 }

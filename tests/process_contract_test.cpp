@@ -142,6 +142,7 @@ TEST(BodyCounters, ReadBackAndMalformedOnesSayWhatIsWrong) {
   c.rejected.before_rebind = 5;
   c.sent = 6;
   c.rounds = 7;
+  c.matched_readers = 3;
   c.received = {8, 0, 9, 10, 0, 0};
   c.published = {0, 11, 12, 13, 14, 15};
   c.ticks_acted = 16;

@@ -39,13 +39,16 @@ try:
 except Exception:
     print("FAIL rogue %s %s: launch exit %d, no result" % (rogue, mode, rc)); sys.exit(1)
 heard = sum(j["rejected"][k] + j["rejected_by_bodies"][k] for k in ("forged", "invalid", "unknown", "out_of_time"))
-print("rogue %s, %s: sent %s, rejected by world and bodies %d" % (rogue, mode, j.get("rogue"), heard))
+print("rogue %s, %s: %s, rejected by world and bodies %d" % (rogue, mode, j.get("rogue"), heard))
 problems = []
 if rc != 0: problems.append("exit %d" % rc)
 if j["event_log_sha256"] != want: problems.append("the run's log differs from the engine's")
 if j.get("rogue", {}).get("sent", 0) == 0: problems.append("the rogue sent nothing")
+matched = j.get("rogue", {}).get("matched_readers", -1)
 if mode == "--secure" and heard != 0: problems.append("%d rogue samples reached the swarm" % heard)
+if mode == "--secure" and matched != 0: problems.append("the rogue's writers matched %s readers" % matched)
 if mode == "plain" and heard == 0: problems.append("the rogue was not heard without security")
+if mode == "plain" and matched <= 0: problems.append("the rogue's writers matched no reader without security")
 for p in problems: print("FAIL rogue %s %s: %s" % (rogue, mode, p))
 sys.exit(1 if problems else 0)
 PY

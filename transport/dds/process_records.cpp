@@ -104,7 +104,8 @@ std::string to_json(const BodyCounters& c) {
                         {"ticks_acted", c.ticks_acted},
                         {"ticks_skipped", c.ticks_skipped},
                         {"sent", c.sent},
-                        {"rounds", c.rounds}}
+                        {"rounds", c.rounds},
+                        {"matched_readers", c.matched_readers}}
       .dump();
 }
 
@@ -120,6 +121,7 @@ BodyCounters body_counters(const std::string& json) {
     c.ticks_skipped = j.at("ticks_skipped").get<std::uint64_t>();
     c.sent = j.at("sent").get<std::uint64_t>();
     c.rounds = j.at("rounds").get<std::uint64_t>();
+    c.matched_readers = j.at("matched_readers").get<std::uint64_t>();
     return c;
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(std::string("body counters: ") + e.what());

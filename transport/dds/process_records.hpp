@@ -57,6 +57,9 @@ struct BodyCounters {
   std::uint64_t ticks_acted = 0;       // Senses it acted on
   std::uint64_t ticks_skipped = 0;     // real time: Senses a newer one overtook before it acted
   std::uint64_t sent = 0, rounds = 0;  // the rogue: messages and rounds it sent
+  // The rogue: the swarm's readers its writers matched as it left (0: the swarm refused it, as
+  // DDS Security's authentication and access control must).
+  std::uint64_t matched_readers = 0;
   bool operator==(const BodyCounters&) const = default;
 };
 std::string to_json(const BodyCounters& c);
