@@ -125,6 +125,22 @@ void write_security(const Scenario& s, const LaunchPlan& p) {
                                    : dds::body_port_spec(depot_key(c.args.index), link);
     pki.issue(c.name, c.args.vendor, dds::grants_of(spec));
   }
+  if (!p.rogue || p.rogue->args.security_dir.empty()) return;
+  // A rogue with CAs of its own, which grant it every topic of the swarm.
+  const dds::Pki foreign(p.run_dir + "/security-foreign", rules);
+  dds::LinkConfig link = dds::link_config(s, p.children.front().args);
+  dds::Grants all;
+  for (const auto& spec :
+       {dds::world_port_spec(link, bodies), dds::body_port_spec(robot_key(0), link),
+        dds::body_port_spec(depot_key(0), link)}) {
+    const dds::Grants g = dds::grants_of(spec);
+    all.publish.insert(all.publish.end(), g.publish.begin(), g.publish.end());
+    all.publish.insert(all.publish.end(), g.subscribe.begin(), g.subscribe.end());
+  }
+  std::sort(all.publish.begin(), all.publish.end());
+  all.publish.erase(std::unique(all.publish.begin(), all.publish.end()), all.publish.end());
+  all.subscribe = all.publish;
+  foreign.issue("rogue", p.rogue->args.vendor, all);
 }
 
 // The scenario as run and every DDS configuration; returns each configuration's environment.

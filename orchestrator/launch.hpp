@@ -48,6 +48,9 @@ struct LaunchOptions {
   // A hostile participant (swarm-rogue) of this vendor joins once the run has started.
   std::optional<transport::dds::Vendor> rogue_vendor;
   double rogue_seconds = 20;
+  // With `secure`: the rogue holds no certificate (false), or a valid-looking identity and
+  // permissions from CAs of its own, which the swarm does not trust (true).
+  bool rogue_foreign_ca = false;
   // Hosts emulated by network namespaces (0: all on loopback). The world is on host 0, bodies
   // round-robin; DDS discovers by unicast; network faults (netem, partition, heal) act between
   // them.

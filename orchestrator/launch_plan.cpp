@@ -166,7 +166,9 @@ void plan_children(LaunchPlan& p, const LaunchOptions& o, const Layout& layout) 
   p.rogue->args.robots = static_cast<std::uint32_t>(robots);
   p.rogue->args.depots = static_cast<std::uint32_t>(depots);
   p.rogue->args.seconds = o.rogue_seconds;
-  p.rogue->args.security_dir.clear();  // --secure: a rogue without any certificate
+  // --secure: a rogue without any certificate, or with one from another CA (write_security).
+  p.rogue->args.security_dir =
+      o.secure && o.rogue_foreign_ca ? p.run_dir + "/security-foreign/rogue" : "";
 }
 
 // One configuration per host, per process (scoped) or one for all; each child names its own.

@@ -31,6 +31,7 @@ dds::PortSpec rogue_spec(const dds::ProcessArgs& args) {
   spec.vendor = args.vendor;
   spec.domain = args.domain;
   spec.name = "rogue";
+  if (!args.security_dir.empty()) spec.security = dds::security_files_in(args.security_dir);
   for (std::uint32_t i = 0; i < args.robots; ++i) spec.sense_writers.push_back(robot_key(i));
   for (std::uint32_t j = 0; j < args.depots; ++j) spec.sense_writers.push_back(depot_key(j));
   spec.write_commands = spec.write_visits = spec.write_replies = true;

@@ -414,6 +414,9 @@ void add_network_flags(CLI::App* lch, LaunchFlags& f) {
                             "a hostile participant of this vendor joins once the run has "
                             "started and sends forged and invalid messages (the rejections "
                             "are counted in the result)");
+  lch->add_flag("--rogue-foreign-ca", f.options.rogue_foreign_ca,
+                "with --secure: the rogue holds a certificate and permissions from CAs of its "
+                "own (without it: no certificate at all)");
   lch->add_option("--rogue-seconds", f.options.rogue_seconds, "how long the rogue sends")
       ->capture_default_str();
 }

@@ -3,7 +3,8 @@
 # role's topics, and encrypts. Lock-step over each vendor must still give the in-process
 # event_log_sha256; a rogue participant without a certificate must deliver nothing (no body
 # rejects anything, because nothing reaches one), where the same rogue in the same swarm without
-# --secure is heard (its forgeries are rejected and counted).
+# --secure is heard (its forgeries are rejected and counted). A rogue whose certificate and
+# permissions come from CAs of its own (--rogue-foreign-ca) is refused at authentication alike.
 set -u
 SWARM="$1"; SRC="$2"; DOMAIN="${3:-45}"
 SCEN="$SRC/scenarios/ch5-small.yaml"
@@ -27,7 +28,7 @@ for v in fast cyclone mixed; do
 done
 # The rogue (Fast DDS and Cyclone in turn) with and without --secure.
 for rogue in cyclone fast; do
-  for secure in "" --secure; do
+  for secure in "" --secure "--secure --rogue-foreign-ca"; do
     out=$(timeout 300 "$SWARM" launch "$SCEN" --duration $DUR --vendor mixed --mode lockstep $secure \
           --rogue $rogue --rogue-seconds 8 --domain "$DOMAIN" --timeout 200 --json)
     rc=$?
@@ -45,8 +46,9 @@ if rc != 0: problems.append("exit %d" % rc)
 if j["event_log_sha256"] != want: problems.append("the run's log differs from the engine's")
 if j.get("rogue", {}).get("sent", 0) == 0: problems.append("the rogue sent nothing")
 matched = j.get("rogue", {}).get("matched_readers", -1)
-if mode == "--secure" and heard != 0: problems.append("%d rogue samples reached the swarm" % heard)
-if mode == "--secure" and matched != 0: problems.append("the rogue's writers matched %s readers" % matched)
+secure = mode.startswith("--secure")
+if secure and heard != 0: problems.append("%d rogue samples reached the swarm" % heard)
+if secure and matched != 0: problems.append("the rogue's writers matched %s readers" % matched)
 if mode == "plain" and heard == 0: problems.append("the rogue was not heard without security")
 if mode == "plain" and matched <= 0: problems.append("the rogue's writers matched no reader without security")
 for p in problems: print("FAIL rogue %s %s: %s" % (rogue, mode, p))
