@@ -26,10 +26,17 @@ namespace {
 
 constexpr int kDomain = 44;  // no other test uses it
 
+// A folder of the test's own; a parameterised test's name ("StartsWithValidFiles/fast") would
+// otherwise make a parent folder that remove_all leaves behind.
 struct TempDir {
-  fs::path path =
-      fs::temp_directory_path() / ("swarm-security-test-" + std::to_string(::getpid()) + "-" +
-                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  static std::string flat(std::string name) {
+    for (char& c : name)
+      if (c == '/') c = '-';
+    return name;
+  }
+  fs::path path = fs::temp_directory_path() /
+                  ("swarm-security-test-" + std::to_string(::getpid()) + "-" +
+                   flat(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   TempDir() { fs::create_directories(path); }
   ~TempDir() { fs::remove_all(path); }
 };
