@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -168,14 +169,21 @@ struct Sent {
   std::uint64_t matched_readers = 0;  // the most of the swarm's readers its writers reached
 };
 
-// The swarm's readers the rogue's writers match now: all matched, but its own clock reader.
-std::uint64_t swarm_readers(dds::Port& port) {
-  const int own = 1;  // it reads the clock it also forges
+// Its own readers on topics it also writes (the clock it forges): its writers match those too.
+int own_readers(const dds::PortSpec& spec) {
+  const dds::Grants g = dds::grants_of(spec);
+  return static_cast<int>(std::count_if(g.subscribe.begin(), g.subscribe.end(), [&](const auto& t) {
+    return std::find(g.publish.begin(), g.publish.end(), t) != g.publish.end();
+  }));
+}
+
+// The swarm's readers the rogue's writers match now: all matched, but its own.
+std::uint64_t swarm_readers(dds::Port& port, int own) {
   return static_cast<std::uint64_t>(std::max(0, port.status().matched_readers - own));
 }
 
 // Rounds at `rate` per second for `seconds` (wall clock), or until SIGTERM or SIGINT.
-Sent send_rounds(dds::Port& port, const dds::ProcessArgs& args) {
+Sent send_rounds(dds::Port& port, const dds::ProcessArgs& args, int own) {
   const double nan = std::numeric_limits<double>::quiet_NaN(),
                inf = std::numeric_limits<double>::infinity();
   dds::Arrivals in;
@@ -194,7 +202,7 @@ Sent send_rounds(dds::Port& port, const dds::ProcessArgs& args) {
     sent += send_pheromones(port, r);
     sent += send_world_forgeries(port, r);
     sent += send_flood(port, r);
-    matched = std::max(matched, swarm_readers(port));
+    matched = std::max(matched, swarm_readers(port, own));
     next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
     std::this_thread::sleep_until(next);
   }
@@ -225,8 +233,9 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, [](int) { g_stop.store(true); });
   try {
     dds::start_log("rogue", args);
-    auto port = dds::make_port(rogue_spec(args));
-    write_exit_counters(args, send_rounds(*port, args));
+    const dds::PortSpec spec = rogue_spec(args);
+    auto port = dds::make_port(spec);
+    write_exit_counters(args, send_rounds(*port, args, own_readers(spec)));
     return 0;
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());

@@ -84,10 +84,7 @@ class Pki {
   // `dir`/`name`/: cert.pem, key.pem (subject "CN=" + initiator_subject(name, vendor)) and
   // permissions.p7s granting `grants`.
   SecurityFiles issue(const std::string& name, Vendor vendor, const Grants& grants) const;
-  const std::string& dir() const { return dir_; }
   const Authority& identity() const { return identity_; }
-  const Authority& permissions() const { return permissions_; }
-  const GovernanceRules& rules() const { return rules_; }
 
  private:
   std::string dir_;
