@@ -62,8 +62,11 @@ void add_body_counters(nlohmann::json& result, const Harvest& h) {
     const auto c = dds::body_counters(text);
     rejected += c.rejected;
     if (name == "rogue") {
-      result["rogue"] = {
-          {"sent", c.sent}, {"rounds", c.rounds}, {"matched_readers", c.matched_readers}};
+      result["rogue"] = {{"sent", c.sent},
+                         {"rounds", c.rounds},
+                         {"matched_readers", c.matched_readers},
+                         {"samples_read", c.samples_read},
+                         {"denied_endpoints", c.denied_endpoints}};
       continue;
     }
     ++reported;

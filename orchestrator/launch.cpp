@@ -125,7 +125,8 @@ void write_security(const Scenario& s, const LaunchPlan& p) {
                                    : dds::body_port_spec(depot_key(c.args.index), link);
     pki.issue(c.name, c.args.vendor, dds::grants_of(spec));
   }
-  if (!p.rogue || p.rogue->args.security_dir.empty()) return;
+  // A rogue with robot-3's stolen files uses those just issued.
+  if (!p.rogue || p.rogue->args.security_dir.empty() || p.rogue->args.stolen_robot >= 0) return;
   // A rogue with CAs of its own, which grant it every topic of the swarm.
   const dds::Pki foreign(p.run_dir + "/security-foreign", rules);
   dds::LinkConfig link = dds::link_config(s, p.children.front().args);

@@ -28,6 +28,10 @@ transport::dds::Vendor vendor_of(VendorMix mix, std::size_t k);
 enum class Discovery { kRoles, kAll };
 const std::map<std::string, Discovery>& discovery_names();  // "roles", "all"
 
+enum class RogueIdentity { kNone, kForeignCa, kStolenRobotKey };
+inline constexpr std::uint32_t kStolenRobot =
+    3;  // whose files --rogue-identity stolen-robot-key uses
+
 struct LaunchOptions {
   VendorMix vendor = VendorMix::kCyclone;
   transport::dds::Mode mode = transport::dds::Mode::kLockstep;
@@ -48,9 +52,11 @@ struct LaunchOptions {
   // A hostile participant (swarm-rogue) of this vendor joins once the run has started.
   std::optional<transport::dds::Vendor> rogue_vendor;
   double rogue_seconds = 20;
-  // With `secure`: the rogue holds no certificate (false), or a valid-looking identity and
-  // permissions from CAs of its own, which the swarm does not trust (true).
-  bool rogue_foreign_ca = false;
+  // What the rogue holds: no certificate (it forges on every topic); a certificate and
+  // permissions from CAs of its own, which the swarm does not trust (needs `secure`); or robot-3's
+  // genuine files, with which it tries what robot-3 may not (without `secure`: the same attempts,
+  // unauthenticated, which the swarm then hears).
+  RogueIdentity rogue_identity = RogueIdentity::kNone;
   // Hosts emulated by network namespaces (0: all on loopback). The world is on host 0, bodies
   // round-robin; DDS discovers by unicast; network faults (netem, partition, heal) act between
   // them.

@@ -166,9 +166,30 @@ void plan_children(LaunchPlan& p, const LaunchOptions& o, const Layout& layout) 
   p.rogue->args.robots = static_cast<std::uint32_t>(robots);
   p.rogue->args.depots = static_cast<std::uint32_t>(depots);
   p.rogue->args.seconds = o.rogue_seconds;
-  // --secure: a rogue without any certificate, or with one from another CA (write_security).
-  p.rogue->args.security_dir =
-      o.secure && o.rogue_foreign_ca ? p.run_dir + "/security-foreign/rogue" : "";
+  // --secure: a rogue without any certificate, with one from another CA (write_security), or
+  // with robot-3's.
+  auto& a = p.rogue->args;
+  a.security_dir.clear();
+  if (o.rogue_identity == RogueIdentity::kForeignCa)
+    a.security_dir = p.run_dir + "/security-foreign/rogue";
+  if (o.rogue_identity != RogueIdentity::kStolenRobotKey) return;
+  a.stolen_robot = static_cast<int>(kStolenRobot);
+  if (o.secure) a.security_dir = p.run_dir + "/security/" + body_name(robot_key(kStolenRobot));
+}
+
+// What the rogue is to hold must exist: another CA's files only beside the swarm's, robot-3's
+// only where there is a robot-3 (and a victim beside it).
+void check_rogue(const LaunchOptions& o, std::size_t robots) {
+  if (o.rogue_identity == RogueIdentity::kNone) return;
+  if (!o.rogue_vendor) throw ScenarioError({"--rogue-identity: needs --rogue VENDOR"});
+  if (o.rogue_identity == RogueIdentity::kForeignCa && !o.secure)
+    throw ScenarioError(
+        {"--rogue-identity foreign-ca: needs --secure (without it no CA is "
+         "checked)"});
+  if (o.rogue_identity == RogueIdentity::kStolenRobotKey && robots <= kStolenRobot)
+    throw ScenarioError({"--rogue-identity stolen-robot-key: needs robot-" +
+                         std::to_string(kStolenRobot) + ", the scenario has " +
+                         std::to_string(robots) + " robots"});
 }
 
 // One configuration per host, per process (scoped) or one for all; each child names its own.
@@ -217,6 +238,7 @@ LaunchPlan plan_launch(const Scenario& s, const LaunchOptions& o, const Machine&
   net.participants = processes;
   net.secure = o.secure;
   check_options(o, net, processes);
+  check_rogue(o, layout.robots.size());
   p.run_dir = m.run_dir;
   p.domain = choose_domain(o, net, processes, m);
   p.repair_ms = o.repair_ms > 0 ? o.repair_ms : o.netns_hosts > 0 ? 20 : 1000;

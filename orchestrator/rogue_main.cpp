@@ -3,6 +3,8 @@
 // writers), invalid ones (NaN and infinite numbers, over-speed commands, unknown enums, huge
 // lists), unknown ids, ticks from the past and the far future, and floods. World and depots
 // must reject and count all of it; a lock-step run's result must not change.
+// With --stolen-robot N it holds robot-N's genuine files instead and tries what robot-N's
+// permissions do not grant; DDS Security's access control must refuse each.
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -55,11 +57,15 @@ struct Round {
   std::uint32_t robots = 1;  // ids at and above are unknown
 };
 
-// The latest tick any clock or pose has said, or `tick` if none is later.
-std::uint32_t latest_tick(dds::Port& port, dds::Arrivals& in, std::uint32_t tick) {
+// The latest tick any clock, pose or Sense has said, or `tick` if none is later; counts in
+// `read` the poses and Senses that arrived (not clocks: its reader hears its own forged ones).
+std::uint32_t latest_tick(dds::Port& port, dds::Arrivals& in, std::uint32_t tick,
+                          std::uint64_t& read) {
   port.drain(in);
   for (const auto& c : in.clocks) tick = std::max(tick, c.tick);
   for (const auto& p : in.poses) tick = std::max(tick, p.tick);
+  for (const auto& s : in.senses) tick = std::max(tick, s.tick);
+  read += in.poses.size() + in.senses.size();
   in.clear();
   return tick;
 }
@@ -167,6 +173,8 @@ std::uint64_t send_flood(dds::Port& port, const Round& r) {
 struct Sent {
   std::uint64_t messages = 0, rounds = 0;
   std::uint64_t matched_readers = 0;  // the most of the swarm's readers its writers reached
+  std::uint64_t samples_read = 0;     // what its readers received
+  std::uint64_t denied = 0;           // readers and writers its permissions refused
 };
 
 // Its own readers on topics it also writes (the clock it forges): its writers match those too.
@@ -189,12 +197,12 @@ Sent send_rounds(dds::Port& port, const dds::ProcessArgs& args, int own) {
   dds::Arrivals in;
   Round r;
   r.robots = args.robots;
-  std::uint64_t sent = 0, matched = 0;
+  std::uint64_t sent = 0, matched = 0, read = 0;
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(args.seconds);
   const auto period = std::chrono::duration<double>(1.0 / std::max(1.0, args.rate));
   auto next = std::chrono::steady_clock::now();
   for (; !g_stop && std::chrono::steady_clock::now() < end; ++r.index) {
-    r.tick = latest_tick(port, in, r.tick);
+    r.tick = latest_tick(port, in, r.tick, read);
     r.robot = robot_key(static_cast<std::uint32_t>(r.index % args.robots));
     r.depot = depot_key(static_cast<std::uint32_t>(r.index % args.depots));
     r.bad = r.index % 2 ? nan : inf;
@@ -206,17 +214,106 @@ Sent send_rounds(dds::Port& port, const dds::ProcessArgs& args, int own) {
     next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
     std::this_thread::sleep_until(next);
   }
-  return {sent, r.index, matched};
+  return {sent, r.index, matched, read, 0};
+}
+
+// One thing robot-N's files may not do, tried as a participant of its own (one refusal must
+// not stop the others): robot-(N+2)'s Sense read or written, or a depot status written.
+struct Attempt {
+  std::string what;
+  dds::PortSpec spec;
+  std::unique_ptr<dds::Port> port;  // null: refused
+};
+
+std::vector<Attempt> beyond_permissions(const dds::ProcessArgs& args) {
+  const BodyKey victim =
+      robot_key((static_cast<std::uint32_t>(args.stolen_robot) + 2) % std::max(1u, args.robots));
+  dds::PortSpec base;
+  base.vendor = args.vendor;
+  base.domain = args.domain;
+  base.name = "rogue-as-robot-" + std::to_string(args.stolen_robot);
+  if (!args.security_dir.empty()) base.security = dds::security_files_in(args.security_dir);
+  base.liveliness_lease = std::chrono::milliseconds(100);
+  std::vector<Attempt> a;
+  for (int k = 0; k < 3; ++k) {
+    a.push_back(Attempt{"", base, nullptr});
+    a.back().spec.participant_offset = k;
+  }
+  a[0].what = "read " + body_name(victim) + "'s Sense";
+  a[0].spec.sense_readers = {victim};
+  a[1].what = "write a Sense to " + body_name(victim);
+  a[1].spec.sense_writers = {victim};
+  a[2].what = "write a depot status";
+  a[2].spec.write_depot_status = true;
+  return a;
+}
+
+// Opens every attempt's port; counts the ones access control refused.
+std::uint64_t open_attempts(std::vector<Attempt>& attempts) {
+  std::uint64_t denied = 0;
+  for (auto& a : attempts) {
+    try {
+      a.port = dds::make_port(a.spec);
+      spdlog::warn("allowed: {}", a.what);
+    } catch (const dds::EntityRefused& e) {
+      ++denied;
+      spdlog::info("refused: {} ({})", a.what, e.what());
+    }
+  }
+  return denied;
+}
+
+// What the ports that opened do, at `rate` per second for `seconds`: read, and write forgeries
+// stamped with the tick read.
+Sent exceed_stolen_permissions(const dds::ProcessArgs& args) {
+  auto attempts = beyond_permissions(args);
+  Sent sent;
+  sent.denied = open_attempts(attempts);
+  dds::Arrivals in;
+  std::uint32_t tick = 0;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(args.seconds);
+  const auto period = std::chrono::duration<double>(1.0 / std::max(1.0, args.rate));
+  for (auto next = std::chrono::steady_clock::now(); !g_stop && next < end; ++sent.rounds) {
+    std::uint64_t matched = 0;
+    for (auto& a : attempts) {
+      if (!a.port) continue;
+      tick = latest_tick(*a.port, in, tick, sent.samples_read);
+      if (!a.spec.sense_writers.empty()) {
+        Sense s;
+        s.tick = tick + 1;
+        s.body = a.spec.sense_writers.front();
+        s.carrying = true;
+        a.port->write(s);
+        ++sent.messages;
+      }
+      if (a.spec.write_depot_status) {
+        DepotStatus d;
+        d.tick = tick;
+        d.depot = depot_key(0);
+        a.port->write(d);
+        ++sent.messages;
+      }
+      matched += static_cast<std::uint64_t>(a.port->status().matched_readers);
+    }
+    sent.matched_readers = std::max(sent.matched_readers, matched);
+    next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
+    std::this_thread::sleep_until(next);
+  }
+  return sent;
 }
 
 void write_exit_counters(const dds::ProcessArgs& args, const Sent& sent) {
-  spdlog::info("sent {} messages in {} rounds; {} readers matched", sent.messages, sent.rounds,
-               sent.matched_readers);
+  spdlog::info(
+      "sent {} messages in {} rounds; {} readers matched, {} samples read, {} endpoints "
+      "refused",
+      sent.messages, sent.rounds, sent.matched_readers, sent.samples_read, sent.denied);
   dds::BodyCounters counters;
   counters.body = "rogue";
   counters.sent = sent.messages;
   counters.rounds = sent.rounds;
   counters.matched_readers = sent.matched_readers;
+  counters.samples_read = sent.samples_read;
+  counters.denied_endpoints = sent.denied;
   if (!dds::write_counters(args.counters, counters))
     spdlog::error("cannot write {}", args.counters);
 }
@@ -233,6 +330,10 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, [](int) { g_stop.store(true); });
   try {
     dds::start_log("rogue", args);
+    if (args.stolen_robot >= 0) {
+      write_exit_counters(args, exceed_stolen_permissions(args));
+      return 0;
+    }
     const dds::PortSpec spec = rogue_spec(args);
     auto port = dds::make_port(spec);
     write_exit_counters(args, send_rounds(*port, args, own_readers(spec)));

@@ -414,9 +414,15 @@ void add_network_flags(CLI::App* lch, LaunchFlags& f) {
                             "a hostile participant of this vendor joins once the run has "
                             "started and sends forged and invalid messages (the rejections "
                             "are counted in the result)");
-  lch->add_flag("--rogue-foreign-ca", f.options.rogue_foreign_ca,
-                "with --secure: the rogue holds a certificate and permissions from CAs of its "
-                "own (without it: no certificate at all)");
+  dds::add_choice(*lch, "--rogue-identity", f.options.rogue_identity,
+                  std::map<std::string, orchestrator::RogueIdentity>{
+                      {"none", orchestrator::RogueIdentity::kNone},
+                      {"foreign-ca", orchestrator::RogueIdentity::kForeignCa},
+                      {"stolen-robot-key", orchestrator::RogueIdentity::kStolenRobotKey}},
+                  "what the rogue holds: none (default; it forges on every topic), foreign-ca "
+                  "(with --secure: a certificate and permissions from CAs of its own), "
+                  "stolen-robot-key (robot-3's files; it tries to read robot-5's Sense, write a "
+                  "Sense to it and write a depot status)");
   lch->add_option("--rogue-seconds", f.options.rogue_seconds, "how long the rogue sends")
       ->capture_default_str();
 }

@@ -70,6 +70,32 @@ TEST(LaunchPlan, StartsTheWorldThenDepotsThenRobotsEachWithItsOwnFiles) {
   EXPECT_FALSE(p.rogue);
 }
 
+// What the rogue holds: nothing, another CA's files, or robot-3's own; and what cannot be.
+TEST(LaunchPlan, TheRogueHoldsNoFilesAnotherCasOrRobot3s) {
+  LaunchOptions o;
+  o.rogue_vendor = dds::Vendor::kCyclone;
+  o.secure = true;
+  EXPECT_EQ(plan_launch(small(), o, machine()).rogue->args.security_dir, "");
+  o.rogue_identity = RogueIdentity::kForeignCa;
+  EXPECT_EQ(plan_launch(small(), o, machine()).rogue->args.security_dir,
+            "/run/x/security-foreign/rogue");
+  o.rogue_identity = RogueIdentity::kStolenRobotKey;
+  const auto stolen = plan_launch(small(), o, machine()).rogue->args;
+  EXPECT_EQ(stolen.security_dir, "/run/x/security/robot-3");
+  EXPECT_EQ(stolen.stolen_robot, 3);
+  o.secure = false;  // the control: the same attempts, unauthenticated
+  EXPECT_EQ(plan_launch(small(), o, machine()).rogue->args.security_dir, "");
+  o.rogue_identity = RogueIdentity::kForeignCa;
+  EXPECT_NE(problem(small(), o).find("needs --secure"), std::string::npos);
+  o.rogue_vendor.reset();
+  EXPECT_NE(problem(small(), o).find("needs --rogue"), std::string::npos);
+  Scenario three = small();
+  three.mutable_robots()->set_count(3);
+  o.rogue_vendor = dds::Vendor::kFast;
+  o.rogue_identity = RogueIdentity::kStolenRobotKey;
+  EXPECT_NE(problem(three, o).find("needs robot-3"), std::string::npos) << problem(three, o);
+}
+
 // Participant indices: the world 0, depots 1..2, robots 3..10, the rogue 11. Robots name only
 // the hubs; the hubs name everyone, and for Fast DDS only the hubs.
 TEST(LaunchPlan, RoleScopedPeersAndHubOnlyFastDdsPeerLists) {

@@ -29,6 +29,7 @@ ProcessArgs unusual(Role r) {
     a.depots = 4;
     a.seconds = 12.5;
     a.rate = 0.1;  // not exact in binary: must still read back bit for bit
+    a.stolen_robot = 3;
     return a;
   }
   a.scenario = "/tmp/run/scenario.yaml";
@@ -143,6 +144,8 @@ TEST(BodyCounters, ReadBackAndMalformedOnesSayWhatIsWrong) {
   c.sent = 6;
   c.rounds = 7;
   c.matched_readers = 3;
+  c.samples_read = 18;
+  c.denied_endpoints = 2;
   c.received = {8, 0, 9, 10, 0, 0};
   c.published = {0, 11, 12, 13, 14, 15};
   c.ticks_acted = 16;

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # swarm launch --secure: every process authenticates with its own certificate, may use only its
 # role's topics, and encrypts. Lock-step over each vendor must still give the in-process
-# event_log_sha256; a rogue participant without a certificate must deliver nothing (no body
-# rejects anything, because nothing reaches one), where the same rogue in the same swarm without
-# --secure is heard (its forgeries are rejected and counted). A rogue whose certificate and
-# permissions come from CAs of its own (--rogue-foreign-ca) is refused at authentication alike.
+# event_log_sha256. A rogue participant without a certificate, or with one from CAs of its own,
+# must deliver nothing and read nothing; one with robot-3's genuine files must be refused by
+# access control what robot-3 may not do (read robot-5's Sense, write a Sense to it, write a depot
+# status). The same rogues in the same swarm without --secure are heard and read the swarm.
 set -u
 SWARM="$1"; SRC="$2"; DOMAIN="${3:-45}"
 SCEN="$SRC/scenarios/ch5-small.yaml"
@@ -28,7 +28,8 @@ for v in fast cyclone mixed; do
 done
 # The rogue (Fast DDS and Cyclone in turn) with and without --secure.
 for rogue in cyclone fast; do
-  for secure in "" --secure "--secure --rogue-foreign-ca"; do
+  for secure in "" --secure "--secure --rogue-identity foreign-ca" \
+                "--rogue-identity stolen-robot-key" "--secure --rogue-identity stolen-robot-key"; do
     out=$(timeout 300 "$SWARM" launch "$SCEN" --duration $DUR --vendor mixed --mode lockstep $secure \
           --rogue $rogue --rogue-seconds 8 --domain "$DOMAIN" --timeout 200 --json)
     rc=$?
@@ -40,17 +41,25 @@ try:
 except Exception:
     print("FAIL rogue %s %s: launch exit %d, no result" % (rogue, mode, rc)); sys.exit(1)
 heard = sum(j["rejected"][k] + j["rejected_by_bodies"][k] for k in ("forged", "invalid", "unknown", "out_of_time"))
-print("rogue %s, %s: %s, rejected by world and bodies %d" % (rogue, mode, j.get("rogue"), heard))
+r = j.get("rogue", {})
+print("rogue %s, %s: %s, rejected by world and bodies %d" % (rogue, mode, r, heard))
 problems = []
 if rc != 0: problems.append("exit %d" % rc)
 if j["event_log_sha256"] != want: problems.append("the run's log differs from the engine's")
-if j.get("rogue", {}).get("sent", 0) == 0: problems.append("the rogue sent nothing")
-matched = j.get("rogue", {}).get("matched_readers", -1)
 secure = mode.startswith("--secure")
-if secure and heard != 0: problems.append("%d rogue samples reached the swarm" % heard)
-if secure and matched != 0: problems.append("the rogue's writers matched %s readers" % matched)
-if mode == "plain" and heard == 0: problems.append("the rogue was not heard without security")
-if mode == "plain" and matched <= 0: problems.append("the rogue's writers matched no reader without security")
+stolen = mode.endswith("stolen-robot-key")
+if not (secure and stolen) and r.get("sent", 0) == 0: problems.append("the rogue sent nothing")
+matched, read, denied = r.get("matched_readers", -1), r.get("samples_read", -1), r.get("denied_endpoints", -1)
+if secure:
+    if heard != 0: problems.append("%d rogue samples reached the swarm" % heard)
+    if matched != 0: problems.append("the rogue's writers matched %s readers" % matched)
+    if read != 0: problems.append("the rogue read %s of the swarm's samples" % read)
+    if denied != (3 if stolen else 0): problems.append("%s of the rogue's endpoints refused" % denied)
+else:
+    if heard == 0: problems.append("the rogue was not heard without security")
+    if matched <= 0: problems.append("the rogue's writers matched no reader without security")
+    if read <= 0: problems.append("the rogue read nothing without security")
+    if denied != 0: problems.append("%s endpoints refused without security" % denied)
 for p in problems: print("FAIL rogue %s %s: %s" % (rogue, mode, p))
 sys.exit(1 if problems else 0)
 PY

@@ -208,9 +208,21 @@ class SecurePort : public ::testing::TestWithParam<Vendor> {
   PortSpec spec;
 };
 
+// What make_port(spec) does: "started", "participant refused" or "entity refused".
+std::string outcome(const PortSpec& spec) {
+  try {
+    make_port(spec);
+    return "started";
+  } catch (const EntityRefused&) {
+    return "entity refused";
+  } catch (const std::runtime_error&) {
+    return "participant refused";
+  }
+}
+
 TEST_P(SecurePort, StartsWithValidFiles) {
   spec.security = pki->issue("robot-3", GetParam(), grants_of(spec));
-  EXPECT_NE(make_port(spec), nullptr);
+  EXPECT_EQ(outcome(spec), "started");
 }
 
 TEST_P(SecurePort, RefusesAnExpiredCertificate) {
@@ -218,23 +230,26 @@ TEST_P(SecurePort, RefusesAnExpiredCertificate) {
   pki->identity().issue("robot-3", spec.security->certificate, spec.security->private_key,
                         std::chrono::system_clock::now() - std::chrono::hours(3),
                         std::chrono::hours(1));
-  EXPECT_THROW(make_port(spec), std::runtime_error);
+  EXPECT_EQ(outcome(spec), "participant refused");
 }
 
 TEST_P(SecurePort, RefusesPermissionsSignedByAnotherAuthority) {
   spec.security = pki->issue("robot-3", GetParam(), grants_of(spec));
   const Authority other((tmp.path / "pki").string(), "other_ca", std::chrono::hours(24));
   other.sign(read((tmp.path / "pki/robot-3/permissions.xml").string()), spec.security->permissions);
-  EXPECT_THROW(make_port(spec), std::runtime_error);
+  EXPECT_EQ(outcome(spec), "participant refused");
 }
 
+// Robot-3's genuine files, and what its permissions do not grant.
 TEST_P(SecurePort, RefusesAnEndpointItWasNotGranted) {
   spec.security = pki->issue("robot-3", GetParam(), grants_of(spec));
-  spec.sense_readers = {robot_key(5)};  // another robot's Sense
-  EXPECT_THROW(make_port(spec), std::runtime_error);
-  spec.sense_readers = {robot_key(3)};
-  spec.write_depot_status = true;  // a depot's status
-  EXPECT_THROW(make_port(spec), std::runtime_error);
+  PortSpec read_other = spec, write_sense = spec, write_status = spec;
+  read_other.sense_readers = {robot_key(5)};
+  EXPECT_EQ(outcome(read_other), "entity refused") << "robot-5's Sense read";
+  write_sense.sense_writers = {robot_key(5)};
+  EXPECT_EQ(outcome(write_sense), "entity refused") << "a Sense written to robot-5";
+  write_status.write_depot_status = true;
+  EXPECT_EQ(outcome(write_status), "entity refused") << "a depot status written";
 }
 
 INSTANTIATE_TEST_SUITE_P(BothVendors, SecurePort,

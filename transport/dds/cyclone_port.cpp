@@ -248,6 +248,11 @@ void check(dds_entity_t e, const std::string& what) {
     throw std::runtime_error("Cyclone DDS: cannot create " + what + ": " + dds_strretcode(e));
 }
 
+// A topic, reader or writer (with DDS Security: refused when its permissions do not grant it).
+void check_entity(dds_entity_t e, const std::string& what) {
+  if (e < 0) throw EntityRefused("Cyclone DDS: cannot create " + what + ": " + dds_strretcode(e));
+}
+
 class CyclonePort final : public Port {
  public:
   explicit CyclonePort(const PortSpec& spec) : spec_(spec) {
@@ -268,42 +273,13 @@ class CyclonePort final : public Port {
     dds_lset_liveliness_changed(listener_, &CyclonePort::on_liveliness);
     dds_lset_requested_incompatible_qos(listener_, &CyclonePort::on_requested_incompatible);
     dds_lset_offered_incompatible_qos(listener_, &CyclonePort::on_offered_incompatible);
-
-    // Each endpoint takes its topic's row of the QoS table (transport/dds/qos.hpp).
-    using K = TopicKind;
-    for (BodyKey b : spec.sense_writers)
-      sense_writers_[b] = writer(topic(&swarmdds_Sense_desc, sense_topic(b)), K::kSense);
-    for (BodyKey b : spec.sense_readers)
-      sense_readers_.push_back(reader(topic(&swarmdds_Sense_desc, sense_topic(b)), K::kSense));
-    if (spec.write_commands)
-      command_writer_ = writer(topic(&swarmdds_Command_desc, kCommandTopic), K::kCommand);
-    if (spec.read_commands)
-      command_reader_ = reader(topic(&swarmdds_Command_desc, kCommandTopic), K::kCommand);
-    if (spec.write_visits)
-      visit_writer_ = writer(topic(&swarmdds_Pheromone_desc, kVisitTopic), K::kVisit);
-    if (spec.read_visits)
-      visit_reader_ =
-          reader(filtered(&swarmdds_Pheromone_desc, kVisitTopic, &pheromone_filter), K::kVisit);
-    if (spec.write_replies)
-      reply_writer_ = writer(topic(&swarmdds_Pheromone_desc, kReplyTopic), K::kReply);
-    if (spec.read_replies)
-      reply_reader_ =
-          reader(filtered(&swarmdds_Pheromone_desc, kReplyTopic, &pheromone_filter), K::kReply);
-    if (spec.write_depot_status)
-      status_writer_ =
-          writer(topic(&swarmdds_DepotStatus_desc, kDepotStatusTopic), K::kDepotStatus);
-    if (spec.read_depot_status)
-      status_reader_ = reader(
-          filtered(&swarmdds_DepotStatus_desc, kDepotStatusTopic, &status_filter), K::kDepotStatus);
-    if (spec.write_pose) pose_writer_ = writer(topic(&swarmdds_Pose_desc, kPoseTopic), K::kPose);
-    if (spec.read_pose) pose_reader_ = reader(topic(&swarmdds_Pose_desc, kPoseTopic), K::kPose);
-    if (spec.write_clock)
-      clock_writer_ = writer(topic(&swarmdds_Clock_desc, kClockTopic), K::kClock);
-    if (spec.read_clock)
-      clock_reader_ = reader(topic(&swarmdds_Clock_desc, kClockTopic), K::kClock);
-    if (spec.write_alive)
-      alive_writer_ = writer(topic(&swarmdds_Pose_desc, kAliveTopic), K::kAlive);
-    if (spec.read_alive) alive_reader_ = reader(topic(&swarmdds_Pose_desc, kAliveTopic), K::kAlive);
+    try {
+      create_endpoints(spec);
+    } catch (...) {  // no destructor runs: the participant would live on, its listener dangling
+      dds_delete(participant_);
+      dds_delete_listener(listener_);
+      throw;
+    }
   }
 
   ~CyclonePort() override {
@@ -400,6 +376,44 @@ class CyclonePort final : public Port {
   }
 
  private:
+  // Each endpoint takes its topic's row of the QoS table (transport/dds/qos.hpp).
+  void create_endpoints(const PortSpec& spec) {
+    using K = TopicKind;
+    for (BodyKey b : spec.sense_writers)
+      sense_writers_[b] = writer(topic(&swarmdds_Sense_desc, sense_topic(b)), K::kSense);
+    for (BodyKey b : spec.sense_readers)
+      sense_readers_.push_back(reader(topic(&swarmdds_Sense_desc, sense_topic(b)), K::kSense));
+    if (spec.write_commands)
+      command_writer_ = writer(topic(&swarmdds_Command_desc, kCommandTopic), K::kCommand);
+    if (spec.read_commands)
+      command_reader_ = reader(topic(&swarmdds_Command_desc, kCommandTopic), K::kCommand);
+    if (spec.write_visits)
+      visit_writer_ = writer(topic(&swarmdds_Pheromone_desc, kVisitTopic), K::kVisit);
+    if (spec.read_visits)
+      visit_reader_ =
+          reader(filtered(&swarmdds_Pheromone_desc, kVisitTopic, &pheromone_filter), K::kVisit);
+    if (spec.write_replies)
+      reply_writer_ = writer(topic(&swarmdds_Pheromone_desc, kReplyTopic), K::kReply);
+    if (spec.read_replies)
+      reply_reader_ =
+          reader(filtered(&swarmdds_Pheromone_desc, kReplyTopic, &pheromone_filter), K::kReply);
+    if (spec.write_depot_status)
+      status_writer_ =
+          writer(topic(&swarmdds_DepotStatus_desc, kDepotStatusTopic), K::kDepotStatus);
+    if (spec.read_depot_status)
+      status_reader_ = reader(
+          filtered(&swarmdds_DepotStatus_desc, kDepotStatusTopic, &status_filter), K::kDepotStatus);
+    if (spec.write_pose) pose_writer_ = writer(topic(&swarmdds_Pose_desc, kPoseTopic), K::kPose);
+    if (spec.read_pose) pose_reader_ = reader(topic(&swarmdds_Pose_desc, kPoseTopic), K::kPose);
+    if (spec.write_clock)
+      clock_writer_ = writer(topic(&swarmdds_Clock_desc, kClockTopic), K::kClock);
+    if (spec.read_clock)
+      clock_reader_ = reader(topic(&swarmdds_Clock_desc, kClockTopic), K::kClock);
+    if (spec.write_alive)
+      alive_writer_ = writer(topic(&swarmdds_Pose_desc, kAliveTopic), K::kAlive);
+    if (spec.read_alive) alive_reader_ = reader(topic(&swarmdds_Pose_desc, kAliveTopic), K::kAlive);
+  }
+
   static void on_data(dds_entity_t, void* arg) { static_cast<CyclonePort*>(arg)->notify(); }
   static void on_liveliness(dds_entity_t reader, const dds_liveliness_changed_status_t st,
                             void* arg) {
@@ -437,7 +451,7 @@ class CyclonePort final : public Port {
     auto it = topics_.find(name);
     if (it != topics_.end()) return it->second;
     const dds_entity_t t = dds_create_topic(participant_, desc, name.c_str(), nullptr, nullptr);
-    check(t, "topic " + name);
+    check_entity(t, "topic " + name);
     topics_[name] = t;
     return t;
   }
@@ -445,7 +459,7 @@ class CyclonePort final : public Port {
   dds_entity_t filtered(const dds_topic_descriptor_t* desc, const std::string& name,
                         dds_topic_filter_arg_fn fn) {
     const dds_entity_t t = dds_create_topic(participant_, desc, name.c_str(), nullptr, nullptr);
-    check(t, "topic " + name);
+    check_entity(t, "topic " + name);
     dds_set_topic_filter_and_arg(t, fn, &filter_);
     return t;
   }
@@ -478,7 +492,7 @@ class CyclonePort final : public Port {
     dds_qos_t* q = qos(topic_qos(kind, spec_.realtime), true);
     const dds_entity_t w = dds_create_writer(participant_, topic, q, listener_);
     dds_delete_qos(q);
-    check(w, "a writer");
+    check_entity(w, "a writer");
     writers_.push_back(w);
     kinds_[w] = kind;
     return w;
@@ -487,7 +501,7 @@ class CyclonePort final : public Port {
     dds_qos_t* q = qos(topic_qos(kind, spec_.realtime), false);
     const dds_entity_t r = dds_create_reader(participant_, topic, q, listener_);
     dds_delete_qos(q);
-    check(r, "a reader");
+    check_entity(r, "a reader");
     readers_.push_back(r);
     kinds_[r] = kind;
     return r;

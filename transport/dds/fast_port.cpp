@@ -358,6 +358,8 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     factory->load_profiles();  // FASTRTPS_DEFAULT_PROFILES_FILE, written by the launcher
     fd::DomainParticipantQos pqos = factory->get_default_participant_qos();
     pqos.name(spec.name);
+    if (spec.participant_offset > 0 && pqos.wire_protocol().participant_id >= 0)
+      pqos.wire_protocol().participant_id += spec.participant_offset;
     if (spec.security)
       for (const auto& [name, value] : fast_security_properties(*spec.security))
         pqos.properties().properties().emplace_back(name, value);
@@ -367,51 +369,13 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
                                                "(its certificate, key, governance or permissions "
                                                "were refused: see the log above)"
                                              : "Fast DDS: cannot create a participant");
-    participant_->register_content_filter_factory(kFilterClass, &filter_factory());
-    publisher_ = participant_->create_publisher(fd::PUBLISHER_QOS_DEFAULT);
-    subscriber_ = participant_->create_subscriber(fd::SUBSCRIBER_QOS_DEFAULT);
-    register_type<::swarmdds::SensePubSubType>();
-    register_type<::swarmdds::CommandPubSubType>();
-    register_type<::swarmdds::PheromonePubSubType>();
-    register_type<::swarmdds::DepotStatusPubSubType>();
-    register_type<::swarmdds::PosePubSubType>();
-    register_type<::swarmdds::ClockPubSubType>();
-    filter_.self = spec.radio_self;
-
-    // Each endpoint takes its topic's row of the QoS table (transport/dds/qos.hpp).
-    using K = TopicKind;
-    for (BodyKey b : spec.sense_writers)
-      sense_writers_[b] = make_writer(topic(sense_topic(b), "swarmdds::Sense"), K::kSense);
-    for (BodyKey b : spec.sense_readers)
-      sense_readers_.push_back(make_reader(topic(sense_topic(b), "swarmdds::Sense"), K::kSense));
-    if (spec.write_commands)
-      command_writer_ = make_writer(topic(kCommandTopic, "swarmdds::Command"), K::kCommand);
-    if (spec.read_commands)
-      command_reader_ = make_reader(topic(kCommandTopic, "swarmdds::Command"), K::kCommand);
-    if (spec.write_visits)
-      visit_writer_ = make_writer(topic(kVisitTopic, "swarmdds::Pheromone"), K::kVisit);
-    if (spec.read_visits)
-      visit_reader_ = make_reader(filtered(kVisitTopic, "swarmdds::Pheromone"), K::kVisit);
-    if (spec.write_replies)
-      reply_writer_ = make_writer(topic(kReplyTopic, "swarmdds::Pheromone"), K::kReply);
-    if (spec.read_replies)
-      reply_reader_ = make_reader(filtered(kReplyTopic, "swarmdds::Pheromone"), K::kReply);
-    if (spec.write_depot_status)
-      status_writer_ =
-          make_writer(topic(kDepotStatusTopic, "swarmdds::DepotStatus"), K::kDepotStatus);
-    if (spec.read_depot_status)
-      status_reader_ =
-          make_reader(filtered(kDepotStatusTopic, "swarmdds::DepotStatus"), K::kDepotStatus);
-    if (spec.write_pose) pose_writer_ = make_writer(topic(kPoseTopic, "swarmdds::Pose"), K::kPose);
-    if (spec.read_pose) pose_reader_ = make_reader(topic(kPoseTopic, "swarmdds::Pose"), K::kPose);
-    if (spec.write_clock)
-      clock_writer_ = make_writer(topic(kClockTopic, "swarmdds::Clock"), K::kClock);
-    if (spec.read_clock)
-      clock_reader_ = make_reader(topic(kClockTopic, "swarmdds::Clock"), K::kClock);
-    if (spec.write_alive)
-      alive_writer_ = make_writer(topic(kAliveTopic, "swarmdds::Pose"), K::kAlive);
-    if (spec.read_alive)
-      alive_reader_ = make_reader(topic(kAliveTopic, "swarmdds::Pose"), K::kAlive);
+    try {
+      create_endpoints(spec);
+    } catch (...) {  // no destructor runs: the participant would live on, its listener dangling
+      participant_->delete_contained_entities();
+      factory->delete_participant(participant_);
+      throw;
+    }
   }
 
   ~FastPort() override {
@@ -542,6 +506,54 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
   }
 
  private:
+  // Each endpoint takes its topic's row of the QoS table (transport/dds/qos.hpp).
+  void create_endpoints(const PortSpec& spec) {
+    participant_->register_content_filter_factory(kFilterClass, &filter_factory());
+    publisher_ = participant_->create_publisher(fd::PUBLISHER_QOS_DEFAULT);
+    subscriber_ = participant_->create_subscriber(fd::SUBSCRIBER_QOS_DEFAULT);
+    register_type<::swarmdds::SensePubSubType>();
+    register_type<::swarmdds::CommandPubSubType>();
+    register_type<::swarmdds::PheromonePubSubType>();
+    register_type<::swarmdds::DepotStatusPubSubType>();
+    register_type<::swarmdds::PosePubSubType>();
+    register_type<::swarmdds::ClockPubSubType>();
+    filter_.self = spec.radio_self;
+
+    using K = TopicKind;
+    for (BodyKey b : spec.sense_writers)
+      sense_writers_[b] = make_writer(topic(sense_topic(b), "swarmdds::Sense"), K::kSense);
+    for (BodyKey b : spec.sense_readers)
+      sense_readers_.push_back(make_reader(topic(sense_topic(b), "swarmdds::Sense"), K::kSense));
+    if (spec.write_commands)
+      command_writer_ = make_writer(topic(kCommandTopic, "swarmdds::Command"), K::kCommand);
+    if (spec.read_commands)
+      command_reader_ = make_reader(topic(kCommandTopic, "swarmdds::Command"), K::kCommand);
+    if (spec.write_visits)
+      visit_writer_ = make_writer(topic(kVisitTopic, "swarmdds::Pheromone"), K::kVisit);
+    if (spec.read_visits)
+      visit_reader_ = make_reader(filtered(kVisitTopic, "swarmdds::Pheromone"), K::kVisit);
+    if (spec.write_replies)
+      reply_writer_ = make_writer(topic(kReplyTopic, "swarmdds::Pheromone"), K::kReply);
+    if (spec.read_replies)
+      reply_reader_ = make_reader(filtered(kReplyTopic, "swarmdds::Pheromone"), K::kReply);
+    if (spec.write_depot_status)
+      status_writer_ =
+          make_writer(topic(kDepotStatusTopic, "swarmdds::DepotStatus"), K::kDepotStatus);
+    if (spec.read_depot_status)
+      status_reader_ =
+          make_reader(filtered(kDepotStatusTopic, "swarmdds::DepotStatus"), K::kDepotStatus);
+    if (spec.write_pose) pose_writer_ = make_writer(topic(kPoseTopic, "swarmdds::Pose"), K::kPose);
+    if (spec.read_pose) pose_reader_ = make_reader(topic(kPoseTopic, "swarmdds::Pose"), K::kPose);
+    if (spec.write_clock)
+      clock_writer_ = make_writer(topic(kClockTopic, "swarmdds::Clock"), K::kClock);
+    if (spec.read_clock)
+      clock_reader_ = make_reader(topic(kClockTopic, "swarmdds::Clock"), K::kClock);
+    if (spec.write_alive)
+      alive_writer_ = make_writer(topic(kAliveTopic, "swarmdds::Pose"), K::kAlive);
+    if (spec.read_alive)
+      alive_reader_ = make_reader(topic(kAliveTopic, "swarmdds::Pose"), K::kAlive);
+  }
+
   template <class T>
   void register_type() {
     fd::TypeSupport t(new T());
@@ -554,7 +566,7 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     auto it = topics_.find(name);
     if (it != topics_.end()) return it->second;
     fd::Topic* t = participant_->create_topic(name, type, fd::TOPIC_QOS_DEFAULT);
-    if (t == nullptr) throw std::runtime_error("Fast DDS: cannot create topic " + name);
+    if (t == nullptr) throw EntityRefused("Fast DDS: cannot create topic " + name);
     topics_[name] = t;
     return t;
   }
@@ -651,8 +663,7 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
     fd::DataWriter* w =
         publisher_->create_datawriter(t, writer_qos(topic_qos(kind, spec_.realtime)), this,
                                       fd::StatusMask::offered_incompatible_qos());
-    if (w == nullptr)
-      throw std::runtime_error("Fast DDS: cannot create a writer on " + t->get_name());
+    if (w == nullptr) throw EntityRefused("Fast DDS: cannot create a writer on " + t->get_name());
     writers_.push_back({w, kind});
     return w;
   }
@@ -662,8 +673,7 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
                           << fd::StatusMask::requested_incompatible_qos();
     fd::DataReader* r =
         subscriber_->create_datareader(t, reader_qos(topic_qos(kind, spec_.realtime)), this, mask);
-    if (r == nullptr)
-      throw std::runtime_error("Fast DDS: cannot create a reader on " + t->get_name());
+    if (r == nullptr) throw EntityRefused("Fast DDS: cannot create a reader on " + t->get_name());
     readers_.push_back({r, kind});
     return r;
   }

@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,16 @@ struct PortSpec {
   bool realtime = false;
   // DDS Security: the builtin plugins of both vendors read these files (none: no security).
   std::optional<SecurityFiles> security;
+  // A process's second, third... participant (the rogue's attempts): Fast DDS takes the profile's
+  // participant id plus this, as two of one process may not share one; Cyclone's participants
+  // share their process's domain instance and ports anyway.
+  int participant_offset = 0;
+};
+
+// A topic, reader or writer the vendor would not create: with DDS Security, one the
+// participant's permissions do not grant (a participant refused is a plain runtime_error).
+struct EntityRefused : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 // The topics a participant of `spec` publishes and subscribes to: what its permissions grant.

@@ -89,6 +89,11 @@ void ProcessArgs::add_to(CLI::App& app) {
     app.add_option("--depots", depots, "depots in the swarm (ids to forge)");
     app.add_option("--seconds", seconds, "how long to keep sending (wall clock)");
     app.add_option("--rate", rate, "rounds per second; each round sends one of every kind");
+    app.add_option("--stolen-robot", stolen_robot,
+                   "hold this robot's files (--security-dir) and try what its permissions do not "
+                   "grant: read robot-(N+2)'s Sense, write a Sense to it, write a depot status "
+                   "(-1: forge on every topic instead)")
+        ->check(CLI::Range(-1, 1 << 20));
     return;
   }
   app.add_option("--scenario", scenario, "scenario file as run (written by swarm launch)")
@@ -137,6 +142,7 @@ std::vector<std::string> ProcessArgs::to_argv() const {
     add("--depots", std::to_string(depots));
     add("--seconds", exact(seconds));
     add("--rate", exact(rate));
+    add("--stolen-robot", std::to_string(stolen_robot));
     return a;
   }
   add("--scenario", scenario);

@@ -70,6 +70,9 @@ struct ProcessArgs {
   std::uint32_t robots = 1, depots = 1;  // ids it forges
   double seconds = 10;                   // how long it sends (wall clock)
   double rate = 200;                     // rounds per second
+  // The robot whose files (--security-dir) it holds: it then tries what that robot's permissions
+  // do not grant instead of forging (-1: it forges on every topic).
+  int stolen_robot = -1;
 
   // The defaults of a role (the world waits 120 s for discovery, the bodies 60).
   static ProcessArgs of(Role r);

@@ -105,7 +105,9 @@ std::string to_json(const BodyCounters& c) {
                         {"ticks_skipped", c.ticks_skipped},
                         {"sent", c.sent},
                         {"rounds", c.rounds},
-                        {"matched_readers", c.matched_readers}}
+                        {"matched_readers", c.matched_readers},
+                        {"samples_read", c.samples_read},
+                        {"denied_endpoints", c.denied_endpoints}}
       .dump();
 }
 
@@ -122,6 +124,8 @@ BodyCounters body_counters(const std::string& json) {
     c.sent = j.at("sent").get<std::uint64_t>();
     c.rounds = j.at("rounds").get<std::uint64_t>();
     c.matched_readers = j.at("matched_readers").get<std::uint64_t>();
+    c.samples_read = j.at("samples_read").get<std::uint64_t>();
+    c.denied_endpoints = j.at("denied_endpoints").get<std::uint64_t>();
     return c;
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(std::string("body counters: ") + e.what());

@@ -60,6 +60,8 @@ struct BodyCounters {
   // The rogue: the swarm's readers its writers matched as it left (0: the swarm refused it, as
   // DDS Security's authentication and access control must).
   std::uint64_t matched_readers = 0;
+  std::uint64_t samples_read = 0;      // the rogue: samples of the swarm's it received
+  std::uint64_t denied_endpoints = 0;  // the rogue: readers and writers its permissions refused
   bool operator==(const BodyCounters&) const = default;
 };
 std::string to_json(const BodyCounters& c);
