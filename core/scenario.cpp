@@ -361,6 +361,7 @@ Scenario default_scenario() {
   s.mutable_radio()->set_communication_radius_m(2.0);
   s.mutable_radio()->set_depot_status_period_s(1.0);
   s.mutable_radio()->set_depot_news(true);
+  s.mutable_security()->set_data_protection(scenario::ENCRYPT);
   s.mutable_radio()->set_liveliness_lease_s(1.0);
   auto* t = s.mutable_timing();
   t->set_tick_rate_hz(32);

@@ -112,8 +112,7 @@ std::vector<BodyKey> body_keys(const LaunchPlan& p) {
 
 // --secure: the PKI, and each process's files granting the topics its links create.
 void write_security(const Scenario& s, const LaunchPlan& p) {
-  dds::GovernanceRules rules;
-  rules.domain = p.domain;
+  const dds::GovernanceRules rules = dds::governance_rules(s, p.domain);
   const dds::Pki pki(p.run_dir + "/security", rules);
   const auto bodies = body_keys(p);
   for (const auto& c : p.children) {

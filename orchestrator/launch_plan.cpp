@@ -239,6 +239,7 @@ LaunchPlan plan_launch(const Scenario& s, const LaunchOptions& o, const Machine&
   net.secure = o.secure;
   check_options(o, net, processes);
   check_rogue(o, layout.robots.size());
+  dds::governance_rules(s, 0);  // the security block names only the swarm's topics
   p.run_dir = m.run_dir;
   p.domain = choose_domain(o, net, processes, m);
   p.repair_ms = o.repair_ms > 0 ? o.repair_ms : o.netns_hosts > 0 ? 20 : 1000;

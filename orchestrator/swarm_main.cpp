@@ -364,6 +364,7 @@ int cmd_check(const std::string& path) {
   Scenario s = load_scenario_file(path);
   check(s);
   make_layout(s);  // the bodies fit where they start (throws PlacementError)
+  transport::dds::governance_rules(s, 0);  // the security block names only the swarm's topics
   std::cout << to_yaml(with_effective_parameters(s));
   return 0;
 }

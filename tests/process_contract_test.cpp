@@ -162,3 +162,40 @@ TEST(BodyCounters, ReadBackAndMalformedOnesSayWhatIsWrong) {
   }
   EXPECT_THROW(dds::body_counters("robot-1: rejected forged=1"), std::runtime_error);
 }
+
+// The scenario's security block becomes the governance; a topic not the swarm's is refused.
+TEST(GovernanceRules, TheScenarioSetsEachTopicsProtectionAndNamesABadTopic) {
+  const swarm::Scenario s = swarm::parse_scenario_yaml(R"(security:
+  data_protection: sign
+  topics:
+    - {topic: swarm_pose, protection: none}
+    - {topic: "swarm_sense_*", protection: encrypt}
+)",
+                                                       "test");
+  const dds::GovernanceRules g = dds::governance_rules(s, 7);
+  EXPECT_EQ(g.domain, 7);
+  EXPECT_EQ(g.data, dds::Protection::kSign);
+  ASSERT_EQ(g.topics.size(), 2u);
+  EXPECT_EQ(g.topics[0], std::make_pair(std::string("swarm_pose"), dds::Protection::kNone));
+  EXPECT_EQ(g.topics[1].second, dds::Protection::kEncrypt);
+  const std::string xml = dds::governance_xml(g);
+  EXPECT_NE(xml.find("<topic_expression>swarm_pose</topic_expression>"), std::string::npos);
+  EXPECT_EQ(dds::governance_rules(swarm::default_scenario(), 0).data, dds::Protection::kEncrypt);
+  const swarm::Scenario bad = swarm::parse_scenario_yaml(R"(security:
+  topics:
+    - {topic: swarm_posee, protection: none}
+    - {topic: swarm_clock, protection: sign}
+    - {topic: swarm_clock, protection: none}
+)",
+                                                         "test");
+  try {
+    dds::governance_rules(bad, 0);
+    FAIL() << "a topic not the swarm's was accepted";
+  } catch (const swarm::ScenarioError& e) {
+    ASSERT_EQ(e.problems().size(), 2u) << e.what();
+    EXPECT_NE(e.problems()[0].find("topics[0].topic: 'swarm_posee' is not a topic"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(e.problems()[1].find("'swarm_clock' is named twice"), std::string::npos) << e.what();
+  }
+}

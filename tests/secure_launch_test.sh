@@ -26,6 +26,22 @@ for v in fast cyclone mixed; do
   fi
   [ -n "$(left_over $DOMAIN)" ] && { echo "FAIL $v: processes left"; fail=1; }
 done
+# The scenario's security block: data signed only, one topic neither signed nor encrypted.
+TMPD=$(mktemp -d /tmp/secure-launch.XXXXXX)
+trap 'rm -rf "$TMPD"' EXIT
+{ cat "$SCEN"; printf 'security:\n  data_protection: sign\n  topics:\n    - {topic: swarm_pose, protection: none}\n'; } > "$TMPD/signed.yaml"
+out=$(timeout 300 "$SWARM" launch "$TMPD/signed.yaml" --duration $DUR --vendor mixed --mode lockstep --secure \
+      --domain "$DOMAIN" --timeout 200 --json --keep)
+rc=$?
+got=$(python3 -c 'import json,sys; d=json.loads(sys.argv[1]); print(d["event_log_sha256"], d["run_folder"])' "$out" 2>/dev/null)
+set -- $got
+if [ "$rc" -ne 0 ] || [ "${1:-}" != "$want" ] || ! grep -q "<data_protection_kind>SIGN" "${2:-/none}/security/governance.p7s" \
+   || ! grep -q "<topic_expression>swarm_pose</topic_expression>" "${2:-/none}/security/governance.p7s"; then
+  echo "FAIL secure lock-step mixed, signed data: rc=$rc got=${got:-none}"; fail=1
+else
+  echo "ok   secure lock-step mixed, data signed and swarm_pose unprotected: the engine's log"
+fi
+[ -n "${2:-}" ] && case "$2" in /tmp/swarm-launch-*) rm -rf "$2";; esac
 # The rogue (Fast DDS and Cyclone in turn) with and without --secure.
 for rogue in cyclone fast; do
   for secure in "" --secure "--secure --rogue-identity foreign-ca" \

@@ -1,5 +1,6 @@
 #include "transport/dds/process_args.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <map>
 
@@ -195,6 +196,49 @@ LinkConfig link_config(const Scenario& s, const ProcessArgs& a) {
   LinkConfig c = link_config(s, a.vendor, a.domain, a.mode, std::chrono::milliseconds(a.repair_ms));
   if (!a.security_dir.empty()) c.security = security_files_in(a.security_dir);
   return c;
+}
+
+namespace {
+
+Protection protection_of(scenario::Protection p) {
+  return p == scenario::SIGN   ? Protection::kSign
+         : p == scenario::NONE ? Protection::kNone
+                               : Protection::kEncrypt;
+}
+
+// The swarm's topic names a scenario may set a protection for; Sense topics by prefix.
+bool is_swarm_topic(const std::string& t) {
+  static const std::vector<std::string> fixed{kCommandTopic,     kVisitTopic, kReplyTopic,
+                                              kDepotStatusTopic, kPoseTopic,  kClockTopic,
+                                              kAliveTopic};
+  return std::find(fixed.begin(), fixed.end(), t) != fixed.end() ||
+         (t.rfind("swarm_sense_", 0) == 0 && t.size() > 12);
+}
+
+}  // namespace
+
+GovernanceRules governance_rules(const Scenario& s, int domain) {
+  GovernanceRules g;
+  g.domain = domain;
+  g.data = protection_of(s.security().data_protection());
+  std::vector<std::string> problems;
+  for (int i = 0; i < s.security().topics_size(); ++i) {
+    const auto& t = s.security().topics(i);
+    const std::string field = "security.topics[" + std::to_string(i) + "].topic: ";
+    const bool named_before = std::any_of(g.topics.begin(), g.topics.end(),
+                                          [&](const auto& r) { return r.first == t.topic(); });
+    if (!is_swarm_topic(t.topic()))
+      problems.push_back(field + "'" + t.topic() + "' is not a topic of the swarm (" +
+                         kCommandTopic + ", " + kVisitTopic + ", " + kReplyTopic + ", " +
+                         kDepotStatusTopic + ", " + kPoseTopic + ", " + kClockTopic + ", " +
+                         kAliveTopic +
+                         ", swarm_sense_robot_N, swarm_sense_depot_N, swarm_sense_*)");
+    else if (named_before)
+      problems.push_back(field + "'" + t.topic() + "' is named twice");
+    g.topics.emplace_back(t.topic(), protection_of(t.protection()));
+  }
+  if (!problems.empty()) throw ScenarioError(problems);
+  return g;
 }
 
 }  // namespace swarm::transport::dds

@@ -92,4 +92,8 @@ LinkConfig link_config(const Scenario& s, Vendor vendor, int domain, Mode mode,
                        std::chrono::milliseconds repair_period);
 LinkConfig link_config(const Scenario& s, const ProcessArgs& a);
 
+// The governance of a secure swarm in `domain` from the scenario's `security` block; throws
+// ScenarioError naming a topic that is not the swarm's, or one named twice.
+GovernanceRules governance_rules(const Scenario& s, int domain);
+
 }  // namespace swarm::transport::dds
