@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -18,7 +19,9 @@
 
 #include "orchestrator/supervisor.hpp"
 #include "transport/dds/config.hpp"
+#include "transport/dds/links.hpp"
 #include "transport/dds/port.hpp"
+#include "transport/dds/security.hpp"
 
 namespace swarm::orchestrator {
 namespace {
@@ -255,8 +258,9 @@ void publish_once(dds::Port& port, const std::string& type) {
 
 std::atomic<bool> g_peer_stop{false};
 
-ProcessSpec peer_spec(const InteropCase& c, int domain, double seconds) {
-  InteropPeerArgs a{c.pub, c.type, domain, seconds, c.incompatible};
+ProcessSpec peer_spec(const InteropCase& c, int domain, double seconds,
+                      const std::string& security_dir) {
+  InteropPeerArgs a{c.pub, c.type, domain, seconds, c.incompatible, security_dir};
   ProcessSpec spec;
   spec.name = "interop-peer";
   spec.argv = {this_executable()};
@@ -274,72 +278,202 @@ std::string check_received(const std::vector<T>& got, const T& want, bool& recei
   return "";
 }
 
-void run_case(InteropCase& c, int domain, double timeout_s) {
+// --- DDS Security per case ------------------------------------------------------------------
+
+dds::Vendor vendor_of(const std::string& name) {
+  dds::Vendor v = dds::Vendor::kCyclone;
+  dds::parse_vendor(name, v);
+  return v;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The files of a case's two sides, from a PKI of its own (its governance names its domain).
+struct CaseFiles {
+  std::string pub_dir;                    // the peer's --security-dir ("": no certificate)
+  std::optional<dds::SecurityFiles> sub;  // the subscriber's
+};
+
+CaseFiles case_files(const InteropCase& c, const std::string& dir, int domain) {
+  CaseFiles f;
+  if (c.security.empty()) return f;
+  dds::GovernanceRules rules;
+  rules.domain = domain;
+  const std::string root = dir + "/pki-" + std::to_string(domain);
+  const dds::Pki pki(root, rules);
+  const dds::Grants robot3 = dds::grants_of(dds::body_port_spec(robot_key(3), dds::LinkConfig{}));
+  const bool stolen_pub = c.security == "write-sense" || c.security == "write-depot-status";
+  const auto pub_grants = dds::grants_of(spec_for(c.type, true, c.pub, domain));
+  if (c.security == "foreign-ca") {
+    dds::Pki(root + "-foreign", rules).issue("interop_pub", vendor_of(c.pub), pub_grants);
+    f.pub_dir = root + "-foreign/interop_pub";
+  } else if (c.security != "no-certificate") {
+    pki.issue("interop_pub", vendor_of(c.pub), stolen_pub ? robot3 : pub_grants);
+    f.pub_dir = root + "/interop_pub";
+  }
+  f.sub = pki.issue("interop_sub", vendor_of(c.sub),
+                    c.security == "read-other-sense"
+                        ? robot3
+                        : dds::grants_of(spec_for(c.type, false, c.sub, domain)));
+  const auto now = std::chrono::system_clock::now();
+  if (c.security == "expired-certificate")
+    pki.identity().issue(dds::initiator_subject("interop_sub", vendor_of(c.sub)),
+                         f.sub->certificate, f.sub->private_key, now - std::chrono::hours(3),
+                         std::chrono::hours(1));
+  if (c.security == "bad-permissions-signature")
+    dds::Authority(root, "other_ca", std::chrono::hours(24))
+        .sign(read_text(root + "/interop_sub/permissions.xml"), f.sub->permissions);
+  return f;
+}
+
+// What must happen: the data arrives; or, refused, nothing arrives and the refusal is where the
+// case says.
+bool refused_publisher(const InteropCase& c) {
+  return c.security == "no-certificate" || c.security == "foreign-ca";
+}
+bool refused_writer(const InteropCase& c) {
+  return c.security == "write-sense" || c.security == "write-depot-status";
+}
+bool refused_at_start(const InteropCase& c) {
+  return c.security == "expired-certificate" || c.security == "bad-permissions-signature";
+}
+
+// --- one case ---------------------------------------------------------------------------------
+
+// What the subscriber saw.
+struct Seen {
+  dds::PortStatus status;
+  bool received = false;
+  std::string wrong;  // the first field that differed
+  std::set<std::uint32_t> status_seqs, pheromone_seqs;
+  std::string refused;           // the subscriber's port: "entity", "participant" or ""
+  std::optional<int> peer_exit;  // the publisher's exit code, if it ended
+};
+
+// The subscriber's port, or none when it was refused (what, in `seen`).
+std::unique_ptr<dds::Port> open_subscriber(const InteropCase& c, int domain, const CaseFiles& files,
+                                           Seen& seen) {
+  dds::PortSpec spec = spec_for(c.type, false, c.sub, domain);
+  spec.security = files.sub;
+  try {
+    return dds::make_port(spec);
+  } catch (const dds::EntityRefused& e) {
+    seen.refused = "entity";
+  } catch (const std::runtime_error& e) {
+    seen.refused = "participant";
+  }
+  return nullptr;
+}
+
+// One drain: the samples checked field by field against the known ones.
+void take(const InteropCase& c, dds::Port& port, Seen& seen) {
+  dds::Arrivals a;
+  port.drain(a);
+  std::string w;
+  bool& r = seen.received;
+  if (c.type == "Sense") w = check_received(a.senses, sample_sense(), r);
+  if (c.type == "Command") w = check_received(a.commands, sample_command(), r);
+  if (c.type == "Pheromone") w = check_received(a.pheromones, sample_pheromone(), r);
+  if (c.type == "DepotStatus") w = check_received(a.depot_status, sample_status(), r);
+  if (c.type == "Pose") w = check_received(a.poses, sample_pose(), r);
+  if (c.type == "Clock") w = check_received(a.clocks, sample_clock(), r);
+  if (c.type == "RangeFilter") {
+    for (const auto& d : a.depot_status) seen.status_seqs.insert(d.seq);
+    for (const auto& p : a.pheromones) seen.pheromone_seqs.insert(p.seq);
+    r = seen.status_seqs.count(1) && seen.pheromone_seqs.count(11);
+  }
+  if (!w.empty()) seen.wrong = w;
+  seen.status = port.status();
+}
+
+// Whether the case's outcome is visible: what must arrive did, or what must be reported was.
+bool visible(const InteropCase& c, const Seen& seen) {
+  if (refused_writer(c)) return seen.peer_exit.has_value();
+  if (refused_publisher(c)) return false;  // nothing must arrive for the whole window
+  return c.incompatible ? seen.status.incompatible_qos > 0
+                        : seen.received && seen.status.matched_writers > 0;
+}
+
+Seen watch_case(const InteropCase& c, int domain, const InteropOptions& o, const CaseFiles& files) {
+  Seen seen;
   const auto t0 = SteadyClock::now();
   Supervisor peer;
-  peer.start(peer_spec(c, domain, timeout_s + 5));
-  auto port = dds::make_port(spec_for(c.type, false, c.sub, domain));
-  if (c.type == "RangeFilter") port->set_filter({0, 0}, kRadius + kSlack);
-  dds::Arrivals a;
-  bool received = false;
-  std::string wrong;
-  std::set<std::uint32_t> status_seqs, pheromone_seqs;
-  std::optional<SteadyClock::time_point> settled;  // when the outcome was first visible
+  if (!refused_at_start(c)) peer.start(peer_spec(c, domain, o.case_timeout_s + 5, files.pub_dir));
+  auto port = open_subscriber(c, domain, files, seen);
+  if (port && c.type == "RangeFilter") port->set_filter({0, 0}, kRadius + kSlack);
+  const double limit = refused_publisher(c) ? o.refused_window_s : o.case_timeout_s;
   const double linger = c.type == "RangeFilter" || c.incompatible ? 2.0 : 0.0;
-  while (std::chrono::duration<double>(SteadyClock::now() - t0).count() < timeout_s) {
+  std::optional<SteadyClock::time_point> settled;  // when the outcome was first visible
+  while (port && std::chrono::duration<double>(SteadyClock::now() - t0).count() < limit) {
     port->wait(std::chrono::milliseconds(20));
-    port->drain(a);
-    std::string w;
-    if (c.type == "Sense") w = check_received(a.senses, sample_sense(), received);
-    if (c.type == "Command") w = check_received(a.commands, sample_command(), received);
-    if (c.type == "Pheromone") w = check_received(a.pheromones, sample_pheromone(), received);
-    if (c.type == "DepotStatus") w = check_received(a.depot_status, sample_status(), received);
-    if (c.type == "Pose") w = check_received(a.poses, sample_pose(), received);
-    if (c.type == "Clock") w = check_received(a.clocks, sample_clock(), received);
-    if (c.type == "RangeFilter") {
-      for (const auto& d : a.depot_status) status_seqs.insert(d.seq);
-      for (const auto& p : a.pheromones) pheromone_seqs.insert(p.seq);
-      received = status_seqs.count(1) && pheromone_seqs.count(11);
-    }
-    a.clear();
-    if (!w.empty()) wrong = w;
-    const auto st = port->status();
-    const bool visible =
-        c.incompatible ? st.incompatible_qos > 0 : (received && st.matched_writers > 0);
-    if (visible && !settled) settled = SteadyClock::now();
+    take(c, *port, seen);
+    for (const auto& e : peer.reap())
+      seen.peer_exit = WIFEXITED(e.status) ? WEXITSTATUS(e.status) : -1;
+    if (visible(c, seen) && !settled) settled = SteadyClock::now();
     if (settled && std::chrono::duration<double>(SteadyClock::now() - *settled).count() >= linger)
       break;
   }
-  const auto st = port->status();
+  if (port) take(c, *port, seen);
   port.reset();
   peer.teardown(std::chrono::seconds(2));
-  c.seconds = std::chrono::duration<double>(SteadyClock::now() - t0).count();
+  return seen;
+}
+
+// Passed or not, and what was observed against what was expected.
+void judge(InteropCase& c, const Seen& seen) {
+  const auto& st = seen.status;
   std::ostringstream d;
   d << "matched writers " << st.matched_writers << ", incompatible QoS " << st.incompatible_qos
-    << ", data " << (received ? "received" : "not received");
-  if (c.incompatible) {
-    c.passed = st.incompatible_qos > 0 && !received;
+    << ", data " << (seen.received ? "received" : "not received");
+  if (!seen.refused.empty()) d << ", subscriber's " << seen.refused << " refused";
+  if (seen.peer_exit) d << ", publisher exit " << *seen.peer_exit;
+  if (refused_at_start(c)) {
+    c.passed = seen.refused == "participant";
+    d << " (expected: the subscriber's participant refused at start)";
+  } else if (c.security == "read-other-sense") {
+    c.passed = seen.refused == "entity";
+    d << " (expected: robot-3's permissions refuse its reader of robot-7's Sense)";
+  } else if (refused_writer(c)) {
+    c.passed = seen.peer_exit == kPeerRefused && !seen.received;
+    d << " (expected: robot-3's permissions refuse the publisher's writer, no data)";
+  } else if (refused_publisher(c)) {
+    c.passed = !seen.received && st.matched_writers == 0 && seen.refused.empty();
+    d << " (expected: refused at authentication, nothing matched or received in "
+      << "the window)";
+  } else if (c.incompatible) {
+    c.passed = st.incompatible_qos > 0 && !seen.received;
     d << " (expected: incompatible QoS reported, no data)";
   } else if (c.type == "RangeFilter") {
     // DDS-level filters: the far DepotStatus and the pheromone for someone else never arrive; the
     // exact disc test (the links') keeps only the one inside the radius.
     std::set<std::uint32_t> exact;
     for (const auto& [seq, at] : kStatusAt)
-      if (status_seqs.count(seq) && within_range(at, {0, 0}, kRadius)) exact.insert(seq);
-    c.passed = received && !status_seqs.count(3) && !pheromone_seqs.count(12) &&
-               !pheromone_seqs.count(13) && exact == std::set<std::uint32_t>{1};
+      if (seen.status_seqs.count(seq) && within_range(at, {0, 0}, kRadius)) exact.insert(seq);
+    c.passed = seen.received && !seen.status_seqs.count(3) && !seen.pheromone_seqs.count(12) &&
+               !seen.pheromone_seqs.count(13) && exact == std::set<std::uint32_t>{1};
     d << "; DepotStatus seqs arrived:";
-    for (auto s : status_seqs) d << " " << s;
+    for (auto s : seen.status_seqs) d << " " << s;
     d << "; Pheromone seqs arrived:";
-    for (auto s : pheromone_seqs) d << " " << s;
+    for (auto s : seen.pheromone_seqs) d << " " << s;
     d << " (expected: 1 and 11 arrive, 3, 12 and 13 never; 2 arrives or not, the exact test drops "
          "it)";
   } else {
-    c.passed = received && st.matched_writers > 0 && wrong.empty();
-    if (!wrong.empty()) d << "; " << wrong;
+    c.passed =
+        seen.received && st.matched_writers > 0 && seen.wrong.empty() && seen.refused.empty();
+    if (!seen.wrong.empty()) d << "; " << seen.wrong;
     d << " (expected: matched, data received and correct)";
   }
   c.detail = d.str();
+}
+
+void run_case(InteropCase& c, int domain, const InteropOptions& o, const std::string& dir) {
+  const auto t0 = SteadyClock::now();
+  const Seen seen = watch_case(c, domain, o, case_files(c, dir, domain));
+  c.seconds = std::chrono::duration<double>(SteadyClock::now() - t0).count();
+  judge(c, seen);
 }
 
 std::string xml_escape(const std::string& s) {
@@ -367,25 +501,61 @@ std::string xml_escape(const std::string& s) {
 
 }  // namespace
 
+namespace {
+
+constexpr const char* kTypes[] = {"Sense", "Command", "Pheromone",  "DepotStatus",
+                                  "Pose",  "Clock",   "RangeFilter"};
+
+InteropCase make_case(const std::string& name, const std::string& type, const std::string& pub,
+                      const std::string& sub, bool incompatible, const std::string& security) {
+  return InteropCase{
+      name + " " + pub + "->" + sub, type, pub, sub, incompatible, security, false, "", 0};
+}
+
+// Every type securely, then what must be refused: between each pair of vendors, and at start.
+void add_secure_cases(std::vector<InteropCase>& cases, const InteropOptions& o) {
+  for (const char* type : kTypes)
+    for (const auto& pub : o.vendors)
+      for (const auto& sub : o.vendors)
+        cases.push_back(make_case(std::string("Secure") + type, type, pub, sub, false, "secure"));
+  const std::pair<const char*, const char*> refused[] = {{"no-certificate", "DepotStatus"},
+                                                         {"foreign-ca", "DepotStatus"},
+                                                         {"read-other-sense", "Sense"},
+                                                         {"write-sense", "Sense"},
+                                                         {"write-depot-status", "DepotStatus"}};
+  for (const auto& [security, type] : refused)
+    for (const auto& pub : o.vendors)
+      for (const auto& sub : o.vendors)
+        cases.push_back(
+            make_case(std::string("Refused ") + security, type, pub, sub, false, security));
+  for (const char* security : {"expired-certificate", "bad-permissions-signature"})
+    for (const auto& v : o.vendors)
+      cases.push_back(
+          make_case(std::string("Refused ") + security, "DepotStatus", v, v, false, security));
+}
+
+}  // namespace
+
 std::vector<InteropCase> run_interop(const InteropOptions& o) {
   const std::string dir =
       (std::filesystem::temp_directory_path() / ("swarm-interop-" + std::to_string(getpid())))
           .string();
   std::filesystem::create_directories(dir);
-  dds::export_config(dds::write_config_files(dir, {}));
+  dds::NetworkConfig net;
+  net.secure = o.secure;  // Cyclone's ACKNACK delay of a secure swarm (docs/security.md)
+  dds::export_config(dds::write_config_files(dir, net));
   std::vector<InteropCase> cases;
-  for (const char* type :
-       {"Sense", "Command", "Pheromone", "DepotStatus", "Pose", "Clock", "RangeFilter"})
+  for (const char* type : kTypes)
     for (const auto& pub : o.vendors)
-      for (const auto& sub : o.vendors)
-        cases.push_back(InteropCase{std::string(type) + " " + pub + "->" + sub, type, pub, sub,
-                                    false, false, "", 0});
+      for (const auto& sub : o.vendors) cases.push_back(make_case(type, type, pub, sub, false, ""));
   for (const auto& pub : o.vendors)
     for (const auto& sub : o.vendors)
-      cases.push_back(InteropCase{"IncompatibleQos " + pub + "->" + sub, "DepotStatus", pub, sub,
-                                  true, false, "", 0});
-  int domain = o.base_domain;
-  for (auto& c : cases) run_case(c, domain++, o.case_timeout_s);
+      cases.push_back(make_case("IncompatibleQos", "DepotStatus", pub, sub, true, ""));
+  if (o.secure) add_secure_cases(cases, o);
+  // Domains in turn from the base, 30 of them (ports below the ephemeral range): a case's
+  // participants are gone before its domain comes round again.
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    run_case(cases[i], o.base_domain + static_cast<int>(i % 30), o, dir);
   std::filesystem::remove_all(dir);
   return cases;
 }
@@ -404,7 +574,10 @@ std::string junit_xml(const std::vector<InteropCase>& cases) {
   x << "  <testsuite name=\"dds-interop\" tests=\"" << cases.size() << "\" failures=\"" << failures
     << "\" time=\"" << total << "\">\n";
   for (const auto& c : cases) {
-    const std::string cls = c.incompatible ? "IncompatibleQos" : c.type;
+    const std::string cls = c.incompatible           ? "IncompatibleQos"
+                            : c.security.empty()     ? c.type
+                            : c.security == "secure" ? "Secure." + c.type
+                                                     : "Refused." + c.security;
     x << "    <testcase classname=\"interop." << cls << "\" name=\"" << c.pub << "->" << c.sub
       << "\" time=\"" << c.seconds << "\">\n";
     if (!c.passed) x << "      <failure message=\"" << xml_escape(c.detail) << "\"/>\n";
@@ -421,6 +594,7 @@ void InteropPeerArgs::add_to(CLI::App& app) {
   app.add_option("--domain", domain)->required();
   app.add_option("--seconds", seconds);
   app.add_flag("--incompatible", incompatible);
+  app.add_option("--security-dir", security_dir);
 }
 
 std::vector<std::string> InteropPeerArgs::to_argv() const {
@@ -434,6 +608,7 @@ std::vector<std::string> InteropPeerArgs::to_argv() const {
                                 "--seconds",
                                 std::to_string(seconds)};
   if (incompatible) argv.push_back("--incompatible");
+  if (!security_dir.empty()) argv.insert(argv.end(), {"--security-dir", security_dir});
   return argv;
 }
 
@@ -441,7 +616,14 @@ int interop_peer(const InteropPeerArgs& a) {
   signal(SIGTERM, [](int) { g_peer_stop.store(true); });
   dds::PortSpec spec = spec_for(a.type, true, a.vendor, a.domain);
   spec.best_effort_writers = a.incompatible;
-  auto port = dds::make_port(spec);
+  if (!a.security_dir.empty()) spec.security = dds::security_files_in(a.security_dir);
+  std::unique_ptr<dds::Port> port;
+  try {
+    port = dds::make_port(spec);
+  } catch (const dds::EntityRefused& e) {
+    std::fprintf(stderr, "interop-peer: refused: %s\n", e.what());
+    return kPeerRefused;
+  }
   const auto t0 = SteadyClock::now();
   while (!g_peer_stop.load() &&
          std::chrono::duration<double>(SteadyClock::now() - t0).count() < a.seconds) {

@@ -481,11 +481,19 @@ Subcommand add_interop(CLI::App& app) {
   auto junit = std::make_shared<std::string>();
   auto o = std::make_shared<orchestrator::InteropOptions>();
   auto* iop = app.add_subcommand(
-      "interop", "DDS vendor interoperability matrix: every type, pub vendor x sub vendor");
+      "interop",
+      "DDS vendor interoperability matrix: every type, pub vendor x sub vendor, plain and with "
+      "DDS Security, and what security must refuse");
   iop->add_option("--junit", *junit, "write a JUnit XML report here");
-  iop->add_option("--domain", o->base_domain, "first DDS domain id (one per case)")
-      ->check(whole(0, 232));
+  iop->add_option("--domain", o->base_domain, "first of the 30 DDS domains the cases take in turn")
+      ->check(whole(0, 203));
   iop->add_option("--timeout", o->case_timeout_s, "seconds per case");
+  iop->add_flag("--secure,!--no-secure", o->secure,
+                "also the DDS Security cells: every type secured, and what must be refused "
+                "(default on)");
+  iop->add_option("--refused-window", o->refused_window_s,
+                  "seconds a publisher refused at authentication is watched for data")
+      ->capture_default_str();
   return {iop, [junit, o] { return cmd_interop(*junit, *o); }};
 }
 
