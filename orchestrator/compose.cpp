@@ -10,6 +10,7 @@
 #include "orchestrator/launch.hpp"
 #include "transport/dds/config.hpp"
 #include "transport/dds/process_args.hpp"
+#include "transport/dds/security.hpp"
 
 namespace swarm::orchestrator {
 namespace fs = std::filesystem;
@@ -22,6 +23,8 @@ struct Service {
   std::string name, ip;
   dds::ProcessArgs args;
 };
+
+constexpr const char* kSecurityMount = "/run/security";  // a container's own security folder
 
 // The subnet's first three octets ("10.77.0."), once the options and the scenario are checked.
 std::string subnet_prefix(const Scenario& scenario, const ComposeOptions& o, const Layout& layout) {
@@ -53,6 +56,7 @@ std::vector<Service> plan_services(const ComposeOptions& o, const Layout& layout
     a.scenario = "/run/swarm/scenario.yaml";
     a.domain = o.domain;
     a.ready_timeout_s = role == dds::Role::kWorld ? o.ready_timeout_s : o.ready_timeout_s + 30;
+    if (o.secure) a.security_dir = kSecurityMount;
     return a;
   };
   std::vector<Service> services;
@@ -76,7 +80,7 @@ std::vector<Service> plan_services(const ComposeOptions& o, const Layout& layout
 
 // Each container has one address and one participant; multicast does not cross a compose
 // network reliably, so discovery is unicast to every service's address.
-void write_dds_configs(const fs::path& run, const std::vector<Service>& services) {
+void write_dds_configs(const fs::path& run, const std::vector<Service>& services, bool secure) {
   std::vector<std::string> peers;
   for (const auto& s : services) peers.push_back(s.ip);
   for (const auto& s : services) {
@@ -86,6 +90,7 @@ void write_dds_configs(const fs::path& run, const std::vector<Service>& services
     cfg.unicast_peers = peers;
     cfg.participants_per_host = 4;
     cfg.participants = static_cast<int>(services.size());
+    cfg.secure = secure;
     fs::create_directories(run / "dds" / s.name);
     dds::write_config_files((run / "dds" / s.name).string(), cfg);
   }
@@ -101,7 +106,9 @@ void write_service(std::ostream& y, const Service& s, const ComposeOptions& o) {
     << "    environment:\n"
     << "      FASTRTPS_DEFAULT_PROFILES_FILE: /run/swarm/dds/" << s.name << "/fastdds.xml\n"
     << "      CYCLONEDDS_URI: file:///run/swarm/dds/" << s.name << "/cyclonedds.xml\n"
-    << "    volumes: [\"./run:/run/swarm\"]\n"
+    << "    volumes: [\"./run:/run/swarm\"";
+  if (o.secure) y << ", \"./security/" << s.name << ":" << kSecurityMount << ":ro\"";
+  y << "]\n"
     << "    networks:\n      swarm:\n        ipv4_address: " << s.ip << "\n"
     << "    init: true\n"
     << "    stop_grace_period: 5s\n"
@@ -125,6 +132,19 @@ std::string compose_yaml(const Scenario& scenario, const ComposeOptions& o,
   return y.str();
 }
 
+// The run's PKI in `dir`/security/, one folder per service granting what its links create.
+void write_security(const Scenario& s, const ComposeOptions& o,
+                    const std::vector<Service>& services, const fs::path& dir) {
+  std::vector<BodyKey> bodies;
+  for (const auto& v : services)
+    if (v.args.role == dds::Role::kRobot) bodies.push_back(robot_key(v.args.index));
+  for (const auto& v : services)
+    if (v.args.role == dds::Role::kDepot) bodies.push_back(depot_key(v.args.index));
+  const dds::Pki pki((dir / "security").string(), dds::governance_rules(s, o.domain));
+  for (const auto& v : services)
+    pki.issue(v.name, v.args.vendor, dds::grants_of(dds::port_spec_of(s, v.args, bodies)));
+}
+
 }  // namespace
 
 std::string write_compose(const Scenario& scenario, const ComposeOptions& o,
@@ -135,7 +155,8 @@ std::string write_compose(const Scenario& scenario, const ComposeOptions& o,
   const fs::path run = fs::path(dir) / "run";
   fs::create_directories(run);
   std::ofstream(run / "scenario.yaml") << to_yaml(with_effective_parameters(scenario));
-  write_dds_configs(run, services);
+  write_dds_configs(run, services, o.secure);
+  if (o.secure) write_security(scenario, o, services, dir);
   const fs::path file = fs::path(dir) / "docker-compose.yml";
   std::ofstream out(file);
   if (!out) throw std::runtime_error("cannot write " + file.string());

@@ -18,10 +18,14 @@ struct ComposeOptions {
   int domain = 0;
   int ready_timeout_s =
       90;  // must cover the time `docker-compose up` takes to start every container
+  // DDS Security: a PKI in `dir`/security/; each container mounts its own folder of it only.
+  bool secure = false;
 };
 
 // Writes `dir`/docker-compose.yml and `dir`/run/ (scenario.yaml, dds/<service>/ configs; the
-// world's result.json and events.log appear there). Returns the compose file's path.
+// world's result.json and events.log appear there), and with `secure` `dir`/security/<service>/
+// (mounted read-only at /run/security in that service's container alone). Returns the compose
+// file's path.
 // Throws ScenarioError for options or sizes that cannot work.
 std::string write_compose(const Scenario& s, const ComposeOptions& o, const std::string& dir);
 

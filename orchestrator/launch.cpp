@@ -115,15 +115,9 @@ void write_security(const Scenario& s, const LaunchPlan& p) {
   const dds::GovernanceRules rules = dds::governance_rules(s, p.domain);
   const dds::Pki pki(p.run_dir + "/security", rules);
   const auto bodies = body_keys(p);
-  for (const auto& c : p.children) {
-    if (c.args.security_dir.empty()) continue;
-    const dds::LinkConfig link = dds::link_config(s, c.args);
-    const dds::PortSpec spec = c.args.role == dds::Role::kWorld ? dds::world_port_spec(link, bodies)
-                               : c.args.role == dds::Role::kRobot
-                                   ? dds::body_port_spec(robot_key(c.args.index), link)
-                                   : dds::body_port_spec(depot_key(c.args.index), link);
-    pki.issue(c.name, c.args.vendor, dds::grants_of(spec));
-  }
+  for (const auto& c : p.children)
+    if (!c.args.security_dir.empty())
+      pki.issue(c.name, c.args.vendor, dds::grants_of(dds::port_spec_of(s, c.args, bodies)));
   // A rogue with robot-3's stolen files uses those just issued.
   if (!p.rogue || p.rogue->args.security_dir.empty() || p.rogue->args.stolen_robot >= 0) return;
   // A rogue with CAs of its own, which grant it every topic of the swarm.

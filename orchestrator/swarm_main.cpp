@@ -600,6 +600,9 @@ Subcommand add_compose(CLI::App& app) {
       ->check(whole(0, 232));
   cmp->add_option("--ready-timeout", o->ready_timeout_s, "discovery limit, seconds")
       ->capture_default_str();
+  cmp->add_flag("--secure", o->secure,
+                "DDS Security: a PKI in OUT/security/, each container mounting only its own "
+                "certificate, key and permissions (docs/security.md)");
   return {cmp, [f, o] { return cmd_compose(*f, *o); }};
 }
 

@@ -105,6 +105,10 @@ set_tests_properties(launch_netns PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS 
 add_test(NAME docker_compose COMMAND ${CMAKE_SOURCE_DIR}/tests/docker_test.sh)
 set_tests_properties(docker_compose PROPERTIES TIMEOUT 1800 RUN_SERIAL TRUE LABELS docker SKIP_RETURN_CODE 77
                      ENVIRONMENT "SWARM_COMPOSE_FLAGS=--mode realtime --duration 60 --vendor mixed")
+# The same with DDS Security: each container mounts its own certificate and key, and sees no other.
+add_test(NAME docker_compose_secure COMMAND ${CMAKE_SOURCE_DIR}/tests/docker_test.sh)
+set_tests_properties(docker_compose_secure PROPERTIES TIMEOUT 1800 RUN_SERIAL TRUE LABELS docker SKIP_RETURN_CODE 77
+                     ENVIRONMENT "SWARM_COMPOSE_FLAGS=--mode realtime --duration 60 --vendor mixed --secure")
 add_test(NAME dds_interop COMMAND swarm interop --junit ${CMAKE_BINARY_DIR}/interop.xml --domain 20)
 set_tests_properties(dds_interop PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS dds)
 

@@ -6,7 +6,8 @@
 #      hold the binaries of build/bin (build-image.sh compares a hash label),
 #   3. run_compose_swarm: `swarm compose` writes docker-compose.yml, `docker-compose up -d`,
 #      depot-0 is killed (docker kill) mid-run, the world's result JSON (bind-mounted run
-#      folder) must exist and say "resources_lost": 0; `docker-compose down -v` always.
+#      folder) must exist and say "resources_lost": 0; `docker-compose down -v` always. With
+#      --secure in SWARM_COMPOSE_FLAGS, robot-3's container must see its own key and no other.
 # Everything is bounded by `timeout`; a daemon this test started is stopped at the end.
 # Exit codes: 0 passed, 1 failed, 77 skipped (no Docker daemon, or no `swarm compose` yet).
 # Env: DOCKER_TEST_TIMEOUT (whole test, s, default 1800), SWARM_COMPOSE_SCENARIO
@@ -123,6 +124,11 @@ run_compose_swarm() {
     timeout 300 "${dc[@]}" up -d >"$out/up.log" 2>&1 || { cat "$out/up.log"; say "FAIL: docker-compose up"; return 1; }
     local world depot; world=$("${dc[@]}" ps -q world); depot=$("${dc[@]}" ps -q depot-0)
     say "up in $(( $(date +%s) - t0 )) s; killing depot-0 in ${kill_after} s"
+    if [[ " $flags " == *" --secure "* ]]; then   # each container sees its own key, no other
+        local keys; keys=$(timeout 30 docker exec "$("${dc[@]}" ps -q robot-3)" find /run -name key.pem 2>&1 | tr '\n' ' ')
+        say "robot-3's container holds: $keys"
+        [ "$keys" = "/run/security/key.pem " ] || { say "FAIL: robot-3's container sees other keys than its own"; return 1; }
+    fi
     sleep "$kill_after"
     if [ "$(docker inspect -f '{{.State.Running}}' "$world" 2>/dev/null)" != true ]; then
         "${dc[@]}" logs --no-color --tail 20 world

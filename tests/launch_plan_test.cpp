@@ -5,12 +5,16 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "core/faults.hpp"
+#include "orchestrator/compose.hpp"
 #include "orchestrator/supervisor.hpp"
 
 namespace swarm::orchestrator {
@@ -240,6 +244,50 @@ TEST(Supervisor, TeardownLeavesNothingBehind) {
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(3));
   EXPECT_FALSE(sup.orphans());
   EXPECT_FALSE(sup.any_running_but(""));
+}
+
+}  // namespace
+}  // namespace swarm::orchestrator
+
+namespace swarm::orchestrator {
+namespace {
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// swarm compose --secure: each container mounts its own folder of the PKI, read-only, and no
+// key is in the folder every container shares.
+TEST(Compose, SecureMountsEachContainersOwnFilesOnly) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("compose-secure-" + std::to_string(getpid()));
+  ComposeOptions o;
+  o.secure = true;
+  o.vendor = VendorMix::kMixed;
+  const YAML::Node y = YAML::LoadFile(write_compose(small(), o, dir.string()));
+  ASSERT_EQ(y["services"].size(), 11u);
+  for (const auto& kv : y["services"]) {
+    const std::string name = kv.first.as<std::string>();
+    const YAML::Node v = kv.second["volumes"];
+    ASSERT_EQ(v.size(), 2u) << name;
+    EXPECT_EQ(v[0].as<std::string>(), "./run:/run/swarm") << name;
+    EXPECT_EQ(v[1].as<std::string>(), "./security/" + name + ":/run/security:ro") << name;
+    const auto cmd = kv.second["command"].as<std::vector<std::string>>();
+    const auto at = std::find(cmd.begin(), cmd.end(), "--security-dir");
+    ASSERT_NE(at, cmd.end()) << name;
+    EXPECT_EQ(*(at + 1), "/run/security") << name;
+    EXPECT_TRUE(fs::exists(dir / "security" / name / "key.pem")) << name;
+    EXPECT_TRUE(fs::exists(dir / "security" / name / "permissions.p7s")) << name;
+  }
+  for (const auto& e : fs::recursive_directory_iterator(dir / "run"))
+    EXPECT_NE(e.path().filename(), "key.pem") << e.path();
+  const std::string robot3 = slurp(dir / "security/robot-3/permissions.xml");
+  EXPECT_NE(robot3.find("<topic>swarm_sense_robot_3</topic>"), std::string::npos);
+  EXPECT_EQ(robot3.find("swarm_sense_robot_5"), std::string::npos);
+  EXPECT_NE(slurp(dir / "run/dds/robot-3/cyclonedds.xml").find("PreEmptiveAckDelay"),
+            std::string::npos);
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -217,6 +217,21 @@ bool is_swarm_topic(const std::string& t) {
 
 }  // namespace
 
+PortSpec port_spec_of(const Scenario& s, const ProcessArgs& a, const std::vector<BodyKey>& bodies) {
+  const LinkConfig link = link_config(s, a);
+  switch (a.role) {
+    case Role::kWorld:
+      return world_port_spec(link, bodies);
+    case Role::kRobot:
+      return body_port_spec(robot_key(a.index), link);
+    case Role::kDepot:
+      return body_port_spec(depot_key(a.index), link);
+    case Role::kRogue:
+      break;
+  }
+  throw std::logic_error("port_spec_of: the rogue's endpoints are its own (rogue_main.cpp)");
+}
+
 GovernanceRules governance_rules(const Scenario& s, int domain) {
   GovernanceRules g;
   g.domain = domain;

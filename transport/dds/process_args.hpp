@@ -92,6 +92,10 @@ LinkConfig link_config(const Scenario& s, Vendor vendor, int domain, Mode mode,
                        std::chrono::milliseconds repair_period);
 LinkConfig link_config(const Scenario& s, const ProcessArgs& a);
 
+// The endpoints a process of `a` creates (what its DDS Security permissions must grant);
+// `bodies` are the world's, robots then depots.
+PortSpec port_spec_of(const Scenario& s, const ProcessArgs& a, const std::vector<BodyKey>& bodies);
+
 // The governance of a secure swarm in `domain` from the scenario's `security` block; throws
 // ScenarioError naming a topic that is not the swarm's, or one named twice.
 GovernanceRules governance_rules(const Scenario& s, int domain);
