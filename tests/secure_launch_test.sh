@@ -5,6 +5,8 @@
 # must deliver nothing and read nothing; one with robot-3's genuine files must be refused by
 # access control what robot-3 may not do (read robot-5's Sense, write a Sense to it, write a depot
 # status). The same rogues in the same swarm without --secure are heard and read the swarm.
+# Secure real time (mixed) loses nothing; secure lock-step over 3 emulated hosts (--netns, where
+# root) gives the engine's log.
 set -u
 SWARM="$1"; SRC="$2"; DOMAIN="${3:-45}"
 SCEN="$SRC/scenarios/ch5-small.yaml"
@@ -26,6 +28,32 @@ for v in fast cyclone mixed; do
   fi
   [ -n "$(left_over $DOMAIN)" ] && { echo "FAIL $v: processes left"; fail=1; }
 done
+# Real time, mixed: the run ends with nothing lost, and (nearly) every command on time.
+out=$(timeout 300 "$SWARM" launch "$SCEN" --duration 20 --vendor mixed --mode realtime --secure \
+      --domain "$DOMAIN" --timeout 200 --json)
+rc=$?
+python3 - "$out" "$rc" <<'PY' || fail=1
+import json, sys
+try:
+    j = json.loads(sys.argv[1])
+except Exception:
+    print("FAIL secure real time mixed: launch exit %s, no result" % sys.argv[2]); sys.exit(1)
+late = 100.0 * j["late_commands"] / (j["ticks"] * (j["processes"] - 1))
+ok = sys.argv[2] == "0" and j["resources_lost"] == 0 and j["resources_duplicated"] == 0 and not j["dead"] and late < 5
+print("%s secure real time mixed: %d ticks, late commands %.2f%%, discovery %.1f s, lost %d, dead %s" %
+      ("ok  " if ok else "FAIL", j["ticks"], late, j["discovery_s"], j["resources_lost"], j["dead"]))
+sys.exit(0 if ok else 1)
+PY
+# Lock-step across 3 emulated hosts (network namespaces), mixed: the engine's log.
+if [ "$(id -u)" -eq 0 ] && [ -c /dev/net/tun ] && command -v ip > /dev/null; then
+  want5=$("$SWARM" run "$SCEN" --duration 5 --json --quiet | python3 -c 'import json,sys; print(json.load(sys.stdin)["event_log_sha256"])')
+  got=$(timeout 300 "$SWARM" launch "$SCEN" --duration 5 --vendor mixed --mode lockstep --netns --secure \
+        --domain "$DOMAIN" --timeout 200 --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["event_log_sha256"])' 2>/dev/null)
+  if [ "$got" = "$want5" ]; then echo "ok   secure lock-step mixed over 3 emulated hosts: the engine's log"
+  else echo "FAIL secure lock-step mixed --netns: got ${got:-no result}"; fail=1; fi
+else
+  echo "note: secure --netns not run (needs root, /dev/net/tun and iproute2)"
+fi
 # The scenario's security block: data signed only, one topic neither signed nor encrypted.
 TMPD=$(mktemp -d /tmp/secure-launch.XXXXXX)
 trap 'rm -rf "$TMPD"' EXIT
