@@ -177,6 +177,18 @@ void plan_children(LaunchPlan& p, const LaunchOptions& o, const Layout& layout) 
   if (o.secure) a.security_dir = p.run_dir + "/security/" + body_name(robot_key(kStolenRobot));
 }
 
+// Secure swarms with Fast DDS in them were seen to work up to 29 processes, and not to discover
+// at 67 and 117 (docs/security.md: Cyclone 0.10.2 crashes on handshake timeouts, Fast DDS 2.9.1
+// alone does not converge).
+std::optional<std::string> secure_scale_warning(const LaunchOptions& o, int processes) {
+  constexpr int kSeenToWork = 29;
+  if (!o.secure || o.vendor == VendorMix::kCyclone || processes <= kSeenToWork) return {};
+  return fmt::format(
+      "--secure with Fast DDS: {} processes; secure swarms with Fast DDS in them were seen to "
+      "discover up to {} and not at 67 (docs/security.md); --vendor cyclone holds 117",
+      processes, kSeenToWork);
+}
+
 // What the rogue is to hold must exist: another CA's files only beside the swarm's, robot-3's
 // only where there is a robot-3 (and a victim beside it).
 void check_rogue(const LaunchOptions& o, std::size_t robots) {
@@ -249,6 +261,7 @@ LaunchPlan plan_launch(const Scenario& s, const LaunchOptions& o, const Machine&
   p.discovery = p.scoped ? "roles" : o.netns_hosts > 0 ? "unicast, all" : "multicast, all";
   if (p.scoped)
     if (auto w = ephemeral_warning(p, net, processes, m.ephemeral_low)) p.warnings.push_back(*w);
+  if (auto w = secure_scale_warning(o, processes)) p.warnings.push_back(*w);
   plan_children(p, o, layout);
   plan_configs(p, o, net, depots, processes);
   return p;

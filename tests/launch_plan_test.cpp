@@ -74,6 +74,25 @@ TEST(LaunchPlan, StartsTheWorldThenDepotsThenRobotsEachWithItsOwnFiles) {
   EXPECT_FALSE(p.rogue);
 }
 
+// A secure swarm with Fast DDS in it beyond what was seen to discover is warned of.
+TEST(LaunchPlan, WarnsOfSecureSwarmsWithFastDdsBeyondWhatWasSeenToWork) {
+  Scenario big = small();
+  big.mutable_robots()->set_count(40);
+  LaunchOptions o;
+  o.secure = true;
+  o.domain = 1;
+  o.vendor = VendorMix::kMixed;
+  const auto has_warning = [&](const Scenario& s) {
+    for (const auto& w : plan_launch(s, o, machine()).warnings)
+      if (w.find("--secure with Fast DDS") != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_TRUE(has_warning(big));
+  EXPECT_FALSE(has_warning(small()));
+  o.vendor = VendorMix::kCyclone;
+  EXPECT_FALSE(has_warning(big));
+}
+
 // What the rogue holds: nothing, another CA's files, or robot-3's own; and what cannot be.
 TEST(LaunchPlan, TheRogueHoldsNoFilesAnotherCasOrRobot3s) {
   LaunchOptions o;
