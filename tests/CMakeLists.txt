@@ -103,14 +103,18 @@ set_tests_properties(launch_netns PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS 
 # docker-compose: an offline image, a small swarm, a depot container killed mid-run. Skipped (77)
 # where no Docker daemon can run.
 add_test(NAME docker_compose COMMAND ${CMAKE_SOURCE_DIR}/tests/docker_test.sh)
-set_tests_properties(docker_compose PROPERTIES TIMEOUT 1800 RUN_SERIAL TRUE LABELS docker SKIP_RETURN_CODE 77
+# Containers on a bridge of their own: they may run beside the unit tests (no DDS on loopback),
+# one at a time (one daemon, one subnet).
+set_tests_properties(docker_compose PROPERTIES TIMEOUT 1800 RESOURCE_LOCK docker LABELS docker SKIP_RETURN_CODE 77
                      ENVIRONMENT "SWARM_COMPOSE_FLAGS=--mode realtime --duration 60 --vendor mixed")
 # The same with DDS Security: each container mounts its own certificate and key, and sees no other.
 add_test(NAME docker_compose_secure COMMAND ${CMAKE_SOURCE_DIR}/tests/docker_test.sh)
-set_tests_properties(docker_compose_secure PROPERTIES TIMEOUT 1800 RUN_SERIAL TRUE LABELS docker SKIP_RETURN_CODE 77
+set_tests_properties(docker_compose_secure PROPERTIES TIMEOUT 1800 RESOURCE_LOCK docker LABELS docker SKIP_RETURN_CODE 77
                      ENVIRONMENT "SWARM_COMPOSE_FLAGS=--mode realtime --duration 60 --vendor mixed --secure")
 add_test(NAME dds_interop COMMAND swarm interop --junit ${CMAKE_BINARY_DIR}/interop.xml --domain 20)
-set_tests_properties(dds_interop PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS dds)
+# Mostly waiting (5 s of CPU in 90): it may run beside the unit tests, which use no DDS, and the
+# containers; every other DDS test runs alone.
+set_tests_properties(dds_interop PROPERTIES TIMEOUT 900 LABELS dds)
 
 # The command line itself: exit codes and messages for bad input.
 add_test(NAME cli_invalid_scenarios

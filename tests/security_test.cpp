@@ -10,6 +10,7 @@
 #include <openssl/x509_vfy.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -187,6 +188,50 @@ TEST(Security, SubjectsLetCycloneBeginEveryMixedHandshake) {
     EXPECT_EQ(c.rfind(name, 0), 0u) << c;  // still names the body
     EXPECT_EQ(f.rfind(name, 0), 0u) << f;
   }
+}
+
+// A secure Fast DDS writer and Cyclone reader whose certificates were issued as for `fast_as`
+// and `cyclone_as` (which decides who begins the handshake): whether a Clock arrives in 8 s.
+bool mixed_pair_delivers(Pki& pki, const std::string& tag, Vendor fast_as, Vendor cyclone_as) {
+  PortSpec writer, reader;
+  writer.vendor = Vendor::kFast;
+  reader.vendor = Vendor::kCyclone;
+  writer.domain = reader.domain = kDomain;
+  writer.name = "writer-" + tag;
+  reader.name = "reader-" + tag;
+  writer.write_clock = true;
+  reader.read_clock = true;
+  writer.security = pki.issue(writer.name, fast_as, grants_of(writer));
+  reader.security = pki.issue(reader.name, cyclone_as, grants_of(reader));
+  auto w = make_port(writer);
+  auto r = make_port(reader);
+  Arrivals in;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(8);
+  while (std::chrono::steady_clock::now() < end) {
+    w->write(Clock{7, 0.25, RunPhase::kRunning});
+    r->wait(std::chrono::milliseconds(100));
+    r->drain(in);
+    if (!in.clocks.empty()) return true;
+  }
+  return false;
+}
+
+// The smallest reproduction of why initiator_subject exists: Fast DDS 2.9.1 cannot begin a
+// handshake with Cyclone 0.10.2 (its DH public key goes raw where Cyclone expects an ASN.1
+// integer; docs/security.md). Subjects that make Fast DDS begin: nothing ever arrives. The
+// launcher's subjects, which make Cyclone begin: the same pair delivers. Should the first half
+// fail, the vendors have fixed it and initiator_subject is no longer needed.
+TEST(Security, AMixedPairAuthenticatesOnlyWhenCycloneBeginsTheHandshake) {
+  TempDir tmp;
+  NetworkConfig net;
+  net.secure = true;
+  export_config(write_config_files(tmp.path.string(), net));
+  GovernanceRules rules;
+  rules.domain = kDomain;
+  Pki pki((tmp.path / "pki").string(), rules);
+  EXPECT_FALSE(mixed_pair_delivers(pki, "fast-begins", Vendor::kCyclone, Vendor::kFast))
+      << "a handshake begun by Fast DDS worked: initiator_subject may no longer be needed";
+  EXPECT_TRUE(mixed_pair_delivers(pki, "cyclone-begins", Vendor::kFast, Vendor::kCyclone));
 }
 
 // Real participants of each vendor with the PKI's files.
