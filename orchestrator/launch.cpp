@@ -431,6 +431,7 @@ void add_launch_fields(nlohmann::json& result, const LaunchPlan& plan, const Lau
   result["processes"] = sup.processes().size();
   result["vendor_mix"] = vendor_mix_name(o.vendor);
   result["discovery"] = plan.discovery;
+  result["secure"] = o.secure;  // DDS Security (docs/security.md)
   result["repair_ms"] = plan.repair_ms;
   result["processes_per_vendor"] = per_vendor;
   result["domain"] = plan.domain;

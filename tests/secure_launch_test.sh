@@ -19,16 +19,17 @@ for v in fast cyclone mixed; do
   out=$(timeout 300 "$SWARM" launch "$SCEN" --duration $DUR --vendor $v --mode lockstep --secure \
         --domain "$DOMAIN" --timeout 200 --json)
   rc=$?
-  got=$(python3 -c 'import json,sys; d=json.loads(sys.argv[1]); print(d["event_log_sha256"], d["resources_lost"], d["orphans"])' "$out" 2>/dev/null)
+  got=$(python3 -c 'import json,sys; d=json.loads(sys.argv[1]); print(d["event_log_sha256"], d["resources_lost"], d["orphans"], d["secure"])' "$out" 2>/dev/null)
   set -- $got
-  if [ "$rc" -ne 0 ] || [ "${1:-}" != "$want" ] || [ "${2:-}" != 0 ] || [ "${3:-}" != False ]; then
+  if [ "$rc" -ne 0 ] || [ "${1:-}" != "$want" ] || [ "${2:-}" != 0 ] || [ "${3:-}" != False ] || [ "${4:-}" != True ]; then
     echo "FAIL secure lock-step $v: rc=$rc got=${got:-none}"; fail=1
   else
     echo "ok   secure lock-step $v: the engine's log"
   fi
   [ -n "$(left_over $DOMAIN)" ] && { echo "FAIL $v: processes left"; fail=1; }
 done
-# Real time, mixed: the run ends with nothing lost, and (nearly) every command on time.
+# Real time, mixed: the run ends with nothing lost and nobody dead; late commands stay under 10%
+# (1.8-4.4% on a loaded 2-core machine: a test of working, not of speed, which the benchmarks give).
 out=$(timeout 300 "$SWARM" launch "$SCEN" --duration 20 --vendor mixed --mode realtime --secure \
       --domain "$DOMAIN" --timeout 200 --json)
 rc=$?
@@ -39,7 +40,7 @@ try:
 except Exception:
     print("FAIL secure real time mixed: launch exit %s, no result" % sys.argv[2]); sys.exit(1)
 late = 100.0 * j["late_commands"] / (j["ticks"] * (j["processes"] - 1))
-ok = sys.argv[2] == "0" and j["resources_lost"] == 0 and j["resources_duplicated"] == 0 and not j["dead"] and late < 5
+ok = sys.argv[2] == "0" and j["resources_lost"] == 0 and j["resources_duplicated"] == 0 and not j["dead"] and late < 10
 print("%s secure real time mixed: %d ticks, late commands %.2f%%, discovery %.1f s, lost %d, dead %s" %
       ("ok  " if ok else "FAIL", j["ticks"], late, j["discovery_s"], j["resources_lost"], j["dead"]))
 sys.exit(0 if ok else 1)
