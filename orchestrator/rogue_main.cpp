@@ -28,22 +28,27 @@ namespace dds = swarm::transport::dds;
 namespace {
 std::atomic<bool> g_stop{false};
 
-// Writers for every body's Sense and for every other topic; readers only for the tick.
-dds::PortSpec rogue_spec(const dds::ProcessArgs& args) {
+// A participant of the rogue's: its vendor, domain and files. The shortest lease matches every
+// reader's requested one (an offered lease longer than the requested is incompatible QoS, and the
+// rogue would never be heard).
+dds::PortSpec rogue_participant(const dds::ProcessArgs& args, const std::string& name) {
   dds::PortSpec spec;
   spec.vendor = args.vendor;
   spec.domain = args.domain;
-  spec.name = "rogue";
+  spec.name = name;
   if (!args.security_dir.empty()) spec.security = dds::security_files_in(args.security_dir);
+  spec.liveliness_lease = std::chrono::milliseconds(100);
+  return spec;
+}
+
+// Writers for every body's Sense and for every other topic; readers only for the tick.
+dds::PortSpec rogue_spec(const dds::ProcessArgs& args) {
+  dds::PortSpec spec = rogue_participant(args, "rogue");
   for (std::uint32_t i = 0; i < args.robots; ++i) spec.sense_writers.push_back(robot_key(i));
   for (std::uint32_t j = 0; j < args.depots; ++j) spec.sense_writers.push_back(depot_key(j));
   spec.write_commands = spec.write_visits = spec.write_replies = true;
   spec.write_depot_status = spec.write_clock = spec.write_alive = true;
-  spec.read_clock = spec.read_pose = true;
-  // The shortest lease matches every reader's requested one (an offered lease longer than the
-  // requested is incompatible QoS, and the rogue would never be heard).
-  spec.liveliness_lease =
-      std::chrono::milliseconds(100);  // to stamp forgeries with the swarm's current tick
+  spec.read_clock = spec.read_pose = true;  // to stamp forgeries with the swarm's current tick
   return spec;
 }
 
@@ -228,12 +233,8 @@ struct Attempt {
 std::vector<Attempt> beyond_permissions(const dds::ProcessArgs& args) {
   const BodyKey victim =
       robot_key((static_cast<std::uint32_t>(args.stolen_robot) + 2) % std::max(1u, args.robots));
-  dds::PortSpec base;
-  base.vendor = args.vendor;
-  base.domain = args.domain;
-  base.name = "rogue-as-robot-" + std::to_string(args.stolen_robot);
-  if (!args.security_dir.empty()) base.security = dds::security_files_in(args.security_dir);
-  base.liveliness_lease = std::chrono::milliseconds(100);
+  const dds::PortSpec base =
+      rogue_participant(args, "rogue-as-robot-" + std::to_string(args.stolen_robot));
   std::vector<Attempt> a;
   for (int k = 0; k < 3; ++k) {
     a.push_back(Attempt{"", base, nullptr});
