@@ -552,10 +552,11 @@ std::vector<InteropCase> run_interop(const InteropOptions& o) {
     for (const auto& sub : o.vendors)
       cases.push_back(make_case("IncompatibleQos", "DepotStatus", pub, sub, true, ""));
   if (o.secure) add_secure_cases(cases, o);
-  // Domains in turn from the base, 30 of them (ports below the ephemeral range): a case's
-  // participants are gone before its domain comes round again.
+  // Domains in turn from the base: a case's participants are gone before its domain comes round
+  // again. From the default base (20) all stay below the ephemeral range, where a fixed port
+  // another socket took at random fails its participant.
   for (std::size_t i = 0; i < cases.size(); ++i)
-    run_case(cases[i], o.base_domain + static_cast<int>(i % 30), o, dir);
+    run_case(cases[i], o.base_domain + static_cast<int>(i % kInteropDomains), o, dir);
   std::filesystem::remove_all(dir);
   return cases;
 }

@@ -30,8 +30,11 @@ struct InteropCase {
   double seconds = 0;
 };
 
+// How many domains the cases take in turn, from InteropOptions::base_domain.
+inline constexpr int kInteropDomains = 5;
+
 struct InteropOptions {
-  int base_domain = 20;
+  int base_domain = 20;  // the first of kInteropDomains
   double case_timeout_s = 15;
   std::vector<std::string> vendors = {"fast", "cyclone"};
   bool secure = true;  // also the secure cells

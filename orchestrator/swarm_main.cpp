@@ -485,7 +485,9 @@ Subcommand add_interop(CLI::App& app) {
       "DDS vendor interoperability matrix: every type, pub vendor x sub vendor, plain and with "
       "DDS Security, and what security must refuse");
   iop->add_option("--junit", *junit, "write a JUnit XML report here");
-  iop->add_option("--domain", o->base_domain, "first of the 30 DDS domains the cases take in turn")
+  iop->add_option("--domain", o->base_domain,
+                  "first of the " + std::to_string(orchestrator::kInteropDomains) +
+                      " DDS domains the cases take in turn")
       ->check(whole(0, 203));
   iop->add_option("--timeout", o->case_timeout_s, "seconds per case");
   iop->add_flag("--secure,!--no-secure", o->secure,

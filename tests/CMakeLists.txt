@@ -95,7 +95,7 @@ add_test(NAME launch_rogue
          COMMAND ${CMAKE_SOURCE_DIR}/tests/rogue_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR} 15)
 set_tests_properties(launch_rogue PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS dds)
 add_test(NAME launch_secure
-         COMMAND ${CMAKE_SOURCE_DIR}/tests/secure_launch_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR} 45)
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/secure_launch_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR} 19)
 set_tests_properties(launch_secure PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS dds)
 add_test(NAME launch_netns
          COMMAND ${CMAKE_SOURCE_DIR}/tests/netns_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR} 38)

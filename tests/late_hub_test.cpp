@@ -18,7 +18,7 @@ namespace swarm::transport::dds {
 namespace {
 
 using SteadyClock = std::chrono::steady_clock;
-constexpr int kDomain = 50;  // no other test uses it
+constexpr int kDomain = 22;  // below the ephemeral range, as every test's (docs/distributed.md)
 
 // The robot (index 3, naming the hub) and the hub (index 0) as a role-scoped launch writes them.
 NetworkConfig role(int index) {

@@ -22,7 +22,7 @@ std::unique_ptr<Port> port_with_everything(Vendor v, bool realtime) {
   export_config(write_config_files(dir.string(), NetworkConfig{}));
   PortSpec spec;
   spec.vendor = v;
-  spec.domain = 56;  // no other test uses it
+  spec.domain = 23;  // below the ephemeral range, as every test's (docs/distributed.md)
   spec.name = "qos-test";
   spec.realtime = realtime;
   spec.sense_writers = {robot_key(0)};

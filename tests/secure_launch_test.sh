@@ -8,7 +8,7 @@
 # Secure real time (mixed) loses nothing; secure lock-step over 3 emulated hosts (--netns, where
 # root) gives the engine's log.
 set -u
-SWARM="$1"; SRC="$2"; DOMAIN="${3:-45}"
+SWARM="$1"; SRC="$2"; DOMAIN="${3:-19}"
 SCEN="$SRC/scenarios/ch5-small.yaml"
 DUR=60
 want=$("$SWARM" run "$SCEN" --duration $DUR --json --quiet | python3 -c 'import json,sys; print(json.load(sys.stdin)["event_log_sha256"])')

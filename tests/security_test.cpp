@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kDomain = 44;  // no other test uses it
+constexpr int kDomain = 21;  // below the ephemeral range, as every test's (docs/distributed.md)
 
 // A folder of the test's own; a parameterised test's name ("StartsWithValidFiles/fast") would
 // otherwise make a parent folder that remove_all leaves behind.
