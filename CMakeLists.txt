@@ -26,6 +26,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)  # swarm view
 find_package(OpenSSL REQUIRED)  # DDS Security: the launcher's PKI (transport/dds/security.cpp)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)

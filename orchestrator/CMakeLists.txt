@@ -14,8 +14,17 @@ target_include_directories(swarm_shm PUBLIC ${CMAKE_SOURCE_DIR})
 add_library(swarm_launch STATIC launch.cpp launch_plan.cpp supervisor.cpp harvest.cpp interop.cpp compose.cpp netns.cpp)
 target_link_libraries(swarm_launch PUBLIC swarm_checker swarm_world swarm_dds swarm_shm nlohmann_json::nlohmann_json)
 
+# The live view and replay (swarm view, --view): cpp-httplib serves view_page.html, which is
+# compiled in so that the binary needs no files beside it.
+file(READ view_page.html SWARM_VIEW_PAGE)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS view_page.html)
+configure_file(view_page.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/view_page.cpp @ONLY)
+add_library(swarm_view STATIC view_server.cpp view_run.cpp ${CMAKE_CURRENT_BINARY_DIR}/view_page.cpp)
+target_include_directories(swarm_view PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(swarm_view PUBLIC swarm_engine nlohmann_json::nlohmann_json Threads::Threads PRIVATE PkgConfig::HTTPLIB)
+
 add_executable(swarm swarm_main.cpp)
-target_link_libraries(swarm PRIVATE swarm_engine swarm_launch CLI11::CLI11)
+target_link_libraries(swarm PRIVATE swarm_engine swarm_launch swarm_view CLI11::CLI11)
 # swarm launch starts these from its own folder.
 add_dependencies(swarm swarm-world swarm-agent swarm-depot)
 

@@ -10,6 +10,7 @@
 #include "agent/logic.hpp"
 #include "core/fault_driver.hpp"
 #include "depot/logic.hpp"
+#include "world/frame.hpp"
 #include "world/placement.hpp"
 
 namespace swarm::orchestrator {
@@ -128,6 +129,12 @@ void add_final_state(RunResult& r, const world::World& w, std::vector<depot::Dep
   r.layout = layout;
 }
 
+// The replay's frames: the scene at tick 0, a frame every frame period.
+void record_frame(const world::World& w, world::FrameBuilder& frames, std::string& out) {
+  if (w.tick() == 0) out += world::scene_line(w);
+  if (w.tick() % world::frame_period(w) == 0) out += frames.frame(w, false, 0);
+}
+
 }  // namespace
 
 RunResult run_in_process(const Scenario& s, const RunOptions& options) {
@@ -136,7 +143,8 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
   const Layout layout = make_layout(s);
   FaultDriver faults(in_process_schedule(s), s.timing().tick_rate_hz());
   world::WorldOptions wopt;
-  wopt.keep_event_lines = options.keep_event_lines || faults.pending() > 0;
+  wopt.keep_event_lines =
+      options.keep_event_lines || faults.pending() > 0 || options.frame || options.record_frames;
   wopt.record_trails = options.record_trails;
   world::World w(s, layout, wopt);
   transport::InprocBus bus(w.bodies(), s.radio().communication_radius_m(), layout.arena);
@@ -158,12 +166,16 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
   Outbox outbox;
   const double total_ticks = s.stop().duration_s() * s.timing().tick_rate_hz();
   InProcessFaults subject(s, layout, w, robots, depots);
+  RunResult r;
+  world::FrameBuilder frames;
   const auto loop_start = std::chrono::steady_clock::now();
 
   while (!w.finished()) {
     const std::uint32_t t = w.tick();
     if (faults.pending() > 0) faults.apply_due(t, subject);
     if (!subject.idle()) subject.return_due(t);
+    if (options.frame) options.frame(w);
+    if (options.record_frames) record_frame(w, frames, r.frames);
     // Sense and step in one pass, so each body's Sense is used while in cache: nothing a body
     // sends is delivered before end_tick, so the order within the tick cannot matter.
     for (std::size_t i = 0; i < keys.size(); ++i) {
@@ -186,7 +198,6 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
   const auto loop_end = std::chrono::steady_clock::now();
   w.finish();
 
-  RunResult r;
   r.loop_wall_s = std::chrono::duration<double>(loop_end - loop_start).count();
   r.scenario = s;
   r.metrics = w.metrics();

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,8 +21,11 @@ namespace swarm::orchestrator {
 struct RunOptions {
   bool keep_event_lines = false;
   bool record_trails = false;
+  bool record_frames = false;  // the replay's frames (world/frame.hpp) into RunResult::frames
   // Written with the fraction of the run done (simulated time), for progress bars.
   std::atomic<double>* progress = nullptr;
+  // At the start of each tick, before its Senses (the views' frames, and their pace).
+  std::function<void(const world::World& world)> frame = nullptr;
 };
 
 struct DepotView {
@@ -39,6 +43,7 @@ struct RunResult {
   double robot_ticks_per_s = 0;  // robots x ticks / loop_wall_s
   transport::InprocBus::Stats bus;
   std::vector<std::string> event_lines;
+  std::string frames;  // frames.jsonl: the scene, then a frame every frame period
   std::vector<world::RobotView> robots;
   std::vector<DepotView> depots;
   std::vector<Vec2> resources_on_ground;

@@ -87,15 +87,17 @@ void add_body_counters(nlohmann::json& result, const Harvest& h) {
 
 }  // namespace
 
+std::string fault_line(const FaultRecord& a, double hz) {
+  return fmt::format("{} fault {} {} scheduled_s={:g} sim_s={:.3f} wall_s={:.3f} pid={}", a.tick,
+                     fault_action_name(a.fault.action), a.target, a.fault.at_s, a.tick / hz,
+                     a.wall_s, static_cast<int>(a.pid));
+}
+
 std::vector<std::string> merge_history(const std::vector<std::string>& events,
                                        const std::vector<FaultRecord>& faults, double hz) {
   std::vector<std::string> history;
   std::size_t k = 0;
-  auto line_of = [&](const FaultRecord& a) {
-    return fmt::format("{} fault {} {} scheduled_s={:g} sim_s={:.3f} wall_s={:.3f} pid={}", a.tick,
-                       fault_action_name(a.fault.action), a.target, a.fault.at_s, a.tick / hz,
-                       a.wall_s, static_cast<int>(a.pid));
-  };
+  auto line_of = [hz](const FaultRecord& a) { return fault_line(a, hz); };
   for (const auto& line : events) {
     const auto tick = static_cast<std::uint32_t>(std::strtoul(line.c_str(), nullptr, 10));
     while (k < faults.size() && faults[k].tick <= tick) history.push_back(line_of(faults[k++]));

@@ -24,6 +24,9 @@ struct FaultRecord {
   std::string note;  // "new pid 123", "target not running", "external: signal Killed"
 };
 
+// "TICK fault ACTION TARGET ...": a fault's line in the history.
+std::string fault_line(const FaultRecord& a, double hz);
+
 // The world's events (lines "TICK kind ...") with each fault's line before the events of its
 // tick.
 std::vector<std::string> merge_history(const std::vector<std::string>& events,

@@ -273,6 +273,9 @@ class LaunchRun {
   void on_exit(const std::string& name, int status);
   bool ended();  // the world is done and its bodies have left (or had 10 s to)
   void sample();
+  void show_faults();
+  nlohmann::json process_rows();
+  std::string vendor_of_process(const std::string& name) const;
   void observe_shm();
 
   const Scenario& s_;
@@ -293,6 +296,9 @@ class LaunchRun {
   std::optional<SteadyClock::time_point> world_done_;
   bool rogue_started_ = false;
   int samples_ = 0;
+  std::size_t faults_shown_ = 0;            // fault records the live view has had
+  std::map<std::string, double> cpu_seen_;  // CPU seconds at the last process table
+  double last_rows_s_ = 0;
   bool orphans_ = false;
   shm::Ledger::Cleanup shm_cleanup_;
 };
@@ -303,7 +309,7 @@ LaunchRun::LaunchRun(const Scenario& s, const LaunchOptions& o, const LaunchPlan
   // The world tells its simulated clock on a pipe: faults are scheduled in simulated seconds.
   int fds[2] = {-1, -1};
   if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("cannot create the clock pipe");
-  clock_ = dds::ClockReader(fds[0]);
+  clock_ = dds::ClockReader(fds[0], o_.on_frame);
   fcntl(fds[0], F_SETFL, fcntl(fds[0], F_GETFL) | O_NONBLOCK);
   clock_write_ = fds[1];
 }
@@ -369,6 +375,47 @@ bool LaunchRun::ended() {
 void LaunchRun::sample() {
   sup_.sample_memory();
   if (samples_++ % 4 == 0) observe_shm();  // every 2 s: a segment lives as its participant
+  if (o_.on_processes) o_.on_processes(process_rows());
+}
+
+// The live view's timeline: each fault as the launcher applies it (the world never sees them).
+void LaunchRun::show_faults() {
+  if (!o_.on_frame) return;
+  for (; faults_shown_ < subject_.records().size(); ++faults_shown_)
+    o_.on_frame(
+        nlohmann::json{{"note", fault_line(subject_.records()[faults_shown_], plan_.tick_rate_hz)}}
+            .dump());
+}
+
+// The view's process table: each process's vendor, state (/proc: R, S, T when stopped), memory
+// and CPU since the last sample.
+nlohmann::json LaunchRun::process_rows() {
+  nlohmann::json rows = nlohmann::json::array();
+  const double now = seconds_since(t0_);
+  for (const auto& p : sup_.processes()) {
+    const ProcStat st = p.running ? proc_stat(p.pid) : ProcStat{};
+    double& last = cpu_seen_[p.spec.name];
+    const double cpu =
+        now > last_rows_s_ && last > 0 ? (st.cpu_s - last) / (now - last_rows_s_) : 0;
+    last = st.cpu_s;
+    rows.push_back({{"name", p.spec.name},
+                    {"vendor", vendor_of_process(p.spec.name)},
+                    {"pid", p.pid},
+                    {"running", p.running},
+                    {"state", std::string(1, st.state)},
+                    {"rss_mib", st.rss_mib},
+                    {"cpu_percent", 100 * std::max(0.0, cpu)},
+                    {"restarts", p.restarts}});
+  }
+  last_rows_s_ = now;
+  return rows;
+}
+
+std::string LaunchRun::vendor_of_process(const std::string& name) const {
+  for (const auto& c : plan_.children)
+    if (c.name == name) return dds::vendor_name(c.args.vendor);
+  if (plan_.rogue && plan_.rogue->name == name) return dds::vendor_name(plan_.rogue->args.vendor);
+  return "";
 }
 
 // What /dev/shm entries the swarm's running processes hold now are the swarm's.
@@ -389,6 +436,7 @@ void LaunchRun::watch() {
       sup_.start(spec(*plan_.rogue));
     }
     if (!world_done_) driver_.apply_due(subject_.sim_tick(), subject_);
+    show_faults();
     if (ended()) break;
     if (g_stop.load()) {
       failure_ = "stopped by a signal";

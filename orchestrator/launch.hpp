@@ -3,6 +3,7 @@
 // when a child crashes.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -71,6 +72,11 @@ struct LaunchOptions {
   // DDS Security (docs/security.md): the launcher makes a PKI in the run folder, and every
   // process authenticates, is granted only its role's topics, and encrypts.
   bool secure = false;
+  // The live view (swarm launch --view): the world's frames (world/frame.hpp) as they come, and
+  // the process table every half second. Either set: the world also writes frames.jsonl in the
+  // run folder (with --keep too), for `swarm view RUN_FOLDER`.
+  std::function<void(const std::string& line)> on_frame;
+  std::function<void(nlohmann::json rows)> on_processes;
 };
 
 // Runs one scenario (its seed) as processes, with its fault schedule (docs/faults.md); returns

@@ -151,6 +151,8 @@ void plan_children(LaunchPlan& p, const LaunchOptions& o, const Layout& layout) 
   world.args.result = p.run_dir + "/result.json";
   world.args.events = p.run_dir + "/events.log";
   world.args.clock_fd = 3;  // where the Supervisor puts the clock pipe
+  world.args.live_frames = static_cast<bool>(o.on_frame);
+  if (o.on_frame || o.keep) world.args.frames = p.run_dir + "/frames.jsonl";
   world.args.realtime_priority = o.world_fifo_priority;
   p.children.push_back(world);
   for (std::uint32_t j = 0; j < depots; ++j) {

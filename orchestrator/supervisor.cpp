@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -63,6 +64,27 @@ pid_t spawn(const ProcessSpec& spec, pid_t group) {
 }
 
 }  // namespace
+
+ProcStat proc_stat(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(in, line)) return {};
+  const auto close = line.rfind(')');  // the command name may hold spaces and parentheses
+  if (close == std::string::npos) return {};
+  std::istringstream fields(line.substr(close + 2));
+  ProcStat st;
+  std::string skip;
+  double utime = 0, stime = 0, rss_pages = 0;
+  fields >> st.state;
+  for (int k = 4; k <= 13; ++k) fields >> skip;  // ppid .. cmajflt
+  fields >> utime >> stime;
+  for (int k = 16; k <= 23; ++k) fields >> skip;  // cutime .. vsize
+  fields >> rss_pages;
+  const double hz = static_cast<double>(sysconf(_SC_CLK_TCK));
+  st.cpu_s = (utime + stime) / hz;
+  st.rss_mib = rss_pages * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1 << 20);
+  return st;
+}
 
 std::string describe_status(int status) {
   if (WIFEXITED(status)) return "exit " + std::to_string(WEXITSTATUS(status));

@@ -19,6 +19,14 @@ struct ProcessSpec {
   int fd3 = -1;  // >= 0: its descriptor 3 (the world's clock pipe), first start only
 };
 
+// A running process as /proc/PID/stat has it (state '-': gone).
+struct ProcStat {
+  char state = '-';  // R running, S sleeping, T stopped, ...
+  double cpu_s = 0;  // user + system
+  double rss_mib = 0;
+};
+ProcStat proc_stat(pid_t pid);
+
 struct Process {
   ProcessSpec spec;
   pid_t pid = -1;

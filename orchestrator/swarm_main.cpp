@@ -25,6 +25,8 @@
 #include "orchestrator/interop.hpp"
 #include "orchestrator/launch.hpp"
 #include "orchestrator/report.hpp"
+#include "orchestrator/view_run.hpp"
+#include "orchestrator/view_server.hpp"
 #include "transport/dds/process_log.hpp"
 #include "world/placement.hpp"
 #include "world/world.hpp"
@@ -75,7 +77,39 @@ struct RunFlags {
   std::string out_dir;
   bool quiet = false;
   std::vector<std::string> faults;  // --fault ACTION[:PARAMS]:TARGET@SECONDS
+  int view_port = -1;               // --view PORT: the live view (-1: none)
+  orchestrator::ViewOptions view;
+  double speed = 1;        // swarm run --view: times real time
+  double view_linger = 0;  // seconds the view stays up after the run (-1: until Ctrl-C)
 };
+
+void add_view_flags(CLI::App* cmd, RunFlags& f) {
+  cmd->add_option("--view", f.view_port,
+                  "serve the live view on this port (http://127.0.0.1:PORT/; 0: any free port)")
+      ->check(whole(0, 65535));
+  cmd->add_option("--view-host", f.view.host, "address the view listens on")->capture_default_str();
+  cmd->add_option("--view-linger", f.view_linger,
+                  "seconds the view stays up after the run (-1: until Ctrl-C)")
+      ->capture_default_str();
+}
+
+// Keeps the view up after the run as --view-linger says.
+void linger(const RunFlags& f, orchestrator::ViewServer& view) {
+  if (f.view_linger == 0) return;
+  std::cerr << "the run is over; the view stays at " << view.url()
+            << (f.view_linger < 0 ? " until Ctrl-C\n" : "\n");
+  if (f.view_linger < 0) return view.wait();
+  std::this_thread::sleep_for(std::chrono::duration<double>(f.view_linger));
+}
+
+std::unique_ptr<orchestrator::ViewServer> open_view(const RunFlags& f) {
+  if (f.view_port < 0) return nullptr;
+  auto o = f.view;
+  o.port = f.view_port;
+  auto view = std::make_unique<orchestrator::ViewServer>(o);
+  std::cerr << "the live view: " << view->url() << "\n";
+  return view;
+}
 
 void add_override_flags(CLI::App* cmd, RunFlags& f) {
   cmd->add_option("SCENARIO", f.scenario_path, "scenario file (YAML)")->required();
@@ -130,8 +164,26 @@ void write_file(const fs::path& p, const std::string& text) {
   out << text;
 }
 
+// swarm run --view: the first replicate, paced, drawn live.
+int cmd_run_view(const RunFlags& f, const Scenario& s) {
+  auto view = open_view(f);
+  orchestrator::RunOptions o;
+  o.keep_event_lines = true;
+  const auto r = orchestrator::run_in_view(orchestrator::replicate(s).front(), o, *view, f.speed);
+  const auto j = orchestrator::summary_json(r);
+  if (f.json)
+    std::cout << j.dump() << "\n" << std::flush;
+  else
+    std::printf("seed %llu  collected %u  sha256 %s\n",
+                static_cast<unsigned long long>(r.scenario.seed()), r.metrics.resources_collected,
+                r.metrics.event_log_sha256.c_str());
+  linger(f, *view);
+  return r.check && !r.check->ok() ? kExitLost : 0;
+}
+
 int cmd_run(const RunFlags& f) {
   const Scenario s = load(f);
+  if (f.view_port >= 0) return cmd_run_view(f, s);
   const auto runs = orchestrator::replicate(s);
   orchestrator::BatchOptions bo;
   bo.threads = std::max(1u, f.threads);
@@ -139,6 +191,7 @@ int cmd_run(const RunFlags& f) {
   const bool write_out = !f.out_dir.empty();
   bo.run.keep_event_lines = write_out;
   bo.run.record_trails = write_out;
+  bo.run.record_frames = write_out;
   std::ofstream runs_csv, runs_jsonl;
   if (write_out) {
     fs::create_directories(f.out_dir);
@@ -183,6 +236,7 @@ int cmd_run(const RunFlags& f) {
       write_file(dir / "events.log", log);
       write_file(dir / "per_minute.csv", orchestrator::per_minute_csv(r));
       write_file(dir / "arena.svg", orchestrator::arena_svg(r));
+      write_file(dir / "frames.jsonl", r.frames);
       write_file(dir / "summary.json", j.dump(2) + "\n");
       runs_csv << orchestrator::csv_row(r);
       runs_jsonl << j.dump() << "\n";
@@ -216,16 +270,24 @@ int cmd_launch(const LaunchFlags& f) {
   signal(SIGTERM, [](int) { orchestrator::request_launch_stop(); });
   const auto runs = orchestrator::replicate(s);
   int failures = 0, unsound = 0, world_deaths = 0;
+  auto view = open_view(f.run);
   for (const auto& r : runs) {
     nlohmann::json j;
     try {
       orchestrator::LaunchOptions o = f.options;
+      if (view) {
+        o.on_frame = [v = view.get()](const std::string& line) { v->publish(line); };
+        o.on_processes = [v = view.get()](nlohmann::json rows) {
+          v->set_processes(std::move(rows));
+        };
+      }
       if (!f.run.out_dir.empty()) {
         fs::create_directories(f.run.out_dir);
         o.history_path =
             (fs::path(f.run.out_dir) / ("history-s" + std::to_string(r.seed()) + ".log")).string();
       }
       j = orchestrator::launch(r, o);
+      if (view) view->finish(j);
     } catch (const ScenarioError&) {
       throw;  // bad flags or scenario: exit 2, nothing ran
     } catch (const std::exception& e) {
@@ -266,6 +328,7 @@ int cmd_launch(const LaunchFlags& f) {
                   j["fault_history"].size(), j.value("resources_lost", 0ull),
                   j.value("resources_duplicated", 0ull), j.value("max_reroute_s", 0.0));
   }
+  if (view) linger(f.run, *view);
   if (failures) return 1;
   if (world_deaths) return kExitWorldDied;
   return unsound ? kExitLost : 0;
@@ -385,8 +448,13 @@ Subcommand add_run(CLI::App& app) {
   run->add_flag("--json", f->json, "one JSON object per run, one per line, on stdout");
   run->add_option("--out", f->out_dir,
                   "write runs.csv, runs.jsonl and, per run, events.log, per_minute.csv, "
-                  "arena.svg, summary.json");
+                  "arena.svg, frames.jsonl (swarm view DIR replays it), summary.json");
   run->add_flag("--quiet", f->quiet, "no progress bar");
+  add_view_flags(run, *f);
+  run->add_option("--speed", f->speed,
+                  "with --view: times real time (0: as fast as it goes; the first replicate only)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   add_fault_flag(run, *f);
   return {run, [f] { return cmd_run(*f); }};
 }
@@ -469,11 +537,41 @@ Subcommand add_launch(CLI::App& app, const transport::dds::LogLevel& log_level) 
   lch->add_flag("--keep", f->options.keep, "keep the run folder (logs, DDS configs, result)");
   lch->add_flag("--json", f->run.json, "one JSON object per run on stdout");
   lch->add_option("--out", f->run.out_dir, "append each run's JSON to DIR/launches.jsonl");
+  add_view_flags(lch, f->run);
   return {lch, [f, &log_level] {
             if (f->netns && f->options.netns_hosts == 0) f->options.netns_hosts = 3;
             f->options.log_level = log_level;
             if (*f->rogue) f->options.rogue_vendor = f->rogue_vendor;
             return cmd_launch(*f);
+          }};
+}
+
+// The replay's frames in a run folder (swarm run --out's per-run folder, a kept launch folder),
+// or the file itself.
+std::string frames_in(const std::string& dir) {
+  const fs::path p = fs::is_directory(dir) ? fs::path(dir) / "frames.jsonl" : fs::path(dir);
+  if (!fs::is_regular_file(p))
+    throw ScenarioError({dir + ": no frames.jsonl there (written by swarm run --out DIR, in "
+                               "each run's folder, and by swarm launch --keep or --view)"});
+  return p.string();
+}
+
+Subcommand add_view(CLI::App& app) {
+  auto dir = std::make_shared<std::string>();
+  auto o = std::make_shared<orchestrator::ViewOptions>();
+  auto* v = app.add_subcommand("view", "replay a finished run in the browser, from its frames");
+  v->add_option("RUN_DIR", *dir, "a run's folder (or its frames.jsonl)")->required();
+  v->add_option("--port", o->port, "port to serve on (0: any free port)")
+      ->check(whole(0, 65535))
+      ->capture_default_str();
+  v->add_option("--host", o->host, "address to listen on")->capture_default_str();
+  return {v, [dir, o] {
+            o->replay = frames_in(*dir);
+            orchestrator::ViewServer view(*o);
+            std::cerr << "swarm view: " << o->replay << " at " << view.url()
+                      << " (Ctrl-C to stop)\n";
+            view.wait();
+            return 0;
           }};
 }
 
@@ -647,7 +745,8 @@ int main(int argc, char** argv) {
   transport::dds::LogLevel log_level = transport::dds::LogLevel::kInfo;
   const std::vector<Subcommand> commands{
       add_run(app),    add_launch(app, log_level), add_interop(app), add_interop_peer(app),
-      add_evolve(app), add_experiment(app),        add_compose(app), add_check(app)};
+      add_evolve(app), add_experiment(app),        add_compose(app), add_check(app),
+      add_view(app)};
   for (auto* sub : app.get_subcommands([](const CLI::App*) { return true; }))
     transport::dds::add_log_level_flag(*sub, log_level);
   try {

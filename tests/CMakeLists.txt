@@ -17,8 +17,10 @@ add_executable(swarm_tests
   lapses_test.cpp
   avoidance_test.cpp
   shm_test.cpp
-  server_test.cpp)
-target_link_libraries(swarm_tests PRIVATE swarm_engine swarm_shm swarm_world_server GTest::gtest
+  server_test.cpp
+  view_test.cpp)
+target_link_libraries(swarm_tests PRIVATE swarm_engine swarm_shm swarm_world_server swarm_view
+                      PkgConfig::HTTPLIB GTest::gtest
                       GTest::gtest_main)
 target_compile_definitions(swarm_tests PRIVATE SWARM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 include(GoogleTest)
@@ -115,6 +117,14 @@ add_test(NAME dds_interop COMMAND swarm interop --junit ${CMAKE_BINARY_DIR}/inte
 # Mostly waiting (5 s of CPU in 90): it may run beside the unit tests, which use no DDS, and the
 # containers; every other DDS test runs alone.
 set_tests_properties(dds_interop PROPERTIES TIMEOUT 900 LABELS dds)
+
+# The live view in headless Chromium: a real-time launch with a depot killed, its replay, a
+# lock-step launch watched (same event log), swarm run --view. Skipped (77) without Chromium.
+add_test(NAME view_in_browser
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/view_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/view-test 16)
+set_tests_properties(view_in_browser PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS "dds;view"
+                     SKIP_RETURN_CODE 77)
 
 # The command line itself: exit codes and messages for bad input.
 add_test(NAME cli_invalid_scenarios

@@ -40,6 +40,8 @@ ProcessArgs unusual(Role r) {
     a.result = "/tmp/run/result.json";
     a.events = "/tmp/run/events.log";
     a.clock_fd = 3;
+    a.live_frames = true;
+    a.frames = "/tmp/run/frames.jsonl";
     a.realtime_priority = 10;
     a.stall_timeout_s = 2.0 / 3.0;
   } else {
@@ -129,6 +131,32 @@ TEST(ClockRecord, TheReaderTakesLinesSplitAcrossReads) {
   reader.read();
   EXPECT_EQ(reader.latest().tick, 12u);
   EXPECT_TRUE(reader.latest().carrying.empty());
+  reader.close();
+  close(fds[1]);
+}
+
+// The world's pipe never blocks it: a live frame the pipe cannot take now is dropped (the next
+// one is then whole), a clock record waits, and the launcher's reader hands frames on in order.
+TEST(RecordPipe, DropsFramesWhilePendingKeepsClockRecordsAndTheReaderSplitsThem) {
+  int fds[2];
+  ASSERT_EQ(pipe2(fds, 0), 0);
+  dds::RecordPipe pipe(fds[1]);
+  const int holds = fcntl(fds[1], F_GETPIPE_SZ);
+  const std::string frame = "{\"t\":1," + std::string(holds * 7 / 10, ' ') + "}\n";
+  EXPECT_TRUE(pipe.send(frame, true));
+  EXPECT_TRUE(pipe.send(frame, true));                     // part of it waits: the pipe is full
+  EXPECT_FALSE(pipe.send(frame, true));                    // something waits: a frame is dropped
+  EXPECT_TRUE(pipe.send(dds::to_line({40, {2}}), false));  // a clock record waits its turn
+  std::vector<std::string> others;
+  fcntl(fds[0], F_SETFL, O_NONBLOCK);
+  dds::ClockReader reader(fds[0], [&](const std::string& l) { others.push_back(l); });
+  for (int k = 0; k < 4; ++k) {
+    reader.read();
+    EXPECT_TRUE(pipe.send("", false));  // flushes what waits
+  }
+  reader.read();
+  EXPECT_EQ(others.size(), 2u);
+  EXPECT_EQ(reader.latest(), (dds::ClockRecord{40, {2}}));
   reader.close();
   close(fds[1]);
 }

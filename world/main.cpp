@@ -17,6 +17,7 @@
 #include "transport/dds/process_args.hpp"
 #include "transport/dds/process_log.hpp"
 #include "transport/dds/process_records.hpp"
+#include "world/frame.hpp"
 #include "world/server.hpp"
 #include "world/summary.hpp"
 #include "world/world.hpp"
@@ -44,7 +45,51 @@ bool run_fifo(int priority) {
   return true;
 }
 
-// The loop's options from the flags; the clock record goes down the launcher's pipe, if any.
+// The views' frames (world/frame.hpp): the replay's every frame period to --frames, the live
+// view's down the launcher's pipe at most every 40 ms of wall clock (a dropped one makes the
+// next one whole).
+class Frames {
+ public:
+  Frames(const dds::ProcessArgs& args, std::shared_ptr<dds::RecordPipe> pipe)
+      : live_(args.live_frames ? std::move(pipe) : nullptr) {
+    if (!args.frames.empty()) file_.open(args.frames);
+  }
+  void take(const world::World& w) {
+    if (w.tick() == 0) scene(w);
+    if (file_.is_open() && w.tick() % world::frame_period(w) == 0)
+      file_ << replay_.frame(w, false, 0);
+    if (live_) live(w);
+  }
+
+ private:
+  void live(const world::World& w) {
+    const auto now = SteadyClock::now();
+    // A death or a rejoin goes out at once: the view shows it when the world declares it.
+    const std::uint64_t changes = w.metrics().deaths + w.metrics().rejoins;
+    if (now - last_live_ < std::chrono::milliseconds(40) && changes == changes_) return;
+    last_live_ = now;
+    changes_ = changes;
+    const auto wall_ms = std::chrono::duration_cast<std::chrono::milliseconds>(
+                             std::chrono::system_clock::now().time_since_epoch())
+                             .count();
+    whole_ = !live_->send(live_builder_.frame(w, whole_, wall_ms), true);
+  }
+
+  void scene(const world::World& w) {
+    const std::string line = world::scene_line(w);
+    if (file_.is_open()) file_ << line;
+    if (live_) live_->send(line, false);
+  }
+  std::shared_ptr<dds::RecordPipe> live_;
+  std::ofstream file_;
+  world::FrameBuilder replay_, live_builder_;
+  SteadyClock::time_point last_live_{};
+  bool whole_ = true;
+  std::uint64_t changes_ = 0;
+};
+
+// The loop's options from the flags; the clock record and the live frames go down the
+// launcher's pipe, if any.
 world::ServerOptions server_options(const dds::ProcessArgs& args) {
   world::ServerOptions o;
   o.mode = args.mode;
@@ -52,14 +97,15 @@ world::ServerOptions server_options(const dds::ProcessArgs& args) {
   o.events_path = args.events;
   o.stop = &dds::stop_requested();
   o.tick_started = [](std::uint32_t t) { dds::set_log_tick(t); };
-  if (args.clock_fd < 0) return o;
-  fcntl(args.clock_fd, F_SETFL, fcntl(args.clock_fd, F_GETFL) | O_NONBLOCK);
-  o.clock = [fd = args.clock_fd, closed = false](std::uint32_t t,
-                                                 const std::vector<std::uint32_t>& c) mutable {
-    if (closed) return;  // the launcher's clock pipe closed first
-    const std::string line = dds::to_line(dds::ClockRecord{t, c});
-    if (write(fd, line.data(), line.size()) < 0 && errno == EPIPE) closed = true;
-  };
+  auto pipe = std::make_shared<dds::RecordPipe>(args.clock_fd);
+  if (args.clock_fd >= 0)
+    o.clock = [pipe](std::uint32_t t, const std::vector<std::uint32_t>& c) {
+      pipe->send(dds::to_line(dds::ClockRecord{t, c}), false);
+    };
+  if (args.live_frames || !args.frames.empty())
+    o.frame = [frames = std::make_shared<Frames>(args, pipe)](const world::World& w) {
+      frames->take(w);
+    };
   return o;
 }
 
@@ -123,7 +169,7 @@ int main(int argc, char** argv) {
     const Layout layout = make_layout(s);
     world::WorldOptions wopt;
     wopt.radio_manifests = args.mode == dds::Mode::kLockstep;
-    wopt.keep_event_lines = !args.events.empty();
+    wopt.keep_event_lines = !args.events.empty() || args.live_frames || !args.frames.empty();
     world::World w(s, layout, wopt);
     dds::DdsWorldLink link(dds::link_config(s, args), w.bodies());
 

@@ -77,6 +77,7 @@ void WorldServer::begin_tick() {
   const std::uint32_t t = world_.tick();
   if (options_.tick_started) options_.tick_started(t);
   report_clock(t);
+  if (options_.frame) options_.frame(world_);
   {
     std::lock_guard<std::mutex> lock(reactor_.work_mutex());
     link_.set_tick(t);

@@ -28,6 +28,8 @@ struct ServerOptions {
   // launcher's clock record): the process's business, not the loop's.
   std::function<void(std::uint32_t tick)> tick_started;
   std::function<void(std::uint32_t tick, const std::vector<std::uint32_t>& carrying)> clock;
+  // At the start of each tick, before its Senses: the views' frames (world/frame.hpp).
+  std::function<void(const World& world)> frame;
 };
 
 // What the loop counted, for the run's result.

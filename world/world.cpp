@@ -789,4 +789,9 @@ std::vector<RobotView> World::robots() const {
   return out;
 }
 
+RobotState World::robot_state(std::uint32_t i) const {
+  const Robot& r = robots_[i];
+  return {r.position, r.heading, r.activity, r.carrying, r.alive};
+}
+
 }  // namespace swarm::world

@@ -74,6 +74,15 @@ struct RobotView {
   std::vector<Vec2> trail;
 };
 
+// What the live view draws of one robot.
+struct RobotState {
+  Vec2 position{0, 0};
+  double heading = 0;
+  Activity activity = Activity::kIdle;
+  bool carrying = false;
+  bool alive = true;
+};
+
 class World {
  public:
   World(const Scenario& s, const Layout& layout, WorldOptions options = {});
@@ -108,6 +117,7 @@ class World {
   const Layout& layout() const { return layout_; }
   const Scenario& scenario() const { return scenario_; }
   std::vector<RobotView> robots() const;
+  RobotState robot_state(std::uint32_t i) const;
   std::size_t robot_count() const;
   // Where depot j stands now (moving depots leave their layout site).
   Vec2 depot_position(std::uint32_t j) const;

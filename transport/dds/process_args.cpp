@@ -120,6 +120,11 @@ void ProcessArgs::add_to(CLI::App& app) {
   app.add_option("--clock-fd", clock_fd,
                  "write the simulated clock (ClockRecord lines, transport/dds/process_records.hpp) "
                  "to this file descriptor (the launcher's fault clock)");
+  app.add_flag("--live-frames", live_frames,
+               "also write the live view's frames (world/frame.hpp) to --clock-fd, at most 25 a "
+               "second of wall clock");
+  app.add_option("--frames", frames,
+                 "write the replay's frames (world/frame.hpp) here, a few a simulated second");
   app.add_option("--realtime-priority", realtime_priority,
                  "real-time mode: from tick 0 on, run SCHED_FIFO at this priority where "
                  "permitted (0: never)");
@@ -157,6 +162,8 @@ std::vector<std::string> ProcessArgs::to_argv() const {
   add("--result", result);
   if (!events.empty()) add("--events", events);
   if (clock_fd >= 0) add("--clock-fd", std::to_string(clock_fd));
+  if (live_frames) a.push_back("--live-frames");
+  if (!frames.empty()) add("--frames", frames);
   add("--realtime-priority", std::to_string(realtime_priority));
   add("--stall-timeout", exact(stall_timeout_s));
   return a;

@@ -64,6 +64,8 @@ struct ProcessArgs {
   std::string result;           // its summary (JSON)
   std::string events;           // the event log, as the run goes ("": none)
   int clock_fd = -1;            // ClockRecord lines to the launcher on this descriptor
+  bool live_frames = false;     // and the live view's frames (world/frame.hpp), a few a second
+  std::string frames;           // the replay's frames, every frame period ("": none)
   int realtime_priority = 0;    // real time: SCHED_FIFO from tick 0 where permitted (0: never)
   double stall_timeout_s = 20;  // lock-step: a body silent this long is declared dead
   // The rogue.

@@ -1,7 +1,9 @@
 #include "transport/dds/process_records.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -55,10 +57,41 @@ void ClockReader::read() {
     partial_.append(buf, static_cast<std::size_t>(n));
   std::size_t start = 0, nl;
   while ((nl = partial_.find('\n', start)) != std::string::npos) {
-    if (auto r = clock_record(partial_.substr(start, nl - start))) latest_ = std::move(*r);
+    std::string line = partial_.substr(start, nl - start);
+    if (auto r = clock_record(line))
+      latest_ = std::move(*r);
+    else if (other_)
+      other_(line);
     start = nl + 1;
   }
   partial_.erase(0, start);
+}
+
+RecordPipe::RecordPipe(int fd) : fd_(fd) {
+  if (fd_ < 0) return;
+  fcntl(fd_, F_SETFL, fcntl(fd_, F_GETFL) | O_NONBLOCK);
+  fcntl(fd_, F_SETPIPE_SZ, 1 << 20);  // a few frames of a large swarm; refused: the default
+}
+
+void RecordPipe::flush() {
+  while (!pending_.empty()) {
+    const ssize_t n = ::write(fd_, pending_.data(), pending_.size());
+    if (n < 0) {
+      closed_ = errno == EPIPE;
+      return;
+    }
+    pending_.erase(0, static_cast<std::size_t>(n));
+  }
+}
+
+bool RecordPipe::send(const std::string& line, bool droppable) {
+  if (fd_ < 0 || closed_) return false;
+  flush();
+  // A launcher that stopped reading: records beyond a few MiB are dropped rather than kept.
+  if (droppable ? !pending_.empty() : pending_.size() > (8u << 20)) return false;
+  pending_ += line;
+  flush();
+  return !closed_;
 }
 
 void ClockReader::close() {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -25,10 +26,27 @@ std::string to_line(const ClockRecord& r);  // JSON, ending in a newline
 // One line of to_line (without its newline); nothing for anything else.
 std::optional<ClockRecord> clock_record(const std::string& line);
 
-// Reads ClockRecord lines off a non-blocking descriptor as they come; keeps the newest.
+// Writes records down a pipe to the launcher without ever blocking: what the pipe does not take
+// waits in order. A droppable record (a live frame) is dropped instead while others wait.
+class RecordPipe {
+ public:
+  explicit RecordPipe(int fd);  // makes fd non-blocking; -1: a pipe that takes nothing
+  // False: not queued (dropped, or the launcher closed its end).
+  bool send(const std::string& line, bool droppable);
+
+ private:
+  void flush();
+  int fd_;
+  bool closed_ = false;
+  std::string pending_;
+};
+
+// Reads ClockRecord lines off a non-blocking descriptor as they come; keeps the newest. Any
+// other line (a live frame) goes to `other`, if set.
 class ClockReader {
  public:
-  explicit ClockReader(int fd) : fd_(fd) {}
+  explicit ClockReader(int fd, std::function<void(const std::string&)> other = {})
+      : fd_(fd), other_(std::move(other)) {}
   void read();  // whatever has arrived; returns at once
   const ClockRecord& latest() const { return latest_; }
   int fd() const { return fd_; }
@@ -36,6 +54,7 @@ class ClockReader {
 
  private:
   int fd_;
+  std::function<void(const std::string&)> other_;
   std::string partial_;
   ClockRecord latest_;
 };

@@ -1,0 +1,131 @@
+#!/usr/bin/env python3
+"""Loads the swarm view in headless Chromium and reads the page's own state (document.body's
+data-* attributes) over the DevTools protocol on a pipe (--remote-debugging-pipe: no port, no
+library beyond Python's own).
+
+usage: view_probe.py URL OUT_DIR --robots N [--dead-depot J] [--timeout S]
+Waits until the page shows N robots (and, with --dead-depot, shows depot J dead), writes
+OUT_DIR/view.png and OUT_DIR/page.json, prints the page's state as JSON; exit 0 when every
+condition held, 1 when one did not in time, 77 when Chromium cannot start."""
+import argparse
+import base64
+import fcntl
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+
+class Browser:
+    def __init__(self, profile):
+        exe = shutil.which("chromium") or shutil.which("chromium-browser")
+        if not exe:
+            print("view_probe: no chromium here (apt-get install chromium)", file=sys.stderr)
+            sys.exit(77)
+        # Chromium reads commands on its fd 3 and writes replies on its fd 4: the child's ends
+        # are moved there after the fork (kept above 4 until then, so that nothing is clobbered).
+        to_chrome_r, to_chrome_w = os.pipe()
+        from_chrome_r, from_chrome_w = os.pipe()
+        high = [fcntl.fcntl(fd, fcntl.F_DUPFD, 10) for fd in (to_chrome_r, to_chrome_w,
+                                                              from_chrome_r, from_chrome_w)]
+        for fd in (to_chrome_r, to_chrome_w, from_chrome_r, from_chrome_w):
+            os.close(fd)
+        child_r, self.to_chrome, self.from_chrome, child_w = high
+
+        def into_place():
+            os.dup2(child_r, 3)
+            os.dup2(child_w, 4)
+
+        self.proc = subprocess.Popen(
+            [exe, "--headless=new", "--no-sandbox", "--disable-gpu", "--no-first-run",
+             "--remote-debugging-pipe", "--user-data-dir=" + profile, "--window-size=1300,900",
+             "about:blank"],
+            pass_fds=(3, 4), preexec_fn=into_place, stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL)
+        os.close(child_r)
+        os.close(child_w)
+        self.next_id = 0
+        self.buffer = b""
+
+    def call(self, method, params=None, session=None, timeout=20):
+        self.next_id += 1
+        msg = {"id": self.next_id, "method": method, "params": params or {}}
+        if session:
+            msg["sessionId"] = session
+        os.write(self.to_chrome, json.dumps(msg).encode() + b"\0")
+        end = time.time() + timeout
+        while time.time() < end:
+            while b"\0" in self.buffer:
+                raw, self.buffer = self.buffer.split(b"\0", 1)
+                reply = json.loads(raw)
+                if reply.get("id") == self.next_id:
+                    if "error" in reply:
+                        raise RuntimeError(f"{method}: {reply['error']}")
+                    return reply["result"]
+            chunk = os.read(self.from_chrome, 1 << 20)
+            if not chunk:
+                raise RuntimeError("chromium closed its pipe")
+            self.buffer += chunk
+        raise RuntimeError(f"{method}: no reply in {timeout} s")
+
+    def close(self):
+        try:
+            self.call("Browser.close", timeout=5)
+        except Exception:
+            pass
+        try:
+            self.proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            self.proc.wait()
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("url")
+    ap.add_argument("out")
+    ap.add_argument("--robots", type=int, required=True)
+    ap.add_argument("--dead-depot", type=int)
+    ap.add_argument("--timeout", type=float, default=60)
+    a = ap.parse_args()
+    profile = tempfile.mkdtemp(prefix="swarm-view-chromium-")
+    try:
+        b = Browser(profile)
+    except OSError as e:
+        print(f"view_probe: chromium cannot start: {e}", file=sys.stderr)
+        sys.exit(77)
+    ok = False
+    state = {}
+    try:
+        target = b.call("Target.createTarget", {"url": a.url})["targetId"]
+        session = b.call("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
+        end = time.time() + a.timeout
+        while time.time() < end:
+            r = b.call("Runtime.evaluate", {"expression": "JSON.stringify(document.body.dataset)",
+                                            "returnByValue": True}, session)
+            state = json.loads(r["result"].get("value") or "{}")
+            shows_robots = int(state.get("robots", 0)) == a.robots and int(state.get("frames", 0)) > 0
+            dead = a.dead_depot is None or str(a.dead_depot) in state.get("deadDepots", "").split(",")
+            if shows_robots and dead:
+                ok = True
+                break
+            time.sleep(0.2)
+        shot = b.call("Page.captureScreenshot", {"format": "png"}, session)
+        with open(os.path.join(a.out, "view.png"), "wb") as f:
+            f.write(base64.b64decode(shot["data"]))
+    except RuntimeError as e:
+        print(f"view_probe: {e}", file=sys.stderr)
+    finally:
+        b.close()
+        shutil.rmtree(profile, ignore_errors=True)
+    with open(os.path.join(a.out, "page.json"), "w") as f:
+        json.dump(state, f, indent=1)
+    print(json.dumps(state))
+    sys.exit(0 if ok else 1)
+
+
+if __name__ == "__main__":
+    main()

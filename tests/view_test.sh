@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# The live view in a real browser (headless Chromium, tests/view_probe.py): a real-time launch
+# with a depot killed shows every robot and shows the depot dead within 2 s of the world
+# declaring it; its kept folder replays with `swarm view`; a lock-step launch watched by the
+# browser has the same event log as one without a view; `swarm run --view` shows the in-process
+# run. Screenshots go to OUT. Exit 77 where Chromium cannot start.
+# usage: view_test.sh SWARM SRC OUT [DOMAIN]
+set -u
+SWARM="$1"; SRC="$2"; OUT="$3"; DOMAIN="${4:-16}"
+SCEN="$SRC/scenarios/ch5-small.yaml"
+PROBE="$SRC/tests/view_probe.py"
+mkdir -p "$OUT"
+command -v chromium > /dev/null || { echo "SKIP: no chromium (apt-get install chromium)"; exit 77; }
+free_port() { python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }
+fail=0
+pids=()
+cleanup() { for p in "${pids[@]}"; do kill "$p" 2> /dev/null; done; }
+trap cleanup EXIT
+
+# 1. Real time, depot-0 killed at 12 s: all 8 robots shown, depot-0 shown dead within 2 s.
+port=$(free_port)
+timeout 150 "$SWARM" launch "$SCEN" --mode realtime --duration 30 --domain "$DOMAIN" --keep \
+  --view "$port" --view-linger 2 --fault kill:depot-0@12 --json > "$OUT/realtime.json" 2> "$OUT/realtime.err" &
+launch=$!; pids+=($launch)
+sleep 1
+mkdir -p "$OUT/realtime"
+state=$(timeout 120 python3 "$PROBE" "http://127.0.0.1:$port/" "$OUT/realtime" --robots 8 --dead-depot 0 --timeout 90)
+rc=$?
+[ $rc -eq 77 ] && { echo "SKIP: chromium cannot start"; exit 77; }
+lag=$(echo "$state" | python3 -c 'import json,sys; print(json.loads(json.load(sys.stdin)["deadShownMs"]).get("0", -1))' 2> /dev/null)
+if [ $rc -eq 0 ] && [ -n "$lag" ] && [ "$lag" -ge 0 ] && [ "$lag" -le 2000 ]; then
+  echo "ok   real time: 8 robots shown, depot-0 shown dead $lag ms after the world's frame said so"
+else
+  echo "FAIL real time: rc=$rc state=$state"; fail=1
+fi
+wait $launch; lrc=$?
+folder=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1])).get("run_folder", ""))' "$OUT/realtime.json" 2> /dev/null)
+[ $lrc -eq 0 ] || { echo "FAIL real time launch: rc=$lrc"; tail -5 "$OUT/realtime.err"; fail=1; }
+
+# 2. The kept folder replayed: the same robots, depot-0 dead again.
+if [ -n "$folder" ] && [ -f "$folder/frames.jsonl" ]; then
+  port=$(free_port)
+  "$SWARM" view "$folder" --port "$port" 2> "$OUT/replay.err" &
+  viewer=$!; pids+=($viewer)
+  sleep 0.5
+  mkdir -p "$OUT/replay"
+  if state=$(timeout 60 python3 "$PROBE" "http://127.0.0.1:$port/" "$OUT/replay" --robots 8 --dead-depot 0 --timeout 40) &&
+     echo "$state" | grep -q '"mode": "replay"'; then
+    echo "ok   replay of $folder: 8 robots, depot-0 dead"
+  else
+    echo "FAIL replay: $state"; fail=1
+  fi
+  kill $viewer; wait $viewer 2> /dev/null
+else
+  echo "FAIL real time: no frames.jsonl in the kept run folder '$folder'"; fail=1
+fi
+[ -n "$folder" ] && rm -rf "$folder"
+
+# 3. Lock-step with a browser watching: the same event log as without a view.
+plain=$(timeout 200 "$SWARM" launch "$SCEN" --mode lockstep --duration 60 --domain "$DOMAIN" --json 2> /dev/null |
+        python3 -c 'import json,sys; print(json.load(sys.stdin)["event_log_sha256"])')
+port=$(free_port)
+timeout 200 "$SWARM" launch "$SCEN" --mode lockstep --duration 60 --domain "$DOMAIN" --view "$port" \
+  --json > "$OUT/lockstep.json" 2> "$OUT/lockstep.err" &
+launch=$!; pids+=($launch)
+sleep 0.5
+mkdir -p "$OUT/lockstep"
+timeout 60 python3 "$PROBE" "http://127.0.0.1:$port/" "$OUT/lockstep" --robots 8 --timeout 40 > /dev/null
+prc=$?
+wait $launch
+viewed=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["event_log_sha256"])' "$OUT/lockstep.json" 2> /dev/null)
+if [ $prc -eq 0 ] && [ -n "$plain" ] && [ "$plain" = "$viewed" ]; then
+  echo "ok   lock-step watched by a browser: event log $viewed, as without a view"
+else
+  echo "FAIL lock-step with a view: probe rc=$prc, sha256 $viewed against $plain"; fail=1
+fi
+
+# 4. In process: swarm run --view, depot-0 killed at 10 s simulated.
+port=$(free_port)
+"$SWARM" run "$SCEN" --duration 30 --view "$port" --speed 10 --view-linger 20 \
+  --fault kill:depot-0@10 > "$OUT/run.out" 2> "$OUT/run.err" &
+run=$!; pids+=($run)
+sleep 0.5
+mkdir -p "$OUT/run"
+if timeout 60 python3 "$PROBE" "http://127.0.0.1:$port/" "$OUT/run" --robots 8 --dead-depot 0 --timeout 30 > /dev/null; then
+  echo "ok   swarm run --view: 8 robots, depot-0 dead"
+else
+  echo "FAIL swarm run --view"; fail=1
+fi
+kill $run; wait $run 2> /dev/null
+
+if pgrep -f "swarm-(world|agent|depot) .*--domain $DOMAIN " > /dev/null; then echo "FAIL processes left"; fail=1; fi
+echo "screenshots: $OUT/*/view.png"
+exit $fail

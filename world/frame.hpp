@@ -1,0 +1,37 @@
+// Frames of a run, for the live view and its replay: what the world arbitrates, a few times a
+// second of simulated time. One JSON object per line: first the scene (what never moves), then
+// frames: robots, depots, the resources on the ground as changes since the last frame, collected,
+// and the timeline's events. The world writes them; `swarm view` draws them.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "world/world.hpp"
+
+namespace swarm::world {
+
+// The arena, obstacles, depot sites and transport links: the scene line.
+std::string scene_line(const World& w);
+
+// Frames a few times a second of simulated time: every `period()` ticks.
+std::uint32_t frame_period(const World& w);
+
+class FrameBuilder {
+ public:
+  // The frame at w's current tick, as a line. Resources are the changes since this builder's last
+  // frame, or all of them when `full` (the first frame always is). wall_ms: when it was taken
+  // (0 in files, which must not depend on the machine).
+  std::string frame(const World& w, bool full, std::int64_t wall_ms);
+
+ private:
+  std::vector<std::uint8_t> on_ground_;  // by resource id, as of the last frame
+  std::size_t events_seen_ = 0;
+  bool started_ = false;
+};
+
+// Event kinds the timeline shows (deliveries, faults, deaths, rejoins), from an event line.
+bool timeline_event(const std::string& line);
+
+}  // namespace swarm::world
