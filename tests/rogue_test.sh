@@ -34,6 +34,11 @@ for who, r in (("world", w), ("bodies", b)):
     # The rogue never says hello: none of its forgeries may pass for a restarted body's.
     if r.get("before_rebind", 0) != 0: problems.append("%s counted %d rogue samples as a restart's" % (who, r["before_rebind"]))
 if "rogue" not in j: problems.append("the rogue never reported")
+# Without DDS Security nothing keeps it out: the control for launch_secure's refusals.
+r = j.get("rogue", {})
+if r.get("matched_readers", 0) <= 0: problems.append("the rogue's writers matched no reader")
+if r.get("samples_read", 0) <= 0: problems.append("the rogue read nothing")
+if r.get("denied_endpoints", -1) != 0: problems.append("endpoints refused without security")
 if j["orphans"] or j["shm_leftovers"]: problems.append("left behind")
 for p in problems: print("FAIL rogue %s: %s" % (rogue, p))
 sys.exit(1 if problems else 0)

@@ -71,9 +71,10 @@ else
   echo "ok   secure lock-step mixed, data signed and swarm_pose unprotected: the engine's log"
 fi
 [ -n "${2:-}" ] && case "$2" in /tmp/swarm-launch-*) rm -rf "$2";; esac
-# The rogue (Fast DDS and Cyclone in turn) with and without --secure.
+# The rogue (Fast DDS and Cyclone in turn) with and without --secure (the plain forging rogue,
+# unrefused, is launch_rogue's).
 for rogue in cyclone fast; do
-  for secure in "" --secure "--secure --rogue-identity foreign-ca" \
+  for secure in --secure "--secure --rogue-identity foreign-ca" \
                 "--rogue-identity stolen-robot-key" "--secure --rogue-identity stolen-robot-key"; do
     out=$(timeout 300 "$SWARM" launch "$SCEN" --duration $DUR --vendor mixed --mode lockstep $secure \
           --rogue $rogue --rogue-seconds 8 --domain "$DOMAIN" --timeout 200 --json)

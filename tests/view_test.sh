@@ -2,7 +2,7 @@
 # The live view in a real browser (headless Chromium, tests/view_probe.py): a real-time launch
 # with a depot killed shows every robot and shows the depot dead within 2 s of the world
 # declaring it; its kept folder replays with `swarm view`; a lock-step launch watched by the
-# browser has the same event log as one without a view; `swarm run --view` shows the in-process
+# browser has the same event log as the in-process run; `swarm run --view` shows the in-process
 # run. Screenshots go to OUT. Exit 77 where Chromium cannot start.
 # usage: view_test.sh SWARM SRC OUT [DOMAIN]
 set -u
@@ -17,10 +17,10 @@ pids=()
 cleanup() { for p in "${pids[@]}"; do kill "$p" 2> /dev/null; done; }
 trap cleanup EXIT
 
-# 1. Real time, depot-0 killed at 12 s: all 8 robots shown, depot-0 shown dead within 2 s.
+# 1. Real time, depot-0 killed at 8 s: all 8 robots shown, depot-0 shown dead within 2 s.
 port=$(free_port)
-timeout 150 "$SWARM" launch "$SCEN" --mode realtime --duration 30 --domain "$DOMAIN" --keep \
-  --view "$port" --view-linger 2 --fault kill:depot-0@12 --json > "$OUT/realtime.json" 2> "$OUT/realtime.err" &
+timeout 150 "$SWARM" launch "$SCEN" --mode realtime --duration 20 --domain "$DOMAIN" --keep \
+  --view "$port" --view-linger 2 --fault kill:depot-0@8 --json > "$OUT/realtime.json" 2> "$OUT/realtime.err" &
 launch=$!; pids+=($launch)
 sleep 1
 mkdir -p "$OUT/realtime"
@@ -56,8 +56,9 @@ else
 fi
 [ -n "$folder" ] && rm -rf "$folder"
 
-# 3. Lock-step with a browser watching: the same event log as without a view.
-plain=$(timeout 200 "$SWARM" launch "$SCEN" --mode lockstep --duration 60 --domain "$DOMAIN" --json 2> /dev/null |
+# 3. Lock-step with a browser watching: the same event log as without a view, which for
+# lock-step is the in-process engine's (launch_lockstep_equals_run).
+plain=$("$SWARM" run "$SCEN" --duration 60 --json --quiet |
         python3 -c 'import json,sys; print(json.load(sys.stdin)["event_log_sha256"])')
 port=$(free_port)
 timeout 200 "$SWARM" launch "$SCEN" --mode lockstep --duration 60 --domain "$DOMAIN" --view "$port" \
