@@ -13,6 +13,7 @@ import fcntl
 import json
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -44,7 +45,7 @@ class Browser:
              "--remote-debugging-pipe", "--user-data-dir=" + profile, "--window-size=1300,900",
              "about:blank"],
             pass_fds=(3, 4), preexec_fn=into_place, stdout=subprocess.DEVNULL,
-            stderr=subprocess.DEVNULL)
+            stderr=subprocess.DEVNULL, start_new_session=True)  # its helpers in its own group
         os.close(child_r)
         os.close(child_w)
         self.next_id = 0
@@ -79,8 +80,12 @@ class Browser:
         try:
             self.proc.wait(timeout=10)
         except subprocess.TimeoutExpired:
-            self.proc.kill()
-            self.proc.wait()
+            pass
+        try:  # whatever of Chromium's is left: renderers, zygotes
+            os.killpg(self.proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        self.proc.wait()
 
 
 def main():
@@ -91,6 +96,7 @@ def main():
     ap.add_argument("--dead-depot", type=int)
     ap.add_argument("--timeout", type=float, default=60)
     a = ap.parse_args()
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(1))  # timeout(1): close Chromium first
     profile = tempfile.mkdtemp(prefix="swarm-view-chromium-")
     try:
         b = Browser(profile)
