@@ -24,6 +24,8 @@ target_include_directories(swarm_view PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(swarm_view PUBLIC swarm_engine nlohmann_json::nlohmann_json Threads::Threads PRIVATE PkgConfig::HTTPLIB)
 
 add_executable(swarm swarm_main.cpp)
+# swarm experiment draws its PNG and PDF figures with this script, found beside the binary.
+configure_file(${CMAKE_SOURCE_DIR}/plots/plot_experiment.py ${CMAKE_BINARY_DIR}/bin/plot_experiment.py COPYONLY)
 target_link_libraries(swarm PRIVATE swarm_engine swarm_launch swarm_view CLI11::CLI11)
 # swarm launch starts these from its own folder.
 add_dependencies(swarm swarm-world swarm-agent swarm-depot)

@@ -1,5 +1,7 @@
 // `swarm`: the command line. Parses flags, builds the scenario, hands it to the engine.
 #include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -25,6 +27,7 @@
 #include "orchestrator/interop.hpp"
 #include "orchestrator/launch.hpp"
 #include "orchestrator/report.hpp"
+#include "orchestrator/supervisor.hpp"
 #include "orchestrator/view_run.hpp"
 #include "orchestrator/view_server.hpp"
 #include "transport/dds/process_log.hpp"
@@ -405,6 +408,30 @@ struct ExperimentFlags {
   bool traffic_rules = false;
 };
 
+// The PNG and PDF figures of an experiment folder, by plot_experiment.py (plots/, copied beside
+// this binary) with Debian's matplotlib; says so when they cannot be drawn.
+void draw_figures(const std::string& out_dir) {
+  const fs::path script =
+      fs::path(orchestrator::this_executable()).parent_path() / "plot_experiment.py";
+  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  if (!fs::exists(script)) {
+    std::fprintf(stderr, "swarm experiment: no PNG/PDF figures: %s is missing\n", script.c_str());
+    return;
+  }
+  std::vector<std::string> args{python, script.string(), out_dir};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  int status = 0;
+  if (posix_spawnp(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0 ||
+      waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    std::fprintf(stderr,
+                 "swarm experiment: no PNG/PDF figures (%s said why above; apt-get install "
+                 "python3-matplotlib); the SVGs are written\n",
+                 script.filename().c_str());
+}
+
 int cmd_experiment(ExperimentFlags& f) {
   if (f.list || f.name.empty()) {
     for (const auto& e : orchestrator::experiments())
@@ -419,7 +446,8 @@ int cmd_experiment(ExperimentFlags& f) {
   std::fprintf(stderr, "swarm experiment %s: %zu cells x %u replicates on %u threads -> %s\n",
                e.name.c_str(), e.cells.size(), f.options.replicates, f.options.threads,
                f.options.out_dir.c_str());
-  std::cout << orchestrator::run_experiment(e, f.options);
+  std::cout << orchestrator::run_experiment(e, f.options) << std::flush;
+  draw_figures(f.options.out_dir);
   return 0;
 }
 

@@ -126,6 +126,12 @@ add_test(NAME view_in_browser
 set_tests_properties(view_in_browser PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS "dds;view"
                      SKIP_RETURN_CODE 77)
 
+# The experiment figures (plots/plot_experiment.py) from a committed runs.csv: PNG and PDF of each
+# figure type. Skipped (77) without Debian's matplotlib.
+add_test(NAME experiment_figures COMMAND ${CMAKE_SOURCE_DIR}/tests/plots_test.sh ${CMAKE_SOURCE_DIR}
+                                         ${CMAKE_BINARY_DIR}/plots-test)
+set_tests_properties(experiment_figures PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+
 # The command line itself: exit codes and messages for bad input.
 add_test(NAME cli_invalid_scenarios
          COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR})
