@@ -3,7 +3,7 @@
 data-* attributes) over the DevTools protocol on a pipe (--remote-debugging-pipe: no port, no
 library beyond Python's own).
 
-usage: view_probe.py URL OUT_DIR --robots N [--dead-depot J] [--timeout S]
+usage: view_probe.py URL OUT_DIR --robots N [--dead-depot J] [--running] [--timeout S]
 Waits until the page shows N robots (and, with --dead-depot, shows depot J dead), writes
 OUT_DIR/view.png and OUT_DIR/page.json, prints the page's state as JSON; exit 0 when every
 condition held, 1 when one did not in time, 77 when Chromium cannot start."""
@@ -14,6 +14,8 @@ import json
 import os
 import shutil
 import signal
+import socket
+import urllib.parse
 import subprocess
 import sys
 import tempfile
@@ -88,6 +90,19 @@ class Browser:
         self.proc.wait()
 
 
+def wait_for_server(url, timeout):
+    # Chromium starts first (the slow part); the page is opened once the view listens.
+    u = urllib.parse.urlparse(url)
+    end = time.time() + timeout
+    while time.time() < end:
+        try:
+            socket.create_connection((u.hostname, u.port), timeout=1).close()
+            return True
+        except OSError:
+            time.sleep(0.05)
+    return False
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("url")
@@ -95,6 +110,7 @@ def main():
     ap.add_argument("--robots", type=int, required=True)
     ap.add_argument("--dead-depot", type=int)
     ap.add_argument("--timeout", type=float, default=60)
+    ap.add_argument("--running", action="store_true", help="and the run is not over yet")
     a = ap.parse_args()
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(1))  # timeout(1): close Chromium first
     profile = tempfile.mkdtemp(prefix="swarm-view-chromium-")
@@ -106,6 +122,8 @@ def main():
     ok = False
     state = {}
     try:
+        if not wait_for_server(a.url, a.timeout):
+            raise RuntimeError("nothing listens at " + a.url)
         target = b.call("Target.createTarget", {"url": a.url})["targetId"]
         session = b.call("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
         end = time.time() + a.timeout
@@ -115,7 +133,8 @@ def main():
             state = json.loads(r["result"].get("value") or "{}")
             shows_robots = int(state.get("robots", 0)) == a.robots and int(state.get("frames", 0)) > 0
             dead = a.dead_depot is None or str(a.dead_depot) in state.get("deadDepots", "").split(",")
-            if shows_robots and dead:
+            running = not a.running or state.get("finished") == "false"
+            if shows_robots and dead and running:
                 ok = True
                 break
             time.sleep(0.2)

@@ -58,17 +58,17 @@ fi
 
 # 3. Lock-step with a browser watching: the same event log as without a view, which for
 # lock-step is the in-process engine's (launch_lockstep_equals_run).
-plain=$("$SWARM" run "$SCEN" --duration 60 --json --quiet |
+plain=$("$SWARM" run "$SCEN" --duration 200 --json --quiet |
         python3 -c 'import json,sys; print(json.load(sys.stdin)["event_log_sha256"])')
 port=$(free_port)
-timeout 200 "$SWARM" launch "$SCEN" --mode lockstep --duration 60 --domain "$DOMAIN" --view "$port" \
-  --json > "$OUT/lockstep.json" 2> "$OUT/lockstep.err" &
-launch=$!; pids+=($launch)
-sleep 0.5
+# The browser first, so that it watches from the start (200 s simulated: a few seconds).
 mkdir -p "$OUT/lockstep"
-timeout 60 python3 "$PROBE" "http://127.0.0.1:$port/" "$OUT/lockstep" --robots 8 --timeout 40 > /dev/null
-prc=$?
-wait $launch
+timeout 60 python3 "$PROBE" "http://127.0.0.1:$port/" "$OUT/lockstep" --robots 8 --running --timeout 40 > /dev/null &
+probe=$!; pids+=($probe)
+sleep 2
+timeout 200 "$SWARM" launch "$SCEN" --mode lockstep --duration 200 --domain "$DOMAIN" --view "$port" \
+  --view-linger 3 --json > "$OUT/lockstep.json" 2> "$OUT/lockstep.err"
+wait $probe; prc=$?
 viewed=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["event_log_sha256"])' "$OUT/lockstep.json" 2> /dev/null)
 if [ $prc -eq 0 ] && [ -n "$plain" ] && [ "$plain" = "$viewed" ]; then
   echo "ok   lock-step watched by a browser: event log $viewed, as without a view"

@@ -87,7 +87,8 @@ bool timeline_event(const std::string& line) {
   return false;
 }
 
-std::string FrameBuilder::frame(const World& w, bool full, std::int64_t wall_ms) {
+std::string FrameBuilder::frame(const World& w, bool full, std::int64_t wall_ms,
+                                const std::vector<std::uint64_t>* late) {
   full = full || !started_;
   started_ = true;
   nlohmann::json j;
@@ -98,6 +99,7 @@ std::string FrameBuilder::frame(const World& w, bool full, std::int64_t wall_ms)
   j["robots"] = robots(w);
   j["depots"] = depots(w);
   j["collected"] = w.metrics().resources_collected;
+  if (late != nullptr) j["late"] = *late;
   const ResourceField& f = w.resources();
   on_ground_.resize(f.size(), 0);
   j["gone"] = nlohmann::json::array();

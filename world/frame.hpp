@@ -23,7 +23,9 @@ class FrameBuilder {
   // The frame at w's current tick, as a line. Resources are the changes since this builder's last
   // frame, or all of them when `full` (the first frame always is). wall_ms: when it was taken
   // (0 in files, which must not depend on the machine).
-  std::string frame(const World& w, bool full, std::int64_t wall_ms);
+  // late: real time, each body's late commands so far (World::bodies()' order), or nullptr.
+  std::string frame(const World& w, bool full, std::int64_t wall_ms,
+                    const std::vector<std::uint64_t>* late = nullptr);
 
  private:
   std::vector<std::uint8_t> on_ground_;  // by resource id, as of the last frame

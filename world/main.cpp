@@ -51,18 +51,19 @@ bool run_fifo(int priority) {
 class Frames {
  public:
   Frames(const dds::ProcessArgs& args, std::shared_ptr<dds::RecordPipe> pipe)
-      : live_(args.live_frames ? std::move(pipe) : nullptr) {
+      : live_(args.live_frames ? std::move(pipe) : nullptr),
+        realtime_(args.mode == dds::Mode::kRealtime) {
     if (!args.frames.empty()) file_.open(args.frames);
   }
-  void take(const world::World& w) {
+  void take(const world::World& w, const world::ServerCounters& counters) {
     if (w.tick() == 0) scene(w);
     if (file_.is_open() && w.tick() % world::frame_period(w) == 0)
       file_ << replay_.frame(w, false, 0);
-    if (live_) live(w);
+    if (live_) live(w, counters);
   }
 
  private:
-  void live(const world::World& w) {
+  void live(const world::World& w, const world::ServerCounters& counters) {
     const auto now = SteadyClock::now();
     // A death or a rejoin goes out at once: the view shows it when the world declares it.
     const std::uint64_t changes = w.metrics().deaths + w.metrics().rejoins;
@@ -72,7 +73,8 @@ class Frames {
     const auto wall_ms = std::chrono::duration_cast<std::chrono::milliseconds>(
                              std::chrono::system_clock::now().time_since_epoch())
                              .count();
-    whole_ = !live_->send(live_builder_.frame(w, whole_, wall_ms), true);
+    const auto* late = realtime_ ? &counters.late_by_body : nullptr;
+    whole_ = !live_->send(live_builder_.frame(w, whole_, wall_ms, late), true);
   }
 
   void scene(const world::World& w) {
@@ -81,6 +83,7 @@ class Frames {
     if (live_) live_->send(line, false);
   }
   std::shared_ptr<dds::RecordPipe> live_;
+  bool realtime_;
   std::ofstream file_;
   world::FrameBuilder replay_, live_builder_;
   SteadyClock::time_point last_live_{};
@@ -103,9 +106,8 @@ world::ServerOptions server_options(const dds::ProcessArgs& args) {
       pipe->send(dds::to_line(dds::ClockRecord{t, c}), false);
     };
   if (args.live_frames || !args.frames.empty())
-    o.frame = [frames = std::make_shared<Frames>(args, pipe)](const world::World& w) {
-      frames->take(w);
-    };
+    o.frame = [frames = std::make_shared<Frames>(args, pipe)](
+                  const world::World& w, const world::ServerCounters& c) { frames->take(w, c); };
   return o;
 }
 

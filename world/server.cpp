@@ -50,6 +50,7 @@ WorldServer::WorldServer(World& world, transport::ServerLink& link, ServerOption
         return !lost_.empty() ||
                (options_.mode == transport::Mode::kLockstep && complete(awaited_));
       }) {
+  counters_.late_by_body.assign(keys_.size(), 0);
   if (!options_.events_path.empty()) events_out_.open(options_.events_path);
 }
 
@@ -77,7 +78,7 @@ void WorldServer::begin_tick() {
   const std::uint32_t t = world_.tick();
   if (options_.tick_started) options_.tick_started(t);
   report_clock(t);
-  if (options_.frame) options_.frame(world_);
+  if (options_.frame) options_.frame(world_, counters_);
   {
     std::lock_guard<std::mutex> lock(reactor_.work_mutex());
     link_.set_tick(t);
@@ -183,8 +184,10 @@ void WorldServer::gather_commands(std::uint32_t t) {
       const Command* newest = link_.latest(keys_[i]);
       if (!world_.alive(i) && newest != nullptr && newest->tick > died_at_[i]) rejoin(i);
       commands_[i] = world_.alive(i) ? newest : nullptr;
-      if (world_.alive(i) && (commands_[i] == nullptr || commands_[i]->tick != t))
+      if (world_.alive(i) && (commands_[i] == nullptr || commands_[i]->tick != t)) {
         ++(is_depot(keys_[i]) ? counters_.late_depot : counters_.late_robot);
+        ++counters_.late_by_body[i];
+      }
     }
     counters_.commands += commands_[i] != nullptr;
   }

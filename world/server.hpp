@@ -19,6 +19,8 @@
 
 namespace swarm::world {
 
+struct ServerCounters;
+
 struct ServerOptions {
   transport::Mode mode = transport::Mode::kLockstep;
   double stall_timeout_s = 20;  // lock-step: a body silent this long is declared dead
@@ -29,7 +31,7 @@ struct ServerOptions {
   std::function<void(std::uint32_t tick)> tick_started;
   std::function<void(std::uint32_t tick, const std::vector<std::uint32_t>& carrying)> clock;
   // At the start of each tick, before its Senses: the views' frames (world/frame.hpp).
-  std::function<void(const World& world)> frame;
+  std::function<void(const World& world, const ServerCounters& counters)> frame;
 };
 
 // What the loop counted, for the run's result.
@@ -37,6 +39,7 @@ struct ServerCounters {
   std::uint64_t overruns = 0, late_robot = 0, late_depot = 0, commands = 0, pauses = 0;
   DurationHistogram start_delay, publish, step;  // ms: real-time wake-up, Senses out, physics
   std::vector<std::string> dead;                 // "robot-3: sent no command", in order
+  std::vector<std::uint64_t> late_by_body;       // real time: late commands, as World::bodies()
 };
 
 // {"p50", "p99", "max"} of `h`, in ms rounded to 0.01: the result's timing fields.
