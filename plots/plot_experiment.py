@@ -20,7 +20,7 @@ try:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from matplotlib.ticker import FuncFormatter, MaxNLocator
+    from matplotlib.ticker import FuncFormatter, LogLocator, MaxNLocator, NullFormatter, NullLocator
 except ImportError:
     print("plot_experiment: no matplotlib for %s (apt-get install python3-matplotlib)" % sys.executable,
           file=sys.stderr)
@@ -28,7 +28,7 @@ except ImportError:
 
 # Chapter 6's predictions of the log-log slope of delivery rate against arena area (Table 6.2).
 PREDICTED = {"ch6-set1": 0.5, "ch6-set2": 2 / 3, "ch6-set3": 1.0}
-METRIC_LABEL = {"collected": "resources collected", "time_to_fraction_s": "time to the fraction (s)"}
+METRIC_LABEL = {"collected": "resources collected", "time_to_fraction_s": "time to collect the fraction (s)"}
 X_LABEL = {"arena_m2": "arena area (m$^2$)", "robots": "robots", "targets": "targets"}
 
 
@@ -45,9 +45,13 @@ def ordered(values):
 
 
 def metric_name(rows):
-    # The metric column is whatever the experiment measured; its name follows the columns it equals.
-    r = rows[0]
-    if r["metric"] == r.get("time_to_fraction_s"):
+    # The metric column is whatever the experiment measured: named by the column it equals.
+    def close(a, b):
+        try:
+            return abs(float(a) - float(b)) <= 1e-3 * max(1.0, abs(float(b)))
+        except (TypeError, ValueError):
+            return False
+    if all(close(r["metric"], r.get("time_to_fraction_s")) for r in rows if r["metric"] not in ("", "nan")):
         return METRIC_LABEL["time_to_fraction_s"]
     return METRIC_LABEL["collected"]
 
@@ -86,7 +90,9 @@ def boxplot(rows, out, title):
     ax.set_ylabel(metric_name(rows))
     ax.set_title(title)
     ax.grid(axis="y", alpha=0.3)
-    ax.legend(loc="best", frameon=False, fontsize=9, ncol=min(4, len(series)))
+    # Below the axis, where it cannot cover a box.
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), frameon=False, fontsize=9,
+              ncol=min(5, len(series)))
     save(fig, out, "boxplot")
 
 
@@ -119,40 +125,46 @@ def least_squares(xs, ys):
 
 
 def loglog(rows, out, title, predicted, x_label):
+    """Log axes in the data's own units: x ticks at the experiment's sizes, y at 1-2-5 steps."""
     series = ordered(r["series"] for r in rows)
     fig, ax = plt.subplots(figsize=(6, 4.5))
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-    all_x = []
+    sizes = set()
     for k, s in enumerate(series):
-        pts = [(math.log2(float(r["x"])), math.log2(float(r["metric"]))) for r in rows
+        pts = [(float(r["x"]), float(r["metric"])) for r in rows
                if r["series"] == s and float(r["x"]) > 0 and r["metric"] not in ("", "nan")
                and float(r["metric"]) > 0]
         if len(set(p[0] for p in pts)) < 2:
             continue
-        xs, ys = [p[0] for p in pts], [p[1] for p in pts]
-        all_x += xs
-        slope, icpt = least_squares(xs, ys)
+        sizes |= set(p[0] for p in pts)
+        lx, ly = [math.log2(p[0]) for p in pts], [math.log2(p[1]) for p in pts]
+        slope, icpt = least_squares(lx, ly)
         c = colours[k % len(colours)]
-        ax.scatter(xs, ys, s=8, alpha=0.35, color=c)
-        lo, hi = min(xs), max(xs)
-        ax.plot([lo, hi], [icpt + slope * lo, icpt + slope * hi], color=c,
+        ax.scatter([p[0] for p in pts], [p[1] for p in pts], s=8, alpha=0.35, color=c)
+        lo, hi = min(lx), max(lx)
+        ax.plot([2 ** lo, 2 ** hi], [2 ** (icpt + slope * lo), 2 ** (icpt + slope * hi)], color=c,
                 label="%s: slope %.2f" % (s, slope))
-        if predicted is not None and k == 0:
-            mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
-            ax.plot([lo, hi], [my + predicted * (lo - mx), my + predicted * (hi - mx)], "--",
-                    color="grey", label="predicted slope %.2f" % predicted)
-    if not all_x:
+        if predicted is not None and k == 0:  # through the first series' centre of mass
+            mx, my = sum(lx) / len(lx), sum(ly) / len(ly)
+            ax.plot([2 ** lo, 2 ** hi], [2 ** (my + predicted * (lo - mx)), 2 ** (my + predicted * (hi - mx))],
+                    "--", color="grey", label="predicted slope %.2f" % predicted)
+    if not sizes:
         plt.close(fig)
         return False
-    two = FuncFormatter(lambda v, _: ("%g" % (2 ** v)) if abs(v - round(v)) < 1e-9 else "")
-    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
-    ax.yaxis.set_major_locator(MaxNLocator(integer=True))
-    ax.xaxis.set_major_formatter(two)
-    ax.yaxis.set_major_formatter(two)
+    ax.set_xscale("log", base=2)
+    ax.set_yscale("log")
+    ax.set_xticks(sorted(sizes))
+    ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: "%g" % v))
+    ax.xaxis.set_minor_locator(NullLocator())
+    lo_y, hi_y = ax.get_ylim()
+    narrow = math.log10(hi_y / lo_y) < 1  # less than a decade: 1-2-5 would leave two ticks
+    ax.yaxis.set_major_locator(LogLocator(base=10, subs=range(1, 10) if narrow else (1.0, 2.0, 5.0)))
+    ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: "{:,.0f}".format(v) if v >= 1 else "%g" % v))
+    ax.yaxis.set_minor_formatter(NullFormatter())
     ax.set_xlabel(x_label + " (log scale)")
     ax.set_ylabel(metric_name(rows) + " (log scale)")
     ax.set_title(title)
-    ax.grid(alpha=0.3)
+    ax.grid(alpha=0.3, which="major")
     ax.legend(loc="best", frameon=False, fontsize=9)
     save(fig, out, "loglog")
     return True
