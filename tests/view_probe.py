@@ -117,6 +117,7 @@ def main():
     try:
         b = Browser(profile)
     except OSError as e:
+        shutil.rmtree(profile, ignore_errors=True)
         print(f"view_probe: chromium cannot start: {e}", file=sys.stderr)
         sys.exit(77)
     ok = False
