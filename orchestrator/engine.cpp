@@ -129,10 +129,20 @@ void add_final_state(RunResult& r, const world::World& w, std::vector<depot::Dep
   r.layout = layout;
 }
 
+std::vector<std::vector<Waypoint>> live_pheromones(const std::vector<depot::DepotLogic>& depots,
+                                                   double now_s) {
+  std::vector<std::vector<Waypoint>> out(depots.size());
+  for (std::size_t j = 0; j < depots.size(); ++j) depots[j].pheromones().live(now_s, out[j]);
+  return out;
+}
+
 // The replay's frames: the scene at tick 0, a frame every frame period.
-void record_frame(const world::World& w, world::FrameBuilder& frames, std::string& out) {
+void record_frame(const world::World& w, world::FrameBuilder& frames,
+                  const RunOptions::Pheromones& pheromones, std::string& out) {
   if (w.tick() == 0) out += world::scene_line(w);
-  if (w.tick() % world::frame_period(w) == 0) out += frames.frame(w, false, 0);
+  if (w.tick() % world::frame_period(w) != 0) return;
+  const auto p = pheromones();
+  out += frames.frame(w, false, 0, nullptr, &p);
 }
 
 }  // namespace
@@ -174,8 +184,13 @@ RunResult run_in_process(const Scenario& s, const RunOptions& options) {
     const std::uint32_t t = w.tick();
     if (faults.pending() > 0) faults.apply_due(t, subject);
     if (!subject.idle()) subject.return_due(t);
-    if (options.frame) options.frame(w);
-    if (options.record_frames) record_frame(w, frames, r.frames);
+    if (options.frame || options.record_frames) {
+      const RunOptions::Pheromones pheromones = [&] {
+        return live_pheromones(depots, w.sim_time());
+      };
+      if (options.frame) options.frame(w, pheromones);
+      if (options.record_frames) record_frame(w, frames, pheromones, r.frames);
+    }
     // Sense and step in one pass, so each body's Sense is used while in cache: nothing a body
     // sends is delivered before end_tick, so the order within the tick cannot matter.
     for (std::size_t i = 0; i < keys.size(); ++i) {

@@ -24,8 +24,10 @@ struct RunOptions {
   bool record_frames = false;  // the replay's frames (world/frame.hpp) into RunResult::frames
   // Written with the fraction of the run done (simulated time), for progress bars.
   std::atomic<double>* progress = nullptr;
-  // At the start of each tick, before its Senses (the views' frames, and their pace).
-  std::function<void(const world::World& world)> frame = nullptr;
+  // At the start of each tick, before its Senses (the views' frames, and their pace); the
+  // second argument reads each depot's live pheromone waypoints, when a frame wants them.
+  using Pheromones = std::function<std::vector<std::vector<Waypoint>>()>;
+  std::function<void(const world::World& world, const Pheromones& pheromones)> frame = nullptr;
 };
 
 struct DepotView {

@@ -15,7 +15,7 @@ RunResult run_in_view(const Scenario& s, RunOptions options, ViewServer& view, d
   world::FrameBuilder frames;
   bool whole = true;
   std::uint64_t changes = 0;  // deaths and rejoins: shown at once
-  options.frame = [&](const world::World& w) {
+  options.frame = [&](const world::World& w, const RunOptions::Pheromones& pheromones) {
     if (w.tick() == 0) view.publish(world::scene_line(w));
     if (speed > 0)
       std::this_thread::sleep_until(start +
@@ -29,7 +29,8 @@ RunResult run_in_view(const Scenario& s, RunOptions options, ViewServer& view, d
     const auto wall_ms = std::chrono::duration_cast<std::chrono::milliseconds>(
                              std::chrono::system_clock::now().time_since_epoch())
                              .count();
-    view.publish(frames.frame(w, whole, wall_ms));
+    const auto p = pheromones();
+    view.publish(frames.frame(w, whole, wall_ms, nullptr, &p));
     whole = false;
   };
   RunResult r = run_in_process(s, options);

@@ -50,6 +50,12 @@ void FrameState::apply(const std::string& line) {
   for (const auto& r : j["new"]) on_ground_[r[0]] = {r[1].get<double>(), r[2].get<double>()};
   for (const auto& e : j["events"])
     if (events_.size() < kTimelineEvents) events_.push_back(e.get<std::string>());
+  const auto minute = static_cast<std::size_t>(j.value("s", 0.0) / 60);
+  const std::uint32_t collected = j.value("collected", 0u);
+  if (collected_by_minute_.size() <= minute)
+    collected_by_minute_.resize(minute + 1,
+                                collected_by_minute_.empty() ? 0 : collected_by_minute_.back());
+  collected_by_minute_[minute] = collected;
   last_ = std::move(j);
 }
 
@@ -61,6 +67,11 @@ std::string FrameState::whole_frame() const {
   j["new"] = nlohmann::json::array();
   for (const auto& [id, p] : on_ground_) j["new"].push_back({id, p.first, p.second});
   j["events"] = events_;
+  // Collected in each minute so far: the page's plot, for a browser that missed the frames.
+  nlohmann::json per_minute = nlohmann::json::array();
+  for (std::size_t m = 0; m < collected_by_minute_.size(); ++m)
+    per_minute.push_back(collected_by_minute_[m] - (m ? collected_by_minute_[m - 1] : 0));
+  j["per_minute"] = per_minute;
   return j.dump();
 }
 

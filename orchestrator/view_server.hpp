@@ -34,6 +34,7 @@ class FrameState {
   nlohmann::json last_;                                           // the newest frame
   std::map<std::uint32_t, std::pair<double, double>> on_ground_;  // resource id: position
   std::vector<std::string> events_;                               // the timeline so far
+  std::vector<std::uint32_t> collected_by_minute_;  // collected by the end of each minute
 };
 
 struct ViewOptions {

@@ -71,6 +71,28 @@ TEST(Frames, ARunsFramesAddUpToWhatIsOnTheGround) {
   EXPECT_EQ(r.frames.back()["collected"], run.metrics.resources_collected);
 }
 
+// In process the depots' pheromone waypoints come along (they lay few: the first after 223 s).
+TEST(Frames, InProcessTheDepotsPheromoneWaypointsComeAlong) {
+  Scenario s = load_scenario_file(SWARM_SOURCE_DIR "/scenarios/ch5-set1.yaml");
+  s.mutable_stop()->set_duration_s(300);
+  orchestrator::RunOptions o;
+  o.record_frames = true;
+  const auto run = orchestrator::run_in_process(s, o);
+  const Replayed r = replay(run.frames);
+  const auto waypoints = [](const json& f) {
+    std::size_t n = 0;
+    for (const auto& d : f["pheromones"]) n += d.size();
+    return n;
+  };
+  ASSERT_EQ(r.frames.back()["pheromones"].size(), run.depots.size());
+  std::size_t most = 0, at_end = 0;
+  for (const auto& f : r.frames) most = std::max(most, waypoints(f));
+  for (const auto& d : run.depots) at_end += d.waypoints.size();
+  EXPECT_GT(most, 0u);
+  EXPECT_LE(waypoints(r.frames.back()), most);
+  EXPECT_NEAR(double(waypoints(r.frames.back())), double(at_end), 1.0);  // at most 2 ticks early
+}
+
 TEST(Frames, TheTimelineKeepsDeliveriesFaultsAndDeathsOnly) {
   EXPECT_TRUE(world::timeline_event("488 delivery robot-1 r312 depot-1"));
   EXPECT_TRUE(world::timeline_event("640 death depot-0 killed"));
@@ -83,7 +105,9 @@ TEST(Frames, AViewDoesNotChangeTheRun) {
   const auto plain = orchestrator::run_in_process(small_run());
   orchestrator::RunOptions o;
   int frames = 0;
-  o.frame = [&frames](const world::World&) { ++frames; };
+  o.frame = [&frames](const world::World&, const orchestrator::RunOptions::Pheromones& p) {
+    frames += p().size() == 2;  // ch5-small's two depots
+  };
   o.record_frames = true;
   const auto viewed = orchestrator::run_in_process(small_run(), o);
   EXPECT_EQ(frames, 40 * 32);
@@ -108,6 +132,11 @@ TEST(FrameState, ABrowserJoiningLateGetsTheWholeGroundAndTimeline) {
   EXPECT_EQ(whole["events"].size(), 3u);
   EXPECT_EQ(whole["events"][2], "4 fault kill depot-0 scheduled_s=0.1");
   EXPECT_EQ(json::parse(st.scene())["scene"]["robots"], 1);
+  st.apply(
+      R"({"t":2000,"s":62.5,"collected":9,"full":false,"robots":[],"depots":[],"gone":[],"new":[],"events":[]})");
+  st.apply(
+      R"({"t":4000,"s":125,"collected":14,"full":false,"robots":[],"depots":[],"gone":[],"new":[],"events":[]})");
+  EXPECT_EQ(json::parse(st.whole_frame())["per_minute"], json::parse("[0,9,5]"));  // minutes 1-3
 }
 
 TEST(ViewServer, ServesThePageTheStatusAndTheFramesAsEvents) {

@@ -72,9 +72,13 @@ std::string scene_line(const World& w) {
   return j.dump() + "\n";
 }
 
+// About 40 bytes a robot a frame: large swarms get fewer frames, so that a replay file stays near
+// 50 kB a simulated second (ch. 6 Set II's 4,864 robots: a frame every 4 s).
 std::uint32_t frame_period(const World& w) {
   const double hz = w.scenario().timing().tick_rate_hz();
-  return std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(hz / 10)));
+  const double by_size = std::ceil(hz * 40.0 * static_cast<double>(w.robot_count()) / 50e3);
+  return std::max<std::uint32_t>(
+      {1, static_cast<std::uint32_t>(std::lround(hz / 10)), static_cast<std::uint32_t>(by_size)});
 }
 
 bool timeline_event(const std::string& line) {
@@ -88,7 +92,8 @@ bool timeline_event(const std::string& line) {
 }
 
 std::string FrameBuilder::frame(const World& w, bool full, std::int64_t wall_ms,
-                                const std::vector<std::uint64_t>* late) {
+                                const std::vector<std::uint64_t>* late,
+                                const std::vector<std::vector<Waypoint>>* pheromones) {
   full = full || !started_;
   started_ = true;
   nlohmann::json j;
@@ -100,6 +105,15 @@ std::string FrameBuilder::frame(const World& w, bool full, std::int64_t wall_ms,
   j["depots"] = depots(w);
   j["collected"] = w.metrics().resources_collected;
   if (late != nullptr) j["late"] = *late;
+  if (pheromones != nullptr) {  // per depot: [x, y, strength]
+    j["pheromones"] = nlohmann::json::array();
+    for (const auto& depot : *pheromones) {
+      nlohmann::json d = nlohmann::json::array();
+      for (const Waypoint& p : depot)
+        d.push_back({mm(p.position.x()), mm(p.position.y()), std::round(p.strength * 1000) / 1000});
+      j["pheromones"].push_back(std::move(d));
+    }
+  }
   const ResourceField& f = w.resources();
   on_ground_.resize(f.size(), 0);
   j["gone"] = nlohmann::json::array();

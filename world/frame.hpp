@@ -15,7 +15,7 @@ namespace swarm::world {
 // The arena, obstacles, depot sites and transport links: the scene line.
 std::string scene_line(const World& w);
 
-// Frames a few times a second of simulated time: every `period()` ticks.
+// The replay's frames, every this many ticks: 10 a simulated second, fewer for large swarms.
 std::uint32_t frame_period(const World& w);
 
 class FrameBuilder {
@@ -24,8 +24,11 @@ class FrameBuilder {
   // frame, or all of them when `full` (the first frame always is). wall_ms: when it was taken
   // (0 in files, which must not depend on the machine).
   // late: real time, each body's late commands so far (World::bodies()' order), or nullptr.
+  // pheromones: each depot's live pheromone waypoints (in process only: the world never sees
+  // them), or nullptr.
   std::string frame(const World& w, bool full, std::int64_t wall_ms,
-                    const std::vector<std::uint64_t>* late = nullptr);
+                    const std::vector<std::uint64_t>* late = nullptr,
+                    const std::vector<std::vector<Waypoint>>* pheromones = nullptr);
 
  private:
   std::vector<std::uint8_t> on_ground_;  // by resource id, as of the last frame
