@@ -120,9 +120,31 @@ nlohmann::json fault_history_json(const std::vector<FaultRecord>& faults, double
   return out;
 }
 
+std::string fault_note(const FaultRecord& a, double hz) {
+  return nlohmann::json{{"note", fault_line(a, hz)}, {"t", a.tick}, {"s", a.tick / hz}}.dump();
+}
+
+void add_fault_notes(const std::string& frames_path, const std::vector<FaultRecord>& faults,
+                     double hz) {
+  if (faults.empty() || !fs::exists(frames_path)) return;
+  const auto lines = read_lines(frames_path);
+  std::ofstream out(frames_path, std::ios::trunc);
+  std::size_t k = 0;
+  for (const auto& line : lines) {
+    const auto j = nlohmann::json::parse(line, nullptr, false);
+    const bool frame = j.is_object() && j.contains("t");  // the scene has no tick
+    const std::uint32_t tick = frame ? j["t"].get<std::uint32_t>() : 0;
+    while (frame && k < faults.size() && faults[k].tick <= tick)
+      out << fault_note(faults[k++], hz) << "\n";
+    out << line << "\n";
+  }
+  while (k < faults.size()) out << fault_note(faults[k++], hz) << "\n";
+}
+
 nlohmann::json harvest(const Harvest& h) {
   const double hz = h.scenario.timing().tick_rate_hz();
   nlohmann::json result = world_result(h, hz);
+  add_fault_notes(h.run_dir + "/frames.jsonl", h.faults, hz);
   const auto history = merge_history(read_lines(h.run_dir + "/events.log"), h.faults, hz);
   {
     std::ofstream out(h.run_dir + "/history.log");

@@ -27,6 +27,13 @@ struct FaultRecord {
 // "TICK fault ACTION TARGET ...": a fault's line in the history.
 std::string fault_line(const FaultRecord& a, double hz);
 
+// A note line of the view's frames (docs/view.md): a fault the launcher applied, at its tick.
+std::string fault_note(const FaultRecord& a, double hz);
+// The faults into the world's frames.jsonl, each as a note before the first frame of its tick or
+// later, so that a replay shows them; nothing when the file is not there.
+void add_fault_notes(const std::string& frames_path, const std::vector<FaultRecord>& faults,
+                     double hz);
+
 // The world's events (lines "TICK kind ...") with each fault's line before the events of its
 // tick.
 std::vector<std::string> merge_history(const std::vector<std::string>& events,

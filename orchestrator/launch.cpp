@@ -382,9 +382,7 @@ void LaunchRun::sample() {
 void LaunchRun::show_faults() {
   if (!o_.on_frame) return;
   for (; faults_shown_ < subject_.records().size(); ++faults_shown_)
-    o_.on_frame(
-        nlohmann::json{{"note", fault_line(subject_.records()[faults_shown_], plan_.tick_rate_hz)}}
-            .dump());
+    o_.on_frame(fault_note(subject_.records()[faults_shown_], plan_.tick_rate_hz));
 }
 
 // The view's process table: each process's vendor, state (/proc: R, S, T when stopped), memory

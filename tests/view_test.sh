@@ -45,8 +45,8 @@ if [ -n "$folder" ] && [ -f "$folder/frames.jsonl" ]; then
   sleep 0.5
   mkdir -p "$OUT/replay"
   if state=$(timeout 60 python3 "$PROBE" "http://127.0.0.1:$port/" "$OUT/replay" --robots 8 --dead-depot 0 --timeout 40) &&
-     echo "$state" | grep -q '"mode": "replay"'; then
-    echo "ok   replay of $folder: 8 robots, depot-0 dead"
+     echo "$state" | grep -q '"mode": "replay"' && echo "$state" | grep -q '"faults": "1"'; then
+    echo "ok   replay of $folder: 8 robots, depot-0 dead, its kill on the timeline"
   else
     echo "FAIL replay: $state"; fail=1
   fi
