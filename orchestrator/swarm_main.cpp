@@ -30,6 +30,7 @@
 #include "orchestrator/supervisor.hpp"
 #include "orchestrator/view_run.hpp"
 #include "orchestrator/view_server.hpp"
+#include "transport/dds/config.hpp"
 #include "transport/dds/process_log.hpp"
 #include "world/placement.hpp"
 #include "world/world.hpp"
@@ -614,7 +615,7 @@ Subcommand add_interop(CLI::App& app) {
   iop->add_option("--domain", o->base_domain,
                   "first of the " + std::to_string(orchestrator::kInteropDomains) +
                       " DDS domains the cases take in turn")
-      ->check(whole(0, 203));
+      ->check(whole(0, transport::dds::max_domain({}) + 1 - orchestrator::kInteropDomains));
   iop->add_option("--timeout", o->case_timeout_s, "seconds per case");
   iop->add_flag("--secure,!--no-secure", o->secure,
                 "also the DDS Security cells: every type secured, and what must be refused "
