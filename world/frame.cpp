@@ -81,6 +81,14 @@ std::uint32_t frame_period(const World& w) {
       {1, static_cast<std::uint32_t>(std::lround(hz / 10)), static_cast<std::uint32_t>(by_size)});
 }
 
+bool LivePace::due(const World& w, std::chrono::steady_clock::time_point now) {
+  const std::uint64_t changes = w.metrics().deaths + w.metrics().rejoins;
+  if (now - last_ < std::chrono::milliseconds(40) && changes == changes_) return false;
+  last_ = now;
+  changes_ = changes;
+  return true;
+}
+
 bool timeline_event(const std::string& line) {
   std::istringstream in(line);
   std::string tick, kind;

@@ -4,6 +4,7 @@
 // and the timeline's events. The world writes them; `swarm view` draws them.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -34,6 +35,18 @@ class FrameBuilder {
   std::vector<std::uint8_t> on_ground_;  // by resource id, as of the last frame
   std::size_t events_seen_ = 0;
   bool started_ = false;
+};
+
+// When a live view gets its next frame: at most every 40 ms of wall clock (`now`, the caller's:
+// the world reads no clock), and at once when a body dies or rejoins, so that the view shows a
+// death when the world declares it.
+class LivePace {
+ public:
+  bool due(const World& w, std::chrono::steady_clock::time_point now);
+
+ private:
+  std::chrono::steady_clock::time_point last_{};
+  std::uint64_t changes_ = 0;  // deaths and rejoins so far
 };
 
 // Event kinds the timeline shows (deliveries, faults, deaths, rejoins), from an event line.

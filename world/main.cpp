@@ -64,12 +64,7 @@ class Frames {
 
  private:
   void live(const world::World& w, const world::ServerCounters& counters) {
-    const auto now = SteadyClock::now();
-    // A death or a rejoin goes out at once: the view shows it when the world declares it.
-    const std::uint64_t changes = w.metrics().deaths + w.metrics().rejoins;
-    if (now - last_live_ < std::chrono::milliseconds(40) && changes == changes_) return;
-    last_live_ = now;
-    changes_ = changes;
+    if (!pace_.due(w, SteadyClock::now())) return;
     const auto wall_ms = std::chrono::duration_cast<std::chrono::milliseconds>(
                              std::chrono::system_clock::now().time_since_epoch())
                              .count();
@@ -86,9 +81,8 @@ class Frames {
   bool realtime_;
   std::ofstream file_;
   world::FrameBuilder replay_, live_builder_;
-  SteadyClock::time_point last_live_{};
+  world::LivePace pace_;
   bool whole_ = true;
-  std::uint64_t changes_ = 0;
 };
 
 // The loop's options from the flags; the clock record and the live frames go down the
