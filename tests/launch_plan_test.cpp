@@ -15,6 +15,7 @@
 
 #include "core/faults.hpp"
 #include "orchestrator/compose.hpp"
+#include "orchestrator/harvest.hpp"
 #include "orchestrator/supervisor.hpp"
 
 namespace swarm::orchestrator {
@@ -307,6 +308,41 @@ TEST(Compose, SecureMountsEachContainersOwnFilesOnly) {
   EXPECT_NE(slurp(dir / "run/dds/robot-3/cyclonedds.xml").find("PreEmptiveAckDelay"),
             std::string::npos);
   fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace swarm::orchestrator
+
+namespace swarm::orchestrator {
+namespace {
+
+// A launch's faults go into the world's frames.jsonl as notes, each before the first frame of its
+// tick or later, so that a replay shows them; without the file there is nothing to do.
+TEST(Harvest, FaultNotesGoBeforeTheFirstFrameOfTheirTick) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("swarm-notes-test-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "frames.jsonl").string();
+  std::ofstream(path) << "{\"scene\":{\"robots\":1}}\n"
+                      << "{\"s\":0.0,\"t\":0}\n{\"s\":0.1,\"t\":3}\n{\"s\":0.2,\"t\":6}\n";
+  FaultRecord early, late;
+  early.fault.action = FaultAction::kKill;
+  early.target = "depot-0";
+  early.tick = 2;
+  late = early;
+  late.target = "robot-1";
+  late.tick = 90;  // after the last frame: at the end
+  add_fault_notes(path, {early, late}, 32);
+  std::vector<std::string> lines;
+  std::ifstream in(path);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  ASSERT_EQ(lines.size(), 6u);
+  EXPECT_NE(lines[2].find("\"note\":\"2 fault kill depot-0"), std::string::npos) << lines[2];
+  EXPECT_EQ(lines[3], "{\"s\":0.1,\"t\":3}");
+  EXPECT_NE(lines[5].find("90 fault kill robot-1"), std::string::npos) << lines[5];
+  std::filesystem::remove_all(dir);
+  add_fault_notes(path, {early}, 32);  // no file: nothing written
+  EXPECT_FALSE(std::filesystem::exists(path));
 }
 
 }  // namespace
