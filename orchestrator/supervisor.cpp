@@ -2,6 +2,7 @@
 
 #include <sched.h>
 #include <signal.h>
+#include <spawn.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -98,6 +99,19 @@ std::string this_executable() {
   if (n <= 0) throw std::runtime_error("cannot find this executable");
   buf[n] = '\0';
   return buf;
+}
+
+int run_to_end(const std::vector<std::string>& argv) {
+  std::vector<std::string> args = argv;
+  std::vector<char*> c;
+  for (auto& a : args) c.push_back(a.data());
+  c.push_back(nullptr);
+  pid_t pid = -1;
+  int status = 0;
+  if (posix_spawnp(&pid, c[0], nullptr, nullptr, c.data(), environ) != 0) return -1;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return -1;
+  return status;
 }
 
 Supervisor::~Supervisor() {

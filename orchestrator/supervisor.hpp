@@ -80,5 +80,8 @@ class Supervisor {
 std::string describe_status(int status);
 // This program's executable (/proc/self/exe): the launcher starts its processes from its folder.
 std::string this_executable();
+// Runs a helper program (argv[0] looked up on PATH) to its end, its output on ours; its waitpid
+// status, or -1 when it cannot start.
+int run_to_end(const std::vector<std::string>& argv);
 
 }  // namespace swarm::orchestrator

@@ -1,6 +1,5 @@
 // `swarm`: the command line. Parses flags, builds the scenario, hands it to the engine.
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 
 #include <CLI/CLI.hpp>
@@ -419,14 +418,8 @@ void draw_figures(const std::string& out_dir) {
     std::fprintf(stderr, "swarm experiment: no PNG/PDF figures: %s is missing\n", script.c_str());
     return;
   }
-  std::vector<std::string> args{python, script.string(), out_dir};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  int status = 0;
-  if (posix_spawnp(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0 ||
-      waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+  const int status = orchestrator::run_to_end({python, script.string(), out_dir});
+  if (status < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
     std::fprintf(stderr,
                  "swarm experiment: no PNG/PDF figures (%s said why above; apt-get install "
                  "python3-matplotlib); the SVGs are written\n",

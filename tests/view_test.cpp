@@ -114,13 +114,25 @@ TEST(Frames, AViewDoesNotChangeTheRun) {
   EXPECT_EQ(viewed.metrics.event_log_sha256, plain.metrics.event_log_sha256);
 }
 
+// A frame line: `fields` over an empty frame (no robots, depots, changes or events).
+std::string frame_line(const json& fields) {
+  json f = {{"full", false},         {"robots", json::array()}, {"depots", json::array()},
+            {"gone", json::array()}, {"new", json::array()},    {"events", json::array()}};
+  f.update(fields);
+  return f.dump();
+}
+
 TEST(FrameState, ABrowserJoiningLateGetsTheWholeGroundAndTimeline) {
   orchestrator::FrameState st;
   st.apply(R"({"scene":{"robots":1}})");
-  st.apply(
-      R"({"t":0,"full":true,"robots":[],"depots":[],"gone":[],"new":[[1,0.5,0.5],[2,1,1]],"events":["0 start x"]})");
-  st.apply(
-      R"({"t":3,"full":false,"robots":[],"depots":[],"gone":[1],"new":[[7,2,2]],"events":["3 delivery robot-0 r1 depot-0"]})");
+  st.apply(frame_line({{"t", 0},
+                       {"full", true},
+                       {"new", json::parse("[[1,0.5,0.5],[2,1,1]]")},
+                       {"events", {"0 start x"}}}));
+  st.apply(frame_line({{"t", 3},
+                       {"gone", {1}},
+                       {"new", json::parse("[[7,2,2]]")},
+                       {"events", {"3 delivery robot-0 r1 depot-0"}}}));
   st.apply(R"({"note":"4 fault kill depot-0 scheduled_s=0.1"})");
   st.apply("not json at all");
   const json whole = json::parse(st.whole_frame());
@@ -132,10 +144,8 @@ TEST(FrameState, ABrowserJoiningLateGetsTheWholeGroundAndTimeline) {
   EXPECT_EQ(whole["events"].size(), 3u);
   EXPECT_EQ(whole["events"][2], "4 fault kill depot-0 scheduled_s=0.1");
   EXPECT_EQ(json::parse(st.scene())["scene"]["robots"], 1);
-  st.apply(
-      R"({"t":2000,"s":62.5,"collected":9,"full":false,"robots":[],"depots":[],"gone":[],"new":[],"events":[]})");
-  st.apply(
-      R"({"t":4000,"s":125,"collected":14,"full":false,"robots":[],"depots":[],"gone":[],"new":[],"events":[]})");
+  st.apply(frame_line({{"t", 2000}, {"s", 62.5}, {"collected", 9}}));
+  st.apply(frame_line({{"t", 4000}, {"s", 125}, {"collected", 14}}));
   EXPECT_EQ(json::parse(st.whole_frame())["per_minute"], json::parse("[0,9,5]"));  // minutes 1-3
 }
 
