@@ -134,6 +134,7 @@ struct Waypoint {
   Vec2 position{0, 0};
   double strength = 0;
   std::uint32_t density = 0;  // c at the place it marks
+  bool operator==(const Waypoint&) const = default;
 };
 
 enum class PheromoneKind : std::uint8_t { kVisit = 0, kReply = 1 };

@@ -33,7 +33,13 @@ int main(int argc, char** argv) {
     dds::DdsBodyLink link(depot_key(args.index), dds::link_config(s, args), robots, {});
     depot::DepotLogic logic(s, args.index, depot::site_info(layout, args.index),
                             args.mode == dds::Mode::kRealtime);
-    return static_cast<int>(dds::run_body_process(link, logic, args));
+    const double hz = s.timing().tick_rate_hz();
+    auto pheromones = [&logic, hz](std::uint32_t tick) {
+      std::vector<Waypoint> out;
+      logic.pheromones().live(tick / hz, out);
+      return out;
+    };
+    return static_cast<int>(dds::run_body_process(link, logic, args, pheromones));
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

@@ -11,7 +11,7 @@ target_link_libraries(swarm_engine PUBLIC swarm_checker swarm_world swarm_agent 
 add_library(swarm_shm STATIC shm.cpp)
 target_include_directories(swarm_shm PUBLIC ${CMAKE_SOURCE_DIR})
 
-add_library(swarm_launch STATIC launch.cpp launch_plan.cpp supervisor.cpp harvest.cpp interop.cpp compose.cpp netns.cpp)
+add_library(swarm_launch STATIC launch.cpp launch_plan.cpp supervisor.cpp harvest.cpp live_records.cpp interop.cpp compose.cpp netns.cpp)
 target_link_libraries(swarm_launch PUBLIC swarm_checker swarm_world swarm_dds swarm_shm nlohmann_json::nlohmann_json)
 
 # The live view and replay (swarm view, --view): cpp-httplib serves view_page.html, which is

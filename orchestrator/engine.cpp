@@ -142,7 +142,7 @@ void record_frame(const world::World& w, world::FrameBuilder& frames,
   if (w.tick() == 0) out += world::scene_line(w);
   if (w.tick() % world::frame_period(w) != 0) return;
   const auto p = pheromones();
-  out += frames.frame(w, false, 0, nullptr, &p);
+  out += frames.frame(w, false, 0, {.pheromones = &p});
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <spdlog/fmt/fmt.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -124,9 +125,10 @@ std::string fault_note(const FaultRecord& a, double hz) {
   return nlohmann::json{{"note", fault_line(a, hz)}, {"t", a.tick}, {"s", a.tick / hz}}.dump();
 }
 
-void add_fault_notes(const std::string& frames_path, const std::vector<FaultRecord>& faults,
-                     double hz) {
-  if (faults.empty() || !fs::exists(frames_path)) return;
+void add_view_notes(const std::string& frames_path, std::vector<ViewNote> notes) {
+  if (notes.empty() || !fs::exists(frames_path)) return;
+  std::stable_sort(notes.begin(), notes.end(),
+                   [](const ViewNote& a, const ViewNote& b) { return a.tick < b.tick; });
   const auto lines = read_lines(frames_path);
   std::ofstream out(frames_path, std::ios::trunc);
   std::size_t k = 0;
@@ -134,17 +136,19 @@ void add_fault_notes(const std::string& frames_path, const std::vector<FaultReco
     const auto j = nlohmann::json::parse(line, nullptr, false);
     const bool frame = j.is_object() && j.contains("t");  // the scene has no tick
     const std::uint32_t tick = frame ? j["t"].get<std::uint32_t>() : 0;
-    while (frame && k < faults.size() && faults[k].tick <= tick)
-      out << fault_note(faults[k++], hz) << "\n";
+    while (frame && k < notes.size() && notes[k].tick <= tick) out << notes[k++].line << "\n";
     out << line << "\n";
   }
-  while (k < faults.size()) out << fault_note(faults[k++], hz) << "\n";
+  while (k < notes.size()) out << notes[k++].line << "\n";
 }
 
 nlohmann::json harvest(const Harvest& h) {
   const double hz = h.scenario.timing().tick_rate_hz();
   nlohmann::json result = world_result(h, hz);
-  add_fault_notes(h.run_dir + "/frames.jsonl", h.faults, hz);
+  std::vector<ViewNote> notes;
+  for (const auto& f : h.faults) notes.push_back({f.tick, fault_note(f, hz)});
+  notes.insert(notes.end(), h.view_notes.begin(), h.view_notes.end());
+  add_view_notes(h.run_dir + "/frames.jsonl", std::move(notes));
   const auto history = merge_history(read_lines(h.run_dir + "/events.log"), h.faults, hz);
   {
     std::ofstream out(h.run_dir + "/history.log");

@@ -27,12 +27,18 @@ struct FaultRecord {
 // "TICK fault ACTION TARGET ...": a fault's line in the history.
 std::string fault_line(const FaultRecord& a, double hz);
 
-// A note line of the view's frames (docs/view.md): a fault the launcher applied, at its tick.
+// A line the launcher adds to the world's frames (docs/view.md), at a tick: a fault it applied,
+// the depots' pheromone waypoints.
+struct ViewNote {
+  std::uint32_t tick = 0;
+  std::string line;
+};
+// {"note": the fault's line, "t", "s"}.
 std::string fault_note(const FaultRecord& a, double hz);
-// The faults into the world's frames.jsonl, each as a note before the first frame of its tick or
-// later, so that a replay shows them; nothing when the file is not there.
-void add_fault_notes(const std::string& frames_path, const std::vector<FaultRecord>& faults,
-                     double hz);
+// The notes into the world's frames.jsonl, each before the first frame of its tick or later
+// (in tick order; notes of one tick as given), so that a replay shows them; nothing when the
+// file is not there.
+void add_view_notes(const std::string& frames_path, std::vector<ViewNote> notes);
 
 // The world's events (lines "TICK kind ...") with each fault's line before the events of its
 // tick.
@@ -46,9 +52,10 @@ struct Harvest {
   std::vector<std::string> bodies;  // names of every process but the world
   std::vector<FaultRecord> faults;
   std::size_t faults_pending = 0;
-  std::string world_death;      // the world was killed: the result is what the history holds
-  std::uint32_t last_tick = 0;  // the world's last clock record
-  std::string history_path;     // also copy the history here ("": no)
+  std::string world_death;           // the world was killed: the result is what the history holds
+  std::uint32_t last_tick = 0;       // the world's last clock record
+  std::string history_path;          // also copy the history here ("": no)
+  std::vector<ViewNote> view_notes;  // for frames.jsonl, besides the faults
 };
 
 // The run's result: the world's summary (or, from a killed world, what is known), the history

@@ -25,6 +25,7 @@
 #include "core/messages.hpp"
 #include "orchestrator/harvest.hpp"
 #include "orchestrator/launch_plan.hpp"
+#include "orchestrator/live_records.hpp"
 #include "orchestrator/netns.hpp"
 #include "orchestrator/shm.hpp"
 #include "orchestrator/supervisor.hpp"
@@ -274,6 +275,7 @@ class LaunchRun {
   bool ended();  // the world is done and its bodies have left (or had 10 s to)
   void sample();
   void show_faults();
+  void read_live();
   nlohmann::json process_rows();
   std::string vendor_of_process(const std::string& name) const;
   void observe_shm();
@@ -297,6 +299,8 @@ class LaunchRun {
   bool rogue_started_ = false;
   int samples_ = 0;
   std::size_t faults_shown_ = 0;            // fault records the live view has had
+  LiveRecords live_;                        // the processes' live records (--live)
+  std::vector<ViewNote> view_notes_;        // the depots' pheromone lines, for the replay
   std::map<std::string, double> cpu_seen_;  // CPU seconds at the last process table
   double last_rows_s_ = 0;
   bool orphans_ = false;
@@ -375,7 +379,26 @@ bool LaunchRun::ended() {
 void LaunchRun::sample() {
   sup_.sample_memory();
   if (samples_++ % 4 == 0) observe_shm();  // every 2 s: a segment lives as its participant
+  read_live();
   if (o_.on_processes) o_.on_processes(process_rows());
+}
+
+// The processes' live records: their rates for the table, the depots' pheromone waypoints for
+// the view and its replay (the world never sees them).
+void LaunchRun::read_live() {
+  std::vector<bool> depot_running;
+  for (const auto& c : plan_.children) {
+    if (c.args.live.empty()) continue;
+    if (auto r = dds::read_live(c.args.live)) live_.observe(c.name, *r);
+    const Process* p = sup_.find(c.name);
+    if (c.args.role == dds::Role::kDepot) depot_running.push_back(p != nullptr && p->running);
+  }
+  if (depot_running.empty()) return;
+  const std::uint32_t tick = clock_.latest().tick;
+  const std::string line = live_.pheromone_line(depot_running, tick, plan_.tick_rate_hz);
+  if (line.empty()) return;
+  if (o_.on_frame) o_.on_frame(line);
+  if (!plan_.find("world")->args.frames.empty()) view_notes_.push_back({tick, line});
 }
 
 // The live view's timeline: each fault as the launcher applies it (the world never sees them).
@@ -390,6 +413,7 @@ void LaunchRun::show_faults() {
 nlohmann::json LaunchRun::process_rows() {
   nlohmann::json rows = nlohmann::json::array();
   const double now = seconds_since(t0_);
+  const std::int64_t now_ms = monotonic_ms();
   for (const auto& p : sup_.processes()) {
     const ProcStat st = p.running ? proc_stat(p.pid) : ProcStat{};
     double& last = cpu_seen_[p.spec.name];
@@ -403,7 +427,13 @@ nlohmann::json LaunchRun::process_rows() {
                     {"state", std::string(1, st.state)},
                     {"rss_mib", st.rss_mib},
                     {"cpu_percent", 100 * std::max(0.0, cpu)},
+                    {"sent_per_s", nullptr},
+                    {"received_per_s", nullptr},
                     {"restarts", p.restarts}});
+    if (auto r = p.running ? live_.rates(p.spec.name, now_ms) : std::nullopt) {
+      rows.back()["sent_per_s"] = std::round(r->sent);
+      rows.back()["received_per_s"] = std::round(r->received);
+    }
   }
   last_rows_s_ = now;
   return rows;
@@ -499,7 +529,8 @@ nlohmann::json LaunchRun::result() {
                 driver_.pending(),
                 world_death_,
                 clock_.latest().tick,
-                o_.history_path};
+                o_.history_path,
+                view_notes_};
       for (const auto& p : sup_.processes())
         if (p.spec.name != "world") h.bodies.push_back(p.spec.name);
       result = harvest(h);

@@ -135,6 +135,9 @@ ChildPlan child(const LaunchPlan& p, const LaunchOptions& o, dds::Role role,
   a.repair_ms = p.repair_ms;
   a.ready_timeout_s = role == dds::Role::kWorld ? o.ready_timeout_s : o.ready_timeout_s + 30;
   if (role != dds::Role::kWorld) a.counters = p.run_dir + "/" + name + ".counters.json";
+  // The live view's records, kept for its replay too.
+  if (role != dds::Role::kRogue && (o.on_frame || o.keep))
+    a.live = p.run_dir + "/" + name + ".live.json";
   a.log_level = o.log_level;
   a.log_file = p.run_dir + "/" + name + ".log";
   if (o.secure) a.security_dir = p.run_dir + "/security/" + name;

@@ -25,7 +25,7 @@ RunResult run_in_view(const Scenario& s, RunOptions options, ViewServer& view, d
                              std::chrono::system_clock::now().time_since_epoch())
                              .count();
     const auto p = pheromones();
-    view.publish(frames.frame(w, whole, wall_ms, nullptr, &p));
+    view.publish(frames.frame(w, whole, wall_ms, {.pheromones = &p}));
     whole = false;
   };
   RunResult r = run_in_process(s, options);

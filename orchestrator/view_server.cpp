@@ -44,6 +44,10 @@ void FrameState::apply(const std::string& line) {
     if (events_.size() < kTimelineEvents) events_.push_back(j["note"].get<std::string>());
     return;
   }
+  if (j.contains("depot_pheromones")) {  // the launcher's: what the depots hold now
+    depot_pheromones_ = std::move(j["depot_pheromones"]);
+    return;
+  }
   if (!j.contains("t")) return;
   if (j.value("full", false)) on_ground_.clear();
   for (const auto& id : j["gone"]) on_ground_.erase(id.get<std::uint32_t>());
@@ -67,6 +71,8 @@ std::string FrameState::whole_frame() const {
   j["new"] = nlohmann::json::array();
   for (const auto& [id, p] : on_ground_) j["new"].push_back({id, p.first, p.second});
   j["events"] = events_;
+  if (!depot_pheromones_.is_null() && !j.contains("pheromones"))
+    j["pheromones"] = depot_pheromones_;
   // Collected in each minute so far: the page's plot, for a browser that missed the frames.
   nlohmann::json per_minute = nlohmann::json::array();
   for (std::size_t m = 0; m < collected_by_minute_.size(); ++m)

@@ -24,7 +24,8 @@ namespace swarm::orchestrator {
 // What a browser that joins late needs: the scene, and one whole frame made of the frames so far.
 class FrameState {
  public:
-  void apply(const std::string& line);  // a scene or frame line; anything else is ignored
+  // A scene or frame line, or a note of the launcher's (docs/view.md); anything else is ignored.
+  void apply(const std::string& line);
   const std::string& scene() const { return scene_; }
   std::string whole_frame() const;  // "" before the first frame
   std::uint32_t tick() const;
@@ -35,6 +36,7 @@ class FrameState {
   std::map<std::uint32_t, std::pair<double, double>> on_ground_;  // resource id: position
   std::vector<std::string> events_;                               // the timeline so far
   std::vector<std::uint32_t> collected_by_minute_;  // collected by the end of each minute
+  nlohmann::json depot_pheromones_;  // a launch's: the depots' newest waypoints (null: none)
 };
 
 struct ViewOptions {

@@ -39,6 +39,15 @@ TEST(LapseJudge, SilenceForAFurtherLeaseIsDeath) {
   EXPECT_TRUE(judge.judge(heard, t0 + 1300ms).empty());  // body 0 was heard from in time
   EXPECT_EQ(judge.survived(), 1u);
   EXPECT_FALSE(judge.any_suspect());
+  EXPECT_EQ(judge.take_cleared(), std::vector<std::size_t>{0});  // the timeline's lapse survived
+  EXPECT_TRUE(judge.take_cleared().empty());                     // once
+}
+
+TEST(LapseJudge, ALapseIsNewOnlyForABodyNotYetSuspect) {
+  LapseJudge judge(1s);
+  const Clock::time_point t0{};
+  EXPECT_TRUE(judge.lapsed(4, 1, t0));
+  EXPECT_FALSE(judge.lapsed(4, 1, t0 + 100ms));  // the timeline shows one lapse, not two
 }
 
 TEST(LapseJudge, TokenCountedBeforeTheLapseDoesNotClearIt) {

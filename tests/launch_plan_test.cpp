@@ -16,6 +16,7 @@
 #include "core/faults.hpp"
 #include "orchestrator/compose.hpp"
 #include "orchestrator/harvest.hpp"
+#include "orchestrator/live_records.hpp"
 #include "orchestrator/supervisor.hpp"
 
 namespace swarm::orchestrator {
@@ -316,9 +317,9 @@ TEST(Compose, SecureMountsEachContainersOwnFilesOnly) {
 namespace swarm::orchestrator {
 namespace {
 
-// A launch's faults go into the world's frames.jsonl as notes, each before the first frame of its
-// tick or later, so that a replay shows them; without the file there is nothing to do.
-TEST(Harvest, FaultNotesGoBeforeTheFirstFrameOfTheirTick) {
+// A launch's faults and pheromone lines go into the world's frames.jsonl, each before the first
+// frame of its tick or later, so that a replay shows them; without the file there is nothing to do.
+TEST(Harvest, ViewNotesGoBeforeTheFirstFrameOfTheirTickInTickOrder) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("swarm-notes-test-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -332,17 +333,55 @@ TEST(Harvest, FaultNotesGoBeforeTheFirstFrameOfTheirTick) {
   late = early;
   late.target = "robot-1";
   late.tick = 90;  // after the last frame: at the end
-  add_fault_notes(path, {early, late}, 32);
+  const ViewNote waypoints{3, R"({"depot_pheromones":[[]],"t":3,"s":0.094})"};
+  add_view_notes(path, {{late.tick, fault_note(late, 32)}, waypoints, {2, fault_note(early, 32)}});
   std::vector<std::string> lines;
   std::ifstream in(path);
   for (std::string l; std::getline(in, l);) lines.push_back(l);
-  ASSERT_EQ(lines.size(), 6u);
+  ASSERT_EQ(lines.size(), 7u);
   EXPECT_NE(lines[2].find("\"note\":\"2 fault kill depot-0"), std::string::npos) << lines[2];
-  EXPECT_EQ(lines[3], "{\"s\":0.1,\"t\":3}");
-  EXPECT_NE(lines[5].find("90 fault kill robot-1"), std::string::npos) << lines[5];
+  EXPECT_EQ(lines[3], waypoints.line);  // in tick order, whatever order they were given in
+  EXPECT_EQ(lines[4], "{\"s\":0.1,\"t\":3}");
+  EXPECT_NE(lines[6].find("90 fault kill robot-1"), std::string::npos) << lines[6];
   std::filesystem::remove_all(dir);
-  add_fault_notes(path, {early}, 32);  // no file: nothing written
+  add_view_notes(path, {{2, fault_note(early, 32)}});  // no file: nothing written
   EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+// The launcher's reading of live records: messages a second between two records, nothing for a
+// process that stopped writing, a restart's new counts taken afresh; the depots' waypoints once
+// per change, none for a dead depot.
+TEST(LiveRecords, RatesBetweenRecordsAndTheDepotsWaypointsOncePerChange) {
+  LiveRecords live;
+  dds::LiveRecord r;
+  r.process = "depot-0";
+  r.monotonic_ms = 10'000;
+  r.published.pheromone = 100;
+  r.received.sense = 40;
+  live.observe("depot-0", r);
+  EXPECT_FALSE(live.rates("depot-0", 10'000).has_value());  // one record: no rate yet
+  r.monotonic_ms = 10'500;
+  r.published.pheromone = 150;
+  r.received.sense = 56;
+  r.pheromones = {{{1.0, 2.0}, 0.5, 3}};
+  live.observe("depot-0", r);
+  live.observe("depot-0", r);  // read again before it changed: no new record
+  auto rates = live.rates("depot-0", 10'600);
+  ASSERT_TRUE(rates.has_value());
+  EXPECT_DOUBLE_EQ(rates->sent, 100);
+  EXPECT_DOUBLE_EQ(rates->received, 32);
+  EXPECT_DOUBLE_EQ(live.rates("depot-0", 13'000)->sent, 0);  // stopped writing: sends nothing
+  r.monotonic_ms = 11'000;
+  r.published.pheromone = 3;  // restarted
+  live.observe("depot-0", r);
+  EXPECT_DOUBLE_EQ(live.rates("depot-0", 11'000)->sent, 0);
+  const nlohmann::json line = nlohmann::json::parse(live.pheromone_line({true, true}, 64, 32));
+  EXPECT_EQ(line["depot_pheromones"], nlohmann::json::parse("[[[1.0,2.0,0.5]],[]]"));
+  EXPECT_EQ(line["t"], 64);
+  EXPECT_DOUBLE_EQ(line["s"].get<double>(), 2.0);
+  EXPECT_EQ(live.pheromone_line({true, true}, 68, 32), "");  // nothing changed
+  EXPECT_EQ(nlohmann::json::parse(live.pheromone_line({false, true}, 72, 32))["depot_pheromones"],
+            nlohmann::json::parse("[[],[]]"));  // depot-0 dead: its waypoints are gone with it
 }
 
 }  // namespace

@@ -1,10 +1,13 @@
 // The launcher/process contract: ProcessArgs written by the launcher read back the same by each
-// process main, and the records processes hand back (the world's clock, the bodies' counters).
+// process main, and the records processes hand back (the world's clock, the bodies' counters,
+// the live records).
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 
 #include "transport/dds/process_args.hpp"
 #include "transport/dds/process_records.hpp"
@@ -36,6 +39,7 @@ ProcessArgs unusual(Role r) {
   a.mode = dds::Mode::kRealtime;
   a.repair_ms = 20;
   a.ready_timeout_s = 150;
+  a.live = "/tmp/run/x.live.json";
   if (r == Role::kWorld) {
     a.result = "/tmp/run/result.json";
     a.events = "/tmp/run/events.log";
@@ -189,6 +193,34 @@ TEST(BodyCounters, ReadBackAndMalformedOnesSayWhatIsWrong) {
     EXPECT_NE(std::string(e.what()).find("invalid"), std::string::npos) << e.what();
   }
   EXPECT_THROW(dds::body_counters("robot-1: rejected forged=1"), std::runtime_error);
+}
+
+// A live record reads back; the file is replaced whole, at most once a period; a missing or
+// garbled file is no record.
+TEST(LiveRecord, ReadsBackReplacedWholeAtMostOnceAPeriod) {
+  const std::string path = testing::TempDir() + "swarm-live-" + std::to_string(getpid()) + ".json";
+  dds::LiveRecord r;
+  r.process = "depot-1";
+  r.tick = 640;
+  r.received = {8, 0, 9, 10, 0, 0};
+  r.published = {0, 11, 12, 13, 14, 15};
+  r.pheromones = {{{1.5, -2.25}, 0.75, 4}, {{0, 3}, 0.125, 1}};
+  dds::LiveWriter writer(path, std::chrono::hours(1));
+  EXPECT_TRUE(writer.due());
+  ASSERT_TRUE(writer.write(r));
+  EXPECT_FALSE(writer.due());  // within its period
+  const auto back = dds::read_live(path);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_GT(back->monotonic_ms, 0);  // stamped as written
+  r.monotonic_ms = back->monotonic_ms;
+  EXPECT_EQ(*back, r);
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));  // renamed into place
+  std::ofstream(path) << "{\"process\": \"depot-1\", \"tick\":";
+  EXPECT_FALSE(dds::read_live(path).has_value());
+  EXPECT_THROW(dds::live_record("{\"process\": \"depot-1\"}"), std::runtime_error);
+  std::filesystem::remove(path);
+  EXPECT_FALSE(dds::read_live(path).has_value());
+  EXPECT_FALSE(dds::LiveWriter("").due());  // no file: never due
 }
 
 // The scenario's security block becomes the governance; a topic not the swarm's is refused.

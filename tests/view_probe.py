@@ -3,10 +3,14 @@
 data-* attributes) over the DevTools protocol on a pipe (--remote-debugging-pipe: no port, no
 library beyond Python's own).
 
-usage: view_probe.py URL OUT_DIR --robots N [--dead-depot J] [--running] [--timeout S]
-Waits until the page shows N robots (and, with --dead-depot, shows depot J dead), writes
-OUT_DIR/view.png and OUT_DIR/page.json, prints the page's state as JSON; exit 0 when every
-condition held, 1 when one did not in time, 77 when Chromium cannot start."""
+usage: view_probe.py URL OUT_DIR --robots N [--dead-depot J] [--running] [--pheromones]
+                    [--busy N] [--lapses N] [--timeout S]
+Waits until the page shows N robots (and, with --dead-depot, shows depot J dead), and has shown
+frames while the run was not over (--running), pheromone waypoints (--pheromones), N processes
+sending and receiving (--busy), N lapses survived on its timeline (--lapses); writes
+OUT_DIR/view.png and OUT_DIR/page.json, prints the page's state as JSON with the most it saw
+("seen"); exit 0 when every condition held, 1 when one did not in time, 77 when Chromium cannot
+start."""
 import argparse
 import base64
 import fcntl
@@ -110,7 +114,10 @@ def main():
     ap.add_argument("--robots", type=int, required=True)
     ap.add_argument("--dead-depot", type=int)
     ap.add_argument("--timeout", type=float, default=60)
-    ap.add_argument("--running", action="store_true", help="and the run is not over yet")
+    ap.add_argument("--running", action="store_true", help="frames seen before the run was over")
+    ap.add_argument("--pheromones", action="store_true", help="pheromone waypoints seen")
+    ap.add_argument("--busy", type=int, default=0, help="processes seen sending and receiving")
+    ap.add_argument("--lapses", type=int, default=0, help="lapses survived on the timeline")
     a = ap.parse_args()
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(1))  # timeout(1): close Chromium first
     profile = tempfile.mkdtemp(prefix="swarm-view-chromium-")
@@ -122,6 +129,7 @@ def main():
         sys.exit(77)
     ok = False
     state = {}
+    seen = {"running": False, "pheromones": 0, "busy": 0, "lapses": 0}
     try:
         if not wait_for_server(a.url, a.timeout):
             raise RuntimeError("nothing listens at " + a.url)
@@ -134,8 +142,14 @@ def main():
             state = json.loads(r["result"].get("value") or "{}")
             shows_robots = int(state.get("robots", 0)) == a.robots and int(state.get("frames", 0)) > 0
             dead = a.dead_depot is None or str(a.dead_depot) in state.get("deadDepots", "").split(",")
-            running = not a.running or state.get("finished") == "false"
-            if shows_robots and dead and running:
+            if shows_robots and state.get("finished") == "false":
+                seen["running"] = True
+            for key in ("pheromones", "busy", "lapses"):
+                seen[key] = max(seen[key], int(state.get(key, 0)))
+            running = not a.running or seen["running"]
+            more = (seen["pheromones"] > 0 or not a.pheromones) and seen["busy"] >= a.busy and \
+                seen["lapses"] >= a.lapses
+            if shows_robots and dead and running and more:
                 ok = True
                 break
             time.sleep(0.2)
@@ -147,6 +161,7 @@ def main():
     finally:
         b.close()
         shutil.rmtree(profile, ignore_errors=True)
+    state["seen"] = seen
     with open(os.path.join(a.out, "page.json"), "w") as f:
         json.dump(state, f, indent=1)
     print(json.dumps(state))

@@ -149,6 +149,31 @@ TEST(FrameState, ABrowserJoiningLateGetsTheWholeGroundAndTimeline) {
   EXPECT_EQ(json::parse(st.whole_frame())["per_minute"], json::parse("[0,9,5]"));  // minutes 1-3
 }
 
+// A launch's depot waypoints come as the launcher's lines between frames: a late browser gets
+// the newest with its whole frame.
+TEST(FrameState, ALaunchsDepotWaypointsGoWithTheWholeFrame) {
+  orchestrator::FrameState st;
+  st.apply(R"({"scene":{"robots":1}})");
+  st.apply(R"({"depot_pheromones":[[[1.5,2,0.5]],[]],"t":2,"s":0.1})");
+  st.apply(R"({"depot_pheromones":[[[1.5,2,0.25]],[[3,3,1]]],"t":4,"s":0.1})");
+  st.apply(frame_line({{"t", 5}}));
+  EXPECT_EQ(json::parse(st.whole_frame())["pheromones"], json::parse("[[[1.5,2,0.25]],[[3,3,1]]]"));
+}
+
+// The world server's own timeline lines (lapses) go into the frames once each, after the World's.
+TEST(Frames, TheServersTimelineLinesComeOnceEach) {
+  const Scenario s = small_run();
+  world::World w(s, make_layout(s));
+  world::FrameBuilder frames;
+  std::vector<std::string> timeline{"0 lapse robot-3"};
+  const json first = json::parse(frames.frame(w, false, 0, {.timeline = &timeline}));
+  EXPECT_EQ(first["events"].back(), "0 lapse robot-3");
+  timeline.push_back("0 lapse_survived robot-3");
+  const json second = json::parse(frames.frame(w, false, 0, {.timeline = &timeline}));
+  EXPECT_EQ(second["events"], json::parse(R"(["0 lapse_survived robot-3"])"));
+  EXPECT_FALSE(json::parse(frames.frame(w, false, 0)).contains("late"));
+}
+
 TEST(ViewServer, ServesThePageTheStatusAndTheFramesAsEvents) {
   orchestrator::ViewOptions o;
   o.port = 0;

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The live view in a real browser (headless Chromium, tests/view_probe.py): a real-time launch
-# with a depot killed shows every robot and shows the depot dead within 2 s of the world
-# declaring it; its kept folder replays with `swarm view`; a lock-step launch watched by the
-# browser has the same event log as the in-process run; `swarm run --view` shows the in-process
-# run. Screenshots go to OUT. Exit 77 where Chromium cannot start.
+# with a depot killed shows every robot, shows the depot dead within 2 s of the world declaring
+# it, every process's messages a second, and a robot's lapse survived (stopped for between one
+# and two leases); its kept folder replays with `swarm view`; a lock-step launch watched by the
+# browser has the same event log as the in-process run and shows the depots' pheromone
+# waypoints; `swarm run --view` shows the in-process run. Screenshots go to OUT. Exit 77 where
+# Chromium cannot start.
 # usage: view_test.sh SWARM SRC OUT [DOMAIN]
 set -u
 SWARM="$1"; SRC="$2"; OUT="$3"; DOMAIN="${4:-16}"
@@ -17,19 +19,24 @@ pids=()
 cleanup() { for p in "${pids[@]}"; do kill "$p" 2> /dev/null; done; }
 trap cleanup EXIT
 
-# 1. Real time, depot-0 killed at 8 s: all 8 robots shown, depot-0 shown dead within 2 s.
+# 1. Real time, depot-0 killed at 8 s: all 8 robots shown, depot-0 shown dead within 2 s; all 11
+# processes seen sending and receiving; robot-3 stopped for 1.5 s (the lease is 1 s): its lapse
+# survived on the timeline.
 port=$(free_port)
 timeout 150 "$SWARM" launch "$SCEN" --mode realtime --duration 20 --domain "$DOMAIN" --keep \
-  --view "$port" --view-linger 2 --fault kill:depot-0@8 --json > "$OUT/realtime.json" 2> "$OUT/realtime.err" &
+  --view "$port" --view-linger 2 --fault kill:depot-0@8 --fault stop:robot-3@4 --fault cont:robot-3@5.5 \
+  --json > "$OUT/realtime.json" 2> "$OUT/realtime.err" &
 launch=$!; pids+=($launch)
 sleep 1
 mkdir -p "$OUT/realtime"
-state=$(timeout 120 python3 "$PROBE" "http://127.0.0.1:$port/" "$OUT/realtime" --robots 8 --dead-depot 0 --timeout 90)
+state=$(timeout 120 python3 "$PROBE" "http://127.0.0.1:$port/" "$OUT/realtime" --robots 8 --dead-depot 0 \
+  --busy 11 --lapses 1 --timeout 90)
 rc=$?
 [ $rc -eq 77 ] && { echo "SKIP: chromium cannot start"; exit 77; }
 lag=$(echo "$state" | python3 -c 'import json,sys; print(json.loads(json.load(sys.stdin)["deadShownMs"]).get("0", -1))' 2> /dev/null)
 if [ $rc -eq 0 ] && [ -n "$lag" ] && [ "$lag" -ge 0 ] && [ "$lag" -le 2000 ]; then
-  echo "ok   real time: 8 robots shown, depot-0 shown dead $lag ms after the world's frame said so"
+  echo "ok   real time: 8 robots shown, depot-0 shown dead $lag ms after the world's frame said so," \
+    "11 processes sending and receiving, robot-3's lapse survived"
 else
   echo "FAIL real time: rc=$rc state=$state"; fail=1
 fi
@@ -44,9 +51,10 @@ if [ -n "$folder" ] && [ -f "$folder/frames.jsonl" ]; then
   viewer=$!; pids+=($viewer)
   sleep 0.5
   mkdir -p "$OUT/replay"
-  if state=$(timeout 60 python3 "$PROBE" "http://127.0.0.1:$port/" "$OUT/replay" --robots 8 --dead-depot 0 --timeout 40) &&
-     echo "$state" | grep -q '"mode": "replay"' && echo "$state" | grep -q '"faults": "1"'; then
-    echo "ok   replay of $folder: 8 robots, depot-0 dead, its kill on the timeline"
+  if state=$(timeout 60 python3 "$PROBE" "http://127.0.0.1:$port/" "$OUT/replay" --robots 8 --dead-depot 0 \
+               --lapses 1 --timeout 40) &&
+     echo "$state" | grep -q '"mode": "replay"' && echo "$state" | grep -q '"faults": "3"'; then
+    echo "ok   replay of $folder: 8 robots, depot-0 dead, the 3 faults and the lapse on the timeline"
   else
     echo "FAIL replay: $state"; fail=1
   fi
@@ -57,23 +65,29 @@ fi
 [ -n "$folder" ] && rm -rf "$folder"
 
 # 3. Lock-step with a browser watching: the same event log as without a view, which for
-# lock-step is the in-process engine's (launch_lockstep_equals_run).
-plain=$("$SWARM" run "$SCEN" --duration 200 --json --quiet |
+# lock-step is the in-process engine's (launch_lockstep_equals_run). Its robots lay pheromone
+# waypoints readily (in process the first is at 15 s), which the page shows from the depots'
+# records.
+LAYING="$OUT/ch5-small-laying.yaml"
+sed 's/rate_of_laying_pheromone: .*/rate_of_laying_pheromone: 2.0/' "$SCEN" > "$LAYING"
+plain=$("$SWARM" run "$LAYING" --duration 200 --json --quiet |
         python3 -c 'import json,sys; print(json.load(sys.stdin)["event_log_sha256"])')
 port=$(free_port)
 # The browser first, so that it watches from the start (200 s simulated: a few seconds).
 mkdir -p "$OUT/lockstep"
-timeout 60 python3 "$PROBE" "http://127.0.0.1:$port/" "$OUT/lockstep" --robots 8 --running --timeout 40 > /dev/null &
+timeout 60 python3 "$PROBE" "http://127.0.0.1:$port/" "$OUT/lockstep" --robots 8 --running --pheromones \
+  --busy 11 --timeout 40 > "$OUT/lockstep.page" &
 probe=$!; pids+=($probe)
 sleep 2
-timeout 200 "$SWARM" launch "$SCEN" --mode lockstep --duration 200 --domain "$DOMAIN" --view "$port" \
+timeout 200 "$SWARM" launch "$LAYING" --mode lockstep --duration 200 --domain "$DOMAIN" --view "$port" \
   --view-linger 3 --json > "$OUT/lockstep.json" 2> "$OUT/lockstep.err"
 wait $probe; prc=$?
 viewed=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["event_log_sha256"])' "$OUT/lockstep.json" 2> /dev/null)
 if [ $prc -eq 0 ] && [ -n "$plain" ] && [ "$plain" = "$viewed" ]; then
-  echo "ok   lock-step watched by a browser: event log $viewed, as without a view"
+  echo "ok   lock-step watched by a browser: event log $viewed, as without a view; pheromone" \
+    "waypoints and 11 processes sending and receiving shown"
 else
-  echo "FAIL lock-step with a view: probe rc=$prc, sha256 $viewed against $plain"; fail=1
+  echo "FAIL lock-step with a view: probe rc=$prc ($(cat "$OUT/lockstep.page")), sha256 $viewed against $plain"; fail=1
 fi
 
 # 4. In process: swarm run --view, depot-0 killed at 10 s simulated.

@@ -99,9 +99,23 @@ bool timeline_event(const std::string& line) {
   return false;
 }
 
+namespace {
+
+nlohmann::json pheromones_json(const std::vector<std::vector<Waypoint>>& depots) {
+  nlohmann::json out = nlohmann::json::array();  // per depot: [x, y, strength]
+  for (const auto& depot : depots) {
+    nlohmann::json d = nlohmann::json::array();
+    for (const Waypoint& p : depot)
+      d.push_back({mm(p.position.x()), mm(p.position.y()), std::round(p.strength * 1000) / 1000});
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string FrameBuilder::frame(const World& w, bool full, std::int64_t wall_ms,
-                                const std::vector<std::uint64_t>* late,
-                                const std::vector<std::vector<Waypoint>>* pheromones) {
+                                const FrameExtras& extras) {
   full = full || !started_;
   started_ = true;
   nlohmann::json j;
@@ -112,16 +126,8 @@ std::string FrameBuilder::frame(const World& w, bool full, std::int64_t wall_ms,
   j["robots"] = robots(w);
   j["depots"] = depots(w);
   j["collected"] = w.metrics().resources_collected;
-  if (late != nullptr) j["late"] = *late;
-  if (pheromones != nullptr) {  // per depot: [x, y, strength]
-    j["pheromones"] = nlohmann::json::array();
-    for (const auto& depot : *pheromones) {
-      nlohmann::json d = nlohmann::json::array();
-      for (const Waypoint& p : depot)
-        d.push_back({mm(p.position.x()), mm(p.position.y()), std::round(p.strength * 1000) / 1000});
-      j["pheromones"].push_back(std::move(d));
-    }
-  }
+  if (extras.late != nullptr) j["late"] = *extras.late;
+  if (extras.pheromones != nullptr) j["pheromones"] = pheromones_json(*extras.pheromones);
   const ResourceField& f = w.resources();
   on_ground_.resize(f.size(), 0);
   j["gone"] = nlohmann::json::array();
@@ -138,6 +144,9 @@ std::string FrameBuilder::frame(const World& w, bool full, std::int64_t wall_ms,
   const auto& lines = w.events().lines();
   for (; events_seen_ < lines.size(); ++events_seen_)
     if (timeline_event(lines[events_seen_])) j["events"].push_back(lines[events_seen_]);
+  if (extras.timeline != nullptr)
+    for (; server_seen_ < extras.timeline->size(); ++server_seen_)
+      j["events"].push_back((*extras.timeline)[server_seen_]);
   return j.dump() + "\n";
 }
 

@@ -19,21 +19,27 @@ std::string scene_line(const World& w);
 // The replay's frames, every this many ticks: 10 a simulated second, fewer for large swarms.
 std::uint32_t frame_period(const World& w);
 
+// What a frame carries beyond the World, where its builder has it (nullptr: not there).
+struct FrameExtras {
+  const std::vector<std::uint64_t>* late = nullptr;  // real time: late commands, World::bodies()
+  // Each depot's live pheromone waypoints: in process only, as the world never sees them.
+  const std::vector<std::vector<Waypoint>>* pheromones = nullptr;
+  // The world server's timeline lines (ServerCounters::timeline: lapses), oldest first.
+  const std::vector<std::string>* timeline = nullptr;
+};
+
 class FrameBuilder {
  public:
   // The frame at w's current tick, as a line. Resources are the changes since this builder's last
   // frame, or all of them when `full` (the first frame always is). wall_ms: when it was taken
-  // (0 in files, which must not depend on the machine).
-  // late: real time, each body's late commands so far (World::bodies()' order), or nullptr.
-  // pheromones: each depot's live pheromone waypoints (in process only: the world never sees
-  // them), or nullptr.
+  // (0 in files, which must not depend on the machine). Events: the timeline's since the last
+  // frame, the World's and then the server's.
   std::string frame(const World& w, bool full, std::int64_t wall_ms,
-                    const std::vector<std::uint64_t>* late = nullptr,
-                    const std::vector<std::vector<Waypoint>>* pheromones = nullptr);
+                    const FrameExtras& extras = {});
 
  private:
   std::vector<std::uint8_t> on_ground_;  // by resource id, as of the last frame
-  std::size_t events_seen_ = 0;
+  std::size_t events_seen_ = 0, server_seen_ = 0;
   bool started_ = false;
 };
 

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <utility>
 #include <vector>
 
 namespace swarm::world {
@@ -19,9 +20,10 @@ class LapseJudge {
 
   explicit LapseJudge(Clock::duration lease) : lease_(lease) {}
 
-  // Body `i` lapsed at `now`, with `tokens` tokens heard from it so far.
-  void lapsed(std::size_t i, std::uint64_t tokens, Clock::time_point now) {
-    suspects_.emplace(i, Suspect{now, tokens});  // a second lapse keeps the first's time
+  // Body `i` lapsed at `now`, with `tokens` tokens heard from it so far. True: it was not a
+  // suspect before (a second lapse keeps the first's time).
+  bool lapsed(std::size_t i, std::uint64_t tokens, Clock::time_point now) {
+    return suspects_.emplace(i, Suspect{now, tokens}).second;
   }
 
   // Judges the suspects: `tokens(i)` is the count heard so far. Returns the bodies now dead;
@@ -32,6 +34,7 @@ class LapseJudge {
     for (auto it = suspects_.begin(); it != suspects_.end();) {
       if (tokens(it->first) > it->second.tokens) {
         ++survived_;
+        cleared_.push_back(it->first);
         it = suspects_.erase(it);
       } else if (now - it->second.since > lease_) {
         dead.push_back(it->first);
@@ -47,6 +50,8 @@ class LapseJudge {
   void forget(std::size_t i) { suspects_.erase(i); }
 
   std::uint64_t survived() const { return survived_; }
+  // The bodies judge() cleared since the last call, in the order it cleared them.
+  std::vector<std::size_t> take_cleared() { return std::exchange(cleared_, {}); }
   bool any_suspect() const { return !suspects_.empty(); }
 
  private:
@@ -57,6 +62,7 @@ class LapseJudge {
   Clock::duration lease_;
   std::map<std::size_t, Suspect> suspects_;  // by body index: judged in a fixed order
   std::uint64_t survived_ = 0;
+  std::vector<std::size_t> cleared_;
 };
 
 }  // namespace swarm::world

@@ -47,19 +47,21 @@ bool run_fifo(int priority) {
 
 // The views' frames (world/frame.hpp): the replay's every frame period to --frames, the live
 // view's down the launcher's pipe at most every 40 ms of wall clock (a dropped one makes the
-// next one whole).
+// next one whole); and the world's live record (--live).
 class Frames {
  public:
   Frames(const dds::ProcessArgs& args, std::shared_ptr<dds::RecordPipe> pipe)
       : live_(args.live_frames ? std::move(pipe) : nullptr),
-        realtime_(args.mode == dds::Mode::kRealtime) {
+        realtime_(args.mode == dds::Mode::kRealtime),
+        record_(args.live) {
     if (!args.frames.empty()) file_.open(args.frames);
   }
   void take(const world::World& w, const world::ServerCounters& counters) {
     if (w.tick() == 0) scene(w);
     if (file_.is_open() && w.tick() % world::frame_period(w) == 0)
-      file_ << replay_.frame(w, false, 0);
+      file_ << replay_.frame(w, false, 0, {.timeline = &counters.timeline});
     if (live_) live(w, counters);
+    if (record_.due()) record(w, counters);
   }
 
  private:
@@ -68,8 +70,19 @@ class Frames {
     const auto wall_ms = std::chrono::duration_cast<std::chrono::milliseconds>(
                              std::chrono::system_clock::now().time_since_epoch())
                              .count();
-    const auto* late = realtime_ ? &counters.late_by_body : nullptr;
-    whole_ = !live_->send(live_builder_.frame(w, whole_, wall_ms, late), true);
+    const world::FrameExtras extras{.late = realtime_ ? &counters.late_by_body : nullptr,
+                                    .timeline = &counters.timeline};
+    whole_ = !live_->send(live_builder_.frame(w, whole_, wall_ms, extras), true);
+  }
+
+  // The world's traffic, as its loop counted it: Senses out, the Commands it took in.
+  void record(const world::World& w, const world::ServerCounters& counters) {
+    dds::LiveRecord r;
+    r.process = "world";
+    r.tick = w.tick();
+    r.published.sense = counters.senses;
+    r.received.command = counters.commands;
+    if (!record_.write(r)) spdlog::warn("cannot write {}", record_.path());
   }
 
   void scene(const world::World& w) {
@@ -79,6 +92,7 @@ class Frames {
   }
   std::shared_ptr<dds::RecordPipe> live_;
   bool realtime_;
+  dds::LiveWriter record_;
   std::ofstream file_;
   world::FrameBuilder replay_, live_builder_;
   world::LivePace pace_;
@@ -99,7 +113,7 @@ world::ServerOptions server_options(const dds::ProcessArgs& args) {
     o.clock = [pipe](std::uint32_t t, const std::vector<std::uint32_t>& c) {
       pipe->send(dds::to_line(dds::ClockRecord{t, c}), false);
     };
-  if (args.live_frames || !args.frames.empty())
+  if (args.live_frames || !args.frames.empty() || !args.live.empty())
     o.frame = [frames = std::make_shared<Frames>(args, pipe)](
                   const world::World& w, const world::ServerCounters& c) { frames->take(w, c); };
   return o;

@@ -140,6 +140,7 @@ void WorldServer::publish_senses(std::uint32_t t) {
         continue;  // real time: the dead may come back
       world_.sense(i, sense_);
       link_.publish(sense_);
+      ++counters_.senses;
     }
   }
   counters_.publish.add(ms_since(publish_start));
@@ -202,11 +203,17 @@ void WorldServer::judge_lapses() {
   const auto now = SteadyClock::now();
   for (BodyKey k : lost_) {
     const std::size_t i = index_of(k);
-    if (world_.alive(i)) lapses_.lapsed(i, link_.tokens(k), now);
+    if (world_.alive(i) && lapses_.lapsed(i, link_.tokens(k), now)) note_lapse(i, "lapse");
   }
   lost_.clear();
   for (std::size_t i : lapses_.judge([&](std::size_t j) { return link_.tokens(keys_[j]); }, now))
     mark_dead(i, "lost liveliness");
+  for (std::size_t i : lapses_.take_cleared()) note_lapse(i, "lapse_survived");
+}
+
+void WorldServer::note_lapse(std::size_t i, const char* kind) {
+  counters_.timeline.push_back(std::to_string(world_.tick()) + " " + kind + " " +
+                               body_name(keys_[i]));
 }
 
 bool WorldServer::complete(std::uint32_t t) {

@@ -37,9 +37,13 @@ struct ServerOptions {
 // What the loop counted, for the run's result.
 struct ServerCounters {
   std::uint64_t overruns = 0, late_robot = 0, late_depot = 0, commands = 0, pauses = 0;
+  std::uint64_t senses = 0;                      // Senses published
   DurationHistogram start_delay, publish, step;  // ms: real-time wake-up, Senses out, physics
   std::vector<std::string> dead;                 // "robot-3: sent no command", in order
   std::vector<std::uint64_t> late_by_body;       // real time: late commands, as World::bodies()
+  // What the loop saw that the World's event log does not hold, as timeline lines for the views:
+  // "TICK lapse robot-3" (its lease lapsed: suspect), "TICK lapse_survived robot-3" (heard again).
+  std::vector<std::string> timeline;
 };
 
 // {"p50", "p99", "max"} of `h`, in ms rounded to 0.01: the result's timing fields.
@@ -81,6 +85,7 @@ class WorldServer {
   void gather_commands(std::uint32_t t);
   void take_lapses();
   void judge_lapses();
+  void note_lapse(std::size_t i, const char* kind);
   bool complete(std::uint32_t t);
   void mark_dead(std::size_t i, const char* why);
   void rejoin(std::size_t i);

@@ -47,9 +47,11 @@ struct BodyTicks {
   std::uint64_t acted = 0, skipped = 0;
 };
 
+// `live(tick)`, if set, runs after the steps on the same thread (it may read the logic), with
+// the newest tick acted on.
 template <class Logic>
 NodeExit run_body(DdsBodyLink& link, Logic& logic, Mode mode, std::chrono::seconds ready_timeout,
-                  BodyTicks& ticks) {
+                  BodyTicks& ticks, std::function<void(std::uint32_t tick)> live = {}) {
   struct State {
     Inbox inbox;
     Outbox outbox;
@@ -59,7 +61,7 @@ NodeExit run_body(DdsBodyLink& link, Logic& logic, Mode mode, std::chrono::secon
     std::atomic<bool> done{false};
   };
   auto st = std::make_shared<State>();
-  auto reactor = std::make_shared<Reactor>([&link, &logic, mode, s = st.get()] {
+  auto reactor = std::make_shared<Reactor>([&link, &logic, mode, s = st.get(), live] {
     link.poll();
     if (link.phase() == RunPhase::kHello) return false;
     while (true) {
@@ -79,6 +81,7 @@ NodeExit run_body(DdsBodyLink& link, Logic& logic, Mode mode, std::chrono::secon
         s->acted = true;
       }
     }
+    if (live && s->ticks.acted > 0) live(mode == Mode::kLockstep ? s->tick - 1 : s->tick);
     if (link.phase() == RunPhase::kFinished) s->done = true;
     return s->done.load();
   });
@@ -125,15 +128,38 @@ inline BodyCounters body_counters(const DdsBodyLink& link, const BodyTicks& tick
   return c;
 }
 
+// A depot's live pheromone waypoints at a tick, for its live record.
+using LivePheromones = std::function<std::vector<Waypoint>(std::uint32_t tick)>;
+
+// What a body shows the live view (LiveRecord): its traffic so far, a depot's waypoints.
+inline LiveRecord live_record(const DdsBodyLink& link, std::uint32_t tick,
+                              const LivePheromones& pheromones) {
+  const BodyCounters c = body_counters(link, {});
+  LiveRecord r;
+  r.process = c.body;
+  r.tick = tick;
+  r.received = c.received;
+  r.published = c.published;
+  if (pheromones) r.pheromones = pheromones(tick);
+  return r;
+}
+
 // A robot's or depot's process around run_body: its counters go to the launcher as a record
-// (--counters), and to its log for people.
+// (--counters), and to its log for people; with --live, its live record as it runs.
 template <class Logic>
-NodeExit run_body_process(DdsBodyLink& link, Logic& logic, const ProcessArgs& args) {
+NodeExit run_body_process(DdsBodyLink& link, Logic& logic, const ProcessArgs& args,
+                          LivePheromones pheromones = {}) {
   spdlog::info("{} over {}, {}, domain {}: waiting for the world", args.scenario,
                vendor_name(args.vendor), mode_name(args.mode), args.domain);
   BodyTicks ticks;
+  std::function<void(std::uint32_t)> live;
+  if (!args.live.empty())
+    live = [&link, writer = std::make_shared<LiveWriter>(args.live), pheromones](std::uint32_t t) {
+      if (writer->due() && !writer->write(live_record(link, t, pheromones)))
+        spdlog::warn("cannot write {}", writer->path());
+    };
   const NodeExit exit =
-      run_body(link, logic, args.mode, std::chrono::seconds(args.ready_timeout_s), ticks);
+      run_body(link, logic, args.mode, std::chrono::seconds(args.ready_timeout_s), ticks, live);
   const BodyCounters counters = body_counters(link, ticks);
   spdlog::info("leaving: {}; samples rejected: {}", node_exit_name(exit),
                rejections_json(counters.rejected).dump());

@@ -109,6 +109,10 @@ void ProcessArgs::add_to(CLI::App& app) {
                  role == Role::kWorld ? "seconds to wait for every body to be discovered"
                                       : "seconds to wait for the world")
       ->capture_default_str();
+  app.add_option("--live", live,
+                 "rewrite this process's live record (traffic so far; a depot's pheromone "
+                 "waypoints: LiveRecord, transport/dds/process_records.hpp) here twice a second, "
+                 "for the live view");
   if (is_body(role)) {
     app.add_option("--index", index,
                    role == Role::kRobot ? "robot index (robot-N)" : "depot index (depot-N)")
@@ -155,6 +159,7 @@ std::vector<std::string> ProcessArgs::to_argv() const {
   add("--mode", mode_name(mode));
   add("--repair-ms", std::to_string(repair_ms));
   add("--ready-timeout", std::to_string(ready_timeout_s));
+  if (!live.empty()) add("--live", live);
   if (is_body(role)) {
     add("--index", std::to_string(index));
     return a;

@@ -58,6 +58,8 @@ struct ProcessArgs {
   std::string security_dir;  // DDS Security: the folder of security_files_in ("": off)
   // Robots, depots and the rogue: write a BodyCounters record here as it leaves ("": none).
   std::string counters;
+  // Robots, depots and the world: rewrite a LiveRecord here twice a second ("": none).
+  std::string live;
   // Robots and depots.
   std::uint32_t index = 0;  // robot-N, depot-N
   // The world.

@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -170,6 +172,70 @@ bool write_counters(const std::string& path, const BodyCounters& c) {
   std::ofstream out(path);
   out << to_json(c) << "\n";
   return static_cast<bool>(out);
+}
+
+std::string to_json(const LiveRecord& r) {
+  nlohmann::json w = nlohmann::json::array();
+  for (const Waypoint& p : r.pheromones)
+    w.push_back({p.position.x(), p.position.y(), p.strength, p.density});
+  return nlohmann::json{{"process", r.process},
+                        {"tick", r.tick},
+                        {"monotonic_ms", r.monotonic_ms},
+                        {"received", to_json(r.received)},
+                        {"published", to_json(r.published)},
+                        {"pheromones", w}}
+      .dump();
+}
+
+LiveRecord live_record(const std::string& json) {
+  try {
+    const auto j = nlohmann::json::parse(json);
+    LiveRecord r;
+    r.process = j.at("process").get<std::string>();
+    r.tick = j.at("tick").get<std::uint32_t>();
+    r.monotonic_ms = j.at("monotonic_ms").get<std::int64_t>();
+    r.received = topic_counts(j.at("received"));
+    r.published = topic_counts(j.at("published"));
+    for (const auto& p : j.at("pheromones"))
+      r.pheromones.push_back({{p.at(0).get<double>(), p.at(1).get<double>()},
+                              p.at(2).get<double>(),
+                              p.at(3).get<std::uint32_t>()});
+    return r;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(std::string("not a live record: ") + e.what());
+  }
+}
+
+std::optional<LiveRecord> read_live(const std::string& path) {
+  std::ifstream in(path);
+  std::string text;
+  if (!in || !std::getline(in, text)) return std::nullopt;
+  try {
+    return live_record(text);
+  } catch (const std::runtime_error&) {
+    return std::nullopt;
+  }
+}
+
+LiveWriter::LiveWriter(std::string path, std::chrono::milliseconds period)
+    : path_(std::move(path)), period_(period) {}
+
+bool LiveWriter::due() const {
+  return !path_.empty() && std::chrono::steady_clock::now() - last_ >= period_;
+}
+
+bool LiveWriter::write(LiveRecord r) {
+  last_ = std::chrono::steady_clock::now();
+  timespec now{};
+  clock_gettime(CLOCK_MONOTONIC, &now);
+  r.monotonic_ms = std::int64_t{now.tv_sec} * 1000 + now.tv_nsec / 1000000;
+  const std::string tmp = path_ + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << to_json(r) << "\n";
+    if (!out) return false;
+  }
+  return std::rename(tmp.c_str(), path_.c_str()) == 0;
 }
 
 }  // namespace swarm::transport::dds

@@ -1,9 +1,10 @@
 // Records a process hands its launcher: the world's clock as the run goes (one JSON object per
-// line on --clock-fd) and each body's and the rogue's counters as it leaves (one JSON object in
-// its --counters file). Written and read by this code only: logs are for people, records for
-// programs.
+// line on --clock-fd), each body's and the rogue's counters as it leaves (one JSON object in
+// its --counters file), and what a running process shows the live view (--live). Written and read
+// by this code only: logs are for people, records for programs.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -90,5 +91,38 @@ nlohmann::json rejections_json(const Rejections& r);
 BodyCounters body_counters(const std::string& json);
 // Writes `c` to `path` (nothing when path is empty); false when it cannot.
 bool write_counters(const std::string& path, const BodyCounters& c);
+
+// What a running process shows the live view: its traffic so far and, for a depot, its live
+// pheromone waypoints. Rewritten at most twice a second in its --live file, renamed into place
+// so that a reader never sees half of one.
+struct LiveRecord {
+  std::string process;            // world, robot-3, depot-1
+  std::uint32_t tick = 0;         // the newest tick it acted on (the world: stepped)
+  std::int64_t monotonic_ms = 0;  // when, on CLOCK_MONOTONIC: one clock for every process here
+  TopicCounts received, published;
+  std::vector<Waypoint> pheromones;
+  bool operator==(const LiveRecord&) const = default;
+};
+std::string to_json(const LiveRecord& r);
+// Throws std::runtime_error naming what is wrong.
+LiveRecord live_record(const std::string& json);
+// The record in `path`; nothing when there is none yet or it is not one.
+std::optional<LiveRecord> read_live(const std::string& path);
+
+// Writes a process's LiveRecord to its --live file, at most every `period`.
+class LiveWriter {
+ public:
+  explicit LiveWriter(std::string path, std::chrono::milliseconds period = kPeriod);
+  static constexpr std::chrono::milliseconds kPeriod{500};
+  bool due() const;  // false when there is no file, or the period is not up
+  // Stamps `r` with the time and writes it; false when the file cannot be written.
+  bool write(LiveRecord r);
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::chrono::milliseconds period_;
+  std::chrono::steady_clock::time_point last_{};
+};
 
 }  // namespace swarm::transport::dds
