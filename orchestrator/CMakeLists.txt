@@ -3,7 +3,7 @@
 add_library(swarm_checker STATIC checker.cpp)
 target_link_libraries(swarm_checker PUBLIC swarm_core nlohmann_json::nlohmann_json)
 
-add_library(swarm_engine STATIC engine.cpp batch.cpp report.cpp evolve.cpp stats.cpp experiment.cpp)
+add_library(swarm_engine STATIC engine.cpp batch.cpp report.cpp evolve.cpp stats.cpp experiment.cpp experiment_shards.cpp runs_csv.cpp)
 target_link_libraries(swarm_engine PUBLIC swarm_checker swarm_world swarm_agent swarm_depot swarm_transport
                       nlohmann_json::nlohmann_json Threads::Threads)
 

@@ -8,12 +8,15 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include "orchestrator/batch.hpp"
+#include "orchestrator/experiment_shards.hpp"
 #include "orchestrator/report.hpp"
+#include "orchestrator/runs_csv.hpp"
 #include "orchestrator/stats.hpp"
 
 namespace swarm::orchestrator {
@@ -441,71 +444,6 @@ std::string per_minute_svg(const Experiment& e,
 
 namespace {
 
-std::vector<std::string> split(const std::string& line, char sep) {
-  std::vector<std::string> out;
-  std::string field;
-  std::istringstream in(line);
-  while (std::getline(in, field, sep)) out.push_back(field);
-  if (!line.empty() && line.back() == sep) out.emplace_back();
-  return out;
-}
-
-// What an earlier runs.csv of the same experiment already holds: its lines, and for each
-// (cell, seed) found there the metric and the per-minute counts.
-struct Earlier {
-  std::vector<std::string> lines;  // every data line, kept verbatim: resuming loses nothing
-  struct Run {
-    double value = 0;
-    std::vector<double> per_minute;
-  };
-  std::map<std::pair<std::string, std::uint64_t>, Run> runs;
-};
-
-Earlier read_earlier(const fs::path& path, const std::string& header,
-                     const std::string& experiment) {
-  Earlier out;
-  std::ifstream in(path);
-  if (!in) return out;  // nothing to resume: every run is new
-  std::string first;
-  std::getline(in, first);
-  if (first + "\n" != header)
-    throw std::invalid_argument(path.string() +
-                                " has other columns than this version writes; move it away, "
-                                "or run without --resume");
-  const auto names = split(header.substr(0, header.size() - 1), ',');
-  const auto seed_col = std::find(names.begin(), names.end(), "seed") - names.begin();
-  std::size_t n = 1;
-  for (std::string line; std::getline(in, line);) {
-    ++n;
-    if (line.empty()) continue;
-    const auto f = split(line, ',');
-    if (!f.empty() && f[0] != experiment)
-      throw std::invalid_argument(path.string() + " line " + std::to_string(n) + " is a run of " +
-                                  f[0] + ", not of " + experiment +
-                                  "; resume into that experiment's own folder");
-    try {
-      if (f.size() != names.size()) throw std::invalid_argument("columns");
-      Earlier::Run r;
-      r.value = std::stod(f[5]);
-      for (const auto& m : split(f[6], ' '))
-        if (!m.empty()) r.per_minute.push_back(std::stod(m));
-      out.runs.emplace(std::make_pair(f[1], std::stoull(f[seed_col])), std::move(r));
-    } catch (const std::exception&) {
-      throw std::invalid_argument(path.string() + " line " + std::to_string(n) +
-                                  " is not a run row (" + std::to_string(f.size()) + " of " +
-                                  std::to_string(names.size()) + " columns)");
-    }
-    out.lines.push_back(line);
-  }
-  return out;
-}
-
-std::string exact(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.17g", v);  // read back bit for bit by --resume
-  return b;
-}
-
 // The metric of every run by cell label, and each cell's collection per minute averaged over its
 // replicates.
 struct Tally {
@@ -520,15 +458,24 @@ struct Tally {
   }
 };
 
-// The runs still to do, each with its cell; those an earlier runs.csv holds are counted instead.
+// Every run of the experiment in its fixed order (cells in order, seeds ascending within each):
+// the order the statistics count them in, whatever order they ended in, so that a run on any
+// number of threads or shards gives the same figures. A slot outside this shard is skipped.
+struct Slot {
+  const Cell* cell = nullptr;
+  std::uint64_t seed = 0;
+  bool in_shard = true;
+  std::optional<RunsCsv::Run> run;  // from an earlier runs.csv, or once it has run
+};
+
 struct Plan {
-  std::vector<Scenario> runs;
-  std::vector<const Cell*> cell_of;
+  std::vector<Slot> slots;
+  std::vector<Scenario> runs;        // the runs still to do
+  std::vector<std::size_t> slot_of;  // each one's slot
   std::size_t resumed = 0;
 };
 
-Plan plan_runs(const Experiment& e, const ExperimentOptions& o, const Earlier& earlier,
-               Tally& tally) {
+Plan plan_runs(const Experiment& e, const ExperimentOptions& o, const RunsCsv& earlier) {
   Plan plan;
   for (const auto& c : e.cells) {
     Scenario s = c.scenario;
@@ -536,14 +483,16 @@ Plan plan_runs(const Experiment& e, const ExperimentOptions& o, const Earlier& e
     s.set_replicates(o.replicates);
     check(s);
     for (auto& r : replicate(s)) {
+      Slot slot{&c, r.seed(), plan.slots.size() % o.shard.count == o.shard.index - 1, {}};
       const auto found = earlier.runs.find({c.label, r.seed()});
-      if (found != earlier.runs.end()) {
-        tally.count(c, found->second.value, found->second.per_minute);
+      if (slot.in_shard && found != earlier.runs.end()) {
+        slot.run = found->second;
         ++plan.resumed;
-        continue;
+      } else if (slot.in_shard) {
+        plan.runs.push_back(std::move(r));
+        plan.slot_of.push_back(plan.slots.size());
       }
-      plan.runs.push_back(std::move(r));
-      plan.cell_of.push_back(&c);
+      plan.slots.push_back(std::move(slot));
     }
   }
   return plan;
@@ -551,29 +500,37 @@ Plan plan_runs(const Experiment& e, const ExperimentOptions& o, const Earlier& e
 
 // runs.csv: the header, the earlier lines, then one row per new run as it ends; returns the
 // number of threads the batch ran on.
-unsigned run_plan(const Experiment& e, const ExperimentOptions& o, const Plan& plan,
-                  const fs::path& csv_path, const std::string& header, const Earlier& earlier,
-                  Tally& tally) {
+unsigned run_plan(const Experiment& e, const ExperimentOptions& o, Plan& plan,
+                  const fs::path& csv_path, const RunsCsv& earlier) {
   std::ofstream csv(csv_path);
-  csv << header;
+  csv << runs_csv_header();
   for (const auto& line : earlier.lines) csv << line << "\n";
   csv << std::flush;
   BatchOptions bo;
   bo.threads = std::max(1u, o.threads);
   bo.progress_bar = o.progress;
   run_batch(plan.runs, bo, [&](std::size_t i, RunResult& r) {
-    const Cell& c = *plan.cell_of[i];
-    const double v = metric_of(e.metric, r);
-    std::vector<double> per(r.metrics.collected_per_minute.begin(),
-                            r.metrics.collected_per_minute.end());
-    tally.count(c, v, per);
+    Slot& slot = plan.slots[plan.slot_of[i]];
+    const Cell& c = *slot.cell;
+    RunsCsv::Run done{
+        metric_of(e.metric, r),
+        {r.metrics.collected_per_minute.begin(), r.metrics.collected_per_minute.end()}};
     std::string per_text;
-    for (double m : per) per_text += (per_text.empty() ? "" : " ") + exact(m);
+    for (double m : done.per_minute) per_text += (per_text.empty() ? "" : " ") + exact(m);
     csv << e.name << "," << c.label << "," << c.group << "," << c.series << "," << c.x << ","
-        << exact(v) << "," << per_text << "," << csv_row(r)
+        << exact(done.value) << "," << per_text << "," << csv_row(r)
         << std::flush;  // a long experiment stopped half-way keeps its runs
+    slot.run = std::move(done);
   });
   return bo.threads;
+}
+
+// Every run's metric, counted in the plan's fixed order.
+Tally tally_of(const Plan& plan, std::uint32_t replicates) {
+  Tally tally{replicates, {}, {}};
+  for (const Slot& slot : plan.slots)
+    if (slot.run) tally.count(*slot.cell, slot.run->value, slot.run->per_minute);
+  return tally;
 }
 
 // The statistics steps below take the maps by reference, as one function took them before: a
@@ -679,20 +636,11 @@ void write_slopes(const Experiment& e, const fs::path& dir,
   std::ofstream(dir / "loglog.svg") << loglog_svg(e, pts, fits);
 }
 
-}  // namespace
-
-std::string run_experiment(const Experiment& e, const ExperimentOptions& o) {
-  const auto t0 = std::chrono::steady_clock::now();
-  fs::create_directories(o.out_dir);
+// summary.csv, tests.csv, the SVGs, slopes.csv (scaling sets) and report.md; returns the
+// report's text.
+std::string write_statistics(const Experiment& e, const ExperimentOptions& o, Tally tally,
+                             const std::string& timing) {
   const fs::path dir(o.out_dir);
-  const fs::path csv_path = dir / "runs.csv";
-  const std::string header =
-      "experiment,cell,group,series,x,metric,collected_per_minute," + csv_header();
-  const Earlier earlier = o.resume ? read_earlier(csv_path, header, e.name) : Earlier{};
-  Tally tally{o.replicates, {}, {}};
-  const Plan plan = plan_runs(e, o, earlier, tally);
-  const unsigned threads = run_plan(e, o, plan, csv_path, header, earlier, tally);
-
   std::ostringstream report;
   auto box = write_summary(e, o, dir, tally.values, report);
   write_tests(e, dir, tally.values, box, report);
@@ -700,18 +648,96 @@ std::string run_experiment(const Experiment& e, const ExperimentOptions& o) {
       << boxplot_svg(e, box, distinct(e, &Cell::group), distinct(e, &Cell::series));
   std::ofstream(dir / "per_minute.svg") << per_minute_svg(e, tally.minutes);
   if (!e.x_name.empty()) write_slopes(e, dir, tally.values, report);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   report << "\n"
-         << plan.runs.size() << " runs in " << fmt(wall, 3) << " s wall on " << threads
-         << " threads"
-         << (plan.resumed
-                 ? ", " + std::to_string(plan.resumed) + " more read from an earlier runs.csv"
-                 : std::string())
-         << ". Files: runs.csv, summary.csv, tests.csv"
+         << timing << ". Files: runs.csv, summary.csv, tests.csv"
          << (e.x_name.empty() ? "" : ", slopes.csv, loglog.svg")
          << ", boxplot.svg, per_minute.svg.\n";
   std::ofstream(dir / "report.md") << report.str();
   return report.str();
+}
+
+}  // namespace
+
+std::string run_experiment(const Experiment& e, const ExperimentOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  fs::create_directories(o.out_dir);
+  const fs::path dir(o.out_dir);
+  const fs::path csv_path = dir / "runs.csv";
+  const RunsCsv earlier = o.resume ? read_runs_csv(csv_path, e.name) : RunsCsv{};
+  Plan plan = plan_runs(e, o, earlier);
+  if (o.shard.count > 1) write_shard_manifest(e, o);
+  const unsigned threads = run_plan(e, o, plan, csv_path, earlier);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::string timing =
+      std::to_string(plan.runs.size()) + " runs in " + fmt(wall, 3) + " s wall on " +
+      std::to_string(threads) + " threads" +
+      (plan.resumed ? ", " + std::to_string(plan.resumed) + " more read from an earlier runs.csv"
+                    : std::string());
+  if (o.shard.count > 1)
+    return "# " + e.name + ", shard " + std::to_string(o.shard.index) + " of " +
+           std::to_string(o.shard.count) + "\n\n" + timing +
+           ". Files: runs.csv, shard.json. The statistics come from the merge of every shard: "
+           "swarm experiment " +
+           e.name + " --merge DIR...\n";
+  return write_statistics(e, o, tally_of(plan, o.replicates), timing);
+}
+
+namespace {
+
+// Every shard's runs, each once; std::invalid_argument naming a run found in two shards.
+RunsCsv union_of(const Experiment& e, const std::vector<std::string>& dirs) {
+  RunsCsv all;
+  std::map<std::pair<std::string, std::uint64_t>, std::string> dir_of;
+  for (const auto& d : dirs) {
+    const fs::path csv = fs::path(d) / "runs.csv";
+    if (!fs::exists(csv)) throw std::invalid_argument("--merge: " + csv.string() + " is missing");
+    const RunsCsv part = read_runs_csv(csv, e.name);
+    for (const auto& [key, run] : part.runs) {
+      const auto [at, fresh] = dir_of.emplace(key, d);
+      if (!fresh)
+        throw std::invalid_argument("--merge: " + key.first + " seed " +
+                                    std::to_string(key.second) + " is in both " + at->second +
+                                    " and " + d);
+      all.runs.emplace(key, run);
+      all.line_of[key] = all.lines.size();
+      all.lines.push_back(part.lines[part.line_of.at(key)]);
+    }
+  }
+  return all;
+}
+
+}  // namespace
+
+std::string merge_experiment(const Experiment& e, ExperimentOptions o,
+                             const std::vector<std::string>& shard_dirs) {
+  const ShardManifest m = check_shards(e, shard_dirs);
+  o.replicates = m.replicates;
+  o.seed = m.seed;
+  o.shard = {};
+  for (const auto& d : shard_dirs)
+    if (fs::exists(o.out_dir) && fs::equivalent(o.out_dir, d))
+      throw std::invalid_argument("--merge: --out " + o.out_dir + " is one of the shards");
+  const RunsCsv all = union_of(e, shard_dirs);
+  const Plan plan = plan_runs(e, o, all);
+  if (!plan.runs.empty()) {
+    const Slot& first = plan.slots[plan.slot_of.front()];
+    throw std::invalid_argument(
+        "--merge: " + std::to_string(plan.runs.size()) + " runs are missing, the first " +
+        first.cell->label + " seed " + std::to_string(first.seed) + " of shard " +
+        std::to_string(plan.slot_of.front() % m.shard.count + 1) + " (--resume that shard)");
+  }
+  if (plan.resumed != all.runs.size())
+    throw std::invalid_argument("--merge: " + std::to_string(all.runs.size() - plan.resumed) +
+                                " runs in the shards are not of this experiment's cells and seeds");
+  fs::create_directories(o.out_dir);
+  std::ofstream csv(fs::path(o.out_dir) / "runs.csv");
+  csv << runs_csv_header();
+  for (const Slot& slot : plan.slots)  // in the fixed order, whatever order they ran in
+    csv << all.lines[all.line_of.at({slot.cell->label, slot.seed})] << "\n";
+  csv.close();
+  return write_statistics(e, o, tally_of(plan, o.replicates),
+                          std::to_string(all.runs.size()) + " runs merged from " +
+                              std::to_string(shard_dirs.size()) + " shards");
 }
 
 }  // namespace swarm::orchestrator

@@ -406,6 +406,8 @@ struct ExperimentFlags {
   std::vector<std::string> series;
   bool quiet = false;
   bool traffic_rules = false;
+  std::string shard;               // "K/N"
+  std::vector<std::string> merge;  // shard folders
 };
 
 // The PNG and PDF figures of an experiment folder, by plot_experiment.py (plots/, copied beside
@@ -432,16 +434,22 @@ int cmd_experiment(ExperimentFlags& f) {
       std::printf("%-16s %s\n", e.name.c_str(), e.description.c_str());
     return f.list ? 0 : kExitInvalid;
   }
+  if (!f.shard.empty()) f.options.shard = orchestrator::parse_shard(f.shard);
   auto e = orchestrator::make_experiment(f.name, f.scenarios);
   if (!f.series.empty()) e = orchestrator::only_series(std::move(e), f.series);
   if (f.traffic_rules) e = orchestrator::with_traffic_rules(std::move(e));
   if (f.options.out_dir.empty()) f.options.out_dir = "experiment-" + e.name;
   f.options.progress = !f.quiet;
-  std::fprintf(stderr, "swarm experiment %s: %zu cells x %u replicates on %u threads -> %s\n",
-               e.name.c_str(), e.cells.size(), f.options.replicates, f.options.threads,
-               f.options.out_dir.c_str());
+  if (!f.merge.empty()) {
+    std::cout << orchestrator::merge_experiment(e, f.options, f.merge) << std::flush;
+    draw_figures(f.options.out_dir);
+    return 0;
+  }
+  std::fprintf(stderr, "swarm experiment %s%s: %zu cells x %u replicates on %u threads -> %s\n",
+               e.name.c_str(), f.shard.empty() ? "" : (", shard " + f.shard).c_str(),
+               e.cells.size(), f.options.replicates, f.options.threads, f.options.out_dir.c_str());
   std::cout << orchestrator::run_experiment(e, f.options) << std::flush;
-  draw_figures(f.options.out_dir);
+  if (f.shard.empty()) draw_figures(f.options.out_dir);
   return 0;
 }
 
@@ -691,6 +699,14 @@ Subcommand add_experiment(CLI::App& app) {
       "--resume", f->options.resume,
       "keep the runs already in the output folder's runs.csv and run only the missing ones "
       "(continue a stopped experiment, or add replicates)");
+  exq->add_option("--shard", f->shard,
+                  "K/N: run only shard K of N (run i, cells in order and seeds ascending, is in "
+                  "shard i mod N + 1) into --out: runs.csv and shard.json, no statistics");
+  exq->add_option("--merge", f->merge,
+                  "the N folders of a --shard K/N run, merged into --out with the statistics and "
+                  "figures of one run of them all (replicates and seed come from the shards)")
+      ->excludes("--shard")
+      ->excludes("--resume");
   return {exq, [f] { return cmd_experiment(*f); }};
 }
 

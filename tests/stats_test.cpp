@@ -2,10 +2,12 @@
 #include "orchestrator/stats.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 
 #include "orchestrator/experiment.hpp"
@@ -221,6 +223,119 @@ TEST(Experiment, SlopesSayWhichRunsCollectedNothing) {
   EXPECT_EQ(header, "series,slope,intercept,r2,n,left_out");
   EXPECT_EQ(row.substr(row.rfind(',') + 1), "2");
   std::filesystem::remove_all(o.out_dir);
+}
+
+}  // namespace
+}  // namespace swarm::orchestrator
+
+namespace swarm::orchestrator {
+namespace {
+
+// Set III at 4 and 16 regions, MPFA and MPFA_T*, for a minute: a scaling set (slopes) in
+// seconds.
+Experiment small_scaling_set() {
+  Experiment e = make_experiment("ch6-set3", SWARM_SOURCE_DIR "/scenarios");
+  e = only_series(e, {"MPFA", "MPFA_T*"});
+  std::vector<Cell> cells;
+  for (auto& c : e.cells)
+    if (c.group == "r4" || c.group == "r16") {
+      c.scenario.mutable_stop()->set_duration_s(60);
+      cells.push_back(c);
+    }
+  e.cells = cells;
+  e.comparisons = {{"r4/MPFA", "r4/MPFA_T*"}, {"r16/MPFA", "r16/MPFA_T*"}};
+  return e;
+}
+
+struct Shards {
+  std::filesystem::path root =
+      std::filesystem::temp_directory_path() / ("swarm-shards-" + std::to_string(::getpid()));
+  std::vector<std::string> dirs;  // shard 1, 2, 3
+
+  explicit Shards(const Experiment& e) {
+    for (std::uint32_t k = 1; k <= 3; ++k) {
+      ExperimentOptions o;
+      o.replicates = 3;
+      o.progress = false;
+      o.shard = {k, 3};
+      o.out_dir = (root / ("shard-" + std::to_string(k))).string();
+      const std::string report = run_experiment(e, o);
+      EXPECT_NE(report.find("shard " + std::to_string(k) + " of 3"), std::string::npos);
+      EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(o.out_dir) / "summary.csv"));
+      dirs.push_back(o.out_dir);
+    }
+  }
+  ~Shards() { std::filesystem::remove_all(root); }
+  std::string merge(const Experiment& e, const std::vector<std::string>& which) const {
+    ExperimentOptions o;
+    o.progress = false;
+    o.out_dir = (root / "merged").string();
+    return merge_experiment(e, o, which);
+  }
+};
+
+// Three shards (run one after another) merged give the statistics of one run on two threads,
+// byte for byte: the statistics count runs in a fixed order, not in the order they ended.
+TEST(ExperimentShards, MergedShardsEqualOneRun) {
+  const Experiment e = small_scaling_set();
+  const Shards shards(e);
+  ExperimentOptions o;
+  o.replicates = 3;
+  o.threads = 2;
+  o.progress = false;
+  o.out_dir = (shards.root / "one").string();
+  run_experiment(e, o);
+  const std::string report = shards.merge(e, {shards.dirs[2], shards.dirs[0], shards.dirs[1]});
+  EXPECT_NE(report.find("12 runs merged from 3 shards"), std::string::npos) << report;
+  for (const char* f : {"summary.csv", "tests.csv", "slopes.csv"})
+    EXPECT_EQ(slurp(shards.root / "one" / f), slurp(shards.root / "merged" / f)) << f;
+  std::size_t rows = 0;
+  std::ifstream runs(shards.root / "merged" / "runs.csv");
+  for (std::string l; std::getline(runs, l);) ++rows;
+  EXPECT_EQ(rows, 1u + 12);
+}
+
+std::string refusal(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+// A merge refuses, by name, a shard given twice, a missing shard, a run in two shards, a shard
+// of another binary, of other scenarios or of other cells; and --shard must be K/N.
+TEST(ExperimentShards, MergeRefusesOverlapsGapsAndForeignShards) {
+  const Experiment e = small_scaling_set();
+  const Shards s(e);
+  const auto& d = s.dirs;
+  auto refused = [&](const std::vector<std::string>& which, const Experiment& ex = {}) {
+    return refusal([&] { s.merge(ex.cells.empty() ? e : ex, which); });
+  };
+  EXPECT_NE(refused({d[0], d[1], d[1], d[2]}).find("are both shard 2 of 3"), std::string::npos);
+  EXPECT_NE(refused({d[0], d[2]}).find("shard 2 of 3 is missing"), std::string::npos);
+  Experiment longer = e;
+  longer.cells[0].scenario.mutable_stop()->set_duration_s(61);
+  EXPECT_NE(refused(d, longer).find("ran other scenarios"), std::string::npos);
+  EXPECT_NE(refused(d, only_series(e, {"MPFA"})).find("other cells"), std::string::npos);
+  // A run of shard 1 copied into shard 2.
+  std::ifstream first(std::filesystem::path(d[0]) / "runs.csv");
+  std::string row;
+  std::getline(first, row);  // the header
+  std::getline(first, row);
+  std::ofstream(std::filesystem::path(d[1]) / "runs.csv", std::ios::app) << row << "\n";
+  EXPECT_NE(refused(d).find("is in both " + d[0] + " and " + d[1]), std::string::npos)
+      << refused(d);
+  std::string manifest = slurp(std::filesystem::path(d[2]) / "shard.json");
+  const auto at = manifest.find("\"binary_sha256\": \"") + 18;
+  manifest.replace(at, 4, "0000");
+  std::ofstream(std::filesystem::path(d[2]) / "shard.json") << manifest;
+  EXPECT_NE(refused(d).find(d[2] + " was run by another swarm binary"), std::string::npos)
+      << refused(d);
+  for (const char* bad : {"0/3", "4/3", "2", "a/b", "1/3x"})
+    EXPECT_NE(refusal([&] { parse_shard(bad); }).find("K/N"), std::string::npos) << bad;
+  EXPECT_EQ(parse_shard("2/8").index, 2u);
 }
 
 }  // namespace
