@@ -126,6 +126,13 @@ add_test(NAME view_in_browser
 set_tests_properties(view_in_browser PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS "dds;view"
                      SKIP_RETURN_CODE 77)
 
+# A one-node Slurm cluster in a network namespace of its own: an experiment as an array of 3
+# shards and the merge job (equal to one run), the GA as islands. Skipped (77) without Slurm.
+add_test(NAME slurm_cluster
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/slurm_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/slurm-test)
+set_tests_properties(slurm_cluster PROPERTIES TIMEOUT 300 LABELS slurm SKIP_RETURN_CODE 77)
+
 # The experiment figures (plots/plot_experiment.py) from a committed runs.csv: PNG and PDF of each
 # figure type. Skipped (77) without Debian's matplotlib.
 add_test(NAME experiment_figures COMMAND ${CMAKE_SOURCE_DIR}/tests/plots_test.sh ${CMAKE_SOURCE_DIR}
