@@ -87,8 +87,13 @@ SlurmdTimeout=30
 NodeName=swarmnode NodeAddr=127.0.0.1 CPUs=2 State=UNKNOWN
 PartitionName=test Nodes=swarmnode Default=YES MaxTime=30 State=UP
 CONF
-# This machine's /sys/fs/cgroup is a tmpfs of cgroup v1 hierarchies, which autodetection misses.
-echo "CgroupPlugin=cgroup/v1" > "$dir/cgroup.conf"
+# Slurm's autodetection misses a /sys/fs/cgroup that is a tmpfs of cgroup v1 hierarchies (as on
+# this machine): name the version.
+if [ "$(stat -f -c %T /sys/fs/cgroup 2> /dev/null)" = cgroup2fs ]; then
+  echo "CgroupPlugin=cgroup/v2" > "$dir/cgroup.conf"
+else
+  echo "CgroupPlugin=cgroup/v1" > "$dir/cgroup.conf"
+fi
 export SLURM_CONF="$dir/slurm.conf"
 in_ns slurmctld -D -f "$SLURM_CONF" > "$OUT/slurmctld.out" 2>&1 & pids+=($!)
 in_ns slurmd -D -N swarmnode -f "$SLURM_CONF" > "$OUT/slurmd.out" 2>&1 & pids+=($!)
