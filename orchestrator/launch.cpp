@@ -413,7 +413,7 @@ void LaunchRun::show_faults() {
 nlohmann::json LaunchRun::process_rows() {
   nlohmann::json rows = nlohmann::json::array();
   const double now = seconds_since(t0_);
-  const std::int64_t now_ms = monotonic_ms();
+  const std::int64_t now_ms = dds::monotonic_ms();
   for (const auto& p : sup_.processes()) {
     const ProcStat st = p.running ? proc_stat(p.pid) : ProcStat{};
     double& last = cpu_seen_[p.spec.name];

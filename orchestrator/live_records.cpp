@@ -1,7 +1,5 @@
 #include "orchestrator/live_records.hpp"
 
-#include <time.h>
-
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -68,12 +66,6 @@ std::string LiveRecords::pheromone_line(const std::vector<bool>& running, std::u
   last_waypoints_ = std::move(waypoints);
   return nlohmann::json{{"depot_pheromones", depots}, {"t", tick}, {"s", rounded(tick / hz, 1e-3)}}
       .dump();
-}
-
-std::int64_t monotonic_ms() {
-  timespec now{};
-  clock_gettime(CLOCK_MONOTONIC, &now);
-  return std::int64_t{now.tv_sec} * 1000 + now.tv_nsec / 1000000;
 }
 
 }  // namespace swarm::orchestrator

@@ -37,7 +37,4 @@ class LiveRecords {
   std::string last_waypoints_;  // what the last pheromone line said
 };
 
-// CLOCK_MONOTONIC in ms: the clock LiveRecord::monotonic_ms is on.
-std::int64_t monotonic_ms();
-
 }  // namespace swarm::orchestrator

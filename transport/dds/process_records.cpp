@@ -217,6 +217,12 @@ std::optional<LiveRecord> read_live(const std::string& path) {
   }
 }
 
+std::int64_t monotonic_ms() {
+  timespec now{};
+  clock_gettime(CLOCK_MONOTONIC, &now);
+  return std::int64_t{now.tv_sec} * 1000 + now.tv_nsec / 1000000;
+}
+
 LiveWriter::LiveWriter(std::string path, std::chrono::milliseconds period)
     : path_(std::move(path)), period_(period) {}
 
@@ -226,9 +232,7 @@ bool LiveWriter::due() const {
 
 bool LiveWriter::write(LiveRecord r) {
   last_ = std::chrono::steady_clock::now();
-  timespec now{};
-  clock_gettime(CLOCK_MONOTONIC, &now);
-  r.monotonic_ms = std::int64_t{now.tv_sec} * 1000 + now.tv_nsec / 1000000;
+  r.monotonic_ms = monotonic_ms();
   const std::string tmp = path_ + ".tmp";
   {
     std::ofstream out(tmp, std::ios::trunc);

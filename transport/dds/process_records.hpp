@@ -109,6 +109,9 @@ LiveRecord live_record(const std::string& json);
 // The record in `path`; nothing when there is none yet or it is not one.
 std::optional<LiveRecord> read_live(const std::string& path);
 
+// CLOCK_MONOTONIC in ms: the clock LiveRecord::monotonic_ms is on.
+std::int64_t monotonic_ms();
+
 // Writes a process's LiveRecord to its --live file, at most every `period`.
 class LiveWriter {
  public:
