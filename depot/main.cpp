@@ -5,6 +5,7 @@
 
 #include "core/layout.hpp"
 #include "depot/logic.hpp"
+#include "transport/dds/named_network.hpp"
 #include "transport/dds/node.hpp"
 #include "transport/dds/process_args.hpp"
 #include "transport/dds/process_log.hpp"
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   const std::string name = body_name(depot_key(args.index));
   try {
     dds::start_log(name, args);
+    const dds::NamedNetworkFiles network(args, name);  // --dds-network: Docker Swarm
     const Scenario s = load_scenario_file(args.scenario);
     check(s);
     const Layout layout = make_layout(s);

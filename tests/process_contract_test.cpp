@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "transport/dds/named_network.hpp"
 #include "transport/dds/process_args.hpp"
 #include "transport/dds/process_records.hpp"
 
@@ -40,6 +41,7 @@ ProcessArgs unusual(Role r) {
   a.repair_ms = 20;
   a.ready_timeout_s = 150;
   a.live = "/tmp/run/x.live.json";
+  a.network = "/etc/swarm/network.json";
   if (r == Role::kWorld) {
     a.result = "/tmp/run/result.json";
     a.events = "/tmp/run/events.log";
@@ -258,4 +260,83 @@ TEST(GovernanceRules, TheScenarioSetsEachTopicsProtectionAndNamesABadTopic) {
         << e.what();
     EXPECT_NE(e.problems()[1].find("'swarm_clock' is named twice"), std::string::npos) << e.what();
   }
+}
+
+namespace {
+
+dds::NamedNetwork stack_of_two_hubs() {
+  dds::NamedNetwork n;
+  n.subnet = "127.0.0.0/8";
+  n.hubs = {"world", "depot-0"};
+  n.robots = {"robot-0", "robot-1"};
+  return n;
+}
+
+}  // namespace
+
+TEST(NamedNetwork, ReadsBackAndAMalformedFileSaysWhatIsWrong) {
+  auto n = stack_of_two_hubs();
+  n.secure = true;
+  const auto back = dds::named_network_from_json(dds::to_json_text(n));
+  EXPECT_EQ(back.subnet, n.subnet);
+  EXPECT_EQ(back.hubs, n.hubs);
+  EXPECT_EQ(back.robots, n.robots);
+  EXPECT_TRUE(back.secure);
+  auto refused = [](const std::string& text, const std::string& named) {
+    try {
+      dds::named_network_from_json(text);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(named), std::string::npos) << e.what();
+    }
+  };
+  refused("[1]", "not a JSON object");
+  refused(R"({"hubs": ["world"], "robots": []})", "subnet");
+  refused(R"({"subnet": "10.0.0.0/33", "hubs": ["world"], "robots": []})", "10.0.0.0/33");
+  refused(R"({"subnet": "10.0.0/16", "hubs": ["world"], "robots": []})", "10.0.0/16");
+  refused(R"({"subnet": "10.0.0.0/16", "hubs": [], "robots": []})", "'hubs' is empty");
+  refused(R"({"subnet": "10.0.0.0/16", "hubs": ["world"], "robots": [""]})", "'robots'");
+  EXPECT_EQ(dds::subnet_bits("10.213.0.0/16"), 16);
+}
+
+// As the launcher scopes discovery: robots name the hubs, Cyclone hubs everyone, Fast DDS hubs
+// the other hubs only (or everyone when they are the only hub).
+TEST(NamedNetwork, EachRoleNamesThePeersTheLauncherWouldGiveIt) {
+  const auto n = stack_of_two_hubs();
+  using V = std::vector<std::string>;
+  EXPECT_EQ(dds::peers_of(n, Role::kRobot, dds::Vendor::kCyclone, "robot-0"),
+            (V{"world", "depot-0"}));
+  EXPECT_EQ(dds::peers_of(n, Role::kDepot, dds::Vendor::kCyclone, "depot-0"),
+            (V{"world", "robot-0", "robot-1"}));
+  EXPECT_EQ(dds::peers_of(n, Role::kWorld, dds::Vendor::kFast, "world"), (V{"depot-0"}));
+  auto alone = n;
+  alone.hubs = {"world"};
+  EXPECT_EQ(dds::peers_of(alone, Role::kWorld, dds::Vendor::kFast, "world"),
+            (V{"robot-0", "robot-1"}));
+}
+
+TEST(NamedNetwork, FindsItsOwnAddressByTheSubnetAndWaitsForNamesThatDoNotResolve) {
+  EXPECT_EQ(dds::address_in_subnet("127.0.0.0/8"), "127.0.0.1");
+  EXPECT_EQ(dds::address_in_subnet("240.0.0.0/8"), "");  // reserved: no interface has it
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r =
+      dds::resolve_names({"localhost", "no-such-body.invalid"}, std::chrono::milliseconds(1200));
+  EXPECT_GE(std::chrono::steady_clock::now() - t0, std::chrono::milliseconds(1000));
+  EXPECT_EQ(r.addresses, std::vector<std::string>{"127.0.0.1"});
+  EXPECT_EQ(r.missing, std::vector<std::string>{"no-such-body.invalid"});
+
+  auto n = stack_of_two_hubs();
+  n.hubs = {"localhost"};
+  n.robots = {"localhost", "localhost"};
+  const auto robot = dds::resolve_network(n, Role::kRobot, dds::Vendor::kFast, "robot-0",
+                                          std::chrono::milliseconds(100));
+  EXPECT_EQ(robot.interface_address, "127.0.0.1");
+  EXPECT_FALSE(robot.multicast);
+  EXPECT_EQ(robot.unicast_peers, std::vector<std::string>{"127.0.0.1"});
+  EXPECT_EQ(robot.participants, 3);
+  EXPECT_GT(robot.announce_s, 0) << "a leaf repeats its announcement: no Fast DDS hub names it";
+  n.subnet = "240.0.0.0/8";
+  EXPECT_THROW(dds::resolve_network(n, Role::kWorld, dds::Vendor::kCyclone, "world",
+                                    std::chrono::milliseconds(100)),
+               std::runtime_error);
 }

@@ -53,7 +53,7 @@ target_link_libraries(swarm_dds_cyclone PRIVATE swarm_core swarm_cyclone_types C
 
 # The process contract (ProcessArgs, the records) lives here too: it names vendors and modes.
 add_library(swarm_dds STATIC dds/port.cpp dds/links.cpp dds/config.cpp dds/process_args.cpp
-            dds/process_records.cpp dds/process_log.cpp)
+            dds/process_records.cpp dds/process_log.cpp dds/named_network.cpp)
 target_link_libraries(swarm_dds PUBLIC swarm_transport swarm_dds_security CLI11::CLI11
                       nlohmann_json::nlohmann_json spdlog::spdlog
                       PRIVATE swarm_dds_fast swarm_dds_cyclone)

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <thread>
 
+#include "transport/dds/named_network.hpp"
 #include "transport/dds/node.hpp"
 #include "transport/dds/process_args.hpp"
 #include "transport/dds/process_log.hpp"
@@ -172,6 +173,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     dds::start_log("world", args);
+    const dds::NamedNetworkFiles network(args, "world");  // --dds-network: Docker Swarm
     const Scenario s = load_scenario_file(args.scenario);
     check(s);
     dds::install_stop_handler();

@@ -113,6 +113,10 @@ void ProcessArgs::add_to(CLI::App& app) {
                  "rewrite this process's live record (traffic so far; a depot's pheromone "
                  "waypoints: LiveRecord, transport/dds/process_records.hpp) here twice a second, "
                  "for the live view");
+  app.add_option("--dds-network", network,
+                 "find this process's address and its peers' at start from this file (the "
+                 "subnet and the peers' host names: swarm compose --stack writes it) instead of "
+                 "the DDS configuration in the environment");
   if (is_body(role)) {
     app.add_option("--index", index,
                    role == Role::kRobot ? "robot index (robot-N)" : "depot index (depot-N)")
@@ -160,6 +164,7 @@ std::vector<std::string> ProcessArgs::to_argv() const {
   add("--repair-ms", std::to_string(repair_ms));
   add("--ready-timeout", std::to_string(ready_timeout_s));
   if (!live.empty()) add("--live", live);
+  if (!network.empty()) add("--dds-network", network);
   if (is_body(role)) {
     add("--index", std::to_string(index));
     return a;

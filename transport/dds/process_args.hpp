@@ -60,6 +60,9 @@ struct ProcessArgs {
   std::string counters;
   // Robots, depots and the world: rewrite a LiveRecord here twice a second ("": none).
   std::string live;
+  // Robots, depots and the world: a NamedNetwork file (named_network.hpp) to find this process's
+  // address and its peers' at start, instead of the DDS configuration in the environment.
+  std::string network;
   // Robots and depots.
   std::uint32_t index = 0;  // robot-N, depot-N
   // The world.
