@@ -63,6 +63,7 @@ if [ ! -s "$STATE/host-before" ]; then
         echo "forward_policy=$(iptables -w -S FORWARD 2>/dev/null | awk '$1=="-P"{print $3; exit}')"
         echo "ip_forward=$(sysctl -n net.ipv4.ip_forward 2>/dev/null)"
         echo "docker0=$(ip link show docker0 >/dev/null 2>&1 && echo yes || echo no)"
+        echo "gwbridge=$(ip link show docker_gwbridge >/dev/null 2>&1 && echo yes || echo no)"   # swarm mode's
         echo "docker_chains=$(iptables -w -S DOCKER >/dev/null 2>&1 && echo yes || echo no)"
     } >"$STATE/host-before"
 fi

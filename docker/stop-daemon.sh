@@ -28,7 +28,7 @@ rm -f "$PIDFILE"
 # Put back the host state that dockerd changed and leaves behind (recorded by start-daemon.sh),
 # only where it was not there before the daemon started.
 if [ -s "$STATE/host-before" ]; then
-    forward_policy=""; ip_forward=""; docker0=""; docker_chains=""
+    forward_policy=""; ip_forward=""; docker0=""; gwbridge=""; docker_chains=""
     # shellcheck disable=SC1091
     . "$STATE/host-before"
     if [ "$docker_chains" = no ]; then
@@ -53,6 +53,9 @@ if [ -s "$STATE/host-before" ]; then
     fi
     if [ "$docker0" = no ] && ip link show docker0 >/dev/null 2>&1; then
         ip link del docker0 && log "removed docker0"
+    fi
+    if [ "$gwbridge" = no ] && ip link show docker_gwbridge >/dev/null 2>&1; then
+        ip link del docker_gwbridge && log "removed docker_gwbridge (swarm mode's)"
     fi
     rm -f "$STATE/host-before"
 fi

@@ -23,6 +23,7 @@
 #include "orchestrator/compose.hpp"
 #include "orchestrator/evolve.hpp"
 #include "orchestrator/experiment.hpp"
+#include "orchestrator/harvest.hpp"
 #include "orchestrator/interop.hpp"
 #include "orchestrator/launch.hpp"
 #include "orchestrator/report.hpp"
@@ -713,8 +714,15 @@ Subcommand add_experiment(CLI::App& app) {
 int cmd_compose(const RunFlags& f, const orchestrator::ComposeOptions& o) {
   const Scenario s = load(f);
   const std::string file = orchestrator::write_compose(s, o, f.out_dir);
-  std::printf("written: %s (%d services)\nrun it:  docker-compose -f %s up\n", file.c_str(),
-              1 + s.robots().count() + s.depots().count(), file.c_str());
+  const int services = 1 + s.robots().count() + s.depots().count();
+  if (o.stack)
+    std::printf(
+        "written: %s (%d services)\nrun it:  docker stack deploy -c %s NAME   (on a manager)\n"
+        "then:    swarm collect %s   (once the world's task is complete)\n",
+        file.c_str(), services, file.c_str(), f.out_dir.c_str());
+  else
+    std::printf("written: %s (%d services)\nrun it:  docker-compose -f %s up\n", file.c_str(),
+                services, file.c_str());
   return 0;
 }
 
@@ -730,7 +738,10 @@ Subcommand add_compose(CLI::App& app) {
   dds::add_choice(*cmp, "--vendor", o->vendor, orchestrator::vendor_mix_names(),
                   "mixed: alternate services use the other vendor (default cyclone)");
   dds::add_choice(*cmp, "--mode", o->mode, dds::mode_names(), "lockstep | realtime (the default)");
-  cmp->add_option("--subnet", o->subnet, "the compose network (a /24)")->capture_default_str();
+  auto* subnet =
+      cmp->add_option("--subnet", o->subnet,
+                      std::string("the compose network (a /24; default ") + o->subnet +
+                          "), or a stack's overlay (default " + orchestrator::kStackSubnet + ")");
   cmp->add_option("--image", o->image, "image with the binaries (docker/build-image.sh)")
       ->capture_default_str();
   cmp->add_option("--domain", o->domain, "DDS domain id")
@@ -741,7 +752,51 @@ Subcommand add_compose(CLI::App& app) {
   cmp->add_flag("--secure", o->secure,
                 "DDS Security: a PKI in OUT/security/, each container mounting only its own "
                 "certificate, key and permissions (docs/security.md)");
-  return {cmp, [f, o] { return cmd_compose(*f, *o); }};
+  cmp->add_flag("--stack", o->stack,
+                "write stack.yml for docker stack deploy on a Docker Swarm instead: an overlay "
+                "network, a service per body spread over the nodes, discovery by host name, the "
+                "world on the manager (docker/compose.md)");
+  cmp->add_option("--hub-constraint", o->hub_constraint,
+                  "--stack: a placement constraint for the world and the depots, the hubs "
+                  "(e.g. 'node.labels.swarm-hubs == true')")
+      ->needs("--stack");
+  return {cmp, [f, o, subnet] {
+            if (o->stack && subnet->count() == 0) o->subnet = orchestrator::kStackSubnet;
+            return cmd_compose(*f, *o);
+          }};
+}
+
+// After a compose or stack run: the world's history replayed by the conservation checker, the
+// verdict in DIR/run/summary.json beside the world's own result.
+int cmd_collect(const std::string& dir) {
+  const fs::path run = fs::path(dir) / "run";
+  if (!fs::exists(run / "result.json"))
+    throw std::runtime_error((run / "result.json").string() +
+                             ": the world has written no result (is its container or task "
+                             "complete? docker service ps NAME_world)");
+  const Scenario s = load_scenario_file((run / "scenario.yaml").string());
+  orchestrator::Harvest h{s, run.string(), {}, {}, 0, "", 0, "", {}};  // no launcher: no faults
+  const nlohmann::json j = orchestrator::harvest(h);
+  std::ofstream(run / "summary.json") << j.dump(2) << "\n";
+  const bool ok = j["checker"].value("ok", false);
+  std::printf("collected %d  lost %llu  duplicated %llu  dead %zu  history %s -> %s\n",
+              j.value("resources_collected", 0), j.value("resources_lost", 0ull),
+              j.value("resources_duplicated", 0ull),
+              j.value("dead", nlohmann::json::array()).size(), ok ? "sound" : "UNSOUND",
+              (run / "summary.json").c_str());
+  if (!ok)
+    std::cerr << "swarm collect: the history checker failed: " << j["checker"].dump() << "\n";
+  return ok ? 0 : kExitLost;
+}
+
+Subcommand add_collect(CLI::App& app) {
+  auto dir = std::make_shared<std::string>();
+  auto* col = app.add_subcommand(
+      "collect",
+      "after a swarm compose (or --stack) run: replay the world's history with the conservation "
+      "checker and write OUT/run/summary.json (exit 5: a resource lost or counted twice)");
+  col->add_option("OUT", *dir, "the folder swarm compose wrote")->required();
+  return {col, [dir] { return cmd_collect(*dir); }};
 }
 
 Subcommand add_check(CLI::App& app) {
@@ -781,10 +836,11 @@ int main(int argc, char** argv) {
       "Runs a scenario in one process at full speed; see README.md."};
   app.require_subcommand(1);
   transport::dds::LogLevel log_level = transport::dds::LogLevel::kInfo;
-  const std::vector<Subcommand> commands{
-      add_run(app),    add_launch(app, log_level), add_interop(app), add_interop_peer(app),
-      add_evolve(app), add_experiment(app),        add_compose(app), add_check(app),
-      add_view(app)};
+  const std::vector<Subcommand> commands{add_run(app),     add_launch(app, log_level),
+                                         add_interop(app), add_interop_peer(app),
+                                         add_evolve(app),  add_experiment(app),
+                                         add_compose(app), add_collect(app),
+                                         add_check(app),   add_view(app)};
   for (auto* sub : app.get_subcommands([](const CLI::App*) { return true; }))
     transport::dds::add_log_level_flag(*sub, log_level);
   try {

@@ -113,6 +113,10 @@ set_tests_properties(docker_compose PROPERTIES TIMEOUT 1800 RESOURCE_LOCK docker
 add_test(NAME docker_compose_secure COMMAND ${CMAKE_SOURCE_DIR}/tests/docker_test.sh)
 set_tests_properties(docker_compose_secure PROPERTIES TIMEOUT 1800 RESOURCE_LOCK docker LABELS docker SKIP_RETURN_CODE 77
                      ENVIRONMENT "SWARM_COMPOSE_FLAGS=--mode realtime --duration 60 --vendor mixed --secure")
+# Docker Swarm: a one-node swarm of the test's own, a stack in lock-step (the engine's log) and in
+# real time with depot-0's task killed (swarm collect: nothing lost). Skipped (77) as above.
+add_test(NAME docker_swarm_stack COMMAND ${CMAKE_SOURCE_DIR}/tests/docker_swarm_test.sh)
+set_tests_properties(docker_swarm_stack PROPERTIES TIMEOUT 1200 RESOURCE_LOCK docker LABELS docker SKIP_RETURN_CODE 77)
 add_test(NAME dds_interop COMMAND swarm interop --junit ${CMAKE_BINARY_DIR}/interop.xml --domain 20)
 # Mostly waiting (5 s of CPU in 90): it may run beside the unit tests, which use no DDS, and the
 # containers; every other DDS test runs alone.

@@ -18,6 +18,7 @@
 #include "orchestrator/harvest.hpp"
 #include "orchestrator/live_records.hpp"
 #include "orchestrator/supervisor.hpp"
+#include "transport/dds/named_network.hpp"
 
 namespace swarm::orchestrator {
 namespace {
@@ -308,6 +309,48 @@ TEST(Compose, SecureMountsEachContainersOwnFilesOnly) {
   EXPECT_EQ(robot3.find("swarm_sense_robot_5"), std::string::npos);
   EXPECT_NE(slurp(dir / "run/dds/robot-3/cyclonedds.xml").find("PreEmptiveAckDelay"),
             std::string::npos);
+  fs::remove_all(dir);
+}
+
+// swarm compose --stack: every task reads the scenario and the named network as Docker configs,
+// finds its peers by name (--dds-network), and only the world, on the manager, mounts a folder.
+TEST(Compose, AStackNamesPeersByHostAndPinsTheWorldAndTheHubs) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("compose-stack-" + std::to_string(getpid()));
+  ComposeOptions o;
+  o.stack = true;
+  o.subnet = kStackSubnet;
+  o.hub_constraint = "node.labels.hubs == true";
+  const YAML::Node y = YAML::LoadFile(write_compose(small(), o, dir.string()));
+  EXPECT_EQ(y["networks"]["swarm"]["driver"].as<std::string>(), "overlay");
+  ASSERT_EQ(y["services"].size(), 11u);
+  for (const auto& kv : y["services"]) {
+    const std::string name = kv.first.as<std::string>();
+    const auto& v = kv.second;
+    const auto cmd = v["command"].as<std::vector<std::string>>();
+    const auto at = std::find(cmd.begin(), cmd.end(), "--dds-network");
+    ASSERT_NE(at, cmd.end()) << name;
+    EXPECT_EQ(*(at + 1), "/etc/swarm/network.json") << name;
+    EXPECT_EQ(v["configs"].size(), 2u) << name;
+    EXPECT_EQ(v["deploy"]["endpoint_mode"].as<std::string>(), "dnsrr") << name;
+    EXPECT_FALSE(v["environment"]) << name << ": the task writes its own DDS configuration";
+    const bool world = name == "world", hub = world || name.rfind("depot-", 0) == 0;
+    EXPECT_EQ(static_cast<bool>(v["volumes"]), world) << name;
+    const YAML::Node placement = v["deploy"]["placement"];
+    EXPECT_EQ(static_cast<bool>(placement), hub) << name << ": robots go where the swarm puts them";
+    if (!placement) continue;
+    const YAML::Node c = placement["constraints"];
+    EXPECT_EQ(c.size(), world ? 2u : 1u) << name;
+    if (hub) {
+      EXPECT_EQ(c[c.size() - 1].as<std::string>(), o.hub_constraint) << name;
+    }
+  }
+  const auto n = transport::dds::named_network_from_json(slurp(dir / "run/network.json"));
+  EXPECT_EQ(n.subnet, kStackSubnet);
+  EXPECT_EQ(n.hubs, (std::vector<std::string>{"world", "depot-0", "depot-1"}));
+  EXPECT_EQ(n.robots.size(), 8u);
+  o.subnet = "10.9.0.0/28";  // 16 addresses for 11 tasks and the overlay's own
+  EXPECT_THROW(write_compose(small(), o, dir.string()), ScenarioError);
   fs::remove_all(dir);
 }
 
