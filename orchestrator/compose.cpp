@@ -1,5 +1,6 @@
 #include "orchestrator/compose.hpp"
 
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -30,6 +31,17 @@ constexpr const char* kSecurityMount = "/run/security";  // a container's own se
 // A stack's files every task reads, as Docker configs (copied to whichever node runs it).
 constexpr const char* kStackScenario = "/etc/swarm/scenario.yaml";
 constexpr const char* kStackNetwork = "/etc/swarm/network.json";
+// A stack's PKI: Docker secrets, mounted in /run/secrets of the tasks that name them.
+constexpr const char* kStackSecrets = "/run/secrets";
+constexpr std::array<const char*, 3> kSharedSecrets{"identity_ca.pem", "permissions_ca.pem",
+                                                    "governance.p7s"};
+constexpr std::array<const char*, 3> kOwnSecrets{"cert.pem", "key.pem", "permissions.p7s"};
+
+// "governance.p7s" -> "governance", the secret's name in the stack.
+std::string secret_name(const std::string& owner, const std::string& file) {
+  const std::string stem = file.substr(0, file.find('.'));
+  return owner.empty() ? stem : owner + "-" + stem;
+}
 
 // The subnet's first three octets ("10.77.0."), once the options and the scenario are checked.
 std::string subnet_prefix(const Scenario& scenario, const ComposeOptions& o, const Layout& layout) {
@@ -63,7 +75,7 @@ std::vector<Service> plan_services(const ComposeOptions& o, const Layout& layout
     if (o.stack) a.network = kStackNetwork;
     a.domain = o.domain;
     a.ready_timeout_s = role == dds::Role::kWorld ? o.ready_timeout_s : o.ready_timeout_s + 30;
-    if (o.secure) a.security_dir = kSecurityMount;
+    if (o.secure) a.security_dir = o.stack ? kStackSecrets : kSecurityMount;
     return a;
   };
   std::vector<Service> services;
@@ -167,8 +179,6 @@ void check_stack(const Scenario& scenario, const ComposeOptions& o, std::size_t 
   if (scenario.faults_size() > 0)
     problems.push_back(
         "faults: a stack has no fault schedule; use docker kill or docker service scale");
-  if (o.secure)
-    problems.push_back("--secure: not yet for --stack (swarm compose --secure, or swarm launch)");
   if (!problems.empty()) throw ScenarioError(problems);
 }
 
@@ -194,6 +204,13 @@ void write_stack_service(std::ostream& y, const Service& s, const ComposeOptions
     << "    configs:\n"
     << "      - {source: scenario, target: " << kStackScenario << "}\n"
     << "      - {source: network, target: " << kStackNetwork << "}\n";
+  if (o.secure) {  // the swarm's files and its own: no task holds another's key
+    y << "    secrets:\n";
+    for (const char* f : kSharedSecrets)
+      y << "      - {source: " << secret_name("", f) << ", target: " << f << "}\n";
+    for (const char* f : kOwnSecrets)
+      y << "      - {source: " << secret_name(s.name, f) << ", target: " << f << "}\n";
+  }
   if (world)  // the result comes back through the manager's folder
     y << "    volumes:\n      - {type: bind, source: " << run.string() << ", target: /run/swarm}\n";
   y << "    networks: [swarm]\n"
@@ -226,8 +243,18 @@ std::string stack_yaml(const Scenario& scenario, const ComposeOptions& o,
     << "    ipam:\n      config:\n        - subnet: " << o.subnet << "\n"
     << "configs:\n"
     << "  scenario: {file: " << (run / "scenario.yaml").string() << "}\n"
-    << "  network: {file: " << (run / "network.json").string() << "}\n"
-    << "services:\n";
+    << "  network: {file: " << (run / "network.json").string() << "}\n";
+  if (o.secure) {
+    const fs::path security = run.parent_path() / "security";
+    y << "secrets:\n";
+    for (const char* f : kSharedSecrets)
+      y << "  " << secret_name("", f) << ": {file: " << (security / f).string() << "}\n";
+    for (const auto& s : services)
+      for (const char* f : kOwnSecrets)
+        y << "  " << secret_name(s.name, f) << ": {file: " << (security / s.name / f).string()
+          << "}\n";
+  }
+  y << "services:\n";
   for (const auto& s : services) write_stack_service(y, s, o, run);
   return y.str();
 }
@@ -241,6 +268,7 @@ std::string write_stack(const Scenario& scenario, const ComposeOptions& o, const
   fs::create_directories(run);
   std::ofstream(run / "scenario.yaml") << to_yaml(with_effective_parameters(scenario));
   std::ofstream(run / "network.json") << dds::to_json_text(stack_network(o, services)) << "\n";
+  if (o.secure) write_security(scenario, o, services, dir);
   const fs::path file = fs::path(dir) / "stack.yml";
   std::ofstream out(file);
   if (!out) throw std::runtime_error("cannot write " + file.string());

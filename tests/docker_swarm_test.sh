@@ -6,6 +6,7 @@
 #   2. makes this daemon a one-node swarm (`docker swarm init` on 127.0.0.1) unless it is one,
 #   3. lock-step, mixed vendors: `swarm compose --stack`, `docker stack deploy`, the world's
 #      event log must equal `swarm run`'s on the same scenario, bit for bit;
+#      the same with --secure: robot-3's task must hold its own key and no other (secrets);
 #   4. real time: depot-0's task is killed (docker kill) mid-run; `swarm collect` must find the
 #      history sound (0 resources lost or duplicated) and depot-0's death in it,
 #   5. removes its stacks and leaves the swarm it made; stops a daemon it started.
@@ -128,6 +129,22 @@ say "lock-step mixed stack: $(grep -o 'discovery: .*' "$o1/world.log" | head -1)
 [ -n "$want" ] && [ "$got" = "$want" ] || fail "lock-step stack log $got, in process $want"
 say "ok: the lock-step stack's event log equals swarm run's ($got)"
 timeout 60 "$SWARM" collect "$o1" || fail "swarm collect on the lock-step stack"
+
+# --- 3b. the same secure: the PKI as Docker secrets, each task holding its own key only -------
+o3=$(mktemp -d /tmp/swarm-stack-test.XXXXXX); outs+=("$o3")
+st3="swarmstack$$c"
+deploy "$st3" "$o3" --mode lockstep --vendor mixed --duration 20 --secure --subnet 10.215.0.0/16 \
+    || fail "deploying the secure stack"
+r3=$(task_container "$st3" robot-3) || fail "robot-3's secure task never ran"
+keys=$(timeout 30 docker exec "$r3" find / -xdev -name key.pem 2>/dev/null; timeout 30 docker exec "$r3" find /run -name key.pem 2>/dev/null)
+keys=$(echo "$keys" | sort -u | tr '\n' ' ')
+say "robot-3's task holds: $keys"
+[ "$keys" = "/run/secrets/key.pem " ] || fail "robot-3's task sees other keys than its own"
+wait_world "$st3" "$o3" || fail "the secure stack's world"
+want=$(timeout 120 "$SWARM" run "$o3/run/scenario.yaml" --json --quiet | python3 -c 'import json,sys; print(json.load(sys.stdin)["event_log_sha256"])')
+got=$(sha_of "$o3/run/result.json")
+[ -n "$want" ] && [ "$got" = "$want" ] || fail "secure lock-step stack log $got, in process $want"
+say "ok: the secure lock-step stack's event log equals swarm run's"
 
 # --- 4. real time, depot-0 killed mid-run --------------------------------------------------
 o2=$(mktemp -d /tmp/swarm-stack-test.XXXXXX); outs+=("$o2")

@@ -349,6 +349,18 @@ TEST(Compose, AStackNamesPeersByHostAndPinsTheWorldAndTheHubs) {
   EXPECT_EQ(n.subnet, kStackSubnet);
   EXPECT_EQ(n.hubs, (std::vector<std::string>{"world", "depot-0", "depot-1"}));
   EXPECT_EQ(n.robots.size(), 8u);
+  o.secure = true;  // the PKI as Docker secrets: a task names the swarm's files and its own
+  const YAML::Node secure = YAML::LoadFile(write_compose(small(), o, dir.string()));
+  EXPECT_EQ(secure["secrets"].size(), 3u + 3u * 11u);
+  std::vector<std::string> robot3;
+  for (const auto& v : secure["services"]["robot-3"]["secrets"])
+    robot3.push_back(v["source"].as<std::string>() + ">" + v["target"].as<std::string>());
+  EXPECT_EQ(robot3, (std::vector<std::string>{
+                        "identity_ca>identity_ca.pem", "permissions_ca>permissions_ca.pem",
+                        "governance>governance.p7s", "robot-3-cert>cert.pem", "robot-3-key>key.pem",
+                        "robot-3-permissions>permissions.p7s"}));
+  EXPECT_TRUE(fs::exists(dir / "security/robot-3/key.pem"));
+  o.secure = false;
   o.subnet = "10.9.0.0/28";  // 16 addresses for 11 tasks and the overlay's own
   EXPECT_THROW(write_compose(small(), o, dir.string()), ScenarioError);
   fs::remove_all(dir);
