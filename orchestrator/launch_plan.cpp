@@ -182,15 +182,17 @@ void plan_children(LaunchPlan& p, const LaunchOptions& o, const Layout& layout) 
   if (o.secure) a.security_dir = p.run_dir + "/security/" + body_name(robot_key(kStolenRobot));
 }
 
-// Secure swarms with Fast DDS in them were seen to work up to 29 processes, and not to discover
-// at 67 and 117 (docs/security.md: Cyclone 0.10.2 crashes on handshake timeouts, Fast DDS 2.9.1
-// alone does not converge).
+// Secure swarms with Fast DDS in them were seen to work up to 29 processes; at 67 a Fast DDS
+// swarm took 280 s to discover and stayed saturated, at 117 it did not discover in 600 s
+// (docs/security.md: Fast DDS 2.9.1's handshakes go to every matched peer; Cyclone 0.10.2
+// crashes on handshake timeouts in mixed ones).
 std::optional<std::string> secure_scale_warning(const LaunchOptions& o, int processes) {
   constexpr int kSeenToWork = 29;
   if (!o.secure || o.vendor == VendorMix::kCyclone || processes <= kSeenToWork) return {};
   return fmt::format(
       "--secure with Fast DDS: {} processes; secure swarms with Fast DDS in them were seen to "
-      "discover up to {} and not at 67 (docs/security.md); --vendor cyclone holds 117",
+      "work up to {}, and at 67 to take minutes to discover on 2 cores (docs/security.md); "
+      "--vendor cyclone holds 117",
       processes, kSeenToWork);
 }
 
