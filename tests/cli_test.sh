@@ -53,6 +53,22 @@ check bad-fault-flag 2 "--fault 'kill:depot-1'" -- "$SWARM" run "$SRC/scenarios/
 check netem-needs-netns 2 "network faults need swarm launch --netns" -- "$SWARM" launch "$SRC/scenarios/ch5-small.yaml" --fault netem:loss=5%:all@1
 check stop-needs-realtime 2 "need --mode realtime" -- "$SWARM" launch "$SRC/scenarios/ch5-small.yaml" --fault stop:depot-1@1
 
+# Docker Swarm stacks: bad options are named; collect says what is missing.
+SMALL_SCEN="$SRC/scenarios/ch5-small.yaml"
+check stack-subnet 2 "--subnet: 10.0.0.0/29 has too few addresses for 11 services" -- "$SWARM" compose "$SRC/scenarios/ch5-small.yaml" --stack --subnet 10.0.0.0/29 --out "$TMP/stack"
+check stack-subnet-form 2 "is not a.b.c.d/n" -- "$SWARM" compose "$SRC/scenarios/ch5-small.yaml" --stack --subnet 10.0.0.0 --out "$TMP/stack"
+check hub-constraint-needs-stack 2 "--hub-constraint requires --stack" -- "$SWARM" compose "$SRC/scenarios/ch5-small.yaml" --hub-constraint "node.role == manager" --out "$TMP/stack"
+check collect-no-result 1 "result.json: the world has written no result" -- "$SWARM" collect "$TMP/nothing"
+# A finished run laid out as swarm compose's run/ folder: sound as it is, exit 5 with a delivery
+# taken out of its history.
+"$SWARM" run "$SMALL_SCEN" --duration 20 --out "$TMP/ran" --quiet >/dev/null 2>&1
+mkdir -p "$TMP/proj/run" && ran=$(ls -d "$TMP"/ran/ch5-small-*/)
+cp "$TMP/ran/scenario.yaml" "$TMP/proj/run/" && cp "$ran/summary.json" "$TMP/proj/run/result.json"
+cp "$ran/events.log" "$TMP/proj/run/events.log"
+check collect-sound 0 "lost 0  duplicated 0  dead 0  history sound" -- "$SWARM" collect "$TMP/proj"
+awk '!/ delivery / || n++' "$ran/events.log" >"$TMP/proj/run/events.log"
+check collect-unsound 5 "history UNSOUND" -- "$SWARM" collect "$TMP/proj"
+
 # Flags that once wrapped, ran, or printed ranges of 300 digits (issue 26): exit 2, nothing runs.
 SMALL="$SRC/scenarios/ch5-small.yaml"
 check seed-negative 2 "--seed: must be a whole number from 0 to 18446744073709551615, not '-1'" -- "$SWARM" run "$SMALL" --seed -1
