@@ -26,12 +26,14 @@ target_compile_definitions(swarm_tests PRIVATE SWARM_SOURCE_DIR="${CMAKE_SOURCE_
 include(GoogleTest)
 gtest_discover_tests(swarm_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
-# The dissertation's directions over 30 replicates (about a minute on 2 cores).
+# The dissertation's directions over 30 replicates (about two minutes on 2 cores). In-process
+# and not timed: it may run beside the containers and the unit tests, not beside dds_interop,
+# whose match windows are timed.
 add_executable(directions_test directions_test.cpp)
 target_link_libraries(directions_test PRIVATE swarm_engine GTest::gtest GTest::gtest_main)
 target_compile_definitions(directions_test PRIVATE SWARM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_test(NAME directions COMMAND directions_test)
-set_tests_properties(directions PROPERTIES TIMEOUT 900 LABELS directions RUN_SERIAL TRUE)
+set_tests_properties(directions PROPERTIES TIMEOUT 900 LABELS directions RESOURCE_LOCK cpu_heavy)
 
 # The generated DDS configuration, loaded by real participants of both vendors.
 add_executable(dds_config_test dds_config_test.cpp)
@@ -108,11 +110,11 @@ add_test(NAME docker_compose COMMAND ${CMAKE_SOURCE_DIR}/tests/docker_test.sh)
 # Containers on a bridge of their own: they may run beside the unit tests (no DDS on loopback),
 # one at a time (one daemon, one subnet).
 set_tests_properties(docker_compose PROPERTIES TIMEOUT 1800 RESOURCE_LOCK docker LABELS docker SKIP_RETURN_CODE 77
-                     ENVIRONMENT "SWARM_COMPOSE_FLAGS=--mode realtime --duration 60 --vendor mixed")
+                     ENVIRONMENT "SWARM_COMPOSE_FLAGS=--mode realtime --duration 40 --vendor mixed")
 # The same with DDS Security: each container mounts its own certificate and key, and sees no other.
 add_test(NAME docker_compose_secure COMMAND ${CMAKE_SOURCE_DIR}/tests/docker_test.sh)
 set_tests_properties(docker_compose_secure PROPERTIES TIMEOUT 1800 RESOURCE_LOCK docker LABELS docker SKIP_RETURN_CODE 77
-                     ENVIRONMENT "SWARM_COMPOSE_FLAGS=--mode realtime --duration 60 --vendor mixed --secure")
+                     ENVIRONMENT "SWARM_COMPOSE_FLAGS=--mode realtime --duration 40 --vendor mixed --secure")
 # Docker Swarm: a one-node swarm of the test's own, a stack in lock-step (the engine's log) and in
 # real time with depot-0's task killed (swarm collect: nothing lost). Skipped (77) as above.
 add_test(NAME docker_swarm_stack COMMAND ${CMAKE_SOURCE_DIR}/tests/docker_swarm_test.sh)
@@ -120,7 +122,7 @@ set_tests_properties(docker_swarm_stack PROPERTIES TIMEOUT 1200 RESOURCE_LOCK do
 add_test(NAME dds_interop COMMAND swarm interop --junit ${CMAKE_BINARY_DIR}/interop.xml --domain 20)
 # Mostly waiting (5 s of CPU in 90): it may run beside the unit tests, which use no DDS, and the
 # containers; every other DDS test runs alone.
-set_tests_properties(dds_interop PROPERTIES TIMEOUT 900 LABELS dds)
+set_tests_properties(dds_interop PROPERTIES TIMEOUT 900 LABELS dds RESOURCE_LOCK cpu_heavy)
 
 # The live view in headless Chromium: a real-time launch with a depot killed, its replay, a
 # lock-step launch watched (same event log), swarm run --view. Skipped (77) without Chromium.

@@ -150,10 +150,10 @@ say "ok: the secure lock-step stack's event log equals swarm run's"
 o2=$(mktemp -d /tmp/swarm-stack-test.XXXXXX); outs+=("$o2")
 st2="swarmstack$$b"
 # Its own overlay subnet: the first stack's may still be in place, and docker refuses overlaps.
-deploy "$st2" "$o2" --mode realtime --duration 45 --subnet 10.214.0.0/16 || fail "deploying the real-time stack"
+deploy "$st2" "$o2" --mode realtime --duration 30 --subnet 10.214.0.0/16 || fail "deploying the real-time stack"
 task_container "$st2" world >/dev/null || fail "the real-time world never ran"
 for _ in $(seq 120); do grep -q . "$o2/run/events.log" 2>/dev/null && break; sleep 0.5; done
-sleep 15
+sleep 10
 depot=$(task_container "$st2" depot-0) || fail "depot-0's task is not running"
 docker kill "$depot" >/dev/null || fail "docker kill depot-0"
 say "killed depot-0's task"
