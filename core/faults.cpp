@@ -136,9 +136,11 @@ std::optional<FaultTarget> parse_fault_target(const std::string& s) {
 std::string FaultEvent::describe() const {
   char at[32];
   std::snprintf(at, sizeof at, "%g", at_s);
-  std::string params;
-  if (action == FaultAction::kNetem) params = ":" + netem.flag();
-  return std::string(fault_action_name(action)) + params + ":" + target.name() + "@" + at;
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on a chain of operator+ here.
+  std::string out = fault_action_name(action);
+  if (action == FaultAction::kNetem) out.append(":").append(netem.flag());
+  out.append(":").append(target.name()).append("@").append(at);
+  return out;
 }
 
 scenario::Fault parse_fault_flag(const std::string& flag) {
