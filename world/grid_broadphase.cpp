@@ -132,26 +132,38 @@ double GridBroadphase::split_wide() {
   return widest;
 }
 
+GridBroadphase::Cells GridBroadphase::cells_for(double widest, std::size_t bodies,
+                                                double per_body) const {
+  const double w = max_.x() - min_.x(), h = max_.y() - min_.y();
+  Cells c;
+  c.size = std::max({widest, std::sqrt(w * h / (per_body * (bodies + 1))), 1e-3});
+  c.nx = std::max(1, static_cast<int>(std::ceil(w / c.size)));
+  c.ny = std::max(1, static_cast<int>(std::ceil(h / c.size)));
+  return c;
+}
+
+void GridBroadphase::count_into(const std::vector<int>& cell_of_item, std::size_t cells,
+                                std::vector<int>& start) {
+  start.assign(cells + 1, 0);
+  for (const int c : cell_of_item) ++start[c + 1];
+  for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
+  cursor_.assign(start.begin(), start.end() - 1);
+}
+
 void GridBroadphase::sort_into_cells(double widest) {
   // Cells at least as wide as the widest grid body, so overlapping bodies have their centres in
   // neighbouring cells; and about four per body, so a sparse world does not pay for empty cells.
-  const double w = max_.x() - min_.x(), h = max_.y() - min_.y();
-  cell_ = std::max({widest, std::sqrt(w * h / (4.0 * (grid_.size() + 1))), 1e-3});
-  nx_ = std::max(1, static_cast<int>(std::ceil(w / cell_)));
-  ny_ = std::max(1, static_cast<int>(std::ceil(h / cell_)));
+  const Cells g = cells_for(widest, grid_.size(), 4.0);
+  cell_ = g.size, nx_ = g.nx, ny_ = g.ny;
 
   // Counting sort into cells; the boxes are copied in cell order so the pair tests read memory
   // in sequence, and each body looks at the 3 x 3 cells around its own.
-  const std::size_t cells = static_cast<std::size_t>(nx_) * ny_;
-  cell_start_.assign(cells + 1, 0);
   cell_index_.resize(grid_.size());
   for (std::size_t k = 0; k < grid_.size(); ++k) {
     const btVector3 c = (grid_[k]->m_aabbMin + grid_[k]->m_aabbMax) * 0.5;
     cell_index_[k] = cell_of(c, 0) + nx_ * cell_of(c, 1);
-    ++cell_start_[cell_index_[k] + 1];
   }
-  for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
-  cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  count_into(cell_index_, static_cast<std::size_t>(nx_) * ny_, cell_start_);
   boxes_.resize(grid_.size());
   for (std::size_t k = 0; k < grid_.size(); ++k) {
     const Proxy* p = grid_[k];
@@ -167,12 +179,9 @@ void GridBroadphase::sort_into_cells(double widest) {
 void GridBroadphase::sort_into_search_cells(double widest) {
   // Overlapping bodies have their centres in neighbouring search cells too; 16 cells per body
   // cost less to clear than the candidates that four bodies per cell would give a crowd.
-  const double w = max_.x() - min_.x(), h = max_.y() - min_.y();
-  search_cell_ = std::max({widest, std::sqrt(w * h / (16.0 * (boxes_.size() + 1))), 1e-3});
-  snx_ = std::max(1, static_cast<int>(std::ceil(w / search_cell_)));
-  sny_ = std::max(1, static_cast<int>(std::ceil(h / search_cell_)));
+  const Cells g = cells_for(widest, boxes_.size(), 16.0);
+  search_cell_ = g.size, snx_ = g.nx, sny_ = g.ny;
   const std::size_t cells = static_cast<std::size_t>(snx_) * sny_;
-  search_start_.assign(cells + 1, 0);
   search_index_.resize(boxes_.size());
   search_moved_.assign(cells, 0);
   for (std::size_t i = 0; i < boxes_.size(); ++i) {
@@ -181,11 +190,9 @@ void GridBroadphase::sort_into_search_cells(double widest) {
     const int cell =
         cell_of(c, 0, min_, search_cell_, snx_) + snx_ * cell_of(c, 1, min_, search_cell_, sny_);
     search_index_[i] = cell;
-    ++search_start_[cell + 1];
     if (b.moved) search_moved_[cell] = 1;
   }
-  for (std::size_t c = 0; c < cells; ++c) search_start_[c + 1] += search_start_[c];
-  cursor_.assign(search_start_.begin(), search_start_.end() - 1);
+  count_into(search_index_, cells, search_start_);
   search_boxes_.resize(boxes_.size());
   for (std::size_t i = 0; i < boxes_.size(); ++i) {
     Box& b = search_boxes_[cursor_[search_index_[i]]++];

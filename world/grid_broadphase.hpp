@@ -42,6 +42,14 @@ class GridBroadphase final : public btBroadphaseInterface {
   struct Proxy;
   static int cell_of(const btVector3& centre, int axis, const btVector3& min, double cell, int n);
   int cell_of(const btVector3& centre, int axis) const;
+  // A grid over the world's box: cells at least `widest` wide, about `per_body` per body.
+  struct Cells {
+    double size;
+    int nx, ny;
+  };
+  Cells cells_for(double widest, std::size_t bodies, double per_body) const;
+  // Counting sort: each cell's first slot in `start` (cells + 1 entries), cursor_ at them.
+  void count_into(const std::vector<int>& cell_of_item, std::size_t cells, std::vector<int>& start);
   double split_wide();                         // grid_ and wide_ from the proxies
   void sort_into_cells(double widest);         // cell_, the counting sort, boxes_ in cell order
   void sort_into_search_cells(double widest);  // the finer grid over boxes_
