@@ -35,7 +35,8 @@ cleanup() {
     local rc=$?
     trap - EXIT INT TERM
     for st in "${stacks[@]}"; do
-        timeout 60 docker stack rm "$st" >/dev/null 2>&1 || say "warning: docker stack rm $st failed"
+        timeout 60 docker stack rm "$st" >/dev/null 2>&1 \
+            || say "warning: docker stack rm $st failed"
     done
     # A stack's network goes only after its tasks have stopped: wait, or the leave keeps it.
     for st in "${stacks[@]}"; do
@@ -45,14 +46,16 @@ cleanup() {
         done
     done
     if [ "$made_swarm" = 1 ]; then
-        timeout 60 docker swarm leave --force >/dev/null 2>&1 || say "warning: docker swarm leave failed"
+        timeout 60 docker swarm leave --force >/dev/null 2>&1 \
+            || say "warning: docker swarm leave failed"
         for _ in $(seq 20); do   # made by swarm init; busy until the leave has finished
             timeout 20 docker network rm docker_gwbridge >/dev/null 2>&1 && break
             sleep 1
         done
     fi
     for o in "${outs[@]}"; do
-        if [ "$rc" = 1 ] || [ "${SWARM_KEEP:-0}" = 1 ]; then say "output kept in $o"; else rm -rf "$o"; fi
+        if [ "$rc" = 1 ] || [ "${SWARM_KEEP:-0}" = 1 ]; then say "output kept in $o"
+        else rm -rf "$o"; fi
     done
     if [ "$started_daemon" = 1 ] && [ "${SWARM_DOCKER_KEEP_DAEMON:-0}" != 1 ]; then
         timeout 60 "$repo/docker/stop-daemon.sh" || true
@@ -81,7 +84,8 @@ rc=$?
 # --- 2. a one-node swarm ------------------------------------------------------------------
 state=$(timeout 15 docker info --format '{{.Swarm.LocalNodeState}}' 2>/dev/null)
 if [ "$state" = inactive ]; then
-    timeout 60 docker swarm init --advertise-addr 127.0.0.1 --listen-addr 127.0.0.1:2377 >/dev/null 2>&1 \
+    timeout 60 docker swarm init --advertise-addr 127.0.0.1 --listen-addr 127.0.0.1:2377 \
+        >/dev/null 2>&1 \
         || skip "docker swarm init failed on 127.0.0.1 (swarm mode unavailable here)"
     made_swarm=1
     say "one-node swarm made (127.0.0.1)"
@@ -116,14 +120,21 @@ wait_world() {
     docker service logs --no-task-ids "$1_world" >"$2/world.log" 2>&1
     [ -s "$2/run/result.json" ] || { tail -20 "$2/world.log"; say "no result.json"; return 1; }
 }
-sha_of() { python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["event_log_sha256"])' "$1"; }
+# sha_of FILE: a result's event_log_sha256; engine_sha SCENARIO: swarm run's, in process.
+sha_of() {
+    python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["event_log_sha256"])' "$1"
+}
+engine_sha() {
+    timeout 120 "$SWARM" run "$1" --json --quiet >"$1.run.json" && sha_of "$1.run.json"
+}
 
 # --- 3. lock-step, mixed: the engine's log -------------------------------------------------
 o1=$(mktemp -d /tmp/swarm-stack-test.XXXXXX); outs+=("$o1")
 st1="swarmstack$$a"
-deploy "$st1" "$o1" --mode lockstep --vendor mixed --duration 20 || fail "deploying the lock-step stack"
+deploy "$st1" "$o1" --mode lockstep --vendor mixed --duration 20 \
+    || fail "deploying the lock-step stack"
 wait_world "$st1" "$o1" || fail "the lock-step stack's world"
-want=$(timeout 120 "$SWARM" run "$o1/run/scenario.yaml" --json --quiet | python3 -c 'import json,sys; print(json.load(sys.stdin)["event_log_sha256"])')
+want=$(engine_sha "$o1/run/scenario.yaml")
 got=$(sha_of "$o1/run/result.json")
 say "lock-step mixed stack: $(grep -o 'discovery: .*' "$o1/world.log" | head -1)"
 [ -n "$want" ] && [ "$got" = "$want" ] || fail "lock-step stack log $got, in process $want"
@@ -136,12 +147,13 @@ st3="swarmstack$$c"
 deploy "$st3" "$o3" --mode lockstep --vendor mixed --duration 20 --secure --subnet 10.215.0.0/16 \
     || fail "deploying the secure stack"
 r3=$(task_container "$st3" robot-3) || fail "robot-3's secure task never ran"
-keys=$(timeout 30 docker exec "$r3" find / -xdev -name key.pem 2>/dev/null; timeout 30 docker exec "$r3" find /run -name key.pem 2>/dev/null)
-keys=$(echo "$keys" | sort -u | tr '\n' ' ')
+keys=$({ timeout 30 docker exec "$r3" find / -xdev -name key.pem
+         timeout 30 docker exec "$r3" find /run -name key.pem; } 2>/dev/null \
+       | sort -u | tr '\n' ' ')
 say "robot-3's task holds: $keys"
 [ "$keys" = "/run/secrets/key.pem " ] || fail "robot-3's task sees other keys than its own"
 wait_world "$st3" "$o3" || fail "the secure stack's world"
-want=$(timeout 120 "$SWARM" run "$o3/run/scenario.yaml" --json --quiet | python3 -c 'import json,sys; print(json.load(sys.stdin)["event_log_sha256"])')
+want=$(engine_sha "$o3/run/scenario.yaml")
 got=$(sha_of "$o3/run/result.json")
 [ -n "$want" ] && [ "$got" = "$want" ] || fail "secure lock-step stack log $got, in process $want"
 say "ok: the secure lock-step stack's event log equals swarm run's"
@@ -150,7 +162,8 @@ say "ok: the secure lock-step stack's event log equals swarm run's"
 o2=$(mktemp -d /tmp/swarm-stack-test.XXXXXX); outs+=("$o2")
 st2="swarmstack$$b"
 # Its own overlay subnet: the first stack's may still be in place, and docker refuses overlaps.
-deploy "$st2" "$o2" --mode realtime --duration 30 --subnet 10.214.0.0/16 || fail "deploying the real-time stack"
+deploy "$st2" "$o2" --mode realtime --duration 30 --subnet 10.214.0.0/16 \
+    || fail "deploying the real-time stack"
 task_container "$st2" world >/dev/null || fail "the real-time world never ran"
 for _ in $(seq 120); do grep -q . "$o2/run/events.log" 2>/dev/null && break; sleep 0.5; done
 sleep 10
@@ -167,7 +180,8 @@ c = j["checker"]
 assert c["ok"] and c["lost"] == 0 and c["duplicated"] == 0, c
 assert c["deaths"] >= 1 and any(d.startswith("depot-0") for d in j["dead"]), j["dead"]
 assert j["resources_collected"] > 0, "nothing collected"
-print("[docker_swarm_test] ok: depot-0 dead, %d collected, 0 lost, 0 duplicated" % j["resources_collected"])
+print("[docker_swarm_test] ok: depot-0 dead, %d collected, 0 lost, 0 duplicated"
+      % j["resources_collected"])
 EOF
 say "PASS"
 echo "1 passed, 0 failed"
