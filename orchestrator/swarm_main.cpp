@@ -731,8 +731,9 @@ Subcommand add_compose(CLI::App& app) {
   auto f = std::make_shared<RunFlags>();
   auto o = std::make_shared<orchestrator::ComposeOptions>();
   auto* cmp = app.add_subcommand("compose",
-                                 "write a docker-compose.yml: one container per robot, depot and "
-                                 "the world (docker/compose.md)");
+                                 "write a docker-compose.yml (or with --stack a Docker Swarm "
+                                 "stack.yml): one container per robot, depot and the world "
+                                 "(docker/compose.md)");
   add_override_flags(cmp, *f);
   cmp->add_option("--out", f->out_dir, "folder for docker-compose.yml and run/")->required();
   dds::add_choice(*cmp, "--vendor", o->vendor, orchestrator::vendor_mix_names(),
