@@ -115,14 +115,19 @@ void write_dds_configs(const fs::path& run, const std::vector<Service>& services
   }
 }
 
-void write_service(std::ostream& y, const Service& s, const ComposeOptions& o) {
+// A service's name, image, host name and command: the same in a compose file and a stack.
+void write_service_head(std::ostream& y, const Service& s, const ComposeOptions& o) {
   y << "  " << s.name << ":\n"
     << "    image: " << o.image << "\n"
     << "    hostname: " << s.name << "\n"
     << "    command: [\"" << dds::executable_of(s.args.role) << "\"";
   for (const auto& a : s.args.to_argv()) y << ", \"" << a << "\"";
-  y << "]\n"
-    << "    environment:\n"
+  y << "]\n";
+}
+
+void write_service(std::ostream& y, const Service& s, const ComposeOptions& o) {
+  write_service_head(y, s, o);
+  y << "    environment:\n"
     << "      FASTRTPS_DEFAULT_PROFILES_FILE: /run/swarm/dds/" << s.name << "/fastdds.xml\n"
     << "      CYCLONEDDS_URI: file:///run/swarm/dds/" << s.name << "/cyclonedds.xml\n"
     << "    volumes: [\"./run:/run/swarm\"";
@@ -195,13 +200,8 @@ dds::NamedNetwork stack_network(const ComposeOptions& o, const std::vector<Servi
 void write_stack_service(std::ostream& y, const Service& s, const ComposeOptions& o,
                          const fs::path& run) {
   const bool world = s.args.role == dds::Role::kWorld;
-  y << "  " << s.name << ":\n"
-    << "    image: " << o.image << "\n"
-    << "    hostname: " << s.name << "\n"
-    << "    command: [\"" << dds::executable_of(s.args.role) << "\"";
-  for (const auto& a : s.args.to_argv()) y << ", \"" << a << "\"";
-  y << "]\n"
-    << "    configs:\n"
+  write_service_head(y, s, o);
+  y << "    configs:\n"
     << "      - {source: scenario, target: " << kStackScenario << "}\n"
     << "      - {source: network, target: " << kStackNetwork << "}\n";
   if (o.secure) {  // the swarm's files and its own: no task holds another's key
