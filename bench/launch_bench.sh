@@ -7,6 +7,7 @@
 # SECURE_AB=1: each vendor mix runs without and then with --secure (DDS Security), side by side.
 # VIEW_AB=1: without and then with --view and headless Chromium drawing it (tests/view_probe.py;
 # the browser's own CPU is not in cpu_ms/tick).
+# SERVER_AB=1: Fast DDS only, role-scoped discovery and then --discovery server, side by side.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 python3 - "${1:-60}" "${2:-1}" <<'PY'
@@ -15,6 +16,9 @@ seconds, repeats = sys.argv[1], int(sys.argv[2])
 variants = [[], ["--secure"]] if os.environ.get("SECURE_AB") == "1" else [[]]
 if os.environ.get("VIEW_AB") == "1":
     variants = [[], ["--view"]]
+mixes = ("cyclone", "fast", "mixed")
+if os.environ.get("SERVER_AB") == "1":
+    variants, mixes = [[], ["--discovery", "server"]], ("fast",)
 
 def free_port():
     s = socket.socket(); s.bind(("127.0.0.1", 0)); p = s.getsockname()[1]; s.close(); return str(p)
@@ -22,7 +26,7 @@ print("%-15s %9s %12s %12s %12s %14s %12s  %s" % ("vendor", "ticks/s", "cpu_ms/t
       "world_MiB", "body_MiB_med", "body_MiB_max", "sha256"))
 d = 0
 for _ in range(repeats):
-    for v, extra in [(v, x) for v in ("cyclone", "fast", "mixed") for x in variants]:
+    for v, extra in [(v, x) for v in mixes for x in variants]:
         d = d % 24 + 1  # domains up to 24: their fixed ports stay below the ephemeral range
         browser = None
         if extra == ["--view"]:
@@ -35,7 +39,7 @@ for _ in range(repeats):
         out = subprocess.run(["build/bin/swarm", "launch", "scenarios/ch5-set1.yaml", "--vendor", v,
                               "--mode", "lockstep", "--duration", seconds, "--domain", str(d), "--json"] + extra,
                              capture_output=True, text=True, timeout=1200)
-        v = v + (" " + extra[0].lstrip("-") if extra else "")
+        v = v + (" " + ("server" if "server" in extra else extra[0].lstrip("-")) if extra else "")
         after = resource.getrusage(resource.RUSAGE_CHILDREN)
         if browser:
             browser.terminate(); browser.wait()

@@ -7,7 +7,8 @@
 # back on at the end: a physical-address monitor sampling every 500 ms stalls every process of a
 # large swarm at once (docs/distributed.md). The first line says whether one was running.
 # Discovery may take up to 600 s (Fast DDS, 200 robots: 335-405 s). SECURE_AB=1: each size runs
-# without and then with --secure (DDS Security), side by side ("+sec" after the vendor).
+# without and then with --secure (DDS Security), side by side ("+sec" after the vendor);
+# AB='FLAGS' the same with any launch flags (AB='--discovery server': "+ab" after the vendor).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 VENDOR="${1:-cyclone}"; shift || true
@@ -26,10 +27,11 @@ printf "%-8s %7s %10s %10s %10s %10s %12s %10s %16s %7s %7s\n" vendor robots pro
   MiB_total cmd_p50/p99_ms deaths lapses
 d=0
 variants=(""); [ "${SECURE_AB:-0}" = 1 ] && variants=("" --secure)
+[ -n "${AB:-}" ] && variants=("" "$AB")
 for n in "${SIZES[@]}"; do
  for secure in "${variants[@]}"; do
   d=$(( d % 24 + 1 ))  # domains up to 24: their fixed ports stay below the ephemeral range
-  label="$VENDOR${secure:++sec}"
+  label="$VENDOR${secure:++sec}"; [ -n "${AB:-}" ] && label="$VENDOR${secure:++ab}"
   # shellcheck disable=SC2086
   out=$(build/bin/swarm launch scenarios/bench-realtime.yaml --robots "$n" --vendor "$VENDOR" --mode realtime \
           --duration 30 --ready-timeout 600 --domain $d --json $secure 2>&1) || { echo "$label $n: failed: ${out:0:200}"; continue; }

@@ -581,8 +581,8 @@ const char* vendor_mix_name(VendorMix m) {
 }
 
 const std::map<std::string, Discovery>& discovery_names() {
-  static const std::map<std::string, Discovery> names{{"roles", Discovery::kRoles},
-                                                      {"all", Discovery::kAll}};
+  static const std::map<std::string, Discovery> names{
+      {"roles", Discovery::kRoles}, {"all", Discovery::kAll}, {"server", Discovery::kServer}};
   return names;
 }
 

@@ -25,9 +25,10 @@ transport::dds::Vendor vendor_of(VendorMix mix, std::size_t k);
 
 // On loopback: kRoles, each participant announces itself only to those it has topics with
 // (robots to the world and the depots; they never talk to each other), by unicast at fixed
-// participant indices; kAll, everyone discovers everyone by multicast.
-enum class Discovery { kRoles, kAll };
-const std::map<std::string, Discovery>& discovery_names();  // "roles", "all"
+// participant indices; kAll, everyone discovers everyone by multicast; kServer (Fast DDS only),
+// at the same indices, every participant learns of the others from a Discovery Server (the world).
+enum class Discovery { kRoles, kAll, kServer };
+const std::map<std::string, Discovery>& discovery_names();  // "roles", "all", "server"
 
 enum class RogueIdentity { kNone, kForeignCa, kStolenRobotKey };
 inline constexpr std::uint32_t kStolenRobot =

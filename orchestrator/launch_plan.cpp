@@ -40,6 +40,19 @@ void check_options(const LaunchOptions& o, const dds::NetworkConfig& net, int pr
                          " DDS participants one domain can host on one address"});
 }
 
+// A Discovery Server is Fast DDS's own protocol: every participant must be Fast DDS, on loopback.
+void check_server(const LaunchOptions& o) {
+  if (o.discovery != Discovery::kServer) return;
+  const auto refuse = [](const std::string& why) {
+    throw ScenarioError({"--discovery server: " + why});
+  };
+  if (o.vendor != VendorMix::kFast)
+    refuse("needs --vendor fast (Cyclone DDS does not speak Fast DDS's discovery server protocol)");
+  if (o.rogue_vendor && *o.rogue_vendor != dds::Vendor::kFast) refuse("needs --rogue fast");
+  if (o.netns_hosts > 0) refuse("on loopback only, not with --netns");
+  if (o.secure) refuse("not with --secure (not tested with DDS Security)");
+}
+
 // Domains up to 24 keep every port below Linux's ephemeral range (32768 by default). Another
 // swarm on the machine holds its domain's fixed ports: the default steps past such a domain, and
 // one asked for with --domain is refused naming the port. Network namespaces have ports of their
@@ -227,6 +240,8 @@ void plan_configs(LaunchPlan& p, const LaunchOptions& o, const dds::NetworkConfi
                             : processes;
       c.config = p.configs.size();
       p.configs.push_back(scoped_config(p, net, c, index, depots, processes));
+      if (o.discovery == Discovery::kServer)
+        p.configs.back().net.fast_server_index = 0;  // the world
     };
     for (auto& c : p.children) scope(c);
     if (p.rogue) scope(*p.rogue);
@@ -264,8 +279,11 @@ LaunchPlan plan_launch(const Scenario& s, const LaunchOptions& o, const Machine&
   p.repair_ms = o.repair_ms > 0 ? o.repair_ms : o.netns_hosts > 0 ? 20 : 1000;
   p.timeout_s = o.timeout_s > 0 ? o.timeout_s : run_timeout_s(s, o);
   p.tick_rate_hz = s.timing().tick_rate_hz();
-  p.scoped = o.netns_hosts == 0 && o.discovery == Discovery::kRoles && !net.multicast_data;
-  p.discovery = p.scoped ? "roles" : o.netns_hosts > 0 ? "unicast, all" : "multicast, all";
+  check_server(o);
+  p.scoped = o.netns_hosts == 0 && o.discovery != Discovery::kAll && !net.multicast_data;
+  p.discovery = !p.scoped ? o.netns_hosts > 0 ? "unicast, all" : "multicast, all"
+                : o.discovery == Discovery::kServer ? "server"
+                                                    : "roles";
   if (p.scoped)
     if (auto w = ephemeral_warning(p, net, processes, m.ephemeral_low)) p.warnings.push_back(*w);
   if (auto w = secure_scale_warning(o, processes)) p.warnings.push_back(*w);

@@ -501,7 +501,8 @@ void add_network_flags(CLI::App* lch, LaunchFlags& f) {
   dds::add_choice(*lch, "--discovery", f.options.discovery, orchestrator::discovery_names(),
                   "roles (the default: each process discovers only the processes it has topics "
                   "with: robots never meet robots) | all (everyone discovers everyone, by "
-                  "multicast); on loopback only");
+                  "multicast) | server (--vendor fast: the world is a Fast DDS Discovery Server, "
+                  "every other process its client); on loopback only");
   lch->add_option("--repair-ms", f.options.repair_ms,
                   "longest wait of a lost DDS sample for its repair, ms (Fast DDS writers "
                   "heartbeat this often); "

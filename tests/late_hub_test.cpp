@@ -20,9 +20,11 @@ namespace {
 using SteadyClock = std::chrono::steady_clock;
 constexpr int kDomain = 22;  // below the ephemeral range, as every test's (docs/distributed.md)
 
-// The robot (index 3, naming the hub) and the hub (index 0) as a role-scoped launch writes them.
-NetworkConfig role(int index) {
+// The robot (index 3, naming the hub) and the hub (index 0) as a role-scoped launch writes them;
+// with `server`, as --discovery server writes them (the hub serves, the robot is its client).
+NetworkConfig role(int index, bool server = false) {
   NetworkConfig net;
+  if (server) net.fast_server_index = 0;
   net.multicast = false;
   net.participant_index = index;
   net.domain = kDomain;
@@ -68,11 +70,11 @@ pid_t start(Vendor vendor, const NetworkConfig& net, double limit_s) {
 
 // Seconds from the hub's start to its match with a robot that started (and announced) 3 s
 // earlier; a negative value: no match within 20 s.
-double late_hub_match_s(Vendor robot_vendor, Vendor hub_vendor) {
-  const pid_t robot = start(robot_vendor, role(3), 40);
+double late_hub_match_s(Vendor robot_vendor, Vendor hub_vendor, bool server = false) {
+  const pid_t robot = start(robot_vendor, role(3, server), 40);
   std::this_thread::sleep_for(std::chrono::seconds(3));
   const auto t0 = SteadyClock::now();
-  const pid_t hub = start(hub_vendor, role(0), 20);
+  const pid_t hub = start(hub_vendor, role(0, server), 20);
   int status = 0;
   waitpid(hub, &status, 0);
   const double s = std::chrono::duration<double>(SteadyClock::now() - t0).count();
@@ -103,6 +105,23 @@ TEST(LateHub, CycloneRobotFoundByALateFastDdsHub) {
 
 TEST(LateHub, FastDdsRobotFoundByALateFastDdsHub) {
   const double s = late_hub_match_s(Vendor::kFast, Vendor::kFast);
+  EXPECT_GE(s, 0) << "no match within 20 s";
+  EXPECT_LT(s, 5.0);
+}
+
+// A Discovery Server's client pings its server until it answers (clientAnnouncementPeriod), so a
+// server that starts last still finds it.
+TEST(LateHub, FastDdsClientFoundByALateDiscoveryServer) {
+  const NetworkConfig client = role(3, true), server = role(0, true);
+  const std::string port = std::to_string(discovery_port(server, kDomain, 0));
+  EXPECT_NE(fast_profile_xml(client).find("<discoveryProtocol>CLIENT</discoveryProtocol>"),
+            std::string::npos);
+  EXPECT_NE(fast_profile_xml(client).find("<port>" + port + "</port>"), std::string::npos);
+  EXPECT_EQ(fast_profile_xml(client).find("initialPeersList"), std::string::npos);
+  EXPECT_NE(fast_profile_xml(server).find("<discoveryProtocol>SERVER</discoveryProtocol>"),
+            std::string::npos);
+  EXPECT_NE(fast_profile_xml(server).find("<prefix>"), std::string::npos);
+  const double s = late_hub_match_s(Vendor::kFast, Vendor::kFast, true);
   EXPECT_GE(s, 0) << "no match within 20 s";
   EXPECT_LT(s, 5.0);
 }

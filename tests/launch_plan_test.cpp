@@ -187,6 +187,37 @@ TEST(LaunchPlan, MulticastDiscoverySharesOneConfiguration) {
   EXPECT_EQ(p.discovery, "multicast, all");
 }
 
+// --discovery server: the role-scoped indices, the world serves and everyone else is its client;
+// only where every participant is Fast DDS, on loopback, without DDS Security.
+TEST(LaunchPlan, ADiscoveryServerSwarmIsFastDdsOnlyWithTheWorldServing) {
+  LaunchOptions o;
+  o.vendor = VendorMix::kFast;
+  o.discovery = Discovery::kServer;
+  o.rogue_vendor = dds::Vendor::kFast;
+  const LaunchPlan p = plan_launch(small(), o, machine());
+  EXPECT_TRUE(p.scoped);
+  EXPECT_EQ(p.discovery, "server");
+  for (const char* name : {"world", "depot-1", "robot-7", "rogue"})
+    EXPECT_EQ(net_of(p, name).fast_server_index, 0) << name;
+  EXPECT_EQ(net_of(p, "robot-7").participant_index, 10);
+  o.rogue_vendor = dds::Vendor::kCyclone;
+  EXPECT_NE(problem(small(), o).find("--discovery server: needs --rogue fast"), std::string::npos);
+  o.rogue_vendor.reset();
+  for (VendorMix v : {VendorMix::kCyclone, VendorMix::kMixed}) {
+    o.vendor = v;
+    EXPECT_NE(problem(small(), o).find("needs --vendor fast (Cyclone DDS does not speak"),
+              std::string::npos);
+  }
+  o.vendor = VendorMix::kFast;
+  o.netns_hosts = 3;
+  EXPECT_NE(problem(small(), o).find("not with --netns"), std::string::npos);
+  o.netns_hosts = 0;
+  o.secure = true;
+  EXPECT_NE(problem(small(), o).find("not with --secure"), std::string::npos);
+  o = {};  // role-scoped: no server
+  EXPECT_EQ(net_of(plan_launch(small(), o, machine()), "robot-7").fast_server_index, -1);
+}
+
 TEST(LaunchPlan, RefusesWhatCannotBeLaunchedNamingIt) {
   EXPECT_NE(problem(small({"netem:loss=10%:all@1"}), {}).find("network faults need"),
             std::string::npos);

@@ -61,6 +61,14 @@ echo "mixed, discovery all: $got"
 if [ "$got" != "$expected multicast, all" ]; then echo "FAIL launch --discovery all"; fail=1; fi
 if [ -n "$(left_over $d)" ]; then echo "FAIL --discovery all: processes left"; fail=1; fi
 
+# Fast DDS's Discovery Server (the world serves, everyone else is its client) gives it too.
+d=$((d + 1))
+out=$(timeout 300 "$SWARM" launch "$SCEN" --vendor fast --mode lockstep --discovery server --domain $d --json --timeout 240)
+got=$(python3 -c 'import json,sys; d=json.loads(sys.argv[1]); print(d["event_log_sha256"], d["discovery"], len(d["shm_leftovers"]))' "$out" 2>/dev/null)
+echo "fast, discovery server: $got"
+if [ "$got" != "$expected server 0" ]; then echo "FAIL launch --discovery server"; fail=1; fi
+if [ -n "$(left_over $d)" ]; then echo "FAIL --discovery server: processes left"; fail=1; fi
+
 # The other algorithms as processes: moving depots (sightings, oracle, central trips), the ch. 6
 # delivery network and the DDSA give the in-process log too.
 for spec in "mpfa_dynamic ch5-small mixed" "mpfa_global_dynamic ch5-small fast" "mpfa_central ch5-small cyclone" \

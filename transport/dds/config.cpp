@@ -10,12 +10,42 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 namespace swarm::transport::dds {
+
+namespace {
+
+// The server's GUID prefix: fixed, so that clients can name it ("SWRMDS" and the domain).
+std::string fast_server_prefix(const NetworkConfig& net) {
+  char b[64];
+  std::snprintf(b, sizeof b, "53.57.52.4d.44.53.00.00.00.00.00.%02x", net.domain & 0xff);
+  return b;
+}
+
+std::string fast_server_locator(const NetworkConfig& net) {
+  return "<locator><udpv4><address>" + net.interface_address + "</address><port>" +
+         std::to_string(discovery_port(net, net.domain, net.fast_server_index)) +
+         "</port></udpv4></locator>";
+}
+
+// The discovery_config lines of a Discovery Server swarm: the server's role, or a client's list
+// of its one server.
+std::string fast_server_xml(const NetworkConfig& net) {
+  if (net.fast_server_index < 0) return "";
+  if (net.fast_server_index == net.participant_index)
+    return "            <discoveryProtocol>SERVER</discoveryProtocol>\n";
+  return "            <discoveryProtocol>CLIENT</discoveryProtocol>\n"
+         "            <discoveryServersList><RemoteServer prefix=\"" +
+         fast_server_prefix(net) + "\"><metatrafficUnicastLocatorList>" + fast_server_locator(net) +
+         "</metatrafficUnicastLocatorList></RemoteServer></discoveryServersList>\n";
+}
+
+}  // namespace
 
 std::string fast_profile_xml(const NetworkConfig& net) {
   std::ostringstream x;
@@ -54,8 +84,10 @@ std::string fast_profile_xml(const NetworkConfig& net) {
         : large            ? 20
                            : 3)
     << "</sec></leaseAnnouncement>\n"
-    << "          </discovery_config>\n";
-  if (!net.multicast) {
+    << fast_server_xml(net) << "          </discovery_config>\n";
+  if (net.fast_server_index >= 0) {
+    // Discovery goes through the server alone: no initial peers.
+  } else if (!net.multicast) {
     x << "          <avoid_builtin_multicast>true</avoid_builtin_multicast>\n";
     x << "          <initialPeersList>\n";
     if (net.participant_index >= 0)
@@ -71,8 +103,13 @@ std::string fast_profile_xml(const NetworkConfig& net) {
         x << "            <locator><udpv4><address>" << p << "</address></udpv4></locator>\n";
     x << "          </initialPeersList>\n";
   }
-  x << R"(        </builtin>
-        <port>
+  const bool server = net.fast_server_index >= 0 && net.fast_server_index == net.participant_index;
+  if (server)  // where its clients look for it
+    x << "          <metatrafficUnicastLocatorList>" << fast_server_locator(net)
+      << "</metatrafficUnicastLocatorList>\n";
+  x << "        </builtin>\n";
+  if (server) x << "        <prefix>" << fast_server_prefix(net) << "</prefix>\n";
+  x << R"(        <port>
           <portBase>7400</portBase>
           <domainIDGain>)"
     << net.domain_gain << R"(</domainIDGain>

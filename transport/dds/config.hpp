@@ -43,6 +43,10 @@ struct NetworkConfig {
   // moves until the next one (20 s, 60 s in large swarms, before). Its cost is leaves x hubs
   // datagrams per period.
   int announce_s = 0;
+  // >= 0 (Fast DDS only): discovery through a Fast DDS Discovery Server, the participant of this
+  // index, instead of SPDP; each other participant is its client and learns from it only of the
+  // participants it shares topics with. Cyclone does not speak the protocol.
+  int fast_server_index = -1;
   // Participants in the whole swarm. Beyond kSlowHeartbeatParticipants, Cyclone's writers
   // heartbeat every second instead of every 100 ms: discovery of a hundred participants otherwise
   // drowns in heartbeats, at the cost of slower repair of a lost sample (liveliness leases under
