@@ -7,8 +7,7 @@
 # SECURE_AB=1: each vendor mix runs without and then with --secure (DDS Security), side by side.
 # VIEW_AB=1: without and then with --view and headless Chromium drawing it (tests/view_probe.py;
 # the browser's own CPU is not in cpu_ms/tick).
-# SERVER_AB=1: Fast DDS only, role-scoped discovery and then --discovery server, side by side;
-# SHM_AB=1: Fast DDS only, UDP alone and then with --fast-shm.
+# SERVER_AB=1: Fast DDS only, role-scoped discovery and then --discovery server, side by side.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 python3 - "${1:-60}" "${2:-1}" <<'PY'
@@ -18,8 +17,6 @@ variants = [[], ["--secure"]] if os.environ.get("SECURE_AB") == "1" else [[]]
 if os.environ.get("VIEW_AB") == "1":
     variants = [[], ["--view"]]
 mixes = ("cyclone", "fast", "mixed")
-if os.environ.get("SHM_AB") == "1":
-    variants, mixes = [[], ["--fast-shm"]], ("fast",)
 if os.environ.get("SERVER_AB") == "1":
     variants, mixes = [[], ["--discovery", "server"]], ("fast",)
 

@@ -48,7 +48,6 @@ struct LaunchOptions {
   // CAP_SYS_NICE; 0: never), so its Senses go out on time however many bodies compete.
   int world_fifo_priority = 10;
   bool multicast_data = false;  // Cyclone-only swarms: data and endpoint discovery by multicast
-  bool fast_shm = false;        // Fast DDS's shared-memory transport between Fast DDS processes
   Discovery discovery = Discovery::kRoles;
   std::string run_root = "/tmp";
   std::string history_path;  // also write the merged history (events and faults) here

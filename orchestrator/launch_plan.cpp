@@ -269,7 +269,6 @@ LaunchPlan plan_launch(const Scenario& s, const LaunchOptions& o, const Machine&
   dds::NetworkConfig net;
   net.participants_per_host = processes + 8;
   net.multicast_data = o.vendor == VendorMix::kCyclone && o.multicast_data;
-  net.fast_shm = o.fast_shm && o.vendor != VendorMix::kCyclone;
   net.participants = processes;
   net.secure = o.secure;
   check_options(o, net, processes);

@@ -496,9 +496,6 @@ void add_network_flags(CLI::App* lch, LaunchFlags& f) {
   // Fast DDS maps domain d to port 7400 + 250 d + ...: 232 is the last that fits below 65536.
   lch->add_option("--domain", f.options.domain, "DDS domain id, 0 to 232 (default: from the pid)")
       ->check(whole(0, 232));
-  lch->add_flag("--fast-shm", f.options.fast_shm,
-                "Fast DDS's shared-memory transport between Fast DDS processes (beside UDP; "
-                "its /dev/shm segments removed at teardown, a killed process's too)");
   lch->add_flag("--multicast-data", f.options.multicast_data,
                 "Cyclone-only swarms: multicast for data and endpoint discovery too");
   dds::add_choice(*lch, "--discovery", f.options.discovery, orchestrator::discovery_names(),

@@ -65,15 +65,11 @@ std::string fast_profile_xml(const NetworkConfig& net) {
   if (!net.multicast && net.participant_index < 0)  // participant ids probed on each initial peer
     x << "        <maxInitialPeersRange>" << net.participants_per_host
       << "</maxInitialPeersRange>\n";
-  x << "      </transport_descriptor>\n";
-  if (net.fast_shm)
-    x << "      <transport_descriptor><transport_id>swarm_shm</transport_id><type>SHM</type>"
-         "</transport_descriptor>\n";
-  x << R"(    </transport_descriptors>
+  x << R"(      </transport_descriptor>
+    </transport_descriptors>
     <participant profile_name="swarm_participant" is_default_profile="true">
       <rtps>
-        <userTransports><transport_id>swarm_udp</transport_id>)"
-    << (net.fast_shm ? "<transport_id>swarm_shm</transport_id>" : "") << R"(</userTransports>
+        <userTransports><transport_id>swarm_udp</transport_id></userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
 )";
   if (net.participant_index >= 0)

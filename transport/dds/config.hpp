@@ -47,9 +47,6 @@ struct NetworkConfig {
   // index, instead of SPDP; each other participant is its client and learns from it only of the
   // participants it shares topics with. Cyclone does not speak the protocol.
   int fast_server_index = -1;
-  // Fast DDS: its shared-memory transport beside UDP, for samples between Fast DDS participants
-  // on this host (segments in /dev/shm; Cyclone peers are still reached by UDP).
-  bool fast_shm = false;
   // Participants in the whole swarm. Beyond kSlowHeartbeatParticipants, Cyclone's writers
   // heartbeat every second instead of every 100 ms: discovery of a hundred participants otherwise
   // drowns in heartbeats, at the cost of slower repair of a lost sample (liveliness leases under
