@@ -5,8 +5,9 @@
 #   - Cyclone's own ping-pong (ddsperf, loopback only): one DDS round trip;
 #   - lock-step ch. 5 set 1 as processes (24 robots + 4 depots + the world) for each vendor mix,
 #     as ticks per second and as a share of the floor.
-# Real-time capacity (robots held at 32 Hz) takes minutes per size: REALTIME="cyclone:200 mixed:150"
-# adds bench/realtime_scale.sh for each VENDOR:ROBOTS given.
+# Real-time capacity (robots held at 32 Hz) and discovery take minutes per size:
+# REALTIME="cyclone:200 mixed:150" adds bench/realtime_scale.sh for each VENDOR:ROBOTS given (its
+# PAUSE_DAMON and AB pass through).
 #   bench/capacity.sh [SECONDS]   floor and ping-pong for SECONDS (20), launches of 60 simulated s
 #                                 (run from the repository after a build; about 2 minutes)
 set -euo pipefail
@@ -42,9 +43,15 @@ for v in cyclone fast mixed; do
   python3 -c '
 import json, sys
 r = json.loads(sys.argv[2]); floor = float(sys.argv[3])
-print("%-34s %10.1f ticks/s  %4.0f%% of the floor" % ("lock-step ch5-set1, " + sys.argv[1], r["ticks_per_s"],
-      100 * r["ticks_per_s"] / floor))' "$v" "$out" "$floor"
+target = 1500 if sys.argv[1] == "cyclone" else 1000  # issue 31: the goal on 2 cores
+print("%-34s %10.1f ticks/s  %4.0f%% of the floor, target %d (%.0f%% of the floor)" % (
+      "lock-step ch5-set1, " + sys.argv[1], r["ticks_per_s"], 100 * r["ticks_per_s"] / floor, target,
+      100 * target / floor))' "$v" "$out" "$floor"
 done
+# Real time and discovery, against the targets: hold 32 Hz (late commands and overruns under 1%)
+# with 400 robots over Cyclone, 300 mixed, 200 over Fast DDS; discover 200 robots within 30 s over
+# Cyclone and 60 s mixed and over Fast DDS (--discovery server: AB='--discovery server'), 400
+# over Cyclone within 60 s.
 for spec in ${REALTIME:-}; do
   bench/realtime_scale.sh "${spec%%:*}" "${spec##*:}" | tail -n +2
 done

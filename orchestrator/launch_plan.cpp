@@ -209,6 +209,18 @@ std::optional<std::string> secure_scale_warning(const LaunchOptions& o, int proc
       processes, kSeenToWork);
 }
 
+// A large Fast DDS-only swarm discovers faster through a Discovery Server: said, not imposed.
+std::optional<std::string> server_hint(const LaunchOptions& o, const LaunchPlan& p, int processes) {
+  if (o.vendor != VendorMix::kFast || !p.scoped || o.discovery == Discovery::kServer || o.secure ||
+      processes <= dds::kSlowHeartbeatParticipants)
+    return {};
+  return fmt::format(
+      "{} Fast DDS processes: --discovery server (the world as a Fast DDS Discovery Server) "
+      "discovered 200 robots in 48 s where role-scoped discovery took 139-156 s "
+      "(docs/distributed.md)",
+      processes);
+}
+
 // What the rogue is to hold must exist: another CA's files only beside the swarm's, robot-3's
 // only where there is a robot-3 (and a victim beside it).
 void check_rogue(const LaunchOptions& o, std::size_t robots) {
@@ -287,6 +299,7 @@ LaunchPlan plan_launch(const Scenario& s, const LaunchOptions& o, const Machine&
   if (p.scoped)
     if (auto w = ephemeral_warning(p, net, processes, m.ephemeral_low)) p.warnings.push_back(*w);
   if (auto w = secure_scale_warning(o, processes)) p.warnings.push_back(*w);
+  if (auto w = server_hint(o, p, processes)) p.warnings.push_back(*w);
   plan_children(p, o, layout);
   plan_configs(p, o, net, depots, processes);
   return p;

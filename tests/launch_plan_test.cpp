@@ -216,6 +216,20 @@ TEST(LaunchPlan, ADiscoveryServerSwarmIsFastDdsOnlyWithTheWorldServing) {
   EXPECT_NE(problem(small(), o).find("not with --secure"), std::string::npos);
   o = {};  // role-scoped: no server
   EXPECT_EQ(net_of(plan_launch(small(), o, machine()), "robot-7").fast_server_index, -1);
+  // A large Fast DDS swarm without it is told of it; a small one, or one with it, is not.
+  Scenario big = small();
+  big.mutable_robots()->set_count(100);
+  o.vendor = VendorMix::kFast;
+  o.domain = 1;
+  const auto hinted = [&](const Scenario& s) {
+    for (const auto& w : plan_launch(s, o, machine()).warnings)
+      if (w.find("--discovery server (the world") != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_TRUE(hinted(big));
+  EXPECT_FALSE(hinted(small()));
+  o.discovery = Discovery::kServer;
+  EXPECT_FALSE(hinted(big));
 }
 
 TEST(LaunchPlan, RefusesWhatCannotBeLaunchedNamingIt) {
