@@ -338,6 +338,10 @@ void LaunchRun::start() {
   auto next = SteadyClock::now();
   try {
     for (const auto& c : plan_.children) {
+      if (g_stop.load()) {  // Ctrl-C while hundreds are still to start: stop starting them
+        failure_ = "stopped by a signal";
+        return;
+      }
       sup_.start(spec(c));
       if (c.args.role == dds::Role::kWorld) {
         close(clock_write_);

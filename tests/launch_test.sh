@@ -187,4 +187,21 @@ wait $lp; rc=$?
 sleep 0.5
 if [ "$rc" -eq 0 ]; then echo "FAIL ctrl-c: launcher rc=0"; fail=1; else echo "ok   ctrl-c: launcher rc=$rc"; fi
 if [ -n "$(left_over $d)" ]; then echo "FAIL ctrl-c: processes left"; fail=1; fi
+
+# Ctrl-C while the processes are still being started (41 bodies at 5 a second: 8 s): the
+# launcher stops starting them, and the world leaves its discovery at once (before: 8 s of
+# starting, then 5 s until the world was killed).
+d=$((d + 1))
+t0=$(date +%s)
+timeout 120 "$SWARM" launch "$SRC/scenarios/bench-realtime.yaml" --robots 25 --start-rate 5 --vendor cyclone \
+  --mode realtime --domain $d --json --timeout 100 > /dev/null 2>&1 &
+lp=$!
+wait_for_depot $d 100
+sleep 1
+kill -INT $lp
+wait $lp; rc=$?
+took=$(( $(date +%s) - t0 ))
+started=$(left_over $d | wc -l)
+if [ "$rc" -eq 0 ] || [ "$took" -gt 4 ]; then echo "FAIL ctrl-c while starting: rc=$rc after $took s"; fail=1; else echo "ok   ctrl-c while starting: rc=$rc after $took s"; fi
+if [ "$started" -gt 0 ]; then echo "FAIL ctrl-c while starting: processes left"; fail=1; fi
 exit $fail

@@ -186,7 +186,13 @@ int main(int argc, char** argv) {
     dds::DdsWorldLink link(dds::link_config(s, args), w.bodies());
 
     const auto discovery_start = SteadyClock::now();
-    if (!link.handshake(discovery_start + std::chrono::seconds(args.ready_timeout_s))) {
+    const auto ready_by = discovery_start + std::chrono::seconds(args.ready_timeout_s);
+    if (!link.handshake(ready_by, &dds::stop_requested())) {
+      if (dds::stop_requested()) {  // stopped during discovery: no result to write
+        spdlog::info("stopped during discovery: {} of {} bodies had answered", link.ready().size(),
+                     w.bodies().size());
+        return 3;
+      }
       spdlog::error("discovery timed out: {} of {} bodies answered", link.ready().size(),
                     w.bodies().size());
       return 4;

@@ -538,10 +538,11 @@ void DdsWorldLink::announce(const Clock& c) {
   port_->write(c);
 }
 
-bool DdsWorldLink::handshake(std::chrono::steady_clock::time_point deadline) {
+bool DdsWorldLink::handshake(std::chrono::steady_clock::time_point deadline,
+                             const std::atomic<bool>* stop) {
   auto last = Clock_::now() - config_.probe_period;
   while (ready_.size() < bodies_.size()) {
-    if (Clock_::now() > deadline) return false;
+    if (Clock_::now() > deadline || (stop && stop->load())) return false;
     if (Clock_::now() - last >= config_.probe_period) {
       last = Clock_::now();
       announce({0, 0.0, RunPhase::kHello});

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <map>
@@ -195,8 +196,10 @@ class DdsWorldLink final : public ServerLink {
   void publish(const Sense& sense) override;
   const Command* command(BodyKey body, std::uint32_t tick) override;
 
-  // Discovery by data; false if `deadline` passes first (ready() says who answered).
-  bool handshake(std::chrono::steady_clock::time_point deadline);
+  // Discovery by data; false if `deadline` passes or `*stop` is set first (ready() says who
+  // answered).
+  bool handshake(std::chrono::steady_clock::time_point deadline,
+                 const std::atomic<bool>* stop = nullptr);
   const std::set<BodyKey>& ready() const { return ready_; }
   void announce(const Clock& c);
   // Stores what arrived; returns bodies whose liveliness lapsed since the last call.
