@@ -49,6 +49,13 @@ const dds::NetworkConfig& net_of(const LaunchPlan& p, const std::string& name) {
   return p.configs.at(named(p, name).config).net;
 }
 
+// Whether planning `s` with `o` warns with a line holding `text`.
+bool warns(const Scenario& s, const LaunchOptions& o, const std::string& text) {
+  for (const auto& w : plan_launch(s, o, machine()).warnings)
+    if (w.find(text) != std::string::npos) return true;
+  return false;
+}
+
 std::string problem(const Scenario& s, const LaunchOptions& o, Machine m = machine()) {
   try {
     plan_launch(s, o, m);
@@ -85,11 +92,7 @@ TEST(LaunchPlan, WarnsOfSecureSwarmsWithFastDdsBeyondWhatWasSeenToWork) {
   o.secure = true;
   o.domain = 1;
   o.vendor = VendorMix::kMixed;
-  const auto has_warning = [&](const Scenario& s) {
-    for (const auto& w : plan_launch(s, o, machine()).warnings)
-      if (w.find("--secure with Fast DDS") != std::string::npos) return true;
-    return false;
-  };
+  const auto has_warning = [&](const Scenario& s) { return warns(s, o, "--secure with Fast DDS"); };
   EXPECT_TRUE(has_warning(big));
   EXPECT_FALSE(has_warning(small()));
   o.vendor = VendorMix::kCyclone;
@@ -222,9 +225,7 @@ TEST(LaunchPlan, ADiscoveryServerSwarmIsFastDdsOnlyWithTheWorldServing) {
   o.vendor = VendorMix::kFast;
   o.domain = 1;
   const auto hinted = [&](const Scenario& s) {
-    for (const auto& w : plan_launch(s, o, machine()).warnings)
-      if (w.find("--discovery server (the world") != std::string::npos) return true;
-    return false;
+    return warns(s, o, "--discovery server (the world");
   };
   EXPECT_TRUE(hinted(big));
   EXPECT_FALSE(hinted(small()));

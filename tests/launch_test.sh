@@ -53,21 +53,18 @@ got=$(timeout 300 "$SWARM" launch "$SCEN" --mode lockstep --duration 5 --domain 
       python3 -c 'import json,sys; print(json.load(sys.stdin)["timeout_s"])' 2>/dev/null)
 if [ "$got" != "260.0" ]; then echo "FAIL default timeout: ${got:-none}, wanted 260.0"; fail=1; else echo "ok   default timeout from the scenario: $got s"; fi
 
-# Everyone discovering everyone by multicast (--discovery all) gives the same log.
-d=$((d + 1))
-out=$(timeout 300 "$SWARM" launch "$SCEN" --vendor mixed --mode lockstep --discovery all --domain $d --json --timeout 240)
-got=$(python3 -c 'import json,sys; d=json.loads(sys.argv[1]); print(d["event_log_sha256"], d["discovery"])' "$out" 2>/dev/null)
-echo "mixed, discovery all: $got"
-if [ "$got" != "$expected multicast, all" ]; then echo "FAIL launch --discovery all"; fail=1; fi
-if [ -n "$(left_over $d)" ]; then echo "FAIL --discovery all: processes left"; fail=1; fi
-
-# Fast DDS's Discovery Server (the world serves, everyone else is its client) gives it too.
-d=$((d + 1))
-out=$(timeout 300 "$SWARM" launch "$SCEN" --vendor fast --mode lockstep --discovery server --domain $d --json --timeout 240)
-got=$(python3 -c 'import json,sys; d=json.loads(sys.argv[1]); print(d["event_log_sha256"], d["discovery"], len(d["shm_leftovers"]))' "$out" 2>/dev/null)
-echo "fast, discovery server: $got"
-if [ "$got" != "$expected server 0" ]; then echo "FAIL launch --discovery server"; fail=1; fi
-if [ -n "$(left_over $d)" ]; then echo "FAIL --discovery server: processes left"; fail=1; fi
+# Everyone discovering everyone by multicast (--discovery all), and Fast DDS's Discovery Server
+# (the world serves, everyone else is its client), give the same log and leave no /dev/shm file.
+for spec in "mixed all multicast, all" "fast server server"; do
+  set -- $spec
+  v=$1; mode=$2; shift 2; reported="$*"
+  d=$((d + 1))
+  out=$(timeout 300 "$SWARM" launch "$SCEN" --vendor "$v" --mode lockstep --discovery "$mode" --domain $d --json --timeout 240)
+  got=$(python3 -c 'import json,sys; d=json.loads(sys.argv[1]); print(d["event_log_sha256"], d["discovery"], len(d["shm_leftovers"]))' "$out" 2>/dev/null)
+  echo "$v, discovery $mode: $got"
+  if [ "$got" != "$expected $reported 0" ]; then echo "FAIL launch --discovery $mode"; fail=1; fi
+  if [ -n "$(left_over $d)" ]; then echo "FAIL --discovery $mode: processes left"; fail=1; fi
+done
 
 # The other algorithms as processes: moving depots (sightings, oracle, central trips), the ch. 6
 # delivery network and the DDSA give the in-process log too.
