@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "transport/dds/config.hpp"
@@ -123,6 +124,31 @@ TEST(DdsConfig, FastDdsHubNamesOnlyHubs) {
   net.fast_peer_indices = std::vector<int>{};
   const std::string alone = fast_profile_xml(net);
   for (int i : {0, 2, 3, 40, 41}) EXPECT_TRUE(named(alone, i, "<port>", "</port>")) << i;
+}
+
+// A Fast DDS profile that does not parse is refused with its name, not run on Fast DDS's defaults
+// (other ports and transports, whose participant then waits out discovery).
+TEST(DdsConfig, AFastDdsProfileThatDoesNotParseIsRefused) {
+  const auto file = std::filesystem::temp_directory_path() /
+                    ("swarm-bad-profile-" + std::to_string(::getpid()) + ".xml");
+  {
+    std::ofstream out(file);
+    out << "<dds><profiles><participant profile_name=\"p\"><rtps><nonsense/></rtps>"
+           "</participant></profiles></dds>\n";
+  }
+  ::setenv("FASTRTPS_DEFAULT_PROFILES_FILE", file.c_str(), 1);
+  PortSpec spec;
+  spec.vendor = Vendor::kFast;
+  spec.domain = 24;
+  spec.name = "bad-profile-test";
+  spec.write_clock = true;
+  try {
+    make_port(spec);
+    ADD_FAILURE() << "a participant was created from a profile that does not parse";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(file);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -349,6 +350,17 @@ std::vector<std::string> filter_params(const RadioFilter& f) {
   return {std::to_string(f.self), x, y, h};
 }
 
+// Fast DDS starts on its defaults when the profile does not parse (it only logs the error): a
+// participant on unknown ports and transports would then wait out discovery. Asking for the
+// file again returns the parse's verdict (a file that parsed is not parsed twice).
+void check_profile(fd::DomainParticipantFactory& factory) {
+  const char* file = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE");
+  if (file == nullptr || *file == '\0') return;
+  if (factory.load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK)
+    throw std::runtime_error(std::string("Fast DDS: the profile ") + file +
+                             " could not be read or parsed (see the log above)");
+}
+
 // --- the port --------------------------------------------------------------------------------
 
 class FastPort final : public Port, public fd::DataReaderListener, public fd::DataWriterListener {
@@ -356,6 +368,7 @@ class FastPort final : public Port, public fd::DataReaderListener, public fd::Da
   explicit FastPort(const PortSpec& spec) : spec_(spec) {
     auto* factory = fd::DomainParticipantFactory::get_instance();
     factory->load_profiles();  // FASTRTPS_DEFAULT_PROFILES_FILE, written by the launcher
+    check_profile(*factory);
     fd::DomainParticipantQos pqos = factory->get_default_participant_qos();
     pqos.name(spec.name);
     if (spec.participant_offset > 0 && pqos.wire_protocol().participant_id >= 0)
