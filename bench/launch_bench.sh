@@ -39,7 +39,7 @@ for _ in range(repeats):
         out = subprocess.run(["build/bin/swarm", "launch", "scenarios/ch5-set1.yaml", "--vendor", v,
                               "--mode", "lockstep", "--duration", seconds, "--domain", str(d), "--json"] + extra,
                              capture_output=True, text=True, timeout=1200)
-        v = v + (" " + ("server" if "server" in extra else extra[0].lstrip("-")) if extra else "")
+        v = " ".join([v] + [x.lstrip("-") for x in extra if not x.isdigit()])  # not --view's port
         after = resource.getrusage(resource.RUSAGE_CHILDREN)
         if browser:
             browser.terminate(); browser.wait()

@@ -27,11 +27,11 @@ printf "%-8s %7s %10s %10s %10s %10s %12s %10s %16s %7s %7s\n" vendor robots pro
   MiB_total cmd_p50/p99_ms deaths lapses
 d=0
 variants=(""); [ "${SECURE_AB:-0}" = 1 ] && variants=("" --secure)
-[ -n "${AB:-}" ] && variants=("" "$AB")
+tag=sec; [ -n "${AB:-}" ] && { variants=("" "$AB"); tag=ab; }
 for n in "${SIZES[@]}"; do
  for secure in "${variants[@]}"; do
   d=$(( d % 24 + 1 ))  # domains up to 24: their fixed ports stay below the ephemeral range
-  label="$VENDOR${secure:++sec}"; [ -n "${AB:-}" ] && label="$VENDOR${secure:++ab}"
+  label="$VENDOR${secure:++$tag}"
   # shellcheck disable=SC2086
   out=$(build/bin/swarm launch scenarios/bench-realtime.yaml --robots "$n" --vendor "$VENDOR" --mode realtime \
           --duration 30 --ready-timeout 600 --domain $d --json $secure 2>&1) || { echo "$label $n: failed: ${out:0:200}"; continue; }

@@ -43,6 +43,7 @@ namespace {
 using SteadyClock = std::chrono::steady_clock;
 
 std::atomic<bool> g_stop{false};
+constexpr const char* kStoppedBySignal = "stopped by a signal";
 
 double seconds_since(SteadyClock::time_point t) {
   return std::chrono::duration<double>(SteadyClock::now() - t).count();
@@ -339,7 +340,7 @@ void LaunchRun::start() {
   try {
     for (const auto& c : plan_.children) {
       if (g_stop.load()) {  // Ctrl-C while hundreds are still to start: stop starting them
-        failure_ = "stopped by a signal";
+        failure_ = kStoppedBySignal;
         return;
       }
       sup_.start(spec(c));
@@ -471,7 +472,7 @@ void LaunchRun::watch() {
     show_faults();
     if (ended()) break;
     if (g_stop.load()) {
-      failure_ = "stopped by a signal";
+      failure_ = kStoppedBySignal;
     } else if (seconds_since(t0_) > plan_.timeout_s) {
       failure_ = "timed out after " + shortest_seconds(plan_.timeout_s) + " s (--timeout)";
     } else if (SteadyClock::now() - last_sample > std::chrono::milliseconds(500)) {
