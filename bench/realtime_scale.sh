@@ -33,8 +33,11 @@ for n in "${SIZES[@]}"; do
   d=$(( d % 24 + 1 ))  # domains up to 24: their fixed ports stay below the ephemeral range
   label="$VENDOR${secure:++$tag}"
   # shellcheck disable=SC2086
+  err=$(mktemp)  # warnings (a large Fast DDS-only swarm gets one) stay out of the JSON
   out=$(build/bin/swarm launch scenarios/bench-realtime.yaml --robots "$n" --vendor "$VENDOR" --mode realtime \
-          --duration 30 --ready-timeout 600 --domain $d --json $secure 2>&1) || { echo "$label $n: failed: ${out:0:200}"; continue; }
+          --duration 30 --ready-timeout 600 --domain $d --json $secure 2>"$err") ||
+    { echo "$label $n: failed: $(head -c 300 "$err")"; rm -f "$err"; continue; }
+  rm -f "$err"
   python3 -c '
 import json, sys
 r = json.loads(sys.argv[3]); ticks = r["ticks"]; bodies = r["processes"] - 1; c = r["timing_ms"]["command_delay"]

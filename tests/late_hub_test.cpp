@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "transport/dds/config.hpp"
+#include "transport/dds/links.hpp"
 #include "transport/dds/port.hpp"
 
 namespace swarm::transport::dds {
@@ -124,6 +125,78 @@ TEST(LateHub, FastDdsClientFoundByALateDiscoveryServer) {
   const double s = late_hub_match_s(Vendor::kFast, Vendor::kFast, true);
   EXPECT_GE(s, 0) << "no match within 20 s";
   EXPECT_LT(s, 5.0);
+}
+
+// In real time a depot's status hello is volatile: a robot that starts once the depot's hellos
+// have backed off (0.4 s doubling up to 6.4 s here) must still hear one within 4 probe periods
+// (1.6 s) of matching, not at the next backed-off hello (12.4 s after the depot's start, 5.8 s
+// after the robot's).
+constexpr auto kProbePeriod = std::chrono::milliseconds(400);
+
+LinkConfig realtime_link(Vendor vendor) {
+  LinkConfig c;
+  c.vendor = vendor;
+  c.domain = kDomain;
+  c.mode = Mode::kRealtime;
+  c.probe_period = kProbePeriod;
+  return c;
+}
+
+// In a child: depot-0 (index 0) polls until killed; robot-0 (index 3) exits 0 once it has heard
+// the depot on both radio topics (1 after `limit_s`).
+[[noreturn]] void body(Vendor vendor, bool depot, double limit_s) {
+  const NetworkConfig net = role(depot ? 0 : 3);
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("swarm-late-robot-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  export_config(write_config_files(dir.string(), net));
+  const BodyKey self = depot ? depot_key(0) : robot_key(0),
+                peer = depot ? robot_key(0) : depot_key(0);
+  DdsBodyLink link(self, realtime_link(vendor), {peer},
+                   depot ? std::vector<BodyKey>{} : std::vector<BodyKey>{peer});
+  std::filesystem::remove_all(dir);
+  const auto t0 = SteadyClock::now();
+  while (std::chrono::duration<double>(SteadyClock::now() - t0).count() < limit_s) {
+    link.poll();
+    if (!depot && link.heard_all_peers()) std::_Exit(0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::_Exit(depot ? 0 : 1);
+}
+
+// Seconds from the robot's start until it has heard the depot, which started 6.6 s earlier;
+// negative: not within 10 s.
+double late_robot_hears_depot_s(Vendor robot_vendor, Vendor depot_vendor) {
+  const pid_t depot = fork();
+  if (depot == 0) body(depot_vendor, true, 30);
+  std::this_thread::sleep_for(std::chrono::milliseconds(6600));
+  const auto t0 = SteadyClock::now();
+  const pid_t robot = fork();
+  if (robot == 0) body(robot_vendor, false, 10);
+  int status = 0;
+  waitpid(robot, &status, 0);
+  const double s = std::chrono::duration<double>(SteadyClock::now() - t0).count();
+  kill(depot, SIGKILL);
+  waitpid(depot, nullptr, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? s : -1;
+}
+
+TEST(LateRobot, CycloneRobotHearsABackedOffCycloneDepotWithinFourProbePeriodsOfMatching) {
+  const double s = late_robot_hears_depot_s(Vendor::kCyclone, Vendor::kCyclone);
+  EXPECT_GE(s, 0) << "not heard within 10 s";
+  EXPECT_LT(s, 3.0) << "heard after " << s << " s";
+}
+
+TEST(LateRobot, FastDdsRobotHearsABackedOffFastDdsDepotWithinFourProbePeriodsOfMatching) {
+  const double s = late_robot_hears_depot_s(Vendor::kFast, Vendor::kFast);
+  EXPECT_GE(s, 0) << "not heard within 10 s";
+  EXPECT_LT(s, 3.0) << "heard after " << s << " s";
+}
+
+TEST(LateRobot, CycloneRobotHearsABackedOffFastDdsDepotWithinFourProbePeriodsOfMatching) {
+  const double s = late_robot_hears_depot_s(Vendor::kCyclone, Vendor::kFast);
+  EXPECT_GE(s, 0) << "not heard within 10 s";
+  EXPECT_LT(s, 3.0) << "heard after " << s << " s";
 }
 
 }  // namespace

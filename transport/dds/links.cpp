@@ -120,6 +120,7 @@ DdsBodyLink::DdsBodyLink(BodyKey self, const LinkConfig& config, std::vector<Bod
       radio_peers_(radio_peers.begin(), radio_peers.end()),
       status_peers_(status_peers.begin(), status_peers.end()) {
   port_ = make_port(body_port_spec(self, config));
+  joined_ = Clock_::now();
 }
 
 DdsBodyLink::~DdsBodyLink() = default;
@@ -165,7 +166,7 @@ void DdsBodyLink::absorb_senses(Arrivals& a) {
     } else if (!world_sense_.accept(0, a.sense_from[k], false, false)) {
       ++bad.forged;
     } else if (s.tick == kHelloTick) {
-      world_probed_ = true;
+      world_probed_ = answer_due_ = true;
     } else {
       ++stats_.senses;
       newest_tick_ = std::max(newest_tick_, s.tick);
@@ -241,9 +242,18 @@ void DdsBodyLink::probe() {
     late_hellos(now);
     return;
   }
-  // Both directions with the world carry data, and every peer was heard: ready, at once.
+  // Both directions with the world carry data, and every peer was heard: ready, at once, and
+  // again at each later probe. The world probes only bodies it has not heard ready from, and in
+  // real time a ready Command written before the world's reader matched is lost (volatile).
   const bool ready = world_probed_ && heard_all_peers();
-  if (ready && !ready_sent_) send_ready();
+  if (ready && !ready_sent_)
+    spdlog::info(
+        "discovery: ready {:.2f} s after joining (heard the world, {} radio peers, {} "
+        "depot beacons)",
+        std::chrono::duration<double>(now - joined_).count(), heard_radio_.size(),
+        heard_status_.size());
+  if (ready && answer_due_) send_ready();
+  if (is_depot(self_) && config_.mode == Mode::kRealtime) hello_new_readers(now);
   if (now - last_probe_ < probe_interval_) return;
   last_probe_ = now;
   // Backing off: the radio topics are transient local, so a probe also reaches the readers that
@@ -259,7 +269,6 @@ void DdsBodyLink::probe() {
     spdlog::info("discovery: heard {}/{} radio peers, {}/{} depot beacons, world {}",
                  heard_radio_.size(), radio_peers_.size(), heard_status_.size(),
                  status_peers_.size(), world_probed_ ? "yes" : "not yet");
-  if (ready) send_ready();  // again, in case the world missed it
 }
 
 // Hellos pass every filter and, in real time, bind the sender's writers wherever they arrive.
@@ -298,12 +307,25 @@ void DdsBodyLink::hello_status() {
   port_->write(st);
 }
 
+// In real time DepotStatus is best effort and volatile: a status hello reaches only the readers
+// matched when it is written. A robot that matched once the spacing had backed off waited up to
+// 16 probe periods for the next (all 200 robots of a start, 16 s). So a depot says hello again
+// within kRehelloPeriods of matching new readers; each hello costs a datagram per reader.
+void DdsBodyLink::hello_new_readers(std::chrono::steady_clock::time_point now) {
+  if (now - last_match_check_ < LinkConfig::kRehelloPeriods * config_.probe_period) return;
+  last_match_check_ = now;
+  const int matched = port_->status().matched_readers;
+  if (matched > hello_matched_) hello_status();
+  hello_matched_ = matched;
+}
+
 void DdsBodyLink::send_ready() {
   Command ready;
   ready.tick = kHelloTick;
   ready.body = self_;
   port_->write(ready);
   ready_sent_ = true;
+  answer_due_ = false;
 }
 
 void DdsBodyLink::poll() {

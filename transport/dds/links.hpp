@@ -40,6 +40,7 @@ struct LinkConfig {
   std::chrono::milliseconds liveliness_lease{2000};
   std::chrono::milliseconds probe_period{200};  // discovery probes while not all peers are heard
   static constexpr int kProbeBackoff = 16;      // their spacing doubles up to this many periods
+  static constexpr int kRehelloPeriods = 4;     // real time: a depot's status probe for new readers
   static constexpr int kLateHelloPeriods =
       25;  // a body that joined a running swarm: hellos this far apart
   std::optional<SecurityFiles> security;  // DDS Security on (PortSpec::security)
@@ -155,7 +156,8 @@ class DdsBodyLink final : public BodyLink {
   void send_ready();
   void late_hellos(std::chrono::steady_clock::time_point now);
   void hello_radio();
-  void hello_status();  // depots
+  void hello_status();                                                // depots
+  void hello_new_readers(std::chrono::steady_clock::time_point now);  // depots, real time
 
   BodyKey self_;
   LinkConfig config_;
@@ -163,10 +165,14 @@ class DdsBodyLink final : public BodyLink {
   std::set<BodyKey> radio_peers_, status_peers_;
   std::set<BodyKey> heard_radio_, heard_status_;
   bool world_probed_ = false;
+  bool answer_due_ = false;  // a world probe arrived since the last ready Command
   RunPhase phase_ = RunPhase::kHello;
   std::chrono::steady_clock::time_point last_probe_{};
   std::chrono::milliseconds probe_interval_{0};  // the discovery probes' current spacing
+  std::chrono::steady_clock::time_point last_match_check_{};
+  int hello_matched_ = 0;  // readers matched to my writers at the last check
   bool ready_sent_ = false;
+  std::chrono::steady_clock::time_point joined_;  // the participant was created
   std::chrono::steady_clock::time_point last_assert_{};
   int late_hellos_ = 0;
   bool joined_running_ = false;  // the first clock it heard was a running one: a restarted process
