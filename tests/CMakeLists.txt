@@ -145,6 +145,12 @@ add_test(NAME experiment_figures COMMAND ${CMAKE_SOURCE_DIR}/tests/plots_test.sh
                                          ${CMAKE_BINARY_DIR}/plots-test)
 set_tests_properties(experiment_figures PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 
+# plots/count_events.py (pickups and deliveries per run) against the runs' own runs.csv.
+add_test(NAME count_events COMMAND ${CMAKE_SOURCE_DIR}/tests/count_events_test.sh
+                                   $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}
+                                   ${CMAKE_BINARY_DIR}/count-events-test)
+set_tests_properties(count_events PROPERTIES TIMEOUT 120)
+
 # The command line itself: exit codes and messages for bad input.
 add_test(NAME cli_invalid_scenarios
          COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_test.sh $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR})

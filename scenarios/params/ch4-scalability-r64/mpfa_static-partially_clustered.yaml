@@ -1,16 +1,18 @@
 # ch4-scalability-r64, mpfa_static on partially clustered resources: evolved by this project's GA
 # (no chapter 4 code was found): swarm evolve scenarios/ch4-scalability-r64.yaml --algorithm mpfa_static --seed 1 --population 20 --placements 5 --generations 15 --min-generations 15 --from-scenario-set
-# at f7e3eaf, started from the shipped set; 15 generations of 20 genomes x 5 placements
-# (the text: up to 100 generations, 10 placements, 10 evolutions); fitness 69.5200 resources per
-# minute on its last generation's placements. Every generation: mpfa_static-generations.csv.
+# at 7d1f05a, with robots.search_step_patience 3 (the set before, of f7e3eaf, was evolved
+# without it), from the shipped set (the scenario without its parameter_table); 15 generations
+# of 20 genomes x 5 placements (the text: up to 100 generations, 10 placements, 10 evolutions);
+# fitness 70.2400 resources per minute on its last generation's placements. Every
+# generation: mpfa_static-generations.csv.
 algorithm: mpfa_static
 distribution: partially_clustered
-source: "swarm evolve (this repository @f7e3eaf): swarm evolve scenarios/ch4-scalability-r64.yaml --algorithm mpfa_static --seed 1 --population 20 --placements 5 --generations 15 --min-generations 15 --from-scenario-set"
+source: "swarm evolve (this repository @7d1f05a, search_step_patience 3): swarm evolve scenarios/ch4-scalability-r64.yaml --algorithm mpfa_static --seed 1 --population 20 --placements 5 --generations 15 --min-generations 15 --from-scenario-set"
 parameters:
-  probability_of_switching_to_search: 0.9270728662897336
+  probability_of_switching_to_search: 0.7265047707807871
   probability_of_giving_up_search: 0.0
-  uninformed_search_variation_rad: 0.05724483129874271   # 3.28 degrees
-  rate_of_informed_search_decay: 0.09041729429249724
-  rate_of_site_fidelity: 14.15
-  rate_of_laying_pheromone: 15.964267151108347
-  rate_of_pheromone_decay: 0.03049944164866849
+  uninformed_search_variation_rad: 0.037350667383331905   # 2.14 degrees
+  rate_of_informed_search_decay: 0.2058
+  rate_of_site_fidelity: 7.528348387898736
+  rate_of_laying_pheromone: 15.361208807582123
+  rate_of_pheromone_decay: 0.09121655776225951
