@@ -128,10 +128,10 @@ TEST(LateHub, FastDdsClientFoundByALateDiscoveryServer) {
 }
 
 // In real time a depot's status hello is volatile: a robot that starts once the depot's hellos
-// have backed off (0.4 s doubling up to 6.4 s here) must still hear one within 4 probe periods
-// (1.6 s) of matching, not at the next backed-off hello (12.4 s after the depot's start, 5.8 s
+// have backed off (0.3 s doubling up to 4.8 s here) must still hear one within 4 probe periods
+// (1.2 s) of matching, not at the next backed-off hello (9.3 s after the depot's start, 4.5 s
 // after the robot's).
-constexpr auto kProbePeriod = std::chrono::milliseconds(400);
+constexpr auto kProbePeriod = std::chrono::milliseconds(300);
 
 LinkConfig realtime_link(Vendor vendor) {
   LinkConfig c;
@@ -164,12 +164,13 @@ LinkConfig realtime_link(Vendor vendor) {
   std::_Exit(depot ? 0 : 1);
 }
 
-// Seconds from the robot's start until it has heard the depot, which started 6.6 s earlier;
+// Seconds from the robot's start until it has heard the depot, which started 4.8 s earlier (just
+// after its 4.5 s hello);
 // negative: not within 10 s.
 double late_robot_hears_depot_s(Vendor robot_vendor, Vendor depot_vendor) {
   const pid_t depot = fork();
   if (depot == 0) body(depot_vendor, true, 30);
-  std::this_thread::sleep_for(std::chrono::milliseconds(6600));
+  std::this_thread::sleep_for(std::chrono::milliseconds(4800));
   const auto t0 = SteadyClock::now();
   const pid_t robot = fork();
   if (robot == 0) body(robot_vendor, false, 10);
