@@ -310,7 +310,7 @@ void DdsBodyLink::hello_status() {
 // In real time DepotStatus is best effort and volatile: a status hello reaches only the readers
 // matched when it is written. A robot that matched once the spacing had backed off waited up to
 // 16 probe periods for the next (all 200 robots of a start, 16 s). So a depot says hello again
-// within kRehelloPeriods of matching new readers; each hello costs a datagram per reader.
+// within kRehelloPeriods probe periods of matching new readers; each costs a datagram per reader.
 void DdsBodyLink::hello_new_readers(std::chrono::steady_clock::time_point now) {
   if (now - last_match_check_ < LinkConfig::kRehelloPeriods * config_.probe_period) return;
   last_match_check_ = now;
