@@ -63,25 +63,30 @@ NetworkConfig role(int index, bool server = false) {
   std::_Exit(hub ? 1 : 0);
 }
 
-pid_t start(Vendor vendor, const NetworkConfig& net, double limit_s) {
-  const pid_t pid = fork();
-  if (pid == 0) participant(vendor, net, limit_s);
-  return pid;
+// Forks `first` (a child that never returns), and `lead` later `second`: the seconds from the
+// second's start until it exits 0 (negative: it exited otherwise). The first is killed then.
+template <class First, class Second>
+double second_done_s(First first, std::chrono::milliseconds lead, Second second) {
+  const pid_t a = fork();
+  if (a == 0) first();
+  std::this_thread::sleep_for(lead);
+  const auto t0 = SteadyClock::now();
+  const pid_t b = fork();
+  if (b == 0) second();
+  int status = 0;
+  waitpid(b, &status, 0);
+  const double s = std::chrono::duration<double>(SteadyClock::now() - t0).count();
+  kill(a, SIGKILL);
+  waitpid(a, nullptr, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? s : -1;
 }
 
 // Seconds from the hub's start to its match with a robot that started (and announced) 3 s
 // earlier; a negative value: no match within 20 s.
 double late_hub_match_s(Vendor robot_vendor, Vendor hub_vendor, bool server = false) {
-  const pid_t robot = start(robot_vendor, role(3, server), 40);
-  std::this_thread::sleep_for(std::chrono::seconds(3));
-  const auto t0 = SteadyClock::now();
-  const pid_t hub = start(hub_vendor, role(0, server), 20);
-  int status = 0;
-  waitpid(hub, &status, 0);
-  const double s = std::chrono::duration<double>(SteadyClock::now() - t0).count();
-  kill(robot, SIGKILL);
-  waitpid(robot, nullptr, 0);
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? s : -1;
+  return second_done_s([&] { participant(robot_vendor, role(3, server), 40); },
+                       std::chrono::seconds(3),
+                       [&] { participant(hub_vendor, role(0, server), 20); });
 }
 
 // What the launcher's role-scoped discovery writes: a robot repeats its announcement every 2 s
@@ -165,21 +170,10 @@ LinkConfig realtime_link(Vendor vendor) {
 }
 
 // Seconds from the robot's start until it has heard the depot, which started 4.8 s earlier (just
-// after its 4.5 s hello);
-// negative: not within 10 s.
+// after its 4.5 s hello); negative: not within 10 s.
 double late_robot_hears_depot_s(Vendor robot_vendor, Vendor depot_vendor) {
-  const pid_t depot = fork();
-  if (depot == 0) body(depot_vendor, true, 30);
-  std::this_thread::sleep_for(std::chrono::milliseconds(4800));
-  const auto t0 = SteadyClock::now();
-  const pid_t robot = fork();
-  if (robot == 0) body(robot_vendor, false, 10);
-  int status = 0;
-  waitpid(robot, &status, 0);
-  const double s = std::chrono::duration<double>(SteadyClock::now() - t0).count();
-  kill(depot, SIGKILL);
-  waitpid(depot, nullptr, 0);
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? s : -1;
+  return second_done_s([&] { body(depot_vendor, true, 30); }, std::chrono::milliseconds(4800),
+                       [&] { body(robot_vendor, false, 10); });
 }
 
 TEST(LateRobot, CycloneRobotHearsABackedOffCycloneDepotWithinFourProbePeriodsOfMatching) {
