@@ -135,7 +135,8 @@ TEST(LateHub, FastDdsClientFoundByALateDiscoveryServer) {
 // In real time a depot's status hello is volatile: a robot that starts once the depot's hellos
 // have backed off (0.3 s doubling up to 4.8 s here) must still hear one within 4 probe periods
 // (1.2 s) of matching, not at the next backed-off hello (9.3 s after the depot's start, 4.5 s
-// after the robot's).
+// after the robot's). A Fast DDS depot often matches a Cyclone robot's reader a second before
+// the reader matches it, losing its first hello: then it answers the robot's next probe.
 constexpr auto kProbePeriod = std::chrono::milliseconds(300);
 
 LinkConfig realtime_link(Vendor vendor) {

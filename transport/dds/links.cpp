@@ -204,6 +204,7 @@ void DdsBodyLink::absorb_pheromones(Arrivals& a) {
       continue;
     if (p.tick == kHelloTick) {
       heard_radio_.insert(p.sender);
+      rehello_due_ = rehello_due_ || (p.kind == PheromoneKind::kVisit && p.request);
       continue;
     }
     if (p.to != self_ && p.to != kBroadcast) continue;  // the DDS filter should have dropped it
@@ -253,7 +254,7 @@ void DdsBodyLink::probe() {
         std::chrono::duration<double>(now - joined_).count(), heard_radio_.size(),
         heard_status_.size());
   if (ready && answer_due_) send_ready();
-  if (is_depot(self_) && config_.mode == Mode::kRealtime) hello_new_readers(now);
+  if (is_depot(self_) && config_.mode == Mode::kRealtime) rehello_status(now);
   if (now - last_probe_ < probe_interval_) return;
   last_probe_ = now;
   // Backing off: the radio topics are transient local, so a probe also reaches the readers that
@@ -297,6 +298,7 @@ void DdsBodyLink::hello_radio() {
   hello.sender = self_;
   hello.to = is_depot(self_) ? kAllRobots : kAllDepots;
   hello.kind = is_depot(self_) ? PheromoneKind::kReply : PheromoneKind::kVisit;
+  hello.request = !is_depot(self_) && heard_status_.size() < status_peers_.size();  // say hello
   port_->write(hello);
 }
 
@@ -305,18 +307,28 @@ void DdsBodyLink::hello_status() {
   st.tick = kHelloTick;
   st.depot = self_;
   port_->write(st);
+  rehello_due_ = false;  // any status hello answers the robots' probes so far
 }
 
 // In real time DepotStatus is best effort and volatile: a status hello reaches only the readers
 // matched when it is written. A robot that matched once the spacing had backed off waited up to
 // 16 probe periods for the next (all 200 robots of a start, 16 s). So a depot says hello again
-// within kRehelloPeriods probe periods of matching new readers; each costs a datagram per reader.
-void DdsBodyLink::hello_new_readers(std::chrono::steady_clock::time_point now) {
-  if (now - last_match_check_ < LinkConfig::kRehelloPeriods * config_.probe_period) return;
-  last_match_check_ = now;
-  const int matched = port_->status().matched_readers;
-  if (matched > hello_matched_) hello_status();
-  hello_matched_ = matched;
+// when new readers of its writers matched, and when a probe came from a robot that has not heard
+// every depot: matching is not symmetric, and a Fast DDS depot may match a Cyclone robot's reader
+// a second before that reader matches the depot's writer, losing the first. At most once in
+// kRehelloPeriods probe periods, since each costs a datagram per reader.
+void DdsBodyLink::rehello_status(std::chrono::steady_clock::time_point now) {
+  const auto spacing = LinkConfig::kRehelloPeriods * config_.probe_period;
+  if (now - last_match_check_ >= spacing) {
+    last_match_check_ = now;
+    const int matched = port_->status().matched_readers;
+    rehello_due_ = rehello_due_ || matched > matched_seen_;
+    matched_seen_ = matched;
+  }
+  if (rehello_due_ && now - last_rehello_ >= spacing) {
+    hello_status();
+    last_rehello_ = now;
+  }
 }
 
 void DdsBodyLink::send_ready() {

@@ -156,8 +156,8 @@ class DdsBodyLink final : public BodyLink {
   void send_ready();
   void late_hellos(std::chrono::steady_clock::time_point now);
   void hello_radio();
-  void hello_status();                                                // depots
-  void hello_new_readers(std::chrono::steady_clock::time_point now);  // depots, real time
+  void hello_status();                                             // depots
+  void rehello_status(std::chrono::steady_clock::time_point now);  // depots, real time
 
   BodyKey self_;
   LinkConfig config_;
@@ -169,8 +169,9 @@ class DdsBodyLink final : public BodyLink {
   RunPhase phase_ = RunPhase::kHello;
   std::chrono::steady_clock::time_point last_probe_{};
   std::chrono::milliseconds probe_interval_{0};  // the discovery probes' current spacing
-  std::chrono::steady_clock::time_point last_match_check_{};
-  int hello_matched_ = 0;  // readers matched to my writers at the last check
+  std::chrono::steady_clock::time_point last_match_check_{}, last_rehello_{};
+  int matched_seen_ = 0;      // readers matched to my writers at the last check
+  bool rehello_due_ = false;  // new readers matched, or a robot asked
   bool ready_sent_ = false;
   std::chrono::steady_clock::time_point joined_;  // the participant was created
   std::chrono::steady_clock::time_point last_assert_{};
