@@ -108,7 +108,7 @@ if [ -n "$(left_over $d)" ]; then echo "FAIL lock-step kill: processes left"; fa
 # the last launch's domain, which has ended).
 foreign="swarmtest-foreign-$$"
 json=$(mktemp)
-timeout 300 "$SWARM" launch "$SCEN" --vendor mixed --mode realtime --duration 15 --domain $d --json --timeout 200 > "$json" 2>/dev/null &
+timeout 300 "$SWARM" launch "$SCEN" --vendor mixed --mode realtime --duration 8 --domain $d --json --timeout 200 > "$json" 2>/dev/null &
 lp=$!
 wait_for_depot $d 100
 sleep 2
@@ -124,7 +124,8 @@ rm -f "/dev/shm/$foreign" "$json"
 if [ -n "$(left_over $d)" ]; then echo "FAIL foreign shm: processes left"; fail=1; fi
 
 # Two swarms at once: the default domain steps past one another swarm holds, and asking for that
-# domain is refused naming the port. B's default is 1 + its pid % 24; A takes that domain first.
+# domain is refused naming the port. B's default is 1 + its pid % 24; A takes that domain first
+# and holds it well past B's start (5 s).
 # B's domain must be one this script has finished with (1-13), not another test's (14 and up).
 jb=$(mktemp)
 for _ in $(seq 1 50); do
@@ -134,7 +135,7 @@ for _ in $(seq 1 50); do
   [ "$db" -le 13 ] && break
   pkill -P $b sleep; kill $b 2>/dev/null; wait $b 2>/dev/null
 done
-timeout 120 "$SWARM" launch "$SCEN" --vendor fast --mode realtime --duration 25 --domain $db --json --timeout 100 > /dev/null 2>&1 &
+timeout 120 "$SWARM" launch "$SCEN" --vendor fast --mode realtime --duration 15 --domain $db --json --timeout 100 > /dev/null 2>&1 &
 a=$!
 wait_for_depot $db 40
 if [ -n "$(pgrep -f "swarm-depot .*--domain $db ")" ]; then
