@@ -298,7 +298,8 @@ void DdsBodyLink::hello_radio() {
   hello.sender = self_;
   hello.to = is_depot(self_) ? kAllRobots : kAllDepots;
   hello.kind = is_depot(self_) ? PheromoneKind::kReply : PheromoneKind::kVisit;
-  hello.request = !is_depot(self_) && heard_status_.size() < status_peers_.size();  // say hello
+  // A robot that has not heard every depot asks them to probe their status topic again.
+  hello.request = !is_depot(self_) && heard_status_.size() < status_peers_.size();
   port_->write(hello);
 }
 
