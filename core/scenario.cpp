@@ -357,6 +357,7 @@ Scenario default_scenario() {
   s.mutable_stop()->set_duration_s(720);
   s.mutable_stop()->set_collected_fraction(0);
   s.mutable_metrics()->set_fraction(0.88);
+  s.mutable_metrics()->set_collected(scenario::DELIVERED);
   s.mutable_noise()->set_odometry_error(0);
   s.mutable_radio()->set_communication_radius_m(2.0);
   s.mutable_radio()->set_depot_status_period_s(1.0);
@@ -1015,6 +1016,8 @@ void check_run(const Scenario& s, Problems& p) {
   p.probability(s.stop().collected_fraction(), "stop.collected_fraction");
   p.need(s.metrics().fraction() > 0 && s.metrics().fraction() <= 1, "metrics.fraction",
          "must lie in (0, 1]");
+  p.need(s.metrics().collected() != scenario::COLLECTED_COUNT_UNSPECIFIED, "metrics.collected",
+         "must be delivered or picked_up");
   p.non_negative(s.noise().odometry_error(), "noise.odometry_error");
   p.positive(s.radio().communication_radius_m(), "radio.communication_radius_m");
   p.need(s.radio().communication_radius_m() >= s.depots().radius_m() + s.robots().radius_m(),

@@ -100,6 +100,7 @@ double diversity(const std::vector<Genome>& population) {
 
 namespace {
 
+// Deliveries per minute whatever metrics.collected says: the shipped sets were evolved on it.
 double fitness_of(const RunResult& r) {
   return r.metrics.sim_seconds > 0 ? 60.0 * r.metrics.resources_collected / r.metrics.sim_seconds
                                    : 0;

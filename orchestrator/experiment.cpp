@@ -289,13 +289,25 @@ Experiment make_experiment(const std::string& name, const std::string& dir) {
   } else if (name == "ch7") {
     ch7(e, dir);
   }
+  for (const auto& c : e.cells)  // one figure per experiment: every cell counts alike
+    if (c.scenario.metrics().collected() != e.cells.front().scenario.metrics().collected())
+      throw std::invalid_argument(name + ": cell " + c.label + " counts metrics.collected " +
+                                  "otherwise than cell " + e.cells.front().label);
   return e;
 }
 
 namespace {
 
+// The metric's name in reports and figures; "collected" says how the cells count it.
+std::string metric_name(const Experiment& e) {
+  if (e.metric != Metric::kCollected) return "time to collect the fraction (s)";
+  const bool picked =
+      !e.cells.empty() && e.cells.front().scenario.metrics().collected() == scenario::PICKED_UP;
+  return picked ? "collected (picked up)" : "collected (delivered)";
+}
+
 double metric_of(Metric m, const RunResult& r) {
-  if (m == Metric::kCollected) return r.metrics.resources_collected;
+  if (m == Metric::kCollected) return r.metrics.collected(r.scenario.metrics().collected());
   // Not reached: the run's upper bound, so that a failure ranks as the slowest.
   return r.metrics.time_to_fraction_s.value_or(r.metrics.sim_seconds);
 }
@@ -326,8 +338,7 @@ std::string boxplot_svg(const Experiment& e, const std::map<std::string, BoxStat
   s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
     << "' font-family='sans-serif' font-size='11'>\n<rect width='100%' height='100%' "
        "fill='white'/>\n";
-  s << "<text x='10' y='20' font-size='13'>" << e.name << ": "
-    << (e.metric == Metric::kCollected ? "resources collected" : "time to collect the fraction (s)")
+  s << "<text x='10' y='20' font-size='13'>" << e.name << ": " << metric_name(e)
     << " (notches: ~95% interval of the median)</text>\n";
   for (int t = 0; t <= 5; ++t) {
     const double v = lo + (hi - lo) * t / 5;
@@ -384,10 +395,9 @@ std::string loglog_svg(const Experiment& e,
   s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
     << "' font-family='sans-serif' font-size='11'>\n<rect width='100%' height='100%' "
        "fill='white'/>\n"
-    << "<text x='10' y='20' font-size='13'>" << e.name << ": log2 "
-    << (e.metric == Metric::kCollected ? "collected" : "time") << " vs log2 " << e.x_name
-    << "</text>\n<rect x='" << L << "' y='" << T << "' width='" << R - L << "' height='" << B - T
-    << "' fill='none' stroke='#999'/>\n";
+    << "<text x='10' y='20' font-size='13'>" << e.name << ": log2 " << metric_name(e) << " vs log2 "
+    << e.x_name << "</text>\n<rect x='" << L << "' y='" << T << "' width='" << R - L << "' height='"
+    << B - T << "' fill='none' stroke='#999'/>\n";
   std::size_t k = 0;
   for (const auto& [series, v] : pts) {
     const char* c = kPalette[(k + 2) % 7];
@@ -544,7 +554,7 @@ std::map<std::string, BoxStats> write_summary(const Experiment& e, const Experim
   std::map<std::string, BoxStats> box;
   std::ostringstream summary;
   summary << "cell,group,series,x,n,median,q1,q3,notch_low,notch_high,mean,min,max\n";
-  const char* unit = e.metric == Metric::kCollected ? "collected" : "time to fraction (s)";
+  const std::string unit = metric_name(e);
   report << "# " << e.name << ": " << e.description << "\n\n"
          << o.replicates << " replicates per cell, seeds " << o.seed << "..."
          << o.seed + o.replicates - 1 << ". The dissertation: " << e.claim

@@ -178,9 +178,9 @@ int cmd_run_view(const RunFlags& f, const Scenario& s) {
   if (f.json)
     std::cout << j.dump() << "\n" << std::flush;
   else
-    std::printf("seed %llu  collected %u  sha256 %s\n",
-                static_cast<unsigned long long>(r.scenario.seed()), r.metrics.resources_collected,
-                r.metrics.event_log_sha256.c_str());
+    std::printf(
+        "seed %llu  collected %u  sha256 %s\n", static_cast<unsigned long long>(r.scenario.seed()),
+        r.metrics.collected(r.scenario.metrics().collected()), r.metrics.event_log_sha256.c_str());
   linger(f, *view);
   return r.check && !r.check->ok() ? kExitLost : 0;
 }
@@ -219,7 +219,8 @@ int cmd_run(const RunFlags& f) {
       const auto& m = r.metrics;
       std::printf("%-6llu %-12s %9u %10s %9.0f %9.0f %9.0f %9.2f\n",
                   static_cast<unsigned long long>(r.scenario.seed()),
-                  algorithm_name(r.scenario.algorithm()).c_str(), m.resources_collected,
+                  algorithm_name(r.scenario.algorithm()).c_str(),
+                  m.collected(r.scenario.metrics().collected()),
                   m.time_to_fraction_s ? std::to_string(*m.time_to_fraction_s).c_str() : "-",
                   m.search_s(), m.travel_s(), m.collision_s(), r.wall_s);
       std::fflush(stdout);
@@ -231,7 +232,7 @@ int cmd_run(const RunFlags& f) {
                    orchestrator::to_json(*r.check).dump().c_str());
     }
     if (r.metrics.time_to_fraction_s) times.push_back(*r.metrics.time_to_fraction_s);
-    collected.push_back(r.metrics.resources_collected);
+    collected.push_back(r.metrics.collected(r.scenario.metrics().collected()));
     if (write_out) {
       const fs::path dir = fs::path(f.out_dir) / run_dir_name(r.scenario);
       fs::create_directories(dir);
@@ -309,9 +310,9 @@ int cmd_launch(const LaunchFlags& f) {
           static_cast<unsigned long long>(r.seed()),
           orchestrator::vendor_mix_name(f.options.vendor),
           transport::dds::mode_name(f.options.mode), j.value("processes", std::size_t{0}),
-          j.value("resources_collected", 0), j.value("ticks_per_s", 0.0),
-          j.value("discovery_s", 0.0), j.value("world_overruns", 0ull),
-          j.value("late_commands", 0ull), j.value("event_log_sha256", std::string()).c_str());
+          j.value("collected", 0), j.value("ticks_per_s", 0.0), j.value("discovery_s", 0.0),
+          j.value("world_overruns", 0ull), j.value("late_commands", 0ull),
+          j.value("event_log_sha256", std::string()).c_str());
     }
     if (!f.run.out_dir.empty()) {
       fs::create_directories(f.run.out_dir);
@@ -782,7 +783,7 @@ int cmd_collect(const std::string& dir) {
   std::ofstream(run / "summary.json") << j.dump(2) << "\n";
   const bool ok = j["checker"].value("ok", false);
   std::printf("collected %d  lost %llu  duplicated %llu  dead %zu  history %s -> %s\n",
-              j.value("resources_collected", 0), j.value("resources_lost", 0ull),
+              j.value("collected", 0), j.value("resources_lost", 0ull),
               j.value("resources_duplicated", 0ull),
               j.value("dead", nlohmann::json::array()).size(), ok ? "sound" : "UNSOUND",
               (run / "summary.json").c_str());

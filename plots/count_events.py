@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Pickups and deliveries in each run's events.log under DIR (a `swarm run --out DIR` folder):
 the median of each, and their shares of the resources placed. The chapter 3-4 research code
-counts every target picked up as collected; this project counts deliveries (docs/RESULTS.md).
+counts every target picked up as collected, and so do the chapter 3-4 scenarios here
+(`metrics.collected: picked_up`); each run's resources_picked_up and resources_collected carry
+both counts (docs/RESULTS.md).
 
 Usage: plots/count_events.py DIR [DIR...]"""
 import pathlib

@@ -2,7 +2,7 @@
 """The dissertation's figure types from a `swarm experiment` folder's runs.csv, as PNG and PDF:
 
   boxplot.{png,pdf}     notched box plots of the metric, cells grouped (Fig. 5.7)
-  per_minute.{png,pdf}  median resources collected in each minute, per series (Fig. 3.4)
+  per_minute.{png,pdf}  median resources delivered in each minute, per series (Fig. 3.4)
   loglog.{png,pdf}      scaling sets: log2 of the metric against log2 x with each series' fit and,
                         where the dissertation predicts one, the predicted slope (Fig. 6.3)
 
@@ -51,8 +51,12 @@ def metric_name(rows):
             return abs(float(a) - float(b)) <= 1e-3 * max(1.0, abs(float(b)))
         except (TypeError, ValueError):
             return False
-    if all(close(r["metric"], r.get("time_to_fraction_s")) for r in rows if r["metric"] not in ("", "nan")):
+    measured = [r for r in rows if r["metric"] not in ("", "nan")]
+    if all(close(r["metric"], r.get("time_to_fraction_s")) for r in measured):
         return METRIC_LABEL["time_to_fraction_s"]
+    for count, column in (("delivered", "resources_collected"), ("picked up", "resources_picked_up")):
+        if measured and all(close(r["metric"], r.get(column)) for r in measured):
+            return "%s (%s)" % (METRIC_LABEL["collected"], count)
     return METRIC_LABEL["collected"]
 
 
@@ -108,7 +112,7 @@ def per_minute(rows, out, title):
         med = [statistics.median(m[i] for m in minutes) for i in range(n)]
         ax.plot(range(1, n + 1), med, marker="o", markersize=3, label=s)
     ax.set_xlabel("minute")
-    ax.set_ylabel("resources collected in the minute (median)")
+    ax.set_ylabel("resources delivered in the minute (median)")
     ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set_title(title)
     ax.grid(alpha=0.3)

@@ -10,6 +10,10 @@ robots: {count: 24, collision_rule: cone, search_steps: on_arrival, informed_tri
 depots: {count: 2, radius_m: 0.35, placement: uniform}
 resources: {distribution: partially_clustered, count: 256, radius_m: 0.05}
 stop: {duration_s: 720}
+# "Collected" as the chapter 3-4 code counts it: every target no longer on the ground
+# (iAnt-ARGoS lukey_development, iAnt_loop_functions::PostExperiment); the text's
+# deliveries are resources_collected in every result.
+metrics: {collected: picked_up}
 parameters:
   probability_of_switching_to_search: 0.7231
   probability_of_giving_up_search: 0.01476

@@ -16,7 +16,10 @@ resources:
   count: 256
   radius_m: 0.05   # the research code's FoodRadius (Table 3.1's text says 0.02 m)
 stop: {duration_s: 720}
-metrics: {fraction: 0.88}
+# "Collected" as the chapter 3-4 code counts it: every target no longer on the ground
+# (iAnt-ARGoS lukey_development, iAnt_loop_functions::PostExperiment); the text's
+# deliveries are resources_collected in every result.
+metrics: {fraction: 0.88, collected: picked_up}
 parameters:
   probability_of_switching_to_search: 0.7231
   probability_of_giving_up_search: 0.01476

@@ -10,6 +10,10 @@ robots: {count: 32, search_step_patience: 3}
 depots: {count: 4, radius_m: 0.25, placement: uniform}
 resources: {distribution: partially_clustered, count: 256, radius_m: 0.05}
 stop: {duration_s: 480}
+# "Collected" as the chapter 3-4 code counts it: every target no longer on the ground
+# (iAnt-ARGoS lukey_development, iAnt_loop_functions::PostExperiment); the text's
+# deliveries are resources_collected in every result.
+metrics: {collected: picked_up}
 timing: {tick_rate_hz: 32, probability_check_period_s: 5.0}
 # Sets evolved for this target count, one per algorithm (params/ch4-adaptation-t256/, with
 # their generations.csv): the text evolved a set per configuration.

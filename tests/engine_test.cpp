@@ -150,6 +150,11 @@ TEST(Report, JsonCarriesTheDocumentedFields) {
                         "collision_s", "search_s", "travel_s", "resources_lost",
                         "resources_duplicated", "event_log_sha256", "wall_s", "robot_ticks_per_s"})
     EXPECT_TRUE(j.contains(k)) << k;
+  for (const char* k : {"resources_picked_up", "collected", "collected_count"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_EQ(j["collected_count"], "delivered");  // ch. 5: the code's score rises at a delivery
+  EXPECT_EQ(j["collected"], j["resources_collected"]);
+  EXPECT_GE(j["resources_picked_up"], j["resources_collected"]);
   EXPECT_TRUE(j["time_to_fraction_s"].is_null());
   EXPECT_EQ(j["ticks"], 960);
   EXPECT_NE(arena_svg(r).find("<svg"), std::string::npos);

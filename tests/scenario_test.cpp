@@ -129,6 +129,26 @@ TEST(Scenario, Chapter4SizesAndTargetCountsTakeTheSetsEvolvedForThem) {
   EXPECT_EQ(tables, 10);
 }
 
+// "Collected" as each chapter's code counted it: chapters 3 and 4 came from iAnt-ARGoS
+// lukey_development, whose PostExperiment counts every target off the ground; the chapter 5-6
+// code's score rises at a delivery, and so does the text's count.
+TEST(Scenario, ChaptersThreeAndFourCountPickupsTheOthersDeliveries) {
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(SWARM_SOURCE_DIR "/scenarios")) {
+    const std::string name = e.path().filename().string();
+    if (e.path().extension() != ".yaml") continue;
+    ++files;
+    const Scenario s = load_scenario_file(e.path().string());
+    const bool iant = name.rfind("ch3-", 0) == 0 || name.rfind("ch4-", 0) == 0;
+    EXPECT_EQ(s.metrics().collected(), iant ? scenario::PICKED_UP : scenario::DELIVERED) << name;
+  }
+  EXPECT_GT(files, 20);
+  EXPECT_EQ(default_scenario().metrics().collected(), scenario::DELIVERED);
+  EXPECT_NE(errors_of("metrics: {collected: carried}").find("metrics.collected: unknown value"),
+            std::string::npos)
+      << errors_of("metrics: {collected: carried}");
+}
+
 TEST(Scenario, PowerLawPresetForChapter3) {
   Scenario s = default_scenario();
   s.mutable_resources()->set_count(256);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -86,6 +87,68 @@ TEST(Experiment, WritesRunsStatisticsTestsAndPlots) {
   EXPECT_EQ(lines, 1 + e.cells.size() * 2);
   EXPECT_NE(report.find("log-log slope"), std::string::npos);
   std::filesystem::remove_all(o.out_dir);
+}
+
+// Chapter 3's cells count collection as its code did (every target off the ground): the
+// experiment's metric is each run's resources_picked_up, and the report says so. Cells that
+// count otherwise cannot make one figure.
+TEST(Experiment, TheMetricIsTheScenariosCountOfCollectedAndCellsCountAlike) {
+  namespace fs = std::filesystem;
+  Experiment e = make_experiment("ch3", SWARM_SOURCE_DIR "/scenarios");
+  std::vector<Cell> two;
+  for (auto& c : e.cells)
+    if (c.label == "random/cpfa" || c.label == "random/mpfa_8") {
+      c.scenario.mutable_stop()->set_duration_s(60);
+      two.push_back(c);
+    }
+  ASSERT_EQ(two.size(), 2u);
+  e.cells = two;
+  e.comparisons = {{"random/mpfa_8", "random/cpfa"}};
+  ExperimentOptions o;
+  o.replicates = 2;
+  o.threads = 2;
+  o.progress = false;
+  o.out_dir = (fs::temp_directory_path() / "swarm-experiment-count-test").string();
+  const std::string report = run_experiment(e, o);
+  EXPECT_NE(report.find("median collected (picked up)"), std::string::npos) << report;
+  std::ifstream runs(fs::path(o.out_dir) / "runs.csv");
+  std::string header, row;
+  std::getline(runs, header);
+  std::vector<std::string> names;
+  for (std::size_t a = 0, b; a <= header.size(); a = b + 1)
+    names.push_back(header.substr(a, (b = std::min(header.find(',', a), header.size())) - a));
+  const auto col = [&](const std::string& n) {
+    return std::find(names.begin(), names.end(), n) - names.begin();
+  };
+  int rows = 0, carried = 0;
+  while (std::getline(runs, row)) {
+    std::vector<std::string> f;
+    for (std::size_t a = 0, b; a <= row.size(); a = b + 1)
+      f.push_back(row.substr(a, (b = std::min(row.find(',', a), row.size())) - a));
+    ASSERT_EQ(f.size(), names.size()) << row;
+    EXPECT_EQ(std::stod(f[col("metric")]), std::stod(f[col("resources_picked_up")])) << row;
+    carried += std::stoi(f[col("resources_picked_up")]) > std::stoi(f[col("resources_collected")]);
+    ++rows;
+  }
+  EXPECT_EQ(rows, 4);
+  EXPECT_GT(carried, 0);  // some run ends with a target carried: the counts differ there
+  fs::remove_all(o.out_dir);
+
+  const fs::path dir = fs::temp_directory_path() / "swarm-experiment-count-scenarios";
+  fs::remove_all(dir);
+  fs::copy(SWARM_SOURCE_DIR "/scenarios", dir, fs::copy_options::recursive);
+  std::ifstream in(dir / "ch3-mpfa-8nests.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const auto at = text.find("collected: picked_up");
+  ASSERT_NE(at, std::string::npos);
+  std::ofstream(dir / "ch3-mpfa-8nests.yaml") << text.replace(at, 20, "collected: delivered");
+  try {
+    make_experiment("ch3", dir.string());
+    ADD_FAILURE() << "cells counting differently made one experiment";
+  } catch (const std::invalid_argument& x) {
+    EXPECT_NE(std::string(x.what()).find("metrics.collected"), std::string::npos) << x.what();
+  }
+  fs::remove_all(dir);
 }
 
 TEST(Experiment, OnlySeriesKeepsThoseCellsAndTheirComparisons) {

@@ -259,7 +259,7 @@ TEST(World, OnlyTheFirstRobotInKeyOrderGetsAContestedResource) {
   EXPECT_FALSE(s1.carrying);
 }
 
-TEST(World, ADropInsideAZoneIsADeliveryOutsideItGoesBackOnTheGround) {
+TEST(World, ADropInsideAZoneIsADeliveryOutsideItGoesBackOnTheGroundPickedUpCountsBoth) {
   const Scenario s = small_scenario();
   Layout l = make_layout(s);
   World probe(s, l);
@@ -302,6 +302,16 @@ TEST(World, ADropInsideAZoneIsADeliveryOutsideItGoesBackOnTheGround) {
   EXPECT_EQ(w.metrics().resources_collected, 1u);
   EXPECT_EQ(w.metrics().collected_per_zone[0], 1u);
   ASSERT_EQ(w.metrics().collected_per_minute.size() >= 1, true);
+  // Picked up again and still carried at the end: the ch. 3-4 code's count takes it, a
+  // delivery count does not.
+  cmds[0] = nullptr;
+  cmds[1] = &pick1;
+  w.step(cmds);
+  ASSERT_EQ(w.resources()[1].state, ResourceState::kCarried);
+  w.finish();
+  EXPECT_EQ(w.metrics().resources_picked_up, 2u);
+  EXPECT_EQ(w.metrics().collected(scenario::PICKED_UP), 2u);
+  EXPECT_EQ(w.metrics().collected(scenario::DELIVERED), 1u);
 }
 
 // c at a pickup: the ch. 5-6 code counts 1 (the picked resource) + the resources around the

@@ -14,6 +14,9 @@ nlohmann::json run_summary(const Scenario& s, const Layout& layout, const WorldM
   j["arena_m2"] = layout.arena.width() * layout.arena.height();
   j["resources_placed"] = m.resources_placed;
   j["resources_collected"] = m.resources_collected;
+  j["resources_picked_up"] = m.resources_picked_up;
+  j["collected"] = m.collected(s.metrics().collected());
+  j["collected_count"] = s.metrics().collected() == scenario::PICKED_UP ? "picked_up" : "delivered";
   j["sim_seconds"] = m.sim_seconds;
   j["ticks"] = m.ticks;
   j["time_to_fraction_s"] =

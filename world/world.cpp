@@ -703,6 +703,8 @@ void World::check_conservation() {
 
 void World::finish() {
   const ResourceCounts c = field_.recount();
+  metrics_.resources_picked_up = static_cast<std::uint32_t>(
+      metrics_.resources_placed - std::min<std::uint64_t>(c.on_ground, metrics_.resources_placed));
   metrics_.resources_lost =
       c.total() < metrics_.resources_placed ? metrics_.resources_placed - c.total() : 0;
   metrics_.resources_duplicated =

@@ -39,8 +39,10 @@ struct WorldMetrics {
   std::uint32_t ticks = 0;
   double sim_seconds = 0;
   std::uint32_t resources_initial = 0;
-  std::uint32_t resources_placed = 0;  // initial + replenished
-  std::uint32_t resources_collected = 0;
+  std::uint32_t resources_placed = 0;     // initial + replenished
+  std::uint32_t resources_collected = 0;  // delivered to a final zone
+  // Placed and no longer on the ground at the end of the run (the ch. 3-4 code's "collected").
+  std::uint32_t resources_picked_up = 0;
   std::optional<double> time_to_fraction_s;
   double seconds_by_activity[kActivityCount] = {};  // summed over robots
   std::vector<std::uint32_t> collected_per_minute;
@@ -64,6 +66,10 @@ struct WorldMetrics {
   double travel_s() const {
     return seconds_by_activity[int(Activity::kDeparting)] +
            seconds_by_activity[int(Activity::kReturning)];
+  }
+  // "Collected" as the scenario counts it (metrics.collected): delivered or picked up.
+  std::uint32_t collected(scenario::CollectedCount count) const {
+    return count == scenario::PICKED_UP ? resources_picked_up : resources_collected;
   }
 };
 
