@@ -61,11 +61,17 @@ PY
 ok=$?
 
 # Killed from outside, as a user's own chaos tool does it (kill -9 of a robot and of a depot,
-# kill -TERM of another robot): the run goes on, each death is in the history with its wall
-# time, and the checker judges the run.
+# kill -TERM of another robot), in the same run as a kill and a much later restart of a depot
+# and of a robot by the launcher (the restart once found its target "not running" and did
+# nothing). The run goes on; each death is in the history, the external ones with their wall
+# time; the restarted bodies rejoin and the checker counts the rejoins. robot-0 is stopped while
+# the restarted depot says its first hellos, so its reader matches the new writers late; it once
+# refused that depot's samples as forged to the end (12 in one run).
 D2=$((DOMAIN + 3))  # 15 is the rogue test's, 20 and up the interop test's
-timeout 200 "$SWARM" launch "$SRC/scenarios/ch5-small.yaml" --vendor mixed --mode realtime --duration 30 \
-  --domain "$D2" --timeout 150 --json > "$OUT/external.json" &
+timeout 200 "$SWARM" launch "$SRC/scenarios/ch5-small.yaml" --vendor mixed --mode realtime --duration 45 \
+  --domain "$D2" --timeout 150 --json --fault kill:depot-0@8 --fault kill:robot-1@9 \
+  --fault restart:depot-0@22 --fault restart:robot-1@24 --fault stop:robot-0@22 --fault cont:robot-0@32 \
+  > "$OUT/external.json" &
 lp=$!
 for _ in $(seq 1 100); do
   [ -n "$(pgrep -f "swarm-agent .*--domain $D2 .*--index 5( |$)")" ] && break
@@ -83,48 +89,31 @@ rc = int(sys.argv[2])
 try:
     j = json.loads(open(sys.argv[1]).read())
 except ValueError:
-    print("FAIL external kills: exit %d and no JSON" % rc); sys.exit(1)
+    print("FAIL external kills and restarts: exit %d and no JSON" % rc); sys.exit(1)
+c = j["checker"]
 ext = [(f["target"], f["note"], round(f["wall_s"], 2)) for f in j["fault_history"] if f["note"].startswith("external")]
-print("external kills: exit %d, %s; lost %d, duplicated %d, checker ok %s" %
-      (rc, ext, j["resources_lost"], j["resources_duplicated"], j["checker"]["ok"]))
+forged = (j.get("rejected", {}).get("forged"), j.get("rejected_by_bodies", {}).get("forged"))
+print("external kills and restarts: exit %d, external %s; notes %s; deaths %s, rejoins %s, lost %d, "
+      "duplicated %d, checker ok %s, faults %s; forged (world, bodies) %s, before a rebinding %s" %
+      (rc, ext, [f["note"] for f in j["fault_history"]], c.get("deaths"), c.get("rejoins"),
+       j["resources_lost"], j["resources_duplicated"], c["ok"], c["faults"], forged,
+       j.get("rejected_by_bodies", {}).get("before_rebind")))
 problems = []
 if rc != 0: problems.append("exit %d" % rc)
 if sorted(t for t, _, _ in ext) != ["depot-1", "robot-2", "robot-5"]: problems.append("recorded %s" % ext)
 if any(w <= 0 for _, _, w in ext): problems.append("no wall time")
-if j["resources_lost"] or j["resources_duplicated"] or not j["checker"]["ok"] or j["checker"]["faults"] != 3:
-    problems.append("checker %s" % j["checker"])
-for p in problems: print("FAIL external kills:", p)
+if j["resources_lost"] or j["resources_duplicated"] or not c["ok"] or c["faults"] != 9:
+    problems.append("checker %s" % c)
+# 3 external deaths, the 2 killed and the stopped robot-0 (its lease lapsed); 3 of them rejoin.
+if c.get("deaths") != 6 or c.get("rejoins") != 3: problems.append("deaths %s rejoins %s" % (c.get("deaths"), c.get("rejoins")))
+# A restart is no attack: it adds nothing to the forged counters (once 131 and 246).
+if forged != (0, 0): problems.append("forged %s" % (forged,))
+for p in problems: print("FAIL external kills and restarts:", p)
 sys.exit(1 if problems else 0)
 PY
 if pgrep -f "swarm-(world|agent|depot) .*--domain $D2 " > /dev/null; then echo "FAIL external kills: processes left"; ok=1; fi
 
-# Kill, then restart much later, of a depot and of a robot (the restart once found its target
-# "not running" and did nothing): both rejoin, and the checker counts the rejoins. robot-0 is
-# stopped while the restarted depot says its first hellos, so its reader matches the new writers
-# late; it once refused that depot's samples as forged to the end (12 in this run).
 D3=$((DOMAIN + 4))
-timeout 200 "$SWARM" launch "$SRC/scenarios/ch5-small.yaml" --vendor mixed --mode realtime --duration 45 \
-  --domain "$D3" --timeout 150 --json --fault kill:depot-0@8 --fault kill:robot-1@9 \
-  --fault restart:depot-0@22 --fault restart:robot-1@24 --fault stop:robot-0@22 --fault cont:robot-0@32 \
-  > "$OUT/restart.json"
-rc3=$?
-python3 - "$OUT/restart.json" "$rc3" <<'PY' || ok=1
-import json, sys
-j = json.loads(open(sys.argv[1]).read() or "{}")
-c = j.get("checker", {})
-forged = (j.get("rejected", {}).get("forged"), j.get("rejected_by_bodies", {}).get("forged"))
-print("kill then restart: exit %s, deaths %s, rejoins %s, lost %s, notes %s, forged (world, bodies) %s, "
-      "before a rebinding %s" %
-      (sys.argv[2], c.get("deaths"), c.get("rejoins"), j.get("resources_lost"),
-       [f["note"] for f in j.get("fault_history", [])], forged,
-       j.get("rejected_by_bodies", {}).get("before_rebind")))
-# A restart is no attack: it adds nothing to the forged counters (once 131 and 246).
-if sys.argv[2] != "0" or c.get("deaths") != 3 or c.get("rejoins") != 3 or not c.get("ok") or j.get("resources_lost") \
-        or forged != (0, 0):
-    print("FAIL kill then restart"); sys.exit(1)
-PY
-if pgrep -f "swarm-(world|agent|depot) .*--domain $D3 " > /dev/null; then echo "FAIL restart: processes left"; ok=1; fi
-
 # The world killed: exit 6, not a crash's 1, and a JSON holding the history up to its death,
 # checked (nothing lost so far; no end line, since the run did not end).
 timeout 200 "$SWARM" launch "$SRC/scenarios/ch5-small.yaml" --vendor mixed --mode realtime --duration 40 \
