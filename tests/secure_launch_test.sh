@@ -71,15 +71,21 @@ else
   echo "ok   secure lock-step mixed, data signed and swarm_pose unprotected: the engine's log"
 fi
 [ -n "${2:-}" ] && case "$2" in /tmp/swarm-launch-*) rm -rf "$2";; esac
-# The rogue (Fast DDS and Cyclone in turn) with and without --secure (the plain forging rogue,
-# unrefused, is launch_rogue's).
-for rogue in cyclone fast; do
-  for secure in --secure "--secure --rogue-identity foreign-ca" \
-                "--rogue-identity stolen-robot-key" "--secure --rogue-identity stolen-robot-key"; do
-    out=$(timeout 300 "$SWARM" launch "$SCEN" --duration $DUR --vendor mixed --mode lockstep $secure \
-          --rogue $rogue --rogue-seconds 8 --domain "$DOMAIN" --timeout 200 --json)
-    rc=$?
-    python3 - "$out" "$want" "$rogue" "${secure:-plain}" "$rc" <<'PY' || fail=1
+# The rogue (Fast DDS and Cyclone at once, each in a swarm of its own: lock-step gives the same
+# log under any load) with and without --secure (the plain forging rogue, unrefused, is
+# launch_rogue's).
+RDOMAIN=$((DOMAIN - 3))  # no other test runs beside this one (RUN_SERIAL)
+for secure in --secure "--secure --rogue-identity foreign-ca" \
+              "--rogue-identity stolen-robot-key" "--secure --rogue-identity stolen-robot-key"; do
+  for rogue in cyclone fast; do
+    d=$DOMAIN; [ "$rogue" = fast ] && d=$RDOMAIN
+    (timeout 300 "$SWARM" launch "$SCEN" --duration $DUR --vendor mixed --mode lockstep $secure \
+       --rogue $rogue --rogue-seconds 8 --domain "$d" --timeout 200 --json > "$TMPD/rogue-$rogue.json"
+     echo $? > "$TMPD/rogue-$rogue.rc") &
+  done
+  wait
+  for rogue in cyclone fast; do
+    python3 - "$(cat "$TMPD/rogue-$rogue.json")" "$want" "$rogue" "${secure:-plain}" "$(cat "$TMPD/rogue-$rogue.rc")" <<'PY' || fail=1
 import json, sys
 out, want, rogue, mode, rc = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], int(sys.argv[5])
 try:
@@ -109,8 +115,8 @@ else:
 for p in problems: print("FAIL rogue %s %s: %s" % (rogue, mode, p))
 sys.exit(1 if problems else 0)
 PY
-    [ -n "$(left_over $DOMAIN)" ] && { echo "FAIL rogue: processes left"; fail=1; }
   done
+  [ -n "$(left_over $DOMAIN)$(left_over $RDOMAIN)" ] && { echo "FAIL rogue: processes left"; fail=1; }
 done
 [ "$fail" -eq 0 ] && echo PASS
 exit $fail
