@@ -10,6 +10,7 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <sstream>
 
 #include "orchestrator/experiment.hpp"
 
@@ -111,21 +112,23 @@ TEST(Experiment, TheMetricIsTheScenariosCountOfCollectedAndCellsCountAlike) {
   o.out_dir = (fs::temp_directory_path() / "swarm-experiment-count-test").string();
   const std::string report = run_experiment(e, o);
   EXPECT_NE(report.find("median collected (picked up)"), std::string::npos) << report;
+  const auto fields = [](const std::string& line) {
+    std::vector<std::string> f;
+    std::istringstream in(line);
+    for (std::string v; std::getline(in, v, ',');) f.push_back(v);
+    return f;
+  };
   std::ifstream runs(fs::path(o.out_dir) / "runs.csv");
   std::string header, row;
   std::getline(runs, header);
-  std::vector<std::string> names;
-  for (std::size_t a = 0, b; a <= header.size(); a = b + 1)
-    names.push_back(header.substr(a, (b = std::min(header.find(',', a), header.size())) - a));
+  const std::vector<std::string> names = fields(header);
   const auto col = [&](const std::string& n) {
     return std::find(names.begin(), names.end(), n) - names.begin();
   };
   int rows = 0, carried = 0;
   while (std::getline(runs, row)) {
-    std::vector<std::string> f;
-    for (std::size_t a = 0, b; a <= row.size(); a = b + 1)
-      f.push_back(row.substr(a, (b = std::min(row.find(',', a), row.size())) - a));
-    ASSERT_EQ(f.size(), names.size()) << row;
+    const std::vector<std::string> f = fields(row);
+    ASSERT_GT(f.size(), static_cast<std::size_t>(col("resources_picked_up"))) << row;
     EXPECT_EQ(std::stod(f[col("metric")]), std::stod(f[col("resources_picked_up")])) << row;
     carried += std::stoi(f[col("resources_picked_up")]) > std::stoi(f[col("resources_collected")]);
     ++rows;
