@@ -52,6 +52,9 @@ struct RunResult {
   Layout layout;
   std::vector<FaultEvent> faults;     // the scenario's schedule, as run
   std::optional<HistoryCheck> check;  // the history checker's verdict (runs with faults or a log)
+
+  // "Collected" as the scenario counts it (metrics.collected).
+  std::uint32_t collected() const { return metrics.collected(scenario.metrics().collected()); }
 };
 
 // Runs one scenario (its seed) to its stop rule, with its process faults (kill, stop, cont,

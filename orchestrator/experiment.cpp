@@ -307,7 +307,7 @@ std::string metric_name(const Experiment& e) {
 }
 
 double metric_of(Metric m, const RunResult& r) {
-  if (m == Metric::kCollected) return r.metrics.collected(r.scenario.metrics().collected());
+  if (m == Metric::kCollected) return r.collected();
   // Not reached: the run's upper bound, so that a failure ranks as the slowest.
   return r.metrics.time_to_fraction_s.value_or(r.metrics.sim_seconds);
 }

@@ -178,9 +178,9 @@ int cmd_run_view(const RunFlags& f, const Scenario& s) {
   if (f.json)
     std::cout << j.dump() << "\n" << std::flush;
   else
-    std::printf(
-        "seed %llu  collected %u  sha256 %s\n", static_cast<unsigned long long>(r.scenario.seed()),
-        r.metrics.collected(r.scenario.metrics().collected()), r.metrics.event_log_sha256.c_str());
+    std::printf("seed %llu  collected %u  sha256 %s\n",
+                static_cast<unsigned long long>(r.scenario.seed()), r.collected(),
+                r.metrics.event_log_sha256.c_str());
   linger(f, *view);
   return r.check && !r.check->ok() ? kExitLost : 0;
 }
@@ -219,8 +219,7 @@ int cmd_run(const RunFlags& f) {
       const auto& m = r.metrics;
       std::printf("%-6llu %-12s %9u %10s %9.0f %9.0f %9.0f %9.2f\n",
                   static_cast<unsigned long long>(r.scenario.seed()),
-                  algorithm_name(r.scenario.algorithm()).c_str(),
-                  m.collected(r.scenario.metrics().collected()),
+                  algorithm_name(r.scenario.algorithm()).c_str(), r.collected(),
                   m.time_to_fraction_s ? std::to_string(*m.time_to_fraction_s).c_str() : "-",
                   m.search_s(), m.travel_s(), m.collision_s(), r.wall_s);
       std::fflush(stdout);
@@ -232,7 +231,7 @@ int cmd_run(const RunFlags& f) {
                    orchestrator::to_json(*r.check).dump().c_str());
     }
     if (r.metrics.time_to_fraction_s) times.push_back(*r.metrics.time_to_fraction_s);
-    collected.push_back(r.metrics.collected(r.scenario.metrics().collected()));
+    collected.push_back(r.collected());
     if (write_out) {
       const fs::path dir = fs::path(f.out_dir) / run_dir_name(r.scenario);
       fs::create_directories(dir);

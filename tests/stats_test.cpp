@@ -17,6 +17,18 @@
 namespace swarm::orchestrator {
 namespace {
 
+// The cells `keep` accepts, each stopped after `duration_s`: an experiment small enough to run.
+std::vector<Cell> short_cells(const Experiment& e, const std::function<bool(const Cell&)>& keep,
+                              double duration_s) {
+  std::vector<Cell> out;
+  for (Cell c : e.cells)
+    if (keep(c)) {
+      c.scenario.mutable_stop()->set_duration_s(duration_s);
+      out.push_back(c);
+    }
+  return out;
+}
+
 TEST(Stats, QuartilesAndNotchesOfAKnownSample) {
   const BoxStats b = box_stats({7, 1, 3, 5, 9});
   EXPECT_DOUBLE_EQ(b.median, 5);
@@ -62,13 +74,8 @@ TEST(Experiment, EveryListedExperimentBuildsValidCells) {
 TEST(Experiment, WritesRunsStatisticsTestsAndPlots) {
   Experiment e = make_experiment("ch6-set3", SWARM_SOURCE_DIR "/scenarios");
   // Only the two smallest sizes, for 2 minutes: enough to check every output.
-  std::vector<Cell> small;
-  for (auto& c : e.cells)
-    if (c.group == "r4" || c.group == "r16") {
-      c.scenario.mutable_stop()->set_duration_s(120);
-      small.push_back(c);
-    }
-  e.cells = small;
+  e.cells = short_cells(
+      e, [](const Cell& c) { return c.group == "r4" || c.group == "r16"; }, 120);
   std::vector<Comparison> cmp;
   for (const auto& c : e.comparisons)
     if (c.a.rfind("r4/", 0) == 0 || c.a.rfind("r16/", 0) == 0) cmp.push_back(c);
@@ -96,14 +103,9 @@ TEST(Experiment, WritesRunsStatisticsTestsAndPlots) {
 TEST(Experiment, TheMetricIsTheScenariosCountOfCollectedAndCellsCountAlike) {
   namespace fs = std::filesystem;
   Experiment e = make_experiment("ch3", SWARM_SOURCE_DIR "/scenarios");
-  std::vector<Cell> two;
-  for (auto& c : e.cells)
-    if (c.label == "random/cpfa" || c.label == "random/mpfa_8") {
-      c.scenario.mutable_stop()->set_duration_s(60);
-      two.push_back(c);
-    }
-  ASSERT_EQ(two.size(), 2u);
-  e.cells = two;
+  e.cells = short_cells(
+      e, [](const Cell& c) { return c.label == "random/cpfa" || c.label == "random/mpfa_8"; }, 60);
+  ASSERT_EQ(e.cells.size(), 2u);
   e.comparisons = {{"random/mpfa_8", "random/cpfa"}};
   ExperimentOptions o;
   o.replicates = 2;
@@ -178,13 +180,12 @@ std::string slurp(const std::filesystem::path& p) {
 // Two 2-minute cells of Set III, for the --resume tests.
 Experiment two_small_cells() {
   Experiment e = make_experiment("ch6-set3", SWARM_SOURCE_DIR "/scenarios");
-  std::vector<Cell> cells;
-  for (auto& c : e.cells)
-    if (c.group == "r4" && (c.series == "MPFA" || c.series == "MPFA_T*")) {
-      c.scenario.mutable_stop()->set_duration_s(120);
-      cells.push_back(c);
-    }
-  e.cells = cells;
+  e.cells = short_cells(
+      e,
+      [](const Cell& c) {
+        return c.group == "r4" && (c.series == "MPFA" || c.series == "MPFA_T*");
+      },
+      120);
   e.comparisons = {{"r4/MPFA", "r4/MPFA_T*"}};
   return e;
 }
@@ -302,13 +303,8 @@ namespace {
 Experiment small_scaling_set() {
   Experiment e = make_experiment("ch6-set3", SWARM_SOURCE_DIR "/scenarios");
   e = only_series(e, {"MPFA", "MPFA_T*"});
-  std::vector<Cell> cells;
-  for (auto& c : e.cells)
-    if (c.group == "r4" || c.group == "r16") {
-      c.scenario.mutable_stop()->set_duration_s(60);
-      cells.push_back(c);
-    }
-  e.cells = cells;
+  e.cells = short_cells(
+      e, [](const Cell& c) { return c.group == "r4" || c.group == "r16"; }, 60);
   e.comparisons = {{"r4/MPFA", "r4/MPFA_T*"}, {"r16/MPFA", "r16/MPFA_T*"}};
   return e;
 }
