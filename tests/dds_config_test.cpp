@@ -18,7 +18,8 @@ TEST(DdsConfig, CycloneHeartbeatsAndAnnouncementsSlowOnlyInLargeSwarms) {
   EXPECT_EQ(cyclone_config_xml(net).find("HeartbeatInterval"), std::string::npos);
   EXPECT_NE(cyclone_config_xml(net).find("<SPDPInterval>20 s</SPDPInterval>"), std::string::npos);
   net.participants = kSlowHeartbeatParticipants + 1;
-  EXPECT_NE(cyclone_config_xml(net).find("HeartbeatInterval"), std::string::npos);
+  // 4 s, the period docs/distributed.md measured discovery of 200 and 400 robots with.
+  EXPECT_NE(cyclone_config_xml(net).find(">4 s</HeartbeatInterval>"), std::string::npos);
   EXPECT_NE(cyclone_config_xml(net).find("<SPDPInterval>60 s</SPDPInterval>"), std::string::npos);
 }
 

@@ -183,11 +183,13 @@ std::string cyclone_config_xml(const NetworkConfig& net) {
   x << R"(    </Discovery>
     <Internal>
 )";
-  // Every reliable built-in writer heartbeats each peer until it acks. At 100 ms (the default),
-  // with a hundred participants starting on two cores, those heartbeats and their ACKNACKs were
-  // 98% of all RTPS submessages: receive buffers overflowed and discovery never ended.
+  // While any matched reader has not answered a heartbeat (a participant that joined), each
+  // reliable writer heartbeats all its readers, and each answers: for the five built-in writers
+  // of 17 hubs, all through a start. At 100 ms (the default) discovery of a hundred never ended;
+  // at 1 s they were 2/3 of a 200-robot start's datagrams; at 4 s discovery of 400 took 178 s
+  // instead of 485 (8 s: 180 s). A new reader is still heartbeated at once (docs/distributed.md).
   if (net.participants > kSlowHeartbeatParticipants) {
-    x << "      <HeartbeatInterval min=\"20 ms\" minsched=\"50 ms\" max=\"8 s\">1 "
+    x << "      <HeartbeatInterval min=\"20 ms\" minsched=\"50 ms\" max=\"8 s\">4 "
          "s</HeartbeatInterval>\n";
   } else if (net.repair_ms > 0) {
     x << "      <HeartbeatInterval min=\"" << std::min(net.repair_ms, 5) << " ms\" minsched=\""

@@ -48,7 +48,7 @@ struct NetworkConfig {
   // participants it shares topics with. Cyclone does not speak the protocol.
   int fast_server_index = -1;
   // Participants in the whole swarm. Beyond kSlowHeartbeatParticipants, Cyclone's writers
-  // heartbeat every second instead of every 100 ms: discovery of a hundred participants otherwise
+  // heartbeat every 4 s instead of every 100 ms: discovery of a hundred participants otherwise
   // drowns in heartbeats, at the cost of slower repair of a lost sample (liveliness leases under
   // emulated loss need 2 s or more in such swarms).
   int participants = 0;
@@ -57,7 +57,7 @@ struct NetworkConfig {
   int socket_buffer_bytes = 4 << 20;
   // Cyclone's repair (PortSpec::repair_period for Fast DDS): > 0, its writers heartbeat this often
   // while a reader has not acknowledged, and readers NACK a gap as soon as a heartbeat shows it;
-  // 0: Cyclone's defaults (100 ms). Not beyond kSlowHeartbeatParticipants (1 s there).
+  // 0: Cyclone's defaults (100 ms). Not beyond kSlowHeartbeatParticipants (4 s there).
   int repair_ms = 0;
   // RTPS port mapping, the same for both vendors: the standard domain gain of 250 leaves room
   // for only 120 participants per domain and address; 1000 fits about 490 (domains 0 to 57).
