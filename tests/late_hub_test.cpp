@@ -165,7 +165,9 @@ LinkConfig realtime_link(Vendor vendor) {
   while (std::chrono::duration<double>(SteadyClock::now() - t0).count() < limit_s) {
     link.poll();
     if (!depot && link.heard_all_peers()) std::_Exit(0);
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    // A depot pumps as a process does, only when something is due (a robot polls to time it).
+    std::this_thread::sleep_for(depot ? link.until_due(std::chrono::milliseconds(250))
+                                      : std::chrono::microseconds(10000));
   }
   std::_Exit(depot ? 0 : 1);
 }

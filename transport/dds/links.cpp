@@ -332,6 +332,17 @@ void DdsBodyLink::rehello_status(std::chrono::steady_clock::time_point now) {
   }
 }
 
+std::chrono::microseconds DdsBodyLink::until_due(std::chrono::microseconds cap) const {
+  auto due = std::min(last_assert_ + token_period() * 4 / 5, last_probe_ + probe_interval_);
+  if (is_depot(self_) && config_.mode == Mode::kRealtime) {
+    const auto spacing = LinkConfig::kRehelloPeriods * config_.probe_period;
+    due = std::min(due, last_match_check_ + spacing);
+    if (rehello_due_) due = std::min(due, last_rehello_ + spacing);
+  }
+  const auto left = std::chrono::duration_cast<std::chrono::microseconds>(due - Clock_::now());
+  return std::clamp(left, std::chrono::microseconds(1000), cap);
+}
+
 void DdsBodyLink::send_ready() {
   Command ready;
   ready.tick = kHelloTick;

@@ -140,6 +140,10 @@ class DdsBodyLink final : public BodyLink {
   RunPhase phase() const { return phase_; }
   // How often the main thread must poll so that a liveliness token goes out every quarter lease.
   std::chrono::milliseconds token_period() const { return config_.liveliness_lease / 4; }
+  // While discovering, how long the pump may sleep: until poll() next has something to send
+  // unasked (a token, a probe, a depot's status probe), within [1 ms, cap]. Data that needs an
+  // answer runs poll() on arrival.
+  std::chrono::microseconds until_due(std::chrono::microseconds cap) const;
   std::optional<std::uint32_t> newest_sense() const;
   bool heard_all_peers() const;
   const LinkStats& stats() const { return stats_; }

@@ -98,10 +98,12 @@ NodeExit run_body(DdsBodyLink& link, Logic& logic, Mode mode, std::chrono::secon
       break;
     }
     reactor->work();
-    // Discovery needs the pump (probes); afterwards the DDS thread does the work and this
-    // thread only watches for the end, so it wakes rarely.
-    const auto running_wait = std::min(std::chrono::milliseconds(250), link.token_period());
-    reactor->wait(link.phase() == RunPhase::kHello ? std::chrono::milliseconds(50) : running_wait);
+    // Discovery needs the pump (probes), when one is due: hundreds of bodies polling every
+    // 50 ms took a third of the CPU of a 400-robot start. Afterwards the DDS thread does the
+    // work and this thread only watches for the end, so it wakes rarely.
+    const auto cap =
+        std::min<std::chrono::microseconds>(std::chrono::milliseconds(250), link.token_period());
+    reactor->wait(link.phase() == RunPhase::kHello ? link.until_due(cap) : cap);
   }
   reactor->close();
   link.on_data(nullptr);
