@@ -98,12 +98,16 @@ NodeExit run_body(DdsBodyLink& link, Logic& logic, Mode mode, std::chrono::secon
       break;
     }
     reactor->work();
-    // Discovery needs the pump (probes), when one is due: hundreds of bodies polling every
-    // 50 ms took a third of the CPU of a 400-robot start. Afterwards the DDS thread does the
-    // work and this thread only watches for the end, so it wakes rarely.
-    const auto cap =
+    // Discovery needs the pump (probes) when one is due: 400 robots polling every 50 ms woke
+    // 20,000 times a second. Afterwards the DDS thread does the work and this thread only
+    // watches for the end, so it wakes rarely. Read under the lock the DDS thread works with.
+    auto nap =
         std::min<std::chrono::microseconds>(std::chrono::milliseconds(250), link.token_period());
-    reactor->wait(link.phase() == RunPhase::kHello ? link.until_due(cap) : cap);
+    {
+      std::lock_guard<std::mutex> lock(reactor->work_mutex());
+      if (link.phase() == RunPhase::kHello) nap = link.until_due(nap);
+    }
+    reactor->wait(nap);
   }
   reactor->close();
   link.on_data(nullptr);
