@@ -179,6 +179,30 @@ double late_robot_hears_depot_s(Vendor robot_vendor, Vendor depot_vendor) {
                        [&] { body(robot_vendor, false, 10); });
 }
 
+// A discovering body's pump sleeps until its next liveliness token (4/5 of a quarter lease) or
+// probe (the backed-off spacing) is due, whichever is first, and never less than 1 ms.
+TEST(Pump, ADiscoveringBodySleepsUntilItsNextTokenOrProbe) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("swarm-pump-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  export_config(write_config_files(dir.string(), role(3)));
+  const auto ms = [](std::chrono::microseconds d) { return d.count() / 1000.0; };
+  const std::chrono::microseconds cap = std::chrono::seconds(10);
+  LinkConfig c = realtime_link(Vendor::kCyclone);
+  c.liveliness_lease = std::chrono::seconds(1);  // a token every 200 ms, a probe every 300 ms
+  DdsBodyLink tokens_first(robot_key(0), c, {depot_key(0)}, {depot_key(0)});
+  tokens_first.poll();  // a token (next in 200 ms) and a probe (next in 300 ms) go out
+  EXPECT_GT(ms(tokens_first.until_due(cap)), 150);
+  EXPECT_LE(ms(tokens_first.until_due(cap)), 200);
+  EXPECT_LE(ms(tokens_first.until_due(std::chrono::milliseconds(50))), 50);
+  c.liveliness_lease = std::chrono::seconds(8);  // a token every 1.6 s: the probe comes first
+  DdsBodyLink probes_first(robot_key(1), c, {depot_key(0)}, {depot_key(0)});
+  probes_first.poll();
+  EXPECT_GT(ms(probes_first.until_due(cap)), 250);
+  EXPECT_LE(ms(probes_first.until_due(cap)), 300);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(LateRobot, CycloneRobotHearsABackedOffCycloneDepotWithinFourProbePeriodsOfMatching) {
   const double s = late_robot_hears_depot_s(Vendor::kCyclone, Vendor::kCyclone);
   EXPECT_GE(s, 0) << "not heard within 10 s";
