@@ -230,9 +230,7 @@ void DdsBodyLink::absorb_status(const Arrivals& a) {
 
 void DdsBodyLink::probe() {
   const auto now = Clock_::now();
-  // Due a little before token_period(), at which a waiting body is polled, so that each such poll
-  // sends one (due at exactly the period, a poll a little early skipped it: one every half lease).
-  if (now - last_assert_ >= token_period() * 4 / 5) {
+  if (now >= token_due()) {
     Pose token;
     token.tick = newest_tick_;
     token.body = self_;
@@ -255,7 +253,7 @@ void DdsBodyLink::probe() {
         heard_status_.size());
   if (ready && answer_due_) send_ready();
   if (is_depot(self_) && config_.mode == Mode::kRealtime) rehello_status(now);
-  if (now - last_probe_ < probe_interval_) return;
+  if (now < last_probe_ + probe_interval_) return;
   last_probe_ = now;
   // Backing off: the radio topics are transient local, so a probe also reaches the readers that
   // match later, each with every earlier probe still in the history; repeats only cover losses.
@@ -319,25 +317,23 @@ void DdsBodyLink::hello_status() {
 // a second before that reader matches the depot's writer, losing the first. At most once in
 // kRehelloPeriods probe periods, since each costs a datagram per reader.
 void DdsBodyLink::rehello_status(std::chrono::steady_clock::time_point now) {
-  const auto spacing = LinkConfig::kRehelloPeriods * config_.probe_period;
-  if (now - last_match_check_ >= spacing) {
+  if (now >= last_match_check_ + rehello_spacing()) {
     last_match_check_ = now;
     const int matched = port_->status().matched_readers;
     rehello_due_ = rehello_due_ || matched > matched_seen_;
     matched_seen_ = matched;
   }
-  if (rehello_due_ && now - last_rehello_ >= spacing) {
+  if (rehello_due_ && now >= last_rehello_ + rehello_spacing()) {
     hello_status();
     last_rehello_ = now;
   }
 }
 
 std::chrono::microseconds DdsBodyLink::until_due(std::chrono::microseconds cap) const {
-  auto due = std::min(last_assert_ + token_period() * 4 / 5, last_probe_ + probe_interval_);
+  auto due = std::min(token_due(), last_probe_ + probe_interval_);
   if (is_depot(self_) && config_.mode == Mode::kRealtime) {
-    const auto spacing = LinkConfig::kRehelloPeriods * config_.probe_period;
-    due = std::min(due, last_match_check_ + spacing);
-    if (rehello_due_) due = std::min(due, last_rehello_ + spacing);
+    due = std::min(due, last_match_check_ + rehello_spacing());
+    if (rehello_due_) due = std::min(due, last_rehello_ + rehello_spacing());
   }
   const auto left = std::chrono::duration_cast<std::chrono::microseconds>(due - Clock_::now());
   return std::clamp(left, std::chrono::microseconds(1000), cap);

@@ -157,6 +157,15 @@ class DdsBodyLink final : public BodyLink {
   bool radio_ok(BodyKey sender, bool peer, const char* why_invalid, std::uint32_t tick,
                 WriterBindings& bindings, WriterId writer);
   void probe();
+  // Due a little before token_period(), at which a waiting body is polled, so that each such
+  // poll sends one (due at exactly the period, a poll a little early skipped it: one every half
+  // lease).
+  std::chrono::steady_clock::time_point token_due() const {
+    return last_assert_ + token_period() * 4 / 5;
+  }
+  std::chrono::milliseconds rehello_spacing() const {
+    return LinkConfig::kRehelloPeriods * config_.probe_period;
+  }
   void send_ready();
   void late_hellos(std::chrono::steady_clock::time_point now);
   void hello_radio();
