@@ -298,6 +298,9 @@ class LaunchRun {
   std::string world_death_;  // the world was killed: the run ends with what the history holds
   std::optional<SteadyClock::time_point> world_done_;
   bool rogue_started_ = false;
+  // The robots' niceness once the run started: 0 where the launcher may lower it (root,
+  // CAP_SYS_NICE), else still LaunchOptions::robot_nice.
+  std::optional<int> run_nice_;
   int samples_ = 0;
   std::size_t faults_shown_ = 0;            // fault records the live view has had
   LiveRecords live_;                        // the processes' live records (--live)
@@ -328,6 +331,7 @@ ProcessSpec LaunchRun::spec(const ChildPlan& c) const {
   p.output = plan_.run_dir + "/" + c.name + ".stderr";
   p.ns_fd = c.host >= 0 ? hosts_->fd(c.host) : -1;
   p.fd3 = c.args.role == dds::Role::kWorld ? clock_write_ : -1;
+  p.nice = c.nice;
   return p;
 }
 
@@ -468,6 +472,7 @@ void LaunchRun::watch() {
       rogue_started_ = true;  // after discovery, so that it cannot be first to claim an id
       sup_.start(spec(*plan_.rogue));
     }
+    if (!run_nice_ && clock_.latest().tick > 0) run_nice_ = sup_.renice(0) ? 0 : o_.robot_nice;
     if (!world_done_) driver_.apply_due(subject_.sim_tick(), subject_);
     show_faults();
     if (ended()) break;
@@ -553,6 +558,7 @@ nlohmann::json LaunchRun::result() {
                              (o_.keep ? " (run folder " + plan_.run_dir + ")" : "") + logs);
   }
   add_launch_fields(result, plan_, o_, sup_);
+  result["robot_nice"] = {{"discovery", o_.robot_nice}, {"run", run_nice_.value_or(o_.robot_nice)}};
   result["launch_wall_s"] = result["wall_s"] = seconds_since(t0_);
   result["orphans"] = orphans_;
   if (hosts_ != nullptr) {

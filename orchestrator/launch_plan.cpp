@@ -178,6 +178,7 @@ void plan_children(LaunchPlan& p, const LaunchOptions& o, const Layout& layout) 
   for (std::uint32_t i = 0; i < robots; ++i) {
     p.children.push_back(child(p, o, dds::Role::kRobot, body_name(robot_key(i)), 1 + i));
     p.children.back().args.index = i;
+    p.children.back().nice = o.robot_nice;
   }
   if (!o.rogue_vendor) return;
   p.rogue = child(p, o, dds::Role::kRogue, "rogue", 1 + robots + depots);

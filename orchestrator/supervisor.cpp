@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -46,6 +47,7 @@ double rss_mib(pid_t pid) {
     dup2(fileno(stdout), fileno(stderr));
   if (spec.fd3 >= 0) dup2(spec.fd3, 3);  // dup2 clears close-on-exec
   if (spec.ns_fd >= 0 && setns(spec.ns_fd, CLONE_NEWNET) != 0) _exit(126);
+  if (spec.nice > 0) setpriority(PRIO_PROCESS, 0, spec.nice);  // its threads inherit it
   for (const auto& e : spec.env) putenv(const_cast<char*>(e.c_str()));
   execv(argv[0], argv);
   _exit(127);
@@ -159,6 +161,12 @@ const Process& Supervisor::restart(const std::string& name) {
   p->running = true;
   ++p->restarts;
   return *p;
+}
+
+bool Supervisor::renice(int nice) {
+  if (group_ == 0 || setpriority(PRIO_PGRP, static_cast<id_t>(group_), nice) != 0) return false;
+  for (auto& p : processes_) p.spec.nice = nice;  // on Linux PRIO_PGRP reaches every thread
+  return true;
 }
 
 // By pid, not by group: a process restarted after every other had ended has no group to join.

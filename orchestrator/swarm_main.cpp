@@ -546,6 +546,11 @@ void add_pacing_flags(CLI::App* lch, LaunchFlags& f) {
                   "scheduling; the result's world_scheduling says which it got")
       ->check(CLI::Range(0, 99))
       ->capture_default_str();
+  lch->add_option("--robot-nice", f.options.robot_nice,
+                  "niceness of the robot processes (0-19): the world, the depots and the launcher "
+                  "get the CPU before them")
+      ->check(CLI::Range(0, 19))
+      ->capture_default_str();
 }
 
 Subcommand add_launch(CLI::App& app, const transport::dds::LogLevel& log_level) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <yaml-cpp/yaml.h>
 
@@ -11,6 +12,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 #include "core/faults.hpp"
@@ -82,6 +84,20 @@ TEST(LaunchPlan, StartsTheWorldThenDepotsThenRobotsEachWithItsOwnFiles) {
   EXPECT_EQ(robot.ready_timeout_s, world.ready_timeout_s + 30);  // the world gives up first
   EXPECT_EQ(p.repair_ms, 1000);                                  // loopback loses nothing
   EXPECT_FALSE(p.rogue);
+}
+
+// Only robots start nicer: the world and the depots each serve hundreds of them.
+TEST(LaunchPlan, RobotsStartAtTheirNicenessTheHubsAtTheLaunchers) {
+  LaunchOptions o;
+  o.robot_nice = 6;
+  const LaunchPlan p = plan_launch(small(), o, machine());
+  EXPECT_EQ(named(p, "world").nice, 0);
+  EXPECT_EQ(named(p, "depot-1").nice, 0);
+  for (const auto& c : p.children) {
+    if (c.args.role == dds::Role::kRobot) {
+      EXPECT_EQ(c.nice, 6) << c.name;
+    }
+  }
 }
 
 // A secure swarm with Fast DDS in it beyond what was seen to discover is warned of.
@@ -297,6 +313,49 @@ TEST(Supervisor, StartsSignalsReapsAndRestartsRealProcesses) {
   EXPECT_EQ(describe_status(exits[0].status), "signal Killed");
   EXPECT_FALSE(sup.signal("b", SIGKILL));  // not running: nothing sent
   EXPECT_FALSE(sup.any_running_but("nobody"));
+}
+
+// Its niceness once it runs `sleep` (the child sets it between fork and exec): at most 2 s.
+int niceness(pid_t pid) {
+  const std::string dir = "/proc/" + std::to_string(pid);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  for (std::string comm; std::chrono::steady_clock::now() < deadline;) {
+    std::ifstream(dir + "/comm") >> comm;
+    if (comm == "sleep") break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  std::ifstream in(dir + "/stat");
+  std::string line;
+  std::getline(in, line);
+  std::istringstream fields(line.substr(line.rfind(')') + 2));
+  std::string f;
+  for (int k = 3; k <= 19; ++k) fields >> f;  // state .. nice (field 19)
+  return std::stoi(f);
+}
+
+// CAP_SYS_NICE (bit 23) among this process's effective capabilities.
+bool may_lower_niceness() {
+  std::ifstream in("/proc/self/status");
+  std::string key, hex;
+  while (in >> key)
+    if (key == "CapEff:" && in >> hex) return (std::stoull(hex, nullptr, 16) >> 23) & 1u;
+  return false;
+}
+
+// A process starts at its spec's niceness; renice(0) lowers it where permitted (root,
+// CAP_SYS_NICE), and then a restart starts at 0 too; where not, it says so and nothing changes.
+TEST(Supervisor, StartsAtItsNicenessAndIsRenicedWherePermitted) {
+  const int ours = getpriority(PRIO_PROCESS, 0);
+  if (ours + 5 > 19) GTEST_SKIP() << "this test runs at niceness " << ours;
+  Supervisor sup;
+  ProcessSpec spec = shell("nicer", "exec sleep 30");
+  spec.nice = ours + 5;
+  const pid_t pid = sup.start(spec).pid;
+  EXPECT_EQ(niceness(pid), ours + 5);
+  const bool lowered = sup.renice(ours);
+  EXPECT_EQ(niceness(pid), lowered ? ours : ours + 5);
+  EXPECT_EQ(niceness(sup.restart("nicer").pid), lowered ? ours : ours + 5);
+  EXPECT_EQ(lowered, may_lower_niceness());
 }
 
 // A stopped process and one that ignores TERM are both gone after teardown.
