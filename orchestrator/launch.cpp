@@ -298,8 +298,8 @@ class LaunchRun {
   std::string world_death_;  // the world was killed: the run ends with what the history holds
   std::optional<SteadyClock::time_point> world_done_;
   bool rogue_started_ = false;
-  // The robots' niceness once the run started: 0 where the launcher may lower it (root,
-  // CAP_SYS_NICE), else still LaunchOptions::robot_nice.
+  // How much nicer than the launcher the robots run once the run started: 0 where the launcher
+  // may lower them (root, CAP_SYS_NICE), else still LaunchOptions::robot_nice.
   std::optional<int> run_nice_;
   int samples_ = 0;
   std::size_t faults_shown_ = 0;            // fault records the live view has had
@@ -472,7 +472,8 @@ void LaunchRun::watch() {
       rogue_started_ = true;  // after discovery, so that it cannot be first to claim an id
       sup_.start(spec(*plan_.rogue));
     }
-    if (!run_nice_ && clock_.latest().tick > 0) run_nice_ = sup_.renice(0) ? 0 : o_.robot_nice;
+    if (!run_nice_ && clock_.latest().tick > 0)
+      run_nice_ = sup_.renice_as_ours() ? 0 : o_.robot_nice;
     if (!world_done_) driver_.apply_due(subject_.sim_tick(), subject_);
     show_faults();
     if (ended()) break;

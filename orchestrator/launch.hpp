@@ -47,8 +47,9 @@ struct LaunchOptions {
   // Real-time mode: from tick 0 the world runs SCHED_FIFO at this priority where it may (root,
   // CAP_SYS_NICE; 0: never), so its Senses go out on time however many bodies compete.
   int world_fifo_priority = 10;
-  // Robots run at this niceness (0-19): the world and the depots, each serving hundreds of robots,
-  // and the launcher starting them get the CPU first (docs/distributed.md, "Who waits in a start").
+  // Robots start this much nicer than the launcher (0-19), so that the world and the depots, each
+  // serving hundreds of them, and the launcher starting them get the CPU first; at tick 0 they are
+  // brought back where permitted (docs/distributed.md, "Who waits in a start").
   int robot_nice = 10;
   bool multicast_data = false;  // Cyclone-only swarms: data and endpoint discovery by multicast
   Discovery discovery = Discovery::kRoles;

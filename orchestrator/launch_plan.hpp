@@ -40,7 +40,7 @@ struct ChildPlan {
   transport::dds::ProcessArgs args;
   std::size_t config = 0;  // index into LaunchPlan::configs
   int host = -1;           // --netns: the host (namespace) it runs in
-  int nice = 0;            // its niceness until the run starts (robots: LaunchOptions::robot_nice)
+  int nice = 0;            // how much nicer than the launcher it starts (robot_nice)
 };
 
 struct LaunchPlan {

@@ -47,7 +47,9 @@ double rss_mib(pid_t pid) {
     dup2(fileno(stdout), fileno(stderr));
   if (spec.fd3 >= 0) dup2(spec.fd3, 3);  // dup2 clears close-on-exec
   if (spec.ns_fd >= 0 && setns(spec.ns_fd, CLONE_NEWNET) != 0) _exit(126);
-  if (spec.nice > 0) setpriority(PRIO_PROCESS, 0, spec.nice);  // its threads inherit it
+  if (spec.nice > 0) {
+    [[maybe_unused]] const int now = nice(spec.nice);  // an increment: its threads inherit it
+  }
   for (const auto& e : spec.env) putenv(const_cast<char*>(e.c_str()));
   execv(argv[0], argv);
   _exit(127);
@@ -163,9 +165,13 @@ const Process& Supervisor::restart(const std::string& name) {
   return *p;
 }
 
-bool Supervisor::renice(int nice) {
-  if (group_ == 0 || setpriority(PRIO_PGRP, static_cast<id_t>(group_), nice) != 0) return false;
-  for (auto& p : processes_) p.spec.nice = nice;  // on Linux PRIO_PGRP reaches every thread
+bool Supervisor::renice_as_ours() {
+  errno = 0;
+  const int ours = getpriority(PRIO_PROCESS, 0);  // -1 is a niceness too: errno tells
+  if (group_ == 0 || errno != 0) return false;
+  // On Linux PRIO_PGRP reaches every thread of every process in the group.
+  if (setpriority(PRIO_PGRP, static_cast<id_t>(group_), ours) != 0) return false;
+  for (auto& p : processes_) p.spec.nice = 0;
   return true;
 }
 

@@ -17,7 +17,7 @@ struct ProcessSpec {
   std::string output;             // its stdout and stderr, appended ("": the launcher's)
   int ns_fd = -1;                 // >= 0: it joins this network namespace
   int fd3 = -1;  // >= 0: its descriptor 3 (the world's clock pipe), first start only
-  int nice = 0;  // > 0: it runs at this niceness, or the launcher's if higher (no privilege)
+  int nice = 0;  // > 0: it runs this much nicer than the launcher (needs no privilege)
 };
 
 // A running process as /proc/PID/stat has it (state '-': gone).
@@ -56,9 +56,9 @@ class Supervisor {
   };
   // The processes that ended since the last call, in the order they were reaped.
   std::vector<Exit> reap();
-  // Every process of the group, and every later restart, to this niceness; false where lowering
-  // it is not permitted (it then stays as it was).
-  bool renice(int nice);
+  // Every process of the group, and every later restart, at the launcher's niceness again; false
+  // where lowering it is not permitted (root, CAP_SYS_NICE): then each stays as it was.
+  bool renice_as_ours();
   // Each running process's resident set, its maximum kept.
   void sample_memory();
   // CONT then TERM to the group (each process deletes its participant), `grace` for them to

@@ -547,8 +547,9 @@ void add_pacing_flags(CLI::App* lch, LaunchFlags& f) {
       ->check(CLI::Range(0, 99))
       ->capture_default_str();
   lch->add_option("--robot-nice", f.options.robot_nice,
-                  "niceness of the robot processes (0-19): the world, the depots and the launcher "
-                  "get the CPU before them")
+                  "robots start this much nicer than the launcher (0-19), so that the world, the "
+                  "depots and the launcher get the CPU first; at tick 0 they are brought back "
+                  "where permitted (root, CAP_SYS_NICE); the result's robot_nice says which")
       ->check(CLI::Range(0, 19))
       ->capture_default_str();
 }

@@ -342,17 +342,18 @@ bool may_lower_niceness() {
   return false;
 }
 
-// A process starts at its spec's niceness; renice(0) lowers it where permitted (root,
-// CAP_SYS_NICE), and then a restart starts at 0 too; where not, it says so and nothing changes.
+// A process starts its spec's niceness above ours; renice_as_ours() brings it back where permitted
+// (root, CAP_SYS_NICE), and then a restart starts at ours too; where not, it says so and nothing
+// changes.
 TEST(Supervisor, StartsAtItsNicenessAndIsRenicedWherePermitted) {
   const int ours = getpriority(PRIO_PROCESS, 0);
   if (ours + 5 > 19) GTEST_SKIP() << "this test runs at niceness " << ours;
   Supervisor sup;
   ProcessSpec spec = shell("nicer", "exec sleep 30");
-  spec.nice = ours + 5;
+  spec.nice = 5;
   const pid_t pid = sup.start(spec).pid;
   EXPECT_EQ(niceness(pid), ours + 5);
-  const bool lowered = sup.renice(ours);
+  const bool lowered = sup.renice_as_ours();
   EXPECT_EQ(niceness(pid), lowered ? ours : ours + 5);
   EXPECT_EQ(niceness(sup.restart("nicer").pid), lowered ? ours : ours + 5);
   EXPECT_EQ(lowered, may_lower_niceness());
