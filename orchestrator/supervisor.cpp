@@ -83,7 +83,9 @@ ProcStat proc_stat(pid_t pid) {
   fields >> st.state;
   for (int k = 4; k <= 13; ++k) fields >> skip;  // ppid .. cmajflt
   fields >> utime >> stime;
-  for (int k = 16; k <= 23; ++k) fields >> skip;  // cutime .. vsize
+  for (int k = 16; k <= 18; ++k) fields >> skip;  // cutime .. priority
+  fields >> st.nice;
+  for (int k = 20; k <= 23; ++k) fields >> skip;  // num_threads .. vsize
   fields >> rss_pages;
   const double hz = static_cast<double>(sysconf(_SC_CLK_TCK));
   st.cpu_s = (utime + stime) / hz;

@@ -25,6 +25,7 @@ struct ProcStat {
   char state = '-';  // R running, S sleeping, T stopped, ...
   double cpu_s = 0;  // user + system
   double rss_mib = 0;
+  int nice = 0;  // its main thread's niceness
 };
 ProcStat proc_stat(pid_t pid);
 

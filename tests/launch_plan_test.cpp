@@ -12,7 +12,6 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <thread>
 
 #include "core/faults.hpp"
@@ -324,13 +323,7 @@ int niceness(pid_t pid) {
     if (comm == "sleep") break;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  std::ifstream in(dir + "/stat");
-  std::string line;
-  std::getline(in, line);
-  std::istringstream fields(line.substr(line.rfind(')') + 2));
-  std::string f;
-  for (int k = 3; k <= 19; ++k) fields >> f;  // state .. nice (field 19)
-  return std::stoi(f);
+  return proc_stat(pid).nice;
 }
 
 // CAP_SYS_NICE (bit 23) among this process's effective capabilities.
